@@ -1,0 +1,6 @@
+# A new in-tree controller is one source file ending in USVTRACK_REGISTER_CONTROLLER(...)
+# plus one line in this list. The OBJECT library keeps every registration in the binary.
+add_library(usvtrack_controllers OBJECT
+  predefined_time_manifold.cpp
+  pt_ntsmc.cpp)
+target_link_libraries(usvtrack_controllers PRIVATE usvtrack_headers usvtrack_warnings)

@@ -1,0 +1,14 @@
+add_library(usvtrack_headers INTERFACE)
+target_include_directories(usvtrack_headers INTERFACE
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+  $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>)
+target_link_libraries(usvtrack_headers INTERFACE Eigen3::Eigen)
+
+add_library(usvtrack_core OBJECT
+  notation.cpp
+  parameters.cpp
+  controller_registry.cpp
+  disturbance_registry.cpp
+  closed_loop.cpp
+  convergence.cpp)
+target_link_libraries(usvtrack_core PRIVATE usvtrack_headers usvtrack_warnings)

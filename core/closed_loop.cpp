@@ -1,0 +1,87 @@
+#include "core/closed_loop.hpp"
+
+#include <cmath>
+
+#include "core/notation.hpp"
+
+namespace usv {
+
+namespace {
+bool all_finite(const double* v, std::size_t n) {
+  for (std::size_t i = 0; i < n; ++i)
+    if (!std::isfinite(v[i])) return false;
+  return true;
+}
+}  // namespace
+
+ClosedLoop::ClosedLoop(ClosedLoopParts parts, ClosedLoopOptions options)
+    : parts_(parts), options_(options), controller_states_(parts.controller.state_size()) {
+  witnesses_ = {{"converged.x", Crossing::either}, {"converged.y", Crossing::either},
+                {"converged.psi", Crossing::either}};
+}
+
+std::vector<double> ClosedLoop::initial_state(double /*t0*/, const Vec3& eta0, const Vec3& nu0) const {
+  std::vector<double> y(size(), 0.0);
+  for (int i = 0; i < 3; ++i) {
+    y[eta_offset + i] = eta0[i];
+    y[nu_offset + i] = nu0[i];
+  }
+  parts_.controller.initial_state(y.data() + controller_offset);
+  return y;
+}
+
+int ClosedLoop::evaluate(double t, const double* y, double* ydot, LoopSample& s, double* controller_signals,
+                         double* disturbance_signals) const {
+  if (!all_finite(y, size())) return rhs_unrecoverable;
+  s.t = t;
+  s.eta = Vec3(y[0], y[1], y[2]);
+  s.nu = Vec3(y[3], y[4], y[5]);
+  const Mat3 rot = rotation(s.eta[2]);
+  s.eta_dot = rot * s.nu;  // eq. (1), kinematics
+
+  const ReferenceSample ref = parts_.reference.at(t);
+  s.eta_d = ref.position;
+  s.eta_d_dot = ref.velocity;
+  s.eta_d_ddot = ref.acceleration;
+  s.eta_e = s.eta - s.eta_d;
+  s.omega_e = s.eta_dot - s.eta_d_dot;
+
+  ControlInput in{t, s.eta, s.nu, s.eta_dot, ref, y + controller_offset};
+  ControlOutput out;
+  out.state_derivative = ydot + controller_offset;
+  out.signals = controller_signals;
+  parts_.controller.compute(in, out);
+  s.tau_commanded = out.tau;
+  s.sliding = out.sliding;
+  s.tau_applied = parts_.actuator.apply(out.tau);
+  s.disturbance = parts_.disturbance.force(t, s.eta, s.nu);
+  if (disturbance_signals) parts_.disturbance.signals(t, s.eta, s.nu, disturbance_signals);
+
+  RigidBodyTerms plant;
+  parts_.plant.evaluate(t, s.nu, plant);
+  // eq. (1), kinetics: M nu_dot = tau + d - C(nu) nu - D(nu) nu
+  const Vec3 rhs_force = s.tau_applied + s.disturbance - plant.coriolis * s.nu - plant.damping * s.nu;
+  s.nu_dot = plant.inertia.partialPivLu().solve(rhs_force);
+
+  for (int i = 0; i < 3; ++i) {
+    ydot[eta_offset + i] = s.eta_dot[i];
+    ydot[nu_offset + i] = s.nu_dot[i];
+    const double abs_error = std::abs(s.eta_e[i]);
+    ydot[iae_offset() + i] = abs_error;        // IAE = int |eta_e| dt (under Table 3)
+    ydot[itae_offset() + i] = t * abs_error;   // ITAE = int t |eta_e| dt
+    ydot[energy_offset() + i] = s.tau_applied[i] * s.tau_applied[i];
+  }
+  return all_finite(ydot, size()) ? rhs_ok : rhs_recoverable;
+}
+
+int ClosedLoop::rhs(double t, const double* y, double* ydot) const {
+  LoopSample sample;
+  return evaluate(t, y, ydot, sample, nullptr, nullptr);
+}
+
+void ClosedLoop::witness_values(double t, const double* y, double* g) const {
+  const ReferenceSample ref = parts_.reference.at(t);
+  for (int i = 0; i < 3; ++i) g[i] = std::abs(y[eta_offset + i] - ref.position[i]) - options_.convergence_tolerance[i];
+}
+
+}  // namespace usv

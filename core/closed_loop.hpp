@@ -1,0 +1,77 @@
+#pragma once
+// The closed loop as an ODE. Core assembles the state
+//   y = [eta (3), nu (3), controller states (n_c), IAE (3), ITAE (3), control energy (3)]
+// so that the metrics of Table 2-5 are integrated to the solver's accuracy, and evaluates
+// plant, disturbance, actuator and controller in one place for both the right-hand side
+// and the recorded outputs.
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "core/actuator.hpp"
+#include "core/controller.hpp"
+#include "core/disturbance.hpp"
+#include "core/ode_system.hpp"
+#include "core/reference.hpp"
+#include "core/vessel.hpp"
+
+namespace usv {
+
+struct ClosedLoopParts {
+  const VesselModel& plant;  // the actual vessel (with parameter variations, if any)
+  const Disturbance& disturbance;
+  const Reference& reference;
+  const Actuator& actuator;
+  const Controller& controller;
+};
+
+struct ClosedLoopOptions {
+  Vec3 convergence_tolerance = Vec3::Constant(1e-3);  // |eta_e,i| below this counts as converged
+};
+
+// Everything known at one (t, y): what the time series records.
+struct LoopSample {
+  double t = 0.0;
+  Vec3 eta, nu, eta_dot, nu_dot;
+  Vec3 eta_d, eta_d_dot, eta_d_ddot;
+  Vec3 eta_e, omega_e;  // eta - eta_d, eta_dot - eta_d_dot
+  Vec3 tau_commanded, tau_applied, disturbance, sliding;
+};
+
+class ClosedLoop final : public OdeSystem {
+ public:
+  static constexpr std::size_t eta_offset = 0;
+  static constexpr std::size_t nu_offset = 3;
+  static constexpr std::size_t controller_offset = 6;
+
+  ClosedLoop(ClosedLoopParts parts, ClosedLoopOptions options = {});
+
+  std::size_t size() const override { return controller_offset + controller_states_ + 9; }
+  std::size_t controller_state_count() const { return controller_states_; }
+  std::size_t iae_offset() const { return controller_offset + controller_states_; }
+  std::size_t itae_offset() const { return iae_offset() + 3; }
+  std::size_t energy_offset() const { return iae_offset() + 6; }
+
+  std::vector<double> initial_state(double t0, const Vec3& eta0, const Vec3& nu0) const;
+
+  int rhs(double t, const double* y, double* ydot) const override;
+  // Fills sample (and controller/disturbance signals when non-null); same code path as rhs.
+  int evaluate(double t, const double* y, double* ydot, LoopSample& sample, double* controller_signals,
+               double* disturbance_signals) const;
+
+  // Witness functions "converged.x|y|psi": |eta_e,i| - tolerance_i.
+  const std::vector<WitnessSpec>& witnesses() const override { return witnesses_; }
+  void witness_values(double t, const double* y, double* g) const override;
+  std::vector<TimeEvent> time_events() const override { return parts_.controller.time_events(); }
+
+  const ClosedLoopParts& parts() const { return parts_; }
+  const ClosedLoopOptions& options() const { return options_; }
+
+ private:
+  ClosedLoopParts parts_;
+  ClosedLoopOptions options_;
+  std::size_t controller_states_;
+  std::vector<WitnessSpec> witnesses_;
+};
+
+}  // namespace usv

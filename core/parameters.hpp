@@ -1,0 +1,119 @@
+#pragma once
+// Typed, range-checked parameters. Every configurable value of the framework (and of a
+// plugin controller) is declared once as a ParameterSpec; text values from config files or
+// the command line are checked against the specs before anything runs.
+#include <cstddef>
+#include <limits>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/types.hpp"
+
+namespace usv {
+
+enum class ValueKind { real, integer, boolean, choice, vec3, text };
+
+struct ParameterSpec {
+  std::string key;            // full key, "section.name"
+  ValueKind kind = ValueKind::real;
+  std::string default_value;  // text form; empty with optional = true means "unset"
+  std::string description;
+  std::string unit;
+  double lower = -std::numeric_limits<double>::infinity();
+  double upper = std::numeric_limits<double>::infinity();
+  bool lower_open = false;  // lower bound excluded
+  bool upper_open = false;
+  std::vector<std::string> choices;  // for ValueKind::choice
+  bool optional = false;
+
+  std::string allowed() const;  // "1 < value < 2", "one of: sign, sat", ...
+};
+
+// Builders that keep declarations short and readable.
+ParameterSpec real_param(std::string key, std::string default_value, std::string description,
+                         std::string unit = "");
+ParameterSpec vec3_param(std::string key, std::string default_value, std::string description,
+                         std::string unit = "");
+ParameterSpec choice_param(std::string key, std::string default_value, std::vector<std::string> choices,
+                           std::string description);
+ParameterSpec bool_param(std::string key, std::string default_value, std::string description);
+ParameterSpec int_param(std::string key, std::string default_value, std::string description);
+ParameterSpec text_param(std::string key, std::string default_value, std::string description);
+ParameterSpec& above(ParameterSpec& spec, double lower, bool open = true);
+ParameterSpec& below(ParameterSpec& spec, double upper, bool open = true);
+
+// Strict numeric parsing: decimal numbers, pi, + - * / and parentheses ("-pi/6", "27/19").
+// NaN and infinities are never accepted. Returns nullopt on any malformed text.
+std::optional<double> parse_real(const std::string& text);
+std::optional<Vec3> parse_vec3(const std::string& text);
+std::optional<bool> parse_bool(const std::string& text);
+std::string format_real(double value);  // shortest text that reads back to the same double
+
+class ParameterSchema {
+ public:
+  void add(ParameterSpec spec);  // throws std::logic_error on a duplicate key
+  void add_all(const std::vector<ParameterSpec>& specs);
+  const ParameterSpec* find(const std::string& key) const;
+  const std::vector<ParameterSpec>& specs() const { return specs_; }
+  // The nearest declared key by edit distance, for "did you mean" messages.
+  std::optional<std::string> nearest(const std::string& key) const;
+
+ private:
+  std::vector<ParameterSpec> specs_;
+  std::map<std::string, std::size_t> index_;
+};
+
+// Checked values for every key of a schema (defaults filled in). Only resolve() makes one,
+// so a ParameterValues always satisfies its schema.
+class ParameterValues {
+ public:
+  // Throws ConfigError naming the key, the value and what is allowed.
+  // origins (optional) names where each given key came from ("file.ini:12", "--set").
+  static ParameterValues resolve(const ParameterSchema& schema, const std::map<std::string, std::string>& given,
+                                 const std::map<std::string, std::string>& origins = {});
+
+  bool is_set(const std::string& key) const;
+  double real(const std::string& key) const;
+  long integer(const std::string& key) const;
+  bool boolean(const std::string& key) const;
+  Vec3 vec3(const std::string& key) const;
+  const std::string& text(const std::string& key) const;  // also for choices
+  std::optional<double> optional_real(const std::string& key) const;
+
+  const std::map<std::string, std::string>& all() const { return text_; }
+  ParameterValues with(const std::string& key, const std::string& value, const ParameterSchema& schema) const;
+
+ private:
+  std::map<std::string, std::string> text_;
+};
+
+// A view of the keys under one section prefix: view.real("alpha") reads "pt-ntsmc.alpha".
+class ParameterView {
+ public:
+  ParameterView(const ParameterValues& values, std::string prefix) : values_(&values), prefix_(std::move(prefix)) {}
+  double real(const std::string& name) const { return values_->real(prefix_ + name); }
+  long integer(const std::string& name) const { return values_->integer(prefix_ + name); }
+  bool boolean(const std::string& name) const { return values_->boolean(prefix_ + name); }
+  Vec3 vec3(const std::string& name) const { return values_->vec3(prefix_ + name); }
+  const std::string& text(const std::string& name) const { return values_->text(prefix_ + name); }
+  std::optional<double> optional_real(const std::string& name) const { return values_->optional_real(prefix_ + name); }
+  bool is_set(const std::string& name) const { return values_->is_set(prefix_ + name); }
+  const std::string& prefix() const { return prefix_; }
+
+ private:
+  const ParameterValues* values_;
+  std::string prefix_;
+};
+
+// A resolved value for reports (summary.json's controller_parameters and the like).
+struct ReportValue {
+  std::string name;
+  std::vector<double> numbers;  // one number or a vector
+  std::string text;             // used when numbers is empty
+  std::string note;             // where it came from ("solved from eq. (41)")
+};
+using ParameterReport = std::vector<ReportValue>;
+
+}  // namespace usv

@@ -1,0 +1,5 @@
+add_library(usvtrack_integrators OBJECT
+  cvode_solver.cpp
+  simulator.cpp)
+target_link_libraries(usvtrack_integrators PRIVATE usvtrack_headers usvtrack_warnings
+  SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense)

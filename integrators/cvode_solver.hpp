@@ -1,0 +1,46 @@
+#pragma once
+// RAII wrapper over SUNDIALS CVODE: the context, vector, dense matrix, linear solver and
+// integrator memory are created together, every return code is checked, and all are freed
+// in the destructor. One CvodeSolver integrates one OdeSystem.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/ode_system.hpp"
+#include "integrators/solver_options.hpp"
+
+namespace usv {
+
+class CvodeSolver {
+ public:
+  CvodeSolver(const OdeSystem& system, double t0, const std::vector<double>& y0, const SolverOptions& options);
+  ~CvodeSolver();
+  CvodeSolver(const CvodeSolver&) = delete;
+  CvodeSolver& operator=(const CvodeSolver&) = delete;
+
+  // Integrates towards tout (CV_NORMAL: steps are not shortened; the output is interpolated).
+  // Returns the CVODE flag; t and y() hold where it stopped.
+  int advance(double tout, double& t);
+  void set_stop_time(double t_stop);
+  // Restart from (t, y()) as if from a new initial condition (after a switch in the RHS).
+  void reinit(double t);
+  // The root functions found at the last CV_ROOT_RETURN: +1 rising, -1 falling, 0 none.
+  std::vector<int> root_info() const;
+
+  double* y();
+  const double* y() const;
+  std::size_t size() const { return n_; }
+  SolverStats stats() const;
+  // The last message CVODE reported, and any exception raised inside a callback.
+  const std::string& last_message() const;
+
+  static std::string flag_name(int flag);
+
+  struct Impl;  // defined in the .cpp; public so the C callbacks can reach it
+
+ private:
+  std::unique_ptr<Impl> impl_;
+  std::size_t n_;
+};
+
+}  // namespace usv

@@ -1,0 +1,86 @@
+#include "integrators/simulator.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cvode/cvode.h>
+
+#include "integrators/cvode_solver.hpp"
+
+namespace usv {
+
+SimulationResult simulate(const OdeSystem& system, const std::vector<double>& y0, const SimulationSpan& span,
+                          const SolverOptions& options, SimulationObserver* observer) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  SimulationResult result;
+  CvodeSolver solver(system, span.t0, y0, options);
+
+  std::vector<TimeEvent> pending;
+  for (const auto& e : system.time_events())
+    if (e.time > span.t0 && e.time < span.t_final) pending.push_back(e);
+  std::sort(pending.begin(), pending.end(), [](const auto& a, const auto& b) { return a.time < b.time; });
+  std::size_t next_event = 0;
+
+  const auto& witnesses = system.witnesses();
+  double t = span.t0;
+  long sample_index = 0;
+  auto sample_time = [&](long k) {
+    if (span.output_interval <= 0.0) return k == 0 ? span.t0 : span.t_final;
+    return std::min(span.t0 + static_cast<double>(k) * span.output_interval, span.t_final);
+  };
+  if (observer) observer->on_sample(t, solver.y());
+  ++sample_index;
+  double next_sample = sample_time(sample_index);
+  double stop = next_event < pending.size() ? pending[next_event].time : span.t_final;
+  solver.set_stop_time(stop);
+
+  while (true) {
+    const double tout = std::min(next_sample, stop);
+    const int flag = solver.advance(tout, t);
+    if (flag == CV_ROOT_RETURN) {
+      const auto info = solver.root_info();
+      for (std::size_t i = 0; i < info.size(); ++i) {
+        if (info[i] == 0) continue;
+        EventRecord ev{witnesses[i].name, t, info[i]};
+        result.events.push_back(ev);
+        if (observer) observer->on_event(ev, solver.y());
+      }
+      continue;
+    }
+    if (flag < 0) {
+      SimulationFailure f;
+      f.code = flag;
+      f.flag_name = CvodeSolver::flag_name(flag);
+      f.message = solver.last_message();
+      f.time = t;
+      f.state.assign(solver.y(), solver.y() + solver.size());
+      result.failure = std::move(f);
+      break;
+    }
+    // CV_SUCCESS at tout, or CV_TSTOP_RETURN at the stop time.
+    if (t >= next_sample) {
+      if (observer) observer->on_sample(t, solver.y());
+      if (next_sample >= span.t_final) break;
+      ++sample_index;
+      next_sample = sample_time(sample_index);
+    }
+    if (t >= stop) {
+      if (stop >= span.t_final) break;
+      EventRecord ev{pending[next_event].name, t, 0};
+      result.events.push_back(ev);
+      if (observer) observer->on_event(ev, solver.y());
+      ++next_event;
+      solver.reinit(t);  // the right-hand side switches here (Gamma of eq. 27 ends at T)
+      stop = next_event < pending.size() ? pending[next_event].time : span.t_final;
+      solver.set_stop_time(stop);
+    }
+  }
+  result.completed = !result.failure;
+  result.t_final = t;
+  result.y_final.assign(solver.y(), solver.y() + solver.size());
+  result.stats = solver.stats();
+  result.stats.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  return result;
+}
+
+}  // namespace usv

@@ -1,0 +1,48 @@
+#pragma once
+// The simulator owns the integration loop: output samples on a fixed grid (interpolated,
+// never shortening the solver's steps), witness-function events located by rootfinding, and
+// time events integrated to exactly and followed by a clean restart.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/events.hpp"
+#include "core/ode_system.hpp"
+#include "integrators/solver_options.hpp"
+
+namespace usv {
+
+class SimulationObserver {
+ public:
+  virtual ~SimulationObserver() = default;
+  virtual void on_sample(double /*t*/, const double* /*y*/) {}
+  virtual void on_event(const EventRecord& /*event*/, const double* /*y*/) {}
+};
+
+struct SimulationFailure {
+  int code = 0;             // the CVODE return flag
+  std::string flag_name;    // e.g. CV_TOO_MUCH_WORK
+  std::string message;      // what CVODE (or the right-hand side) said
+  double time = 0.0;
+  std::vector<double> state;
+};
+
+struct SimulationResult {
+  bool completed = false;
+  double t_final = 0.0;
+  std::vector<double> y_final;
+  std::vector<EventRecord> events;
+  SolverStats stats;
+  std::optional<SimulationFailure> failure;
+};
+
+struct SimulationSpan {
+  double t0 = 0.0;
+  double t_final = 1.0;
+  double output_interval = 0.0;  // 0: samples only at t0 and t_final
+};
+
+SimulationResult simulate(const OdeSystem& system, const std::vector<double>& y0, const SimulationSpan& span,
+                          const SolverOptions& options, SimulationObserver* observer = nullptr);
+
+}  // namespace usv

@@ -1,0 +1,57 @@
+#include "models/cybership2.hpp"
+
+#include <cmath>
+
+#include "core/types.hpp"
+
+namespace usv {
+
+CybershipII::CybershipII(CybershipParameters p, ParameterVariation variation) : p_(p), variation_(variation) {
+  // eq. (3)
+  m11_ = p_.m - p_.X_udot;
+  m22_ = p_.m - p_.Y_vdot;
+  m23_ = p_.m * p_.x_g - p_.Y_rdot;
+  m32_ = p_.m * p_.x_g - p_.N_vdot;
+  m33_ = p_.I_z - p_.N_rdot;
+}
+
+Mat3 CybershipII::nominal_inertia() const {
+  Mat3 m;
+  m << m11_, 0.0, 0.0, 0.0, m22_, m23_, 0.0, m32_, m33_;
+  return m;
+}
+
+void CybershipII::evaluate(double t, const Vec3& nu, RigidBodyTerms& out) const {
+  const double u = nu[0], v = nu[1], r = nu[2];
+  // Factors 1 + Delta/p' of eq. (56); all 1 without variation.
+  double f_m11 = 1.0, f_m22 = 1.0, f_m23 = 1.0, f_m33 = 1.0, f_d11 = 1.0, f_d22 = 1.0, f_d23 = 1.0, f_d32 = 1.0;
+  if (variation_.enabled) {
+    const double k = variation_.scale;
+    f_m11 = 1.0 + k * std::sin(0.1 * t);             // eq. (56)
+    f_m22 = 1.0 + k * std::sin(0.2 * t + pi / 4.0);
+    f_m23 = 1.0 + k * std::sin(0.1 * t + pi / 3.0);
+    f_m33 = 1.0 + k * std::sin(0.1 * t + pi / 6.0);
+    f_d11 = 1.0 + k * std::sin(0.1 * t + pi / 3.0);
+    f_d22 = 1.0 + k * std::sin(0.2 * t + pi / 2.0);
+    f_d23 = 1.0 + k * std::sin(0.2 * t);
+    f_d32 = 1.0 + k * std::sin(0.2 * t + pi / 6.0);
+  }
+  const double m11 = f_m11 * m11_, m22 = f_m22 * m22_, m23 = f_m23 * m23_, m32 = m32_, m33 = f_m33 * m33_;
+  out.inertia << m11, 0.0, 0.0, 0.0, m22, m23, 0.0, m32, m33;  // eq. (3)
+
+  // eq. (4); the Coriolis terms follow the actual masses (Delta c from Delta m).
+  const double c13 = -m22 * v - m23 * r;
+  const double c23 = m11 * u;
+  out.coriolis << 0.0, 0.0, c13, 0.0, 0.0, c23, -c13, -c23, 0.0;
+
+  // eq. (5)
+  const double au = std::abs(u), av = std::abs(v), ar = std::abs(r);
+  const double d11 = -p_.X_u - (p_.X_absu_u * au + p_.X_uuu * u * u);
+  const double d22 = -p_.Y_v - (p_.Y_absv_v * av + p_.Y_absr_v * ar);
+  const double d23 = -p_.Y_r - (p_.Y_absv_r * av + p_.Y_absr_r * ar);
+  const double d32 = -p_.N_v - (p_.N_absv_v * av + p_.N_absr_v * ar);
+  const double d33 = -p_.N_r - (p_.N_absv_r * av + p_.N_absr_r * ar);
+  out.damping << f_d11 * d11, 0.0, 0.0, 0.0, f_d22 * d22, f_d23 * d23, 0.0, f_d32 * d32, d33;
+}
+
+}  // namespace usv

@@ -1,0 +1,42 @@
+#pragma once
+// Cybership II, eqs. (1)-(5), with the parameter set of Skjetne, Fossen and Kokotovic
+// (see shared NOTES.md) and, switchable, the time-varying parameter variations of eq. (56).
+#include "core/vessel.hpp"
+
+namespace usv {
+
+struct CybershipParameters {
+  double m = 23.8, I_z = 1.76, x_g = 0.046;
+  double X_udot = -2.0, Y_vdot = -10.0, Y_rdot = 0.0, N_vdot = 0.0, N_rdot = -1.0;
+  double X_u = -0.72253, X_absu_u = -1.32742, X_uuu = -5.86643;
+  double Y_v = -0.88965, Y_absv_v = -36.47287, Y_absr_v = -0.805;
+  double Y_r = -7.250, Y_absv_r = -0.845, Y_absr_r = -3.450;
+  double N_v = 0.03130, N_absv_v = 3.95645, N_absr_v = 0.130;
+  double N_r = -1.900, N_absv_r = 0.080, N_absr_r = -0.750;
+};
+
+// Relative variation of eq. (56): Delta p = scale * p' * sin(omega t + phase) on
+// m11, m22, m23, m33 and d11, d22, d23, d32 (scale = 0.2 in the paper).
+struct ParameterVariation {
+  bool enabled = false;
+  double scale = 0.2;
+};
+
+class CybershipII final : public VesselModel {
+ public:
+  explicit CybershipII(CybershipParameters p = {}, ParameterVariation variation = {});
+
+  void evaluate(double t, const Vec3& nu, RigidBodyTerms& out) const override;
+
+  const CybershipParameters& parameters() const { return p_; }
+  const ParameterVariation& variation() const { return variation_; }
+  // Nominal inertia M (eq. 3) without variation.
+  Mat3 nominal_inertia() const;
+
+ private:
+  CybershipParameters p_;
+  ParameterVariation variation_;
+  double m11_, m22_, m23_, m32_, m33_;
+};
+
+}  // namespace usv

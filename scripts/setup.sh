@@ -1,0 +1,15 @@
+#!/usr/bin/env bash
+# Installs the Debian packages usvtrack needs, if any is missing (run as root).
+set -euo pipefail
+packages=(build-essential cmake git pkg-config libsundials-dev libeigen3-dev libboost-program-options-dev
+          catch2 libbenchmark-dev libsleef-dev python3-matplotlib python3-numpy)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  echo "setup: installing ${missing[*]}"
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get update -qq
+  apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi

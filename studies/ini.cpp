@@ -1,0 +1,73 @@
+#include "studies/ini.hpp"
+
+#include <cctype>
+#include <fstream>
+#include <sstream>
+
+#include "core/errors.hpp"
+
+namespace usv {
+
+namespace {
+std::string trim(const std::string& s) {
+  const auto b = s.find_first_not_of(" \t\r");
+  if (b == std::string::npos) return "";
+  return s.substr(b, s.find_last_not_of(" \t\r") - b + 1);
+}
+std::string strip_comment(const std::string& line) {
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    if ((line[i] == '#' || line[i] == ';') && (i == 0 || line[i - 1] == ' ' || line[i - 1] == '\t'))
+      return line.substr(0, i);
+  }
+  return line;
+}
+bool valid_name(const std::string& s) {
+  if (s.empty()) return false;
+  for (unsigned char c : s)
+    if (!(std::isalnum(c) || c == '_' || c == '-' || c == '.')) return false;
+  return true;
+}
+}  // namespace
+
+IniContents parse_ini(const std::string& text, const std::string& source) {
+  IniContents out;
+  std::istringstream in(text);
+  std::string raw, section;
+  int line_no = 0;
+  while (std::getline(in, raw)) {
+    ++line_no;
+    const std::string where = source + ":" + std::to_string(line_no);
+    if (raw.find('\0') != std::string::npos) throw ConfigError(where + ": the file contains a NUL byte (not a text file)");
+    const std::string line = trim(strip_comment(raw));
+    if (line.empty()) continue;
+    if (line.front() == '[') {
+      if (line.back() != ']') throw ConfigError(where + ": malformed section header '" + line + "'; expected [name]");
+      section = trim(line.substr(1, line.size() - 2));
+      if (!valid_name(section))
+        throw ConfigError(where + ": invalid section name '" + section + "'; allowed: letters, digits, _ - .");
+      continue;
+    }
+    const auto eq = line.find('=');
+    if (eq == std::string::npos) throw ConfigError(where + ": expected 'key = value', got '" + line + "'");
+    const std::string name = trim(line.substr(0, eq));
+    const std::string value = trim(line.substr(eq + 1));
+    if (!valid_name(name)) throw ConfigError(where + ": invalid key '" + name + "'; allowed: letters, digits, _ - .");
+    const std::string key = section.empty() ? name : section + "." + name;
+    if (out.values.count(key))
+      throw ConfigError(where + ": key '" + key + "' is given twice (first at " + out.origins[key] + ")");
+    out.values[key] = value;
+    out.origins[key] = where;
+  }
+  return out;
+}
+
+IniContents read_ini_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ConfigError("cannot read config file '" + path + "': it is missing or unreadable");
+  std::ostringstream buffer;
+  buffer << in.rdbuf();
+  if (in.bad()) throw ConfigError("cannot read config file '" + path + "'");
+  return parse_ini(buffer.str(), path);
+}
+
+}  // namespace usv

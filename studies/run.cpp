@@ -1,0 +1,251 @@
+#include "studies/run.hpp"
+
+#include <sundials/sundials_config.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "core/convergence.hpp"
+#include "core/errors.hpp"
+#include "studies/json_writer.hpp"
+#include "usvtrack/build_info.hpp"
+
+namespace usv {
+
+namespace {
+
+const std::array<std::string, 3> dof_names{"x", "y", "psi"};
+
+// Streams one CSV row per output sample; the row is re-evaluated through the closed loop
+// so that every recorded quantity is exactly what the right-hand side saw.
+class TimeSeriesWriter final : public SimulationObserver {
+ public:
+  TimeSeriesWriter(const Scenario& scenario, std::ostream* csv, ConvergenceTracker& tracker)
+      : scenario_(scenario), csv_(csv), tracker_(tracker), ydot_(scenario.loop().size()),
+        controller_signals_(scenario.controller().signal_names().size()),
+        disturbance_signals_(scenario.disturbance().signal_names().size()) {
+    if (csv_) write_header();
+  }
+
+  void on_sample(double t, const double* y) override {
+    if (!csv_) return;
+    LoopSample s;
+    const auto& loop = scenario_.loop();
+    loop.evaluate(t, y, ydot_.data(), s, controller_signals_.data(), disturbance_signals_.data());
+    std::ostream& o = *csv_;
+    o << format_real(t);
+    auto put = [&](const Vec3& v) {
+      for (int i = 0; i < 3; ++i) o << ',' << format_real(v[i]);
+    };
+    put(s.eta);
+    put(s.eta_d);
+    put(s.eta_e);
+    put(s.nu);
+    put(s.eta_dot);
+    put(s.tau_commanded);
+    put(s.tau_applied);
+    put(s.disturbance);
+    put(s.sliding);
+    for (std::size_t i = 0; i < loop.controller_state_count(); ++i)
+      o << ',' << format_real(y[ClosedLoop::controller_offset + i]);
+    for (double v : controller_signals_) o << ',' << format_real(v);
+    for (double v : disturbance_signals_) o << ',' << format_real(v);
+    o << '\n';
+  }
+
+  void on_event(const EventRecord& event, const double*) override { tracker_.on_event(event); }
+
+ private:
+  void write_header() {
+    std::ostream& o = *csv_;
+    o << "t";
+    auto put = [&](const std::string& prefix, const std::array<std::string, 3>& names) {
+      for (const auto& n : names) o << ',' << prefix << n;
+    };
+    const std::array<std::string, 3> body{"X", "Y", "N"};
+    put("", {"x", "y", "psi"});
+    put("", {"x_d", "y_d", "psi_d"});
+    put("e_", dof_names);
+    put("", {"u", "v", "r"});
+    put("", {"x_dot", "y_dot", "psi_dot"});
+    put("tau_cmd_", body);
+    put("tau_", body);
+    put("d_", body);
+    put("s_", dof_names);
+    for (const auto& n : scenario_.controller().state_names()) o << ",state_" << n;
+    for (const auto& n : scenario_.controller().signal_names()) o << ",ctrl_" << n;
+    for (const auto& n : scenario_.disturbance().signal_names()) o << ",dist_" << n;
+    o << '\n';
+  }
+
+  const Scenario& scenario_;
+  std::ostream* csv_;
+  ConvergenceTracker& tracker_;
+  std::vector<double> ydot_, controller_signals_, disturbance_signals_;
+};
+
+void write_vec(JsonWriter& j, const Vec3& v) { j.array({v[0], v[1], v[2]}); }
+
+}  // namespace
+
+void write_file_atomically(const std::string& path, const std::string& text) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw ConfigError("cannot write '" + tmp + "'");
+    out << text;
+    out.flush();
+    if (!out) throw ConfigError("writing '" + tmp + "' failed (disk full?)");
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) throw ConfigError("cannot rename '" + tmp + "' to '" + path + "': " + ec.message());
+}
+
+RunRecord execute_run(const Scenario& scenario, const std::string& out_dir) {
+  const auto& loop = scenario.loop();
+  const std::vector<double> y0 = scenario.initial_state();
+  const Vec3 tol = loop.options().convergence_tolerance;
+
+  std::array<bool, 3> initially_below{};
+  {
+    std::vector<double> g(3);
+    loop.witness_values(scenario.span().t0, y0.data(), g.data());
+    for (int i = 0; i < 3; ++i) initially_below[i] = g[i] < 0.0;
+  }
+  ConvergenceTracker tracker({"converged.x", "converged.y", "converged.psi"}, initially_below, scenario.span().t0);
+
+  const bool want_csv = !out_dir.empty() && scenario.values().boolean("output.timeseries");
+  const std::string csv_path = out_dir + "/timeseries.csv";
+  std::ofstream csv;
+  if (want_csv) {
+    csv.open(csv_path + ".tmp", std::ios::binary | std::ios::trunc);
+    if (!csv) throw ConfigError("cannot write '" + csv_path + ".tmp'");
+  }
+  TimeSeriesWriter writer(scenario, want_csv ? &csv : nullptr, tracker);
+
+  RunRecord record;
+  record.simulation = simulate(loop, y0, scenario.span(), scenario.solver_options(), &writer);
+  record.status = record.simulation.completed ? "completed" : "failed";
+
+  const auto& y = record.simulation.y_final;
+  auto& m = record.metrics;
+  for (int i = 0; i < 3; ++i) {
+    m.iae[i] = y[loop.iae_offset() + i];
+    m.itae[i] = y[loop.itae_offset() + i];
+    m.control_energy[i] = y[loop.energy_offset() + i];
+  }
+  m.convergence_time = tracker.convergence_times();
+  m.convergence_time_overall = tracker.overall();
+  m.tolerance_crossings = tracker.crossings();
+  m.duration = record.simulation.t_final - scenario.span().t0;
+  m.tolerance = tol[0];
+
+  if (!out_dir.empty()) {
+    if (want_csv) {
+      csv.close();
+      if (!csv) throw ConfigError("writing '" + csv_path + ".tmp' failed");
+      std::error_code ec;
+      std::filesystem::rename(csv_path + ".tmp", csv_path, ec);
+      if (ec) throw ConfigError("cannot rename '" + csv_path + ".tmp': " + ec.message());
+    }
+    std::ostringstream summary;
+    write_summary_json(summary, scenario, record);
+    write_file_atomically(out_dir + "/summary.json", summary.str());
+  }
+  return record;
+}
+
+void write_summary_json(std::ostream& out, const Scenario& scenario, const RunRecord& record) {
+  JsonWriter j(out);
+  const auto& sim = record.simulation;
+  const auto& m = record.metrics;
+  j.begin_object();
+  j.key("usvtrack_version").value(build::version);
+  j.key("git_revision").value(build::git_revision);
+  j.key("compiler").value(build::compiler);
+  j.key("sundials_version").value(SUNDIALS_VERSION);
+  j.key("controller").value(scenario.controller_name());
+  j.key("status").value(record.status);
+  if (sim.failure) {
+    j.key("failure").begin_object();
+    j.key("cvode_code").value(static_cast<long>(sim.failure->code));
+    j.key("cvode_flag").value(sim.failure->flag_name);
+    j.key("message").value(sim.failure->message);
+    j.key("time").value(sim.failure->time);
+    j.key("state").array(sim.failure->state);
+    j.end_object();
+  }
+  j.key("scenario").begin_object();
+  for (const auto& [key, value] : scenario.values().all()) j.key(key).value(value);
+  j.end_object();
+
+  j.key("metrics").begin_object();
+  j.key("duration").value(m.duration);
+  j.key("iae");
+  write_vec(j, m.iae);
+  j.key("itae");
+  write_vec(j, m.itae);
+  j.key("control_energy");
+  write_vec(j, m.control_energy);
+  j.key("convergence_tolerance").value(m.tolerance);
+  j.key("convergence_time").begin_array();
+  for (const auto& t : m.convergence_time) t ? j.value(*t) : j.null();
+  j.end_array();
+  j.key("convergence_time_overall");
+  m.convergence_time_overall ? j.value(*m.convergence_time_overall) : j.null();
+  j.key("converged").value(m.convergence_time_overall.has_value());
+  j.key("tolerance_crossings").array({double(m.tolerance_crossings[0]), double(m.tolerance_crossings[1]),
+                                      double(m.tolerance_crossings[2])});
+  for (const auto& e : scenario.controller().time_events())
+    if (e.name == "predefined_time") j.key("predefined_time").value(e.time);
+  j.end_object();
+
+  j.key("events").begin_array();
+  for (const auto& e : sim.events) {
+    j.begin_object();
+    j.key("name").value(e.name);
+    j.key("t").value(e.time);
+    if (e.direction != 0) j.key("direction").value(e.direction > 0 ? "rising" : "falling");
+    j.end_object();
+  }
+  j.end_array();
+
+  j.key("controller_parameters").begin_object();
+  for (const auto& p : scenario.controller().parameters()) {
+    j.key(p.name);
+    if (p.numbers.size() == 1)
+      j.value(p.numbers[0]);
+    else if (!p.numbers.empty())
+      j.array(p.numbers);
+    else
+      j.value(p.text);
+  }
+  j.end_object();
+
+  const auto& st = sim.stats;
+  const auto& opt = scenario.solver_options();
+  j.key("solver").begin_object();
+  j.key("integrator").value("CVODE");
+  j.key("method").value(method_name(opt.method));
+  j.key("rtol").value(opt.rtol);
+  j.key("atol").value(opt.atol);
+  j.key("max_step").value(opt.max_step);
+  j.key("steps").value(st.steps);
+  j.key("rhs_evals").value(st.rhs_evals);
+  j.key("jacobian_rhs_evals").value(st.jacobian_rhs_evals);
+  j.key("jacobian_evals").value(st.jacobian_evals);
+  j.key("error_test_failures").value(st.error_test_failures);
+  j.key("nonlinear_iterations").value(st.nonlinear_iterations);
+  j.key("nonlinear_failures").value(st.nonlinear_failures);
+  j.key("root_function_evals").value(st.root_function_evals);
+  j.key("restarts").value(st.restarts);
+  j.key("wall_s").value(st.wall_s);
+  j.end_object();
+  j.end_object();
+}
+
+}  // namespace usv

@@ -1,0 +1,155 @@
+#include "studies/scenario.hpp"
+
+#include <stdexcept>
+
+#include "core/controller_registry.hpp"
+#include "core/disturbance_registry.hpp"
+#include "core/errors.hpp"
+#include "models/input_saturation.hpp"
+#include "models/references.hpp"
+#include "studies/ini.hpp"
+
+namespace usv {
+
+namespace {
+
+std::vector<ParameterSpec> base_specs() {
+  std::vector<std::string> controllers = ControllerRegistry::instance().names();
+  std::vector<std::string> disturbances = DisturbanceRegistry::instance().names();
+  auto duration = real_param("simulation.duration", "50", "simulated time", "s");
+  auto interval = real_param("simulation.output_interval", "0.01", "time-series sampling interval (0: ends only)", "s");
+  auto tol = real_param("simulation.convergence_tolerance", "1e-3",
+                        "|eta_e,i| below this counts as converged (m, m, rad)");
+  auto rtol = real_param("solver.rtol", "1e-8", "CVODE relative tolerance");
+  auto atol = real_param("solver.atol", "1e-10", "CVODE absolute tolerance");
+  auto max_step = real_param("solver.max_step", "0", "largest step (0: no limit)", "s");
+  auto max_steps = int_param("solver.max_steps", "100000", "most steps between two outputs");
+  auto max_order = int_param("solver.max_order", "0", "largest method order (0: the method's own)");
+  auto unc_scale = real_param("vessel.uncertainty_scale", "0.2", "relative amplitude of eq. (56)'s variations");
+  auto limits = vec3_param("saturation.limits", "50,50,30", "tau_lim of eq. (60), per axis", "N, N, N m");
+  auto ref_scale = real_param("reference.scale", "0.2", "epicycle: overall scale (0.2 in eq. 55)", "m");
+  auto ref_a1 = real_param("reference.a1", "20", "epicycle: main amplitude (20 in eq. 55)");
+  auto ref_a2 = real_param("reference.a2", "1.2", "epicycle: second amplitude (1.2 in eq. 55)");
+  auto ref_w1 = real_param("reference.w1", "6/50", "epicycle: main rate (6/50 in eq. 55)", "rad/s");
+  auto ref_w2 = real_param("reference.w2", "30/50", "epicycle: second rate (30/50 in eq. 55)", "rad/s");
+  auto radius = real_param("reference.radius", "5", "circle: radius", "m");
+  auto speed = real_param("reference.speed", "0.5", "line: speed", "m/s");
+  return {
+      above(duration, 0.0),
+      above(interval, 0.0, false),
+      above(tol, 0.0),
+      choice_param("solver.method", "bdf", {"bdf", "adams"}, "CVODE linear multistep method"),
+      below(above(rtol, 0.0), 1.0),
+      above(atol, 0.0),
+      above(max_step, 0.0, false),
+      above(max_steps, 1.0, false),
+      below(above(max_order, 0.0, false), 12.0, false),
+      vec3_param("initial.eta", "-1,-2,-pi/6", "eta(0) = [x, y, psi]", "m, m, rad"),
+      vec3_param("initial.nu", "0,0,0", "nu(0) = [u, v, r]", "m/s, m/s, rad/s"),
+      choice_param("vessel.model", "cybership2", {"cybership2"}, "vessel model, eqs. (1)-(5)"),
+      choice_param("vessel.uncertainty", "eq56", {"eq56", "none"}, "parameter variations of the plant, eq. (56)"),
+      above(unc_scale, 0.0, false),
+      choice_param("reference.type", "epicycle", {"epicycle", "circle", "line"},
+                   "reference trajectory: eq. (55) (epicycle), a circle or a straight line"),
+      above(ref_scale, 0.0), above(ref_a1, 0.0), above(ref_a2, 0.0, false), above(ref_w1, 0.0),
+      above(ref_w2, 0.0, false),
+      real_param("reference.center_x", "0", "circle: centre x", "m"),
+      real_param("reference.center_y", "0", "circle: centre y", "m"),
+      above(radius, 0.0),
+      real_param("reference.omega", "0.1", "circle: angular rate, sign = direction", "rad/s"),
+      real_param("reference.phase", "0", "circle: initial angle", "rad"),
+      real_param("reference.x0", "0", "line: start x", "m"),
+      real_param("reference.y0", "0", "line: start y", "m"),
+      real_param("reference.heading", "0", "line: heading", "rad"),
+      speed,
+      choice_param("disturbance.type", "sinusoid", disturbances, "external load model"),
+      bool_param("saturation.enabled", "false", "apply the smooth input saturation of eq. (60)"),
+      above(limits, 0.0),
+      choice_param("controller.name", "pt-ntsmc", controllers, "control law"),
+      bool_param("output.timeseries", "true", "write timeseries.csv"),
+  };
+}
+
+std::unique_ptr<Reference> make_reference(const ParameterValues& v) {
+  const std::string& type = v.text("reference.type");
+  try {
+    if (type == "circle")
+      return std::make_unique<CircleReference>(v.real("reference.center_x"), v.real("reference.center_y"),
+                                               v.real("reference.radius"), v.real("reference.omega"),
+                                               v.real("reference.phase"));
+    if (type == "line")
+      return std::make_unique<StraightLineReference>(v.real("reference.x0"), v.real("reference.y0"),
+                                                     v.real("reference.heading"), v.real("reference.speed"));
+    return std::make_unique<EpicycleReference>(v.real("reference.scale"), v.real("reference.a1"),
+                                               v.real("reference.a2"), v.real("reference.w1"), v.real("reference.w2"));
+  } catch (const std::invalid_argument& e) {
+    throw ConfigError(std::string("reference (type ") + type + "): " + e.what());
+  }
+}
+
+}  // namespace
+
+ParameterSchema scenario_schema() {
+  ParameterSchema schema;
+  schema.add_all(base_specs());
+  schema.add_all(ControllerRegistry::instance().all_parameter_specs());
+  schema.add_all(DisturbanceRegistry::instance().all_parameter_specs());
+  return schema;
+}
+
+ParameterValues load_scenario_values(const std::string& config_path, const std::vector<std::string>& overrides) {
+  IniContents ini;
+  if (!config_path.empty()) ini = read_ini_file(config_path);
+  for (const auto& item : overrides) {
+    const auto eq = item.find('=');
+    if (eq == std::string::npos || eq == 0)
+      throw ConfigError("--set '" + item + "': expected key=value, for example --set pt-ntsmc.predefined_time=2");
+    const std::string key = item.substr(0, eq);
+    ini.values[key] = item.substr(eq + 1);
+    ini.origins[key] = "--set " + key;
+  }
+  return ParameterValues::resolve(scenario_schema(), ini.values, ini.origins);
+}
+
+Scenario::Scenario(const ParameterValues& values) : values_(values) {
+  const auto& v = values_;
+  controller_name_ = v.text("controller.name");
+  eta0_ = v.vec3("initial.eta");
+  nu0_ = v.vec3("initial.nu");
+  span_.t0 = 0.0;
+  span_.t_final = v.real("simulation.duration");
+  span_.output_interval = v.real("simulation.output_interval");
+  solver_.method = v.text("solver.method") == "adams" ? IntegrationMethod::adams : IntegrationMethod::bdf;
+  solver_.rtol = v.real("solver.rtol");
+  solver_.atol = v.real("solver.atol");
+  solver_.max_step = v.real("solver.max_step");
+  solver_.max_steps = v.integer("solver.max_steps");
+  solver_.max_order = static_cast<int>(v.integer("solver.max_order"));
+
+  ParameterVariation variation;
+  variation.enabled = v.text("vessel.uncertainty") == "eq56";
+  variation.scale = v.real("vessel.uncertainty_scale");
+  plant_ = std::make_unique<CybershipII>(CybershipParameters{}, variation);
+  nominal_ = std::make_unique<CybershipII>(CybershipParameters{});
+  reference_ = make_reference(v);
+
+  const std::string& dist = v.text("disturbance.type");
+  const auto* factory = DisturbanceRegistry::instance().find(dist);
+  if (!factory) throw ConfigError("unknown disturbance type '" + dist + "'");
+  disturbance_ = factory->create(ParameterView(v, dist + "."));
+
+  if (v.boolean("saturation.enabled"))
+    actuator_ = std::make_unique<SmoothSaturation>(v.vec3("saturation.limits"));
+  else
+    actuator_ = std::make_unique<IdealActuator>();
+
+  ControllerSetup setup{*nominal_, *reference_, span_.t0, eta0_, nu0_};
+  controller_ = make_controller(controller_name_, setup, v);
+
+  ClosedLoopOptions options;
+  options.convergence_tolerance = Vec3::Constant(v.real("simulation.convergence_tolerance"));
+  loop_ = std::make_unique<ClosedLoop>(
+      ClosedLoopParts{*plant_, *disturbance_, *reference_, *actuator_, *controller_}, options);
+}
+
+}  // namespace usv

@@ -1,0 +1,60 @@
+#pragma once
+// A scenario: every value of one closed-loop run, checked against the schema, and the
+// objects built from it (plant, nominal model, disturbance, reference, actuator, controller).
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/actuator.hpp"
+#include "core/closed_loop.hpp"
+#include "core/controller.hpp"
+#include "core/disturbance.hpp"
+#include "core/parameters.hpp"
+#include "core/reference.hpp"
+#include "integrators/simulator.hpp"
+#include "models/cybership2.hpp"
+
+namespace usv {
+
+// The schema of every key: the scenario's own and those of every registered controller
+// and disturbance (each under its own section).
+ParameterSchema scenario_schema();
+
+// Config file (optional: empty path) plus "key=value" overrides, resolved and checked.
+// Throws ConfigError naming the key or file, the value and what is allowed.
+ParameterValues load_scenario_values(const std::string& config_path, const std::vector<std::string>& overrides);
+
+class Scenario {
+ public:
+  explicit Scenario(const ParameterValues& values);  // throws ConfigError
+
+  const ParameterValues& values() const { return values_; }
+  const std::string& controller_name() const { return controller_name_; }
+  const ClosedLoop& loop() const { return *loop_; }
+  const Controller& controller() const { return *controller_; }
+  const CybershipII& plant() const { return *plant_; }
+  const CybershipII& nominal() const { return *nominal_; }
+  const Disturbance& disturbance() const { return *disturbance_; }
+  const Reference& reference() const { return *reference_; }
+  const SimulationSpan& span() const { return span_; }
+  const SolverOptions& solver_options() const { return solver_; }
+  const Vec3& eta0() const { return eta0_; }
+  const Vec3& nu0() const { return nu0_; }
+  std::vector<double> initial_state() const { return loop_->initial_state(span_.t0, eta0_, nu0_); }
+
+ private:
+  ParameterValues values_;
+  std::string controller_name_;
+  Vec3 eta0_, nu0_;
+  SimulationSpan span_;
+  SolverOptions solver_;
+  std::unique_ptr<CybershipII> plant_, nominal_;
+  std::unique_ptr<Disturbance> disturbance_;
+  std::unique_ptr<Reference> reference_;
+  std::unique_ptr<Actuator> actuator_;
+  std::unique_ptr<Controller> controller_;
+  std::unique_ptr<ClosedLoop> loop_;
+};
+
+}  // namespace usv
