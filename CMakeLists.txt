@@ -60,3 +60,7 @@ if(USVTRACK_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+if(USVTRACK_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,5 +1,8 @@
 #include "studies/cli/commands.hpp"
 
+#include "studies/cli/command_registry.hpp"
+#include "studies/cli/options.hpp"
+
 #include <boost/program_options.hpp>
 
 #include <filesystem>
@@ -23,34 +26,16 @@ namespace usv::cli {
 
 namespace {
 
-constexpr int exit_ok = 0;
-constexpr int exit_run_failed = 1;
-constexpr int exit_bad_input = 2;
-
-const char* usage_text =
-    "usage: usvtrack <command> [options]\n"
-    "\n"
-    "commands:\n"
-    "  run     one closed-loop simulation: --config FILE [--controller NAME] [--set key=value ...] --out DIR\n"
-    "  keys    every config key with its default and allowed values\n"
-    "  list    the registered controllers and disturbances\n"
-    "\n"
-    "usvtrack <command> --help shows the options of a command; usvtrack --version the version.\n";
-
-// Parses argv with the given options; returns false (after printing help) when --help was given.
-bool parse(int argc, char** argv, const po::options_description& desc, po::variables_map& vm,
-           const char* command_usage) {
-  try {
-    po::store(po::command_line_parser(argc, argv).options(desc).run(), vm);
-    if (vm.count("help")) {
-      std::cout << command_usage << "\n" << desc << "\n";
-      return false;
-    }
-    po::notify(vm);
-  } catch (const po::error& e) {
-    throw ConfigError(std::string("command line: ") + e.what());
+std::string usage_text() {
+  std::string text = "usage: usvtrack <command> [options]\n\ncommands:\n";
+  for (const auto& [name, command] : command_registry()) {
+    text += "  " + name + std::string(name.size() < 12 ? 12 - name.size() : 1, ' ') + command.summary + "\n";
   }
-  return true;
+  return text + "\nusvtrack <command> --help shows the options of a command; usvtrack --version the version.\n";
+}
+
+bool parse(int argc, char** argv, const po::options_description& desc, po::variables_map& vm, const char* usage) {
+  return parse_options(argc, argv, desc, vm, usage);
 }
 
 int command_run(int argc, char** argv) {
@@ -122,16 +107,35 @@ int command_list(int argc, char** argv) {
 
 }  // namespace
 
+bool parse_options(int argc, char** argv, const po::options_description& desc, po::variables_map& vm,
+                   const char* usage) {
+  try {
+    po::store(po::command_line_parser(argc, argv).options(desc).run(), vm);
+    if (vm.count("help")) {
+      std::cout << usage << "\n" << desc << "\n";
+      return false;
+    }
+    po::notify(vm);
+  } catch (const po::error& e) {
+    throw ConfigError(std::string("command line: ") + e.what());
+  }
+  return true;
+}
+
+USVTRACK_REGISTER_COMMAND(run, "one closed-loop simulation: --config FILE [--controller NAME] [--set k=v ...] --out DIR",
+                          command_run)
+USVTRACK_REGISTER_COMMAND(keys, "every config key with its default and allowed values", command_keys)
+USVTRACK_REGISTER_COMMAND(list, "the registered controllers and disturbances", command_list)
+
 int main(int argc, char** argv) {
-  const std::map<std::string, std::function<int(int, char**)>> commands{
-      {"run", command_run}, {"keys", command_keys}, {"list", command_list}};
+  const auto& commands = command_registry();
   if (argc < 2) {
-    std::cerr << usage_text;
+    std::cerr << usage_text();
     return exit_bad_input;
   }
   const std::string first = argv[1];
   if (first == "--help" || first == "-h" || first == "help") {
-    std::cout << usage_text;
+    std::cout << usage_text();
     return exit_ok;
   }
   if (first == "--version") {
@@ -140,11 +144,11 @@ int main(int argc, char** argv) {
   }
   auto it = commands.find(first);
   if (it == commands.end()) {
-    std::cerr << "usvtrack: unknown command '" << first << "'\n" << usage_text;
+    std::cerr << "usvtrack: unknown command '" << first << "'\n" << usage_text();
     return exit_bad_input;
   }
   try {
-    return it->second(argc - 1, argv + 1);
+    return it->second.run(argc - 1, argv + 1);
   } catch (const ConfigError& e) {
     std::cerr << "usvtrack: " << e.what() << "\n";
     return exit_bad_input;
