@@ -123,6 +123,21 @@ int CvodeSolver::advance(double tout, double& t) {
   return flag;
 }
 
+int CvodeSolver::step_once(double tout, double& t) {
+  sunrealtype tret = t;
+  const int flag = CVode(impl_->mem, tout, impl_->y, &tret, CV_ONE_STEP);
+  t = tret;
+  return flag;
+}
+
+void CvodeSolver::interpolate(double t, double* out) const {
+  N_Vector v = N_VMake_Serial(static_cast<sunindextype>(n_), out, impl_->ctx);
+  if (!v) throw SolverError("N_VMake_Serial failed");
+  const int flag = CVodeGetDky(impl_->mem, t, 0, v);
+  N_VDestroy(v);
+  check(flag, "CVodeGetDky");
+}
+
 void CvodeSolver::set_stop_time(double t_stop) { check(CVodeSetStopTime(impl_->mem, t_stop), "CVodeSetStopTime"); }
 
 void CvodeSolver::reinit(double t) {

@@ -21,6 +21,11 @@ class CvodeSolver {
   // Integrates towards tout (CV_NORMAL: steps are not shortened; the output is interpolated).
   // Returns the CVODE flag; t and y() hold where it stopped.
   int advance(double tout, double& t);
+  // Takes one internal step towards tout (used for the first step, so that the initial step
+  // size depends on the integration span rather than on the first output time).
+  int step_once(double tout, double& t);
+  // The interpolated solution at t within the last step, into out (size() entries).
+  void interpolate(double t, double* out) const;
   void set_stop_time(double t_stop);
   // Restart from (t, y()) as if from a new initial condition (after a switch in the RHS).
   void reinit(double t);

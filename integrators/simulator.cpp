@@ -34,9 +34,29 @@ SimulationResult simulate(const OdeSystem& system, const std::vector<double>& y0
   double stop = next_event < pending.size() ? pending[next_event].time : span.t_final;
   solver.set_stop_time(stop);
 
+  bool first_step = true;
+  std::vector<double> interpolated(solver.size());
   while (true) {
     const double tout = std::min(next_sample, stop);
-    const int flag = solver.advance(tout, t);
+    int flag;
+    if (first_step) {
+      // One internal step towards the stop time: CVODE bounds its initial step by the distance
+      // to tout, and that distance must not be the output interval.
+      first_step = false;
+      flag = solver.step_once(stop, t);
+      if (flag >= 0) {
+        while (next_sample < t && next_sample < stop) {
+          solver.interpolate(next_sample, interpolated.data());
+          if (observer) observer->on_sample(next_sample, interpolated.data());
+          ++sample_index;
+          next_sample = sample_time(sample_index);
+        }
+        if (flag == CV_SUCCESS && t < std::min(next_sample, stop)) continue;
+        if (flag == CV_SUCCESS) flag = solver.advance(std::min(next_sample, stop), t);
+      }
+    } else {
+      flag = solver.advance(tout, t);
+    }
     if (flag == CV_ROOT_RETURN) {
       const auto info = solver.root_info();
       for (std::size_t i = 0; i < info.size(); ++i) {

@@ -1,0 +1,141 @@
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "core/types.hpp"
+#include "integrators/simulator.hpp"
+
+using namespace usv;
+
+namespace {
+
+// y'' = -y: y = cos t, y' = -sin t. One witness function: y itself (zero at pi/2 + k pi).
+class Oscillator final : public OdeSystem {
+ public:
+  std::size_t size() const override { return 2; }
+  int rhs(double, const double* y, double* ydot) const override {
+    ydot[0] = y[1];
+    ydot[1] = -y[0];
+    return rhs_ok;
+  }
+  const std::vector<WitnessSpec>& witnesses() const override { return witnesses_; }
+  void witness_values(double, const double* y, double* g) const override { g[0] = y[0]; }
+
+ private:
+  std::vector<WitnessSpec> witnesses_{{"y_zero", Crossing::falling}};
+};
+
+// y' = +1 before the switch time and -1 after it: y(T) = T, y(2T) = 0 exactly.
+class Switched final : public OdeSystem {
+ public:
+  explicit Switched(double t_switch) : t_switch_(t_switch) {}
+  std::size_t size() const override { return 1; }
+  int rhs(double t, const double*, double* ydot) const override {
+    ydot[0] = t < t_switch_ ? 1.0 : -1.0;
+    return rhs_ok;
+  }
+  std::vector<TimeEvent> time_events() const override { return {{"switch", t_switch_}}; }
+
+ private:
+  double t_switch_;
+};
+
+// Returns NaN once t passes a threshold.
+class Faulty final : public OdeSystem {
+ public:
+  std::size_t size() const override { return 1; }
+  int rhs(double t, const double* y, double* ydot) const override {
+    ydot[0] = t > 0.5 ? std::numeric_limits<double>::quiet_NaN() : -y[0];
+    return std::isfinite(ydot[0]) ? rhs_ok : rhs_recoverable;
+  }
+};
+
+class Recorder final : public SimulationObserver {
+ public:
+  void on_sample(double t, const double* y) override {
+    times.push_back(t);
+    values.push_back(y[0]);
+  }
+  std::vector<double> times, values;
+};
+
+}  // namespace
+
+TEST_CASE("CVODE reproduces a known solution within its tolerance, with BDF and with Adams") {
+  for (auto method : {IntegrationMethod::bdf, IntegrationMethod::adams}) {
+    SolverOptions opt;
+    opt.method = method;
+    opt.rtol = 1e-10;
+    opt.atol = 1e-12;
+    Recorder rec;
+    const auto result = simulate(Oscillator{}, {1.0, 0.0}, {0.0, 10.0, 0.5}, opt, &rec);
+    REQUIRE(result.completed);
+    REQUIRE(rec.times.size() == 21);
+    for (std::size_t k = 0; k < rec.times.size(); ++k) {
+      CHECK(rec.times[k] == Approx(0.5 * k));
+      CHECK(rec.values[k] == Approx(std::cos(rec.times[k])).margin(1e-7));
+    }
+    CHECK(result.stats.steps > 0);
+    CHECK(result.stats.rhs_evals >= result.stats.steps);
+  }
+}
+
+TEST_CASE("witness functions are located by rootfinding in the requested direction") {
+  SolverOptions opt;
+  opt.rtol = 1e-10;
+  opt.atol = 1e-12;
+  const auto result = simulate(Oscillator{}, {1.0, 0.0}, {0.0, 10.0, 0.0}, opt);
+  // cos t falls through zero at pi/2 and 5 pi/2 only (rises at 3 pi/2, which is not asked for)
+  REQUIRE(result.events.size() == 2);
+  CHECK(result.events[0].time == Approx(pi / 2).margin(1e-8));
+  CHECK(result.events[1].time == Approx(5 * pi / 2).margin(1e-8));
+  CHECK(result.events[0].direction == -1);
+}
+
+TEST_CASE("a time event is integrated to exactly and the solver restarts past the switch") {
+  const double t_switch = 1.2345678;
+  SolverOptions opt;
+  opt.rtol = 1e-10;
+  opt.atol = 1e-12;
+  Recorder rec;
+  const auto result = simulate(Switched(t_switch), {0.0}, {0.0, 2 * t_switch, 0.0}, opt, &rec);
+  REQUIRE(result.completed);
+  REQUIRE(result.events.size() == 1);
+  CHECK(result.events[0].name == "switch");
+  CHECK(std::abs(result.events[0].time - t_switch) < 1e-9);
+  CHECK(result.stats.restarts == 1);
+  CHECK(result.y_final[0] == Approx(0.0).margin(1e-9));
+}
+
+TEST_CASE("output samples do not shorten the solver's steps") {
+  SolverOptions opt;
+  opt.rtol = 1e-8;
+  opt.atol = 1e-10;
+  const auto coarse = simulate(Oscillator{}, {1.0, 0.0}, {0.0, 10.0, 0.0}, opt);
+  const auto dense = simulate(Oscillator{}, {1.0, 0.0}, {0.0, 10.0, 0.001}, opt);
+  CHECK(dense.stats.steps == coarse.stats.steps);
+}
+
+TEST_CASE("a right-hand side that returns NaN ends the run as failed with the CVODE code, time and state") {
+  SolverOptions opt;
+  const auto result = simulate(Faulty{}, {1.0}, {0.0, 2.0, 0.1}, opt);
+  CHECK_FALSE(result.completed);
+  REQUIRE(result.failure);
+  CHECK(result.failure->code < 0);
+  CHECK(!result.failure->flag_name.empty());
+  CHECK(result.failure->time <= 0.5 + 1e-6);
+  REQUIRE(result.failure->state.size() == 1);
+  CHECK(std::isfinite(result.failure->state[0]));
+}
+
+TEST_CASE("too little work allowed is reported as CV_TOO_MUCH_WORK") {
+  SolverOptions opt;
+  opt.max_steps = 3;
+  opt.rtol = 1e-12;
+  opt.atol = 1e-14;
+  const auto result = simulate(Oscillator{}, {1.0, 0.0}, {0.0, 100.0, 0.0}, opt);
+  REQUIRE(result.failure);
+  CHECK(result.failure->flag_name == "CV_TOO_MUCH_WORK");
+}
