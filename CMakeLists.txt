@@ -56,6 +56,43 @@ add_executable(usvtrack_cli studies/cli/main.cpp)
 set_target_properties(usvtrack_cli PROPERTIES OUTPUT_NAME usvtrack ENABLE_EXPORTS ON)
 target_link_libraries(usvtrack_cli PRIVATE usvtrack usvtrack_warnings Boost::program_options ${CMAKE_DL_LIBS})
 
+# Plugins: a MODULE library linked to usvtrack::plugin. The definition switches
+# USVTRACK_REGISTER_CONTROLLER to plugin mode (core/controller_registry.hpp, core/plugin_abi.hpp).
+add_library(usvtrack_plugin INTERFACE)
+target_link_libraries(usvtrack_plugin INTERFACE usvtrack)
+target_compile_definitions(usvtrack_plugin INTERFACE USVTRACK_BUILDING_PLUGIN)
+# The headers need C++20: consumers of the installed package get it from the target.
+target_compile_features(usvtrack_headers INTERFACE cxx_std_20)
+set_target_properties(usvtrack_headers PROPERTIES EXPORT_NAME headers)
+set_target_properties(usvtrack_plugin PROPERTIES EXPORT_NAME plugin)
+
+# Install: headers under include/usvtrack/ with their source layout, the library, the CLI and
+# a package config, so that an outside project's find_package(usvtrack) works (docs/PLUGINS.md).
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+set(USVTRACK_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/usvtrack)
+set_target_properties(usvtrack_cli PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+install(TARGETS usvtrack usvtrack_headers usvtrack_plugin EXPORT usvtrackTargets
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS usvtrack_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY core models controllers integrators studies
+  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/usvtrack
+  FILES_MATCHING PATTERN "*.hpp")
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/generated/usvtrack/build_info.hpp
+  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/usvtrack/usvtrack)
+install(EXPORT usvtrackTargets NAMESPACE usvtrack:: DESTINATION ${USVTRACK_INSTALL_CMAKEDIR})
+file(STRINGS core/plugin_abi.hpp _abi_line REGEX "^#define USVTRACK_PLUGIN_ABI_VERSION [0-9]+$")
+string(REGEX REPLACE "^#define USVTRACK_PLUGIN_ABI_VERSION ([0-9]+)$" "\\1" USVTRACK_PLUGIN_ABI_VERSION "${_abi_line}")
+configure_package_config_file(cmake/usvtrackConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/usvtrackConfig.cmake
+  INSTALL_DESTINATION ${USVTRACK_INSTALL_CMAKEDIR})
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/usvtrackConfigVersion.cmake
+  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/usvtrackConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/usvtrackConfigVersion.cmake
+  DESTINATION ${USVTRACK_INSTALL_CMAKEDIR})
+
 if(USVTRACK_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

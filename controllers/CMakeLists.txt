@@ -2,5 +2,9 @@
 # plus one line in this list. The OBJECT library keeps every registration in the binary.
 add_library(usvtrack_controllers OBJECT
   predefined_time_manifold.cpp
-  pt_ntsmc.cpp)
+  pt_ntsmc.cpp
+  adaptive_pt_ntsmc.cpp
+  sliding_integral_manifold.cpp
+  ftsmc.cpp
+  ai_ftsmc.cpp)
 target_link_libraries(usvtrack_controllers PRIVATE usvtrack_headers usvtrack_warnings)

@@ -62,6 +62,18 @@ double inverse_inertia_norm(const Mat3& inertia) {
   return 1.0 / std::sqrt(eig.eigenvalues()[0]);
 }
 
+double disturbance_bound_growth(const Vec3& eta_dot) {
+  const double speed = eta_dot.norm();
+  return 1.0 + speed + speed * speed;  // eq. (11)
+}
+
+Vec3 equivalent_control(const RigidBodyTerms& nominal, const Vec3& nu, const Mat3& rot_t, const Vec3& desired_accel) {
+  // eq. (31): R^T Mbar_n a + R^T (Cbar_n + Dbar_n) eta_dot, with the earth-frame matrices of
+  // eq. (6) written in the body frame (R^T Cbar_n eta_dot = C_n nu - M_n S(r) nu).
+  return nominal.inertia * (rot_t * desired_accel - skew_yaw(nu[2]) * nu) + nominal.coriolis * nu +
+         nominal.damping * nu;
+}
+
 namespace {
 PredefinedTimeManifold make_manifold(const ControllerSetup& setup, const ManifoldParameters& params) {
   Vec3 e0, w0;
@@ -83,14 +95,12 @@ void PtNtsmc::compute(const ControlInput& in, ControlOutput& out) const {
   RigidBodyTerms n;
   nominal_.evaluate(in.t, in.nu, n);
   const Mat3 rot_t = rotation(in.eta[2]).transpose();
-  const double speed = in.eta_dot.norm();
-  const double H = 1.0 + speed + speed * speed;                          // eq. (11)
+  const double H = disturbance_bound_growth(in.eta_dot);                  // eq. (11)
   const double D1 = inverse_inertia_norm(n.inertia) * l_ * H;             // eq. (32)
   const Vec3 desired_accel = m.Xddot_equivalent + m.gamma.acceleration + in.ref.acceleration;  // eq. (31)
   const Vec3 sw = switching(m.s, switching_.kind, switching_.boundary_layer);  // eq. (53) or sign
 
-  const Vec3 tau_eq = n.inertia * (rot_t * desired_accel - skew_yaw(in.nu[2]) * in.nu) + n.coriolis * in.nu +
-                      n.damping * in.nu;                                   // eq. (31)
+  const Vec3 tau_eq = equivalent_control(n, in.nu, rot_t, desired_accel);  // eq. (31)
   const Vec3 tau_sw = -n.inertia * (rot_t * ((D1 + switching_.rho) * sw));  // eq. (32)
   out.tau = tau_eq + tau_sw;                                               // eq. (30)
   out.sliding = m.s;

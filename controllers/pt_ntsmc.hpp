@@ -5,6 +5,7 @@
 //   tau_sw = -R^T M_n (D_1 + rho) sw(s),  D_1 = ||M_n^{-1}|| l H,  H = 1 + ||eta_dot|| + ||eta_dot||^2   (32), (11)
 // with sw = sat of eq. (53) (or sign). Earth-frame matrices of eq. (6) are applied in the
 // body frame: R^T Cbar_n eta_dot = C_n nu - M_n S(r) nu.
+#include "controllers/manifold_provider.hpp"
 #include "controllers/predefined_time_manifold.hpp"
 #include "core/controller.hpp"
 #include "core/notation.hpp"
@@ -17,7 +18,7 @@ struct SwitchingParameters {
   Switching kind = Switching::sat;
 };
 
-class PtNtsmc final : public Controller {
+class PtNtsmc final : public Controller, public ManifoldProvider {
  public:
   PtNtsmc(const ControllerSetup& setup, const ManifoldParameters& manifold, double disturbance_bound_l,
           const SwitchingParameters& switching);
@@ -27,7 +28,7 @@ class PtNtsmc final : public Controller {
   std::vector<TimeEvent> time_events() const override;
   ParameterReport parameters() const override;
 
-  const PredefinedTimeManifold& manifold() const { return manifold_; }
+  const PredefinedTimeManifold& manifold() const override { return manifold_; }
 
  private:
   const VesselModel& nominal_;
@@ -47,5 +48,10 @@ void initial_errors(const ControllerSetup& setup, Vec3& e0, Vec3& w0);
 ParameterReport manifold_report(const PredefinedTimeManifold& manifold);
 // ||M_n^{-1}||_2 at time t (rotation-invariant, so the earth-frame norm of eq. 32).
 double inverse_inertia_norm(const Mat3& inertia);
+// H = 1 + ||eta_dot|| + ||eta_dot||^2 of eq. (11): the growth of the disturbance bound.
+double disturbance_bound_growth(const Vec3& eta_dot);
+// tau_eq of eq. (31) (and of eq. 44) in the body frame for the earth-frame acceleration
+// X_ddot_eq + Gamma_ddot + eta_d_ddot; rot_t = R^T(psi).
+Vec3 equivalent_control(const RigidBodyTerms& nominal, const Vec3& nu, const Mat3& rot_t, const Vec3& desired_accel);
 
 }  // namespace usv

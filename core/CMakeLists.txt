@@ -1,7 +1,8 @@
 add_library(usvtrack_headers INTERFACE)
 target_include_directories(usvtrack_headers INTERFACE
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
-  $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>)
+  $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>
+  $<INSTALL_INTERFACE:include/usvtrack>)
 target_link_libraries(usvtrack_headers INTERFACE Eigen3::Eigen)
 
 add_library(usvtrack_core OBJECT

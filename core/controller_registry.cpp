@@ -55,10 +55,29 @@ std::unique_ptr<Controller> make_controller(const std::string& name, const Contr
 }
 
 namespace detail {
+
+namespace {
+// Barriers alive and registrations they dropped. Plugins are loaded from one thread, before
+// any simulation starts, so plain integers suffice.
+int barrier_depth = 0;
+int barrier_dropped = 0;
+}  // namespace
+
 bool register_controller(ControllerFactory (*make)()) {
+  if (barrier_depth > 0) {
+    ++barrier_dropped;
+    return false;
+  }
   ControllerRegistry::instance().add(make());
   return true;
 }
+
+DirectRegistrationBarrier::DirectRegistrationBarrier() {
+  if (barrier_depth++ == 0) barrier_dropped = 0;
+}
+DirectRegistrationBarrier::~DirectRegistrationBarrier() { --barrier_depth; }
+int DirectRegistrationBarrier::dropped() const { return barrier_dropped; }
+
 }  // namespace detail
 
 }  // namespace usv

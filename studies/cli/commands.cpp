@@ -16,6 +16,7 @@
 #include "core/disturbance_registry.hpp"
 #include "core/errors.hpp"
 #include "studies/output_dir.hpp"
+#include "studies/plugin_loader.hpp"
 #include "studies/run.hpp"
 #include "studies/scenario.hpp"
 #include "usvtrack/build_info.hpp"
@@ -38,6 +39,16 @@ bool parse(int argc, char** argv, const po::options_description& desc, po::varia
   return parse_options(argc, argv, desc, vm, usage);
 }
 
+// --plugin PATH, repeatable: controller plugins to load before the schema is built.
+void add_plugin_option(po::options_description& desc) {
+  desc.add_options()("plugin", po::value<std::vector<std::string>>()->composing(),
+                     "load a controller plugin (shared library; repeatable; see docs/PLUGINS.md)");
+}
+
+void load_plugin_options(const po::variables_map& vm) {
+  if (vm.count("plugin")) load_plugins(vm["plugin"].as<std::vector<std::string>>());
+}
+
 int command_run(int argc, char** argv) {
   po::options_description desc("options");
   desc.add_options()("help,h", "show this help")("config,c", po::value<std::string>(), "scenario INI file")(
@@ -45,9 +56,12 @@ int command_run(int argc, char** argv) {
       "set", po::value<std::vector<std::string>>()->composing(), "override a config key: --set key=value")(
       "out,o", po::value<std::string>()->required(), "output directory")(
       "force", "write into an existing, non-empty output directory");
+  add_plugin_option(desc);
   po::variables_map vm;
-  if (!parse(argc, argv, desc, vm, "usage: usvtrack run --config FILE [--controller NAME] [--set key=value ...] --out DIR"))
+  if (!parse(argc, argv, desc, vm,
+             "usage: usvtrack run --config FILE [--plugin LIB ...] [--controller NAME] [--set key=value ...] --out DIR"))
     return exit_ok;
+  load_plugin_options(vm);
 
   std::vector<std::string> overrides;
   if (vm.count("set")) overrides = vm["set"].as<std::vector<std::string>>();
@@ -81,7 +95,9 @@ int command_keys(int argc, char** argv) {
   po::options_description desc("options");
   desc.add_options()("help,h", "show this help");
   po::variables_map vm;
-  if (!parse(argc, argv, desc, vm, "usage: usvtrack keys")) return exit_ok;
+  add_plugin_option(desc);
+  if (!parse(argc, argv, desc, vm, "usage: usvtrack keys [--plugin LIB ...]")) return exit_ok;
+  load_plugin_options(vm);
   const ParameterSchema schema = scenario_schema();
   for (const auto& spec : schema.specs()) {
     std::cout << spec.key << " = " << spec.default_value << "\n    " << spec.description;
@@ -95,7 +111,9 @@ int command_list(int argc, char** argv) {
   po::options_description desc("options");
   desc.add_options()("help,h", "show this help");
   po::variables_map vm;
-  if (!parse(argc, argv, desc, vm, "usage: usvtrack list")) return exit_ok;
+  add_plugin_option(desc);
+  if (!parse(argc, argv, desc, vm, "usage: usvtrack list [--plugin LIB ...]")) return exit_ok;
+  load_plugin_options(vm);
   std::cout << "controllers:\n";
   for (const auto& name : ControllerRegistry::instance().names())
     std::cout << "  " << name << "  " << ControllerRegistry::instance().find(name)->summary << "\n";
@@ -122,7 +140,7 @@ bool parse_options(int argc, char** argv, const po::options_description& desc, p
   return true;
 }
 
-USVTRACK_REGISTER_COMMAND(run, "one closed-loop simulation: --config FILE [--controller NAME] [--set k=v ...] --out DIR",
+USVTRACK_REGISTER_COMMAND(run, "one closed-loop simulation: --config FILE [--plugin LIB] [--controller NAME] [--set k=v ...] --out DIR",
                           command_run)
 USVTRACK_REGISTER_COMMAND(keys, "every config key with its default and allowed values", command_keys)
 USVTRACK_REGISTER_COMMAND(list, "the registered controllers and disturbances", command_list)

@@ -1,0 +1,108 @@
+#include "controllers/adaptive_pt_ntsmc.hpp"
+
+#include <cmath>
+
+#include "core/controller_registry.hpp"
+#include "core/notation.hpp"
+
+namespace usv {
+
+namespace {
+PredefinedTimeManifold make_manifold(const ControllerSetup& setup, const ManifoldParameters& params) {
+  Vec3 e0, w0;
+  initial_errors(setup, e0, w0);
+  return PredefinedTimeManifold(params, e0, w0);
+}
+}  // namespace
+
+AdaptivePtNtsmc::AdaptivePtNtsmc(const ControllerSetup& setup, const ManifoldParameters& manifold,
+                                 const AdaptationParameters& adaptation, const SwitchingParameters& switching)
+    : nominal_(setup.nominal), manifold_(make_manifold(setup, manifold)), adaptation_(adaptation),
+      switching_(switching) {}
+
+void AdaptivePtNtsmc::compute(const ControlInput& in, ControlOutput& out) const {
+  const double l_hat = in.state[0];
+  const Vec3 eta_e = in.eta - in.ref.position;
+  const Vec3 omega_e = in.eta_dot - in.ref.velocity;
+  const ManifoldSample m = manifold_.evaluate(in.t, eta_e, omega_e);
+
+  RigidBodyTerms n;
+  nominal_.evaluate(in.t, in.nu, n);
+  const Mat3 rot_t = rotation(in.eta[2]).transpose();
+  const double H = disturbance_bound_growth(in.eta_dot);        // eq. (11)
+  const double inv_norm = inverse_inertia_norm(n.inertia);
+  const double D1_hat = inv_norm * l_hat * H;                    // eq. (42)
+
+  // eq. (43) with ||s^T|| |X_dot|^(alpha-1) read as sum_i |s_i| |X_dot_i|^(alpha-1) (NOTES item 4);
+  // every term is non-negative, so l_hat never decreases.
+  const double alpha = manifold_.parameters().alpha;
+  double weighted_s = 0.0;
+  for (int i = 0; i < 3; ++i) weighted_s += std::abs(m.s[i]) * std::pow(std::abs(m.Xdot[i]), alpha - 1.0);
+  out.state_derivative[0] = adaptation_.varsigma * inv_norm * weighted_s * H;  // eq. (43)
+
+  const Vec3 desired_accel = m.Xddot_equivalent + m.gamma.acceleration + in.ref.acceleration;
+  const Vec3 sw = switching(m.s, switching_.kind, switching_.boundary_layer);  // eq. (53) or sign
+  const Vec3 tau_eq = equivalent_control(n, in.nu, rot_t, desired_accel);      // eq. (44), first part = (31)
+  const Vec3 tau_sw = -n.inertia * (rot_t * (adaptation_.L0 * m.s + (D1_hat + switching_.rho) * sw));  // eq. (44)
+  out.tau = tau_eq + tau_sw;
+  out.sliding = m.s;
+  if (out.signals) {
+    for (int i = 0; i < 3; ++i) {
+      out.signals[i] = m.X[i];
+      out.signals[3 + i] = m.Xdot[i];
+      out.signals[6 + i] = m.gamma.value[i];
+    }
+    out.signals[9] = D1_hat;
+  }
+}
+
+std::vector<std::string> AdaptivePtNtsmc::signal_names() const {
+  return {"X_x", "X_y", "X_psi", "Xdot_x", "Xdot_y", "Xdot_psi", "Gamma_x", "Gamma_y", "Gamma_psi", "D1_hat"};
+}
+
+std::vector<TimeEvent> AdaptivePtNtsmc::time_events() const {
+  return {{"predefined_time", manifold_.parameters().predefined_time}};
+}
+
+ParameterReport AdaptivePtNtsmc::parameters() const {
+  ParameterReport r = manifold_report(manifold_);
+  r.push_back({"l_hat0", {adaptation_.l_hat0}, "", "l_hat(0), initial estimate of l in eq. (42)"});
+  r.push_back({"L0", {adaptation_.L0}, "", "L_0 of eq. (44)"});
+  r.push_back({"varsigma", {adaptation_.varsigma}, "", "adaptation gain of eq. (43)"});
+  r.push_back({"rho", {switching_.rho}, "", ""});
+  r.push_back({"boundary_layer", {switching_.boundary_layer}, "", "h of eq. (53)"});
+  r.push_back({"switching", {}, switching_.kind == Switching::sat ? "sat" : "sign", ""});
+  return r;
+}
+
+namespace {
+
+ControllerFactory adaptive_pt_ntsmc_factory() {
+  ControllerFactory f;
+  f.name = "adaptive-pt-ntsmc";
+  f.summary = "adaptive predefined-time NTSMC, eqs. (25)-(27), (41)-(44), (53)";
+  f.parameters = manifold_parameter_specs("3");  // section 5.2 uses T = 3 s
+  auto l_hat0 = real_param("l_hat0", "0", "l_hat(0): initial estimate of l in eq. (42)");
+  // L_0 is not given by the paper; 20 matches PT-NTSMC's l of section 5.1 (the paper asks for
+  // a value above the disturbance bound).
+  auto L0 = real_param("L0", "20", "L_0 of eq. (44): gain of the linear term L_0 s");
+  auto varsigma = real_param("varsigma", "0.5", "varsigma of eq. (43): adaptation gain (0 freezes l_hat)");
+  f.parameters.push_back(above(l_hat0, 0.0, false));
+  f.parameters.push_back(above(L0, 0.0, false));
+  f.parameters.push_back(above(varsigma, 0.0, false));
+  for (auto& s : switching_parameter_specs()) f.parameters.push_back(s);
+  f.create = [](const ControllerSetup& setup, const ParameterView& p) -> std::unique_ptr<Controller> {
+    AdaptationParameters a;
+    a.l_hat0 = p.real("l_hat0");
+    a.L0 = p.real("L0");
+    a.varsigma = p.real("varsigma");
+    return std::make_unique<AdaptivePtNtsmc>(setup, read_manifold_parameters(p), a, read_switching_parameters(p));
+  };
+  return f;
+}
+
+}  // namespace
+
+USVTRACK_REGISTER_CONTROLLER(adaptive_pt_ntsmc_factory)
+
+}  // namespace usv

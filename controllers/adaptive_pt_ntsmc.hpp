@@ -1,0 +1,45 @@
+#pragma once
+// Adaptive PT-NTSMC, section 4.2: the manifold (25), (27), (41) of PT-NTSMC with the
+// disturbance bound estimated online:
+//   D1_hat = ||M_n^{-1}|| l_hat H                                                    (42)
+//   l_hat_dot = varsigma ||M_n^{-1}|| sum_i |s_i| |X_dot_i|^(alpha-1) H              (43), NOTES item 4
+//   tau = tau_eq - R^T M_n [ L_0 s + (D1_hat + rho) sw(s) ]                           (44)
+// with tau_eq of eq. (31), H of eq. (11) and sw = sat of eq. (53) (or sign).
+// l_hat is the controller's one state, integrated with the loop.
+#include "controllers/manifold_provider.hpp"
+#include "controllers/predefined_time_manifold.hpp"
+#include "controllers/pt_ntsmc.hpp"
+#include "core/controller.hpp"
+
+namespace usv {
+
+struct AdaptationParameters {
+  double l_hat0 = 0.0;    // l_hat(0), the initial estimate of l (not given by the paper)
+  double L0 = 20.0;       // L_0 of eq. (44) (not given by the paper)
+  double varsigma = 0.5;  // varsigma of eq. (43), section 5.1
+};
+
+class AdaptivePtNtsmc final : public Controller, public ManifoldProvider {
+ public:
+  AdaptivePtNtsmc(const ControllerSetup& setup, const ManifoldParameters& manifold,
+                  const AdaptationParameters& adaptation, const SwitchingParameters& switching);
+
+  std::size_t state_size() const override { return 1; }
+  std::vector<std::string> state_names() const override { return {"l_hat"}; }
+  void initial_state(double* state) const override { state[0] = adaptation_.l_hat0; }
+
+  void compute(const ControlInput& in, ControlOutput& out) const override;
+  std::vector<std::string> signal_names() const override;
+  std::vector<TimeEvent> time_events() const override;
+  ParameterReport parameters() const override;
+
+  const PredefinedTimeManifold& manifold() const override { return manifold_; }
+
+ private:
+  const VesselModel& nominal_;
+  PredefinedTimeManifold manifold_;
+  AdaptationParameters adaptation_;
+  SwitchingParameters switching_;
+};
+
+}  // namespace usv

@@ -1,0 +1,57 @@
+#pragma once
+// AI-FTSMC, the second section 5.1 baseline (the paper's ref. [57]): the manifold (57) and
+//   tau = M_n J^T(eta) ( -K1 s - K2 sig^mu(s) - b_hat G s / (||s|| + gamma) )   (59), mass-scaled (default)
+//   b_hat_dot = -zeta1 b_hat + zeta2 ||s||^2 G / (||s|| + gamma)                (59)
+//   gamma = phi / (1 + G),  G = 1 + ||eta_dot|| + ||eta_dot||^2 + ||eta_dot||^3 + ||eta_dot||^alpha2
+// (G read with norms, NOTES item 5; the "g" of eq. (59) is this G). The literal form drops M_n.
+// The vector s / (||s|| + gamma) is the law's own smooth switching; it can be replaced by
+// sw(s) = sign(s) or sat(s) of eq. (53) to compare switching functions.
+// States: the integral of eq. (57) (three entries) and b_hat.
+#include <string>
+#include <vector>
+
+#include "controllers/ftsmc.hpp"
+#include "controllers/sliding_integral_manifold.hpp"
+#include "core/controller.hpp"
+
+namespace usv {
+
+enum class AdaptiveSwitching { smooth, sign, sat };  // smooth: s / (||s|| + gamma) of eq. (59)
+
+struct AdaptiveGainParameters {
+  double zeta1 = 2.0;
+  double zeta2 = 0.01;
+  double phi = 0.1;     // phi of gamma = phi / (1 + G) (not given by the paper)
+  double b_hat0 = 0.0;  // b_hat(0) (not given by the paper)
+  AdaptiveSwitching kind = AdaptiveSwitching::smooth;
+  double boundary_layer = 0.01;  // h of eq. (53) when kind = sat
+};
+
+// G of eq. (59) for alpha2 of eq. (57).
+double adaptive_gain_growth(const Vec3& eta_dot, double alpha2);
+
+class AiFtsmc final : public Controller {
+ public:
+  AiFtsmc(const ControllerSetup& setup, const IntegralManifoldParameters& manifold, const FastTerminalGains& gains,
+          const AdaptiveGainParameters& adaptive);
+
+  std::size_t state_size() const override { return 4; }
+  std::vector<std::string> state_names() const override {
+    return {"integral_x", "integral_y", "integral_psi", "b_hat"};
+  }
+  void initial_state(double* state) const override;
+
+  void compute(const ControlInput& in, ControlOutput& out) const override;
+  std::vector<std::string> signal_names() const override { return {"G", "gamma"}; }
+  ParameterReport parameters() const override;
+
+  const SlidingIntegralManifold& manifold() const { return manifold_; }
+
+ private:
+  const VesselModel& nominal_;
+  SlidingIntegralManifold manifold_;
+  FastTerminalGains gains_;
+  AdaptiveGainParameters adaptive_;
+};
+
+}  // namespace usv

@@ -1,0 +1,59 @@
+#pragma once
+// FTSMC, the first section 5.1 baseline (the paper's ref. [57]): the manifold (57) and
+//   tau = M_n J^T(eta) ( -K1 s - K2 sig^mu(s) - beta sw(s) )     (58), mass-scaled (default)
+//   tau =     J^T(eta) ( -K1 s - K2 sig^mu(s) - beta sw(s) )     (58), literal
+// with J(eta) = R(psi) and sw = sat of eq. (53) (default) or sign (as printed). Read literally on
+// Cybership II the loop's linearisation is unstable; with the bracket scaled by the nominal
+// inertia it is an acceleration command (NOTES item 5).
+// The integral of eq. (57) is the controller's state (three entries).
+#include <string>
+#include <vector>
+
+#include "controllers/sliding_integral_manifold.hpp"
+#include "core/controller.hpp"
+#include "core/notation.hpp"
+
+namespace usv {
+
+enum class BaselineForm { mass_scaled, literal };
+
+// The part FTSMC and AI-FTSMC share: K1, K2, mu of eqs. (58)-(59) and the form of the output map.
+struct FastTerminalGains {
+  Vec3 K1 = Vec3::Constant(20.0);  // diagonal of K1
+  Vec3 K2 = Vec3::Constant(10.0);  // diagonal of K2
+  double mu = 0.9;                 // 0 < mu < 1
+  BaselineForm form = BaselineForm::mass_scaled;
+};
+
+std::vector<ParameterSpec> fast_terminal_gain_specs();
+FastTerminalGains read_fast_terminal_gains(const ParameterView& p);
+// -K1 s - K2 sig^mu(s), the first two terms of the brackets of eqs. (58)-(59).
+Vec3 fast_terminal_reaching(const FastTerminalGains& g, const Vec3& s);
+// The output map of eqs. (58)-(59): J^T(eta) bracket, times M_n in the mass-scaled form.
+Vec3 baseline_output(BaselineForm form, const Mat3& nominal_inertia, double psi, const Vec3& bracket);
+const char* form_name(BaselineForm form);
+
+class Ftsmc final : public Controller {
+ public:
+  Ftsmc(const ControllerSetup& setup, const IntegralManifoldParameters& manifold, const FastTerminalGains& gains,
+        double beta, Switching kind, double boundary_layer);
+
+  std::size_t state_size() const override { return 3; }
+  std::vector<std::string> state_names() const override { return {"integral_x", "integral_y", "integral_psi"}; }
+  void initial_state(double* state) const override;  // the integral of eq. (57) starts at 0
+
+  void compute(const ControlInput& in, ControlOutput& out) const override;
+  ParameterReport parameters() const override;
+
+  const SlidingIntegralManifold& manifold() const { return manifold_; }
+
+ private:
+  const VesselModel& nominal_;
+  SlidingIntegralManifold manifold_;
+  FastTerminalGains gains_;
+  double beta_;
+  Switching kind_;
+  double boundary_layer_;
+};
+
+}  // namespace usv

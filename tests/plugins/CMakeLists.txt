@@ -1,0 +1,30 @@
+# Plugins for tests/studies/plugin_loader_test.cpp: the example's PD plugin built in-tree, and
+# libraries the loader must refuse. MODULE libraries, loaded only through the paths below.
+add_library(usvtrack_test_pd_plugin MODULE ${PROJECT_SOURCE_DIR}/examples/plugin/pd_controller.cpp)
+target_link_libraries(usvtrack_test_pd_plugin PRIVATE usvtrack_plugin usvtrack_warnings)
+
+add_library(usvtrack_test_wrong_abi_plugin MODULE wrong_abi_plugin.cpp)
+target_link_libraries(usvtrack_test_wrong_abi_plugin PRIVATE usvtrack_headers usvtrack_warnings)
+
+# Deliberately linked to usvtrack, not usvtrack_plugin: no entry point.
+add_library(usvtrack_test_no_entry_plugin MODULE no_entry_plugin.cpp)
+target_link_libraries(usvtrack_test_no_entry_plugin PRIVATE usvtrack usvtrack_warnings)
+
+add_library(usvtrack_test_duplicate_plugin MODULE duplicate_name_plugin.cpp)
+target_link_libraries(usvtrack_test_duplicate_plugin PRIVATE usvtrack_plugin usvtrack_warnings)
+
+set(_plugins usvtrack_test_pd_plugin usvtrack_test_wrong_abi_plugin usvtrack_test_no_entry_plugin
+  usvtrack_test_duplicate_plugin)
+add_dependencies(usvtrack_tests ${_plugins})
+target_compile_definitions(usvtrack_tests PRIVATE
+  USVTRACK_TEST_PD_PLUGIN="$<TARGET_FILE:usvtrack_test_pd_plugin>"
+  USVTRACK_TEST_WRONG_ABI_PLUGIN="$<TARGET_FILE:usvtrack_test_wrong_abi_plugin>"
+  USVTRACK_TEST_NO_ENTRY_PLUGIN="$<TARGET_FILE:usvtrack_test_no_entry_plugin>"
+  USVTRACK_TEST_DUPLICATE_PLUGIN="$<TARGET_FILE:usvtrack_test_duplicate_plugin>")
+
+# End to end, against the installed tree: install, build examples/plugin as an outside
+# project with find_package(usvtrack), run it with the installed CLI.
+add_test(NAME "the example plugin builds against the installed package and tracks the reference"
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/run_example.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
+    ${CMAKE_CXX_COMPILER})
+set_tests_properties("the example plugin builds against the installed package and tracks the reference" PROPERTIES TIMEOUT 300)

@@ -1,0 +1,60 @@
+#!/bin/sh
+# End-to-end check of the plugin workflow of docs/PLUGINS.md against an installed tree:
+# install the framework to a fresh prefix, build examples/plugin as an outside project with
+# find_package(usvtrack), run its controller with the installed CLI, check the run.
+# usage: run_example.sh BUILD_DIR SOURCE_DIR [CXX_COMPILER]
+set -eu
+build=$1
+source=$2
+cxx=${3:-c++}
+work=$(mktemp -d "${TMPDIR:-/tmp}/usvtrack-plugin-example.XXXXXX")
+trap 'rm -rf "$work"' EXIT
+prefix=$work/prefix
+
+# Runs a step quietly; on failure shows its output and stops.
+step() {
+  log=$work/$1.log
+  shift
+  "$@" > "$log" 2>&1 || { echo "failed: $*"; cat "$log"; exit 1; }
+}
+
+step install cmake --install "$build" --prefix "$prefix"
+# The installed CLI must use the installed library, not the build tree's.
+library=$(ldd "$prefix/bin/usvtrack" | awk '/libusvtrack\.so/ { print $3 }')
+case $(readlink -f "$library") in
+  "$(readlink -f "$prefix")"/*) ;;
+  *) echo "the installed usvtrack loads '$library', not the installed library"; exit 1 ;;
+esac
+
+step configure cmake -S "$source/examples/plugin" -B "$work/build" -DCMAKE_PREFIX_PATH="$prefix" \
+  -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER="$cxx"
+grep -q "^usvtrack_DIR:PATH=$prefix/" "$work/build/CMakeCache.txt" \
+  || { echo "find_package(usvtrack) did not use the installed package"; grep usvtrack_DIR "$work/build/CMakeCache.txt"; exit 1; }
+step build cmake --build "$work/build" -j2
+plugin=$work/build/libpd_controller.so
+
+step list "$prefix/bin/usvtrack" list --plugin "$plugin"
+grep -q "^  pd " "$work/list.log" || { echo "usvtrack list does not show the plugin's controller"; cat "$work/list.log"; exit 1; }
+step keys "$prefix/bin/usvtrack" keys --plugin "$plugin"
+grep -q "^pd.kp = " "$work/keys.log" || { echo "usvtrack keys does not show pd.kp"; exit 1; }
+
+step run "$prefix/bin/usvtrack" run --plugin "$plugin" --controller pd --config "$source/configs/paper-5.1.ini" \
+  --set simulation.duration=5 --set simulation.convergence_tolerance=0.01 --out "$work/out"
+cat "$work/run.log"
+
+python3 - "$work/out/summary.json" <<'PY'
+import json, sys
+s = json.load(open(sys.argv[1]))
+m = s["metrics"]
+problems = []
+if s["controller"] != "pd": problems.append("controller is %r, not 'pd'" % s["controller"])
+if s["status"] != "completed": problems.append("status is %r" % s["status"])
+# PD with Kp = 25, Kd = 10 (double pole at -5 1/s): from |eta_e(0)| of about 2.2 m the error
+# must fall below 0.01 on every axis well inside the 5 s run and stay there.
+if not m["converged"]: problems.append("the tracking error did not converge to 0.01")
+elif m["convergence_time_overall"] > 4.0: problems.append("converged only at t = %g s" % m["convergence_time_overall"])
+if s["controller_parameters"].get("kp") != [25, 25, 25]: problems.append("kp not reported as 25, 25, 25")
+if problems:
+    print("\n".join(problems)); sys.exit(1)
+print("pd plugin: completed, converged at t = %.3f s, IAE = %s" % (m["convergence_time_overall"], m["iae"]))
+PY
