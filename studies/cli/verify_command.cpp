@@ -1,0 +1,101 @@
+// usvtrack verify: the numerical check of the paper's stability claims (section 4).
+#include <boost/program_options.hpp>
+
+#include <cmath>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "core/errors.hpp"
+#include "studies/cli/command_registry.hpp"
+#include "studies/cli/options.hpp"
+#include "studies/output_dir.hpp"
+#include "studies/scenario.hpp"
+#include "studies/verify/verify.hpp"
+
+namespace po = boost::program_options;
+
+namespace usv::cli {
+
+namespace {
+
+void print_claims(const std::vector<ClaimResult>& claims) {
+  for (const auto& c : claims) {
+    std::cout << "  " << c.name << ": " << verdict_name(c.verdict);
+    if (!std::isnan(c.margin)) std::cout << " (margin " << c.margin << (c.margin_unit.empty() ? "" : " " + c.margin_unit) << ")";
+    std::cout << "\n";
+  }
+}
+
+int command_verify(int argc, char** argv) {
+  po::options_description desc("options");
+  desc.add_options()("help,h", "show this help")("config,c", po::value<std::string>(), "scenario INI file")(
+      "controller", po::value<std::string>(), "controller name (overrides controller.name)")(
+      "set", po::value<std::vector<std::string>>()->composing(), "override a config key: --set key=value")(
+      "out,o", po::value<std::string>(), "output directory (with --sweep: default the sweep folder)")(
+      "sweep", po::value<std::string>(), "a folder of run sub-folders (each with summary.json): cross-run claims")(
+      "force", "write into an existing, non-empty output directory")(
+      "no-figures", "do not draw the figures (scripts/plot_claims.py)")(
+      "s-tolerance", po::value<double>()->default_value(1e-6),
+      "|s_i| that reads as 0 when the law switches with sign (sat uses its boundary layer h)")(
+      "plot-script", po::value<std::string>(), "plotting script (default: scripts/plot_claims.py of the source tree)");
+  po::variables_map vm;
+  if (!parse_options(argc, argv, desc, vm,
+                     "usage: usvtrack verify --config FILE [--controller NAME] [--set key=value ...] --out DIR\n"
+                     "       usvtrack verify --sweep DIR [--out DIR]"))
+    return exit_ok;
+
+  if (vm.count("sweep")) {
+    if (vm.count("config") || vm.count("controller") || vm.count("set"))
+      throw ConfigError("--sweep checks existing runs: it takes no --config, --controller or --set");
+    const std::string sweep = vm["sweep"].as<std::string>();
+    std::string out = sweep;
+    if (vm.count("out")) {
+      out = vm["out"].as<std::string>();
+      prepare_output_dir(out, vm.count("force") > 0);
+    }
+    const ClaimResult claim = verify_sweep(sweep, out);
+    std::cout << "cross-run claims of " << sweep << " (written to " << out << "/claims.md):\n";
+    print_claims({claim});
+    return exit_ok;
+  }
+
+  if (!vm.count("out")) throw ConfigError("--out: an output directory is required");
+  const double s_tol = vm["s-tolerance"].as<double>();
+  if (!(s_tol > 0.0)) throw ConfigError("--s-tolerance = " + std::to_string(s_tol) + "; allowed: a value > 0");
+  std::vector<std::string> overrides;
+  if (vm.count("set")) overrides = vm["set"].as<std::vector<std::string>>();
+  if (vm.count("controller")) overrides.push_back("controller.name=" + vm["controller"].as<std::string>());
+  VerifyOptions options;
+  options.config_path = vm.count("config") ? vm["config"].as<std::string>() : "";
+  options.figures = vm.count("no-figures") == 0;
+  options.sign_s_tolerance = s_tol;
+  if (vm.count("plot-script")) options.plot_script = vm["plot-script"].as<std::string>();
+
+  // Everything is checked and built before the output directory is touched.
+  const Scenario scenario(load_scenario_values(options.config_path, overrides));
+  (void)claim_context(scenario, options);  // refuses a controller without the manifold
+  const std::string out = vm["out"].as<std::string>();
+  prepare_output_dir(out, vm.count("force") > 0);
+
+  const VerifyRunResult result = verify_run(scenario, out, options);
+  std::cout << scenario.controller_name() << ": " << (result.simulation.completed ? "completed" : "failed")
+            << " at t = " << result.simulation.t_final << " s; claims (" << out << "/claims.md):\n";
+  print_claims(result.claims);
+  if (result.simulation.failure) {
+    const auto& f = *result.simulation.failure;
+    std::cerr << "usvtrack: the solver failed at t = " << f.time << " with " << f.flag_name << ": " << f.message
+              << " (claims cover the run up to there)\n";
+    return exit_run_failed;
+  }
+  return exit_ok;
+}
+
+}  // namespace
+
+USVTRACK_REGISTER_COMMAND(verify,
+                          "check the stability claims of section 4 on a run (--config ... --out DIR) or a sweep folder "
+                          "(--sweep DIR)",
+                          command_verify)
+
+}  // namespace usv::cli

@@ -1,0 +1,51 @@
+#pragma once
+// A small JSON reader for the files the project writes itself (summary.json): enough to
+// walk objects and arrays and read numbers, strings, booleans and nulls.
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace usv {
+
+class JsonValue {
+ public:
+  enum class Kind { null, boolean, number, string, array, object };
+
+  Kind kind() const { return kind_; }
+  bool is_null() const { return kind_ == Kind::null; }
+  bool is_number() const { return kind_ == Kind::number; }
+  bool is_object() const { return kind_ == Kind::object; }
+  bool is_array() const { return kind_ == Kind::array; }
+
+  double number() const;             // throws ConfigError when not a number
+  const std::string& string() const;  // throws ConfigError when not a string
+  bool boolean() const;
+  const std::vector<JsonValue>& items() const;  // array elements
+  // Object member, or null when absent (or when this is not an object).
+  const JsonValue* find(const std::string& key) const;
+  // A number member, empty when absent or null.
+  std::optional<double> optional_number(const std::string& key) const;
+
+  static JsonValue make_null() { return JsonValue(); }
+  static JsonValue make_boolean(bool b);
+  static JsonValue make_number(double v);
+  static JsonValue make_string(std::string s);
+  static JsonValue make_array(std::vector<JsonValue> items);
+  static JsonValue make_object(std::map<std::string, JsonValue> members);
+
+ private:
+  Kind kind_ = Kind::null;
+  bool boolean_ = false;
+  double number_ = 0.0;
+  std::string string_;
+  std::vector<JsonValue> items_;
+  std::map<std::string, JsonValue> members_;
+};
+
+// Parses a whole JSON text. Throws ConfigError naming `source` and the offset of the error.
+JsonValue parse_json(const std::string& text, const std::string& source);
+JsonValue read_json_file(const std::string& path);
+
+}  // namespace usv
