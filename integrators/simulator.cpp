@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <cvode/cvode.h>
 
 #include "integrators/cvode_solver.hpp"
@@ -38,6 +39,15 @@ SimulationResult simulate(const OdeSystem& system, const std::vector<double>& y0
   std::vector<double> interpolated(solver.size());
   while (true) {
     const double tout = std::min(next_sample, stop);
+    // A sample that falls within rounding of where the solver stands (a grid time next to an event
+    // time, 1.4 against 140 * 0.01) is taken here: CVODE refuses a tout that close (CV_TOO_CLOSE).
+    if (next_sample <= stop && next_sample - t <= 64.0 * std::numeric_limits<double>::epsilon() * std::max(1.0, std::abs(t))) {
+      if (observer) observer->on_sample(next_sample, solver.y());
+      if (next_sample >= span.t_final) break;
+      ++sample_index;
+      next_sample = sample_time(sample_index);
+      continue;
+    }
     int flag;
     if (first_step) {
       // One internal step towards the stop time: CVODE bounds its initial step by the distance

@@ -4,7 +4,35 @@ add_library(usvtrack_studies OBJECT
   scenario.cpp
   run.cpp
   output_dir.cpp
+  plugin_loader.cpp
+  study/thread_pool.cpp
+  study/progress.cpp
+  study/grid.cpp
+  study/study_runner.cpp
+  study/metrics_table.cpp
+  study/study_manifest.cpp
+  study/statistics.cpp
+  study/compare.cpp
+  study/sweep.cpp
+  study/montecarlo.cpp
+  study/reproduce_plan.cpp
+  study/reproduce.cpp
+  study/plotting.cpp
+  study/study_cli.cpp
   cli/commands.cpp
+  cli/compare_command.cpp
+  cli/sweep_command.cpp
+  cli/montecarlo_command.cpp
+  cli/reproduce_command.cpp
+  verify/json_reader.cpp
+  verify/lyapunov_trace.cpp
+  verify/claims.cpp
+  verify/claims_report.cpp
+  verify/cross_run.cpp
+  verify/verify.cpp
+  cli/verify_command.cpp
+  cli/waves_command.cpp
   cli/command_registry.cpp)
 target_link_libraries(usvtrack_studies PRIVATE usvtrack_headers usvtrack_warnings
-  SUNDIALS::cvode Boost::program_options)
+  SUNDIALS::cvode Boost::program_options Threads::Threads)
+target_compile_definitions(usvtrack_studies PRIVATE USVTRACK_SOURCE_TREE="${PROJECT_SOURCE_DIR}")

@@ -31,10 +31,11 @@ class TimeSeriesWriter final : public SimulationObserver {
   }
 
   void on_sample(double t, const double* y) override {
-    if (!csv_) return;
     LoopSample s;
     const auto& loop = scenario_.loop();
     loop.evaluate(t, y, ydot_.data(), s, controller_signals_.data(), disturbance_signals_.data());
+    accumulate_input_statistics(s.tau_applied);
+    if (!csv_) return;
     std::ostream& o = *csv_;
     o << format_real(t);
     auto put = [&](const Vec3& v) {
@@ -57,6 +58,11 @@ class TimeSeriesWriter final : public SimulationObserver {
   }
 
   void on_event(const EventRecord& event, const double*) override { tracker_.on_event(event); }
+
+  // Peak |tau_i| and total variation of tau_i over the output samples.
+  const Vec3& peak_tau() const { return peak_tau_; }
+  const Vec3& tau_total_variation() const { return tau_variation_; }
+  std::size_t samples() const { return samples_; }
 
  private:
   void write_header() {
@@ -81,8 +87,17 @@ class TimeSeriesWriter final : public SimulationObserver {
     o << '\n';
   }
 
+  void accumulate_input_statistics(const Vec3& tau) {
+    peak_tau_ = peak_tau_.cwiseMax(tau.cwiseAbs());
+    if (samples_ > 0) tau_variation_ += (tau - previous_tau_).cwiseAbs();
+    previous_tau_ = tau;
+    ++samples_;
+  }
+
   const Scenario& scenario_;
   std::ostream* csv_;
+  Vec3 peak_tau_ = Vec3::Zero(), tau_variation_ = Vec3::Zero(), previous_tau_ = Vec3::Zero();
+  std::size_t samples_ = 0;
   ConvergenceTracker& tracker_;
   std::vector<double> ydot_, controller_signals_, disturbance_signals_;
 };
@@ -130,6 +145,12 @@ RunRecord execute_run(const Scenario& scenario, const std::string& out_dir) {
   RunRecord record;
   record.simulation = simulate(loop, y0, scenario.span(), scenario.solver_options(), &writer);
   record.status = record.simulation.completed ? "completed" : "failed";
+  if (record.simulation.failure) {
+    const auto& f = *record.simulation.failure;
+    record.failure_reason = f.flag_name + " at t = " + format_real(f.time) + ": " + f.message;
+  } else if (!record.simulation.completed) {
+    record.failure_reason = "the simulation stopped at t = " + format_real(record.simulation.t_final);
+  }
 
   const auto& y = record.simulation.y_final;
   auto& m = record.metrics;
@@ -143,6 +164,12 @@ RunRecord execute_run(const Scenario& scenario, const std::string& out_dir) {
   m.tolerance_crossings = tracker.crossings();
   m.duration = record.simulation.t_final - scenario.span().t0;
   m.tolerance = tol[0];
+  for (const auto& e : scenario.controller().time_events())
+    if (e.name == "predefined_time") m.predefined_time = e.time;
+  m.peak_tau = writer.peak_tau();
+  m.tau_total_variation = writer.tau_total_variation();
+  m.samples = writer.samples();
+  if (m.duration > 0.0) m.chattering_index = m.tau_total_variation / m.duration;
 
   if (!out_dir.empty()) {
     if (want_csv) {
@@ -170,6 +197,7 @@ void write_summary_json(std::ostream& out, const Scenario& scenario, const RunRe
   j.key("sundials_version").value(SUNDIALS_VERSION);
   j.key("controller").value(scenario.controller_name());
   j.key("status").value(record.status);
+  if (!record.failure_reason.empty()) j.key("failure_reason").value(record.failure_reason);
   if (sim.failure) {
     j.key("failure").begin_object();
     j.key("cvode_code").value(static_cast<long>(sim.failure->code));
@@ -202,6 +230,13 @@ void write_summary_json(std::ostream& out, const Scenario& scenario, const RunRe
                                       double(m.tolerance_crossings[2])});
   for (const auto& e : scenario.controller().time_events())
     if (e.name == "predefined_time") j.key("predefined_time").value(e.time);
+  j.key("peak_tau");
+  write_vec(j, m.peak_tau);
+  j.key("tau_total_variation");
+  write_vec(j, m.tau_total_variation);
+  j.key("chattering_index");
+  write_vec(j, m.chattering_index);
+  j.key("input_statistics_samples").value(static_cast<long>(m.samples));
   j.end_object();
 
   j.key("events").begin_array();

@@ -20,10 +20,17 @@ struct RunMetrics {
   std::array<int, 3> tolerance_crossings{0, 0, 0};
   double duration = 0.0;       // the simulated time these integrals cover
   double tolerance = 0.0;
+  std::optional<double> predefined_time;  // the controller's T, when it has one
+  // Evaluated on the output grid (simulation.output_interval), from the applied tau:
+  Vec3 peak_tau = Vec3::Zero();          // max |tau_i| over the samples
+  Vec3 tau_total_variation = Vec3::Zero();  // sum |tau_i(t_k+1) - tau_i(t_k)| over the samples
+  Vec3 chattering_index = Vec3::Zero();  // total variation per second of simulated time
+  std::size_t samples = 0;               // output samples these three were taken from
 };
 
 struct RunRecord {
   std::string status;  // "completed" or "failed"
+  std::string failure_reason;  // empty when completed: the solver's flag and message
   SimulationResult simulation;
   RunMetrics metrics;
 };

@@ -11,3 +11,4 @@ target_compile_definitions(usvtrack_tests PRIVATE
   USVTRACK_CLI="$<TARGET_FILE:usvtrack_cli>")
 add_dependencies(usvtrack_tests usvtrack_cli)
 catch_discover_tests(usvtrack_tests)
+add_subdirectory(plugins)

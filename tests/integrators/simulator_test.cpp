@@ -109,6 +109,16 @@ TEST_CASE("a time event is integrated to exactly and the solver restarts past th
   CHECK(result.y_final[0] == Approx(0.0).margin(1e-9));
 }
 
+TEST_CASE("a time event within rounding of an output time neither fails nor loses a sample") {
+  // 140 * 0.01 = 1.4000000000000001 lies one rounding step past the event at 1.4.
+  SolverOptions opt;
+  Recorder rec;
+  const auto result = simulate(Switched(1.4), {0.0}, {0.0, 2.0, 0.01}, opt, &rec);
+  REQUIRE(result.completed);
+  CHECK(rec.times.size() == 201);
+  CHECK(result.y_final[0] == Approx(0.8).margin(1e-9));
+}
+
 TEST_CASE("output samples do not shorten the solver's steps") {
   SolverOptions opt;
   opt.rtol = 1e-8;

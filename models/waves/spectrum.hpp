@@ -1,0 +1,43 @@
+#pragma once
+// Wave energy spectra S_zeta(omega) and the directional spreading of eq. (14).
+// The paper uses the ITTC two-parameter spectrum, eq. (13); Pierson-Moskowitz and JONSWAP
+// are offered beside it with the same two parameters (significant height, peak period).
+#include <string>
+
+namespace usv::waves {
+
+enum class SpectrumKind { ittc, jonswap, pierson_moskowitz };
+
+SpectrumKind spectrum_kind_from_name(const std::string& name);  // "ittc", "jonswap", "pierson-moskowitz"
+std::string spectrum_kind_name(SpectrumKind kind);
+
+struct SpectrumSettings {
+  SpectrumKind kind = SpectrumKind::ittc;
+  double significant_height = 0.02;  // H-bar of eq. (13), m
+  double peak_period = 0.55;         // T_p of eq. (13), s
+  double peak_enhancement = 3.3;     // JONSWAP gamma (only for jonswap)
+};
+
+class WaveSpectrum {
+ public:
+  explicit WaveSpectrum(const SpectrumSettings& settings);  // throws ConfigError on bad values
+
+  // S_zeta(omega) in m^2 s / rad; 0 for omega <= 0 (no energy at or below zero frequency).
+  double density(double omega) const;
+  // The frequency of the maximum, in closed form: (4 B / 5)^(1/4) for eq. (13) written as
+  // A omega^-5 exp(-B omega^-4); 2 pi / T_p for Pierson-Moskowitz and JONSWAP.
+  double peak_frequency() const;
+  const SpectrumSettings& settings() const { return settings_; }
+
+ private:
+  SpectrumSettings settings_;
+  double a_ = 0.0, b_ = 0.0;  // S = a omega^-5 exp(-b omega^-4) (times the JONSWAP factor)
+  double omega_peak_ = 0.0;
+  double jonswap_norm_ = 1.0;
+};
+
+// The spreading function of eq. (14), centred on the main direction (NOTES item 6):
+// (2/pi) cos^2(theta - theta_main) for |theta - theta_main| <= pi/2, else 0. Radians.
+double spreading(double theta, double theta_main);
+
+}  // namespace usv::waves

@@ -1,0 +1,130 @@
+#include "models/waves/wave_file.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <vector>
+
+#include "core/errors.hpp"
+#include "core/parameters.hpp"
+#include "core/types.hpp"
+
+namespace usv::waves {
+
+namespace {
+
+constexpr const char* header = "i,j,omega,theta,amplitude,phase";
+constexpr const char* column_names[] = {"i", "j", "omega", "theta", "amplitude", "phase"};
+
+std::vector<std::string> split(const std::string& line) {
+  std::vector<std::string> cells;
+  std::string::size_type start = 0;
+  while (true) {
+    const auto comma = line.find(',', start);
+    cells.push_back(line.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  return cells;
+}
+
+std::string trim(const std::string& s) {
+  const auto b = s.find_first_not_of(" \t\r");
+  if (b == std::string::npos) return "";
+  const auto e = s.find_last_not_of(" \t\r");
+  return s.substr(b, e - b + 1);
+}
+
+}  // namespace
+
+void write_wave_file(const std::string& path, const WaveRealization& r, const std::string& comment) {
+  std::ostringstream o;
+  std::istringstream lines(comment);
+  for (std::string line; std::getline(lines, line);) o << "# " << line << "\n";
+  o << "# omega in rad/s, theta in rad (direction the component travels to, earth frame), amplitude in m, phase in rad\n";
+  o << "# components: " << r.size() << "\n";
+  o << header << "\n";
+  for (std::size_t c = 0; c < r.size(); ++c)
+    o << r.band[c] << ',' << r.direction[c] << ',' << format_real(r.omega[c]) << ',' << format_real(r.theta[c]) << ','
+      << format_real(r.amplitude[c]) << ',' << format_real(r.phase[c]) << "\n";
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw ConfigError("wave file '" + path + "': cannot be written");
+    out << o.str();
+    out.close();
+    if (!out) {
+      std::remove(tmp.c_str());
+      throw ConfigError("wave file '" + path + "': writing failed");
+    }
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    std::remove(tmp.c_str());
+    throw ConfigError("wave file '" + path + "': cannot be moved into place");
+  }
+}
+
+WaveRealization read_wave_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ConfigError("wave file '" + path + "': cannot be opened");
+  auto fail = [&](long line, int column, const std::string& what) -> ConfigError {
+    std::string where = "wave file '" + path + "', line " + std::to_string(line);
+    if (column > 0) where += ", column " + std::to_string(column) + " (" + column_names[column - 1] + ")";
+    return ConfigError(where + ": " + what);
+  };
+
+  WaveRealization r;
+  bool have_header = false;
+  long number = 0;
+  long declared = -1;  // from a "# components: N" line, when present: detects truncation
+  for (std::string line; std::getline(in, line);) {
+    ++number;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    const std::string t = trim(line);
+    if (t.rfind("# components:", 0) == 0) {
+      const std::string n = trim(t.substr(13));
+      const auto res = std::from_chars(n.data(), n.data() + n.size(), declared);
+      if (res.ec != std::errc() || res.ptr != n.data() + n.size() || declared < 0)
+        throw fail(number, 0, "malformed component count '" + n + "'");
+      continue;
+    }
+    if (t.empty() || t[0] == '#') continue;
+    if (!have_header) {
+      if (t != header) throw fail(number, 0, "expected the header '" + std::string(header) + "', found '" + t + "'");
+      have_header = true;
+      continue;
+    }
+    const auto cells = split(line);
+    if (cells.size() != 6)
+      throw fail(number, 0, "expected 6 comma-separated cells (" + std::string(header) + "), found " +
+                                std::to_string(cells.size()));
+    double v[6];
+    for (int k = 0; k < 6; ++k) {
+      const std::string cell = trim(cells[k]);
+      const char* first = cell.data();
+      const char* last = first + cell.size();
+      const auto res = std::from_chars(first, last, v[k]);
+      if (cell.empty() || res.ec != std::errc() || res.ptr != last)
+        throw fail(number, k + 1, "'" + cell + "' is not a number");
+      if (!std::isfinite(v[k])) throw fail(number, k + 1, "'" + cell + "' is not a finite number");
+    }
+    for (int k = 0; k < 2; ++k)
+      if (v[k] < 0.0 || v[k] != std::floor(v[k]) || v[k] > 1e9)
+        throw fail(number, k + 1, "an index must be a whole number >= 0, got '" + trim(cells[k]) + "'");
+    if (v[2] < 0.0) throw fail(number, 3, "omega must be >= 0 rad/s");
+    if (!(v[3] >= 0.0 && v[3] < 2.0 * pi)) throw fail(number, 4, "theta must lie in [0, 2 pi) rad");
+    if (v[4] < 0.0) throw fail(number, 5, "the amplitude must be >= 0 m");
+    if (!(v[5] >= 0.0 && v[5] < 2.0 * pi)) throw fail(number, 6, "the phase must lie in [0, 2 pi) rad");
+    r.push(static_cast<int>(v[0]), static_cast<int>(v[1]), v[2], v[3], v[4], v[5]);
+  }
+  if (!have_header) throw fail(number, 0, "no header '" + std::string(header) + "' found (empty or truncated file)");
+  if (r.size() == 0) throw fail(number, 0, "no components after the header (truncated file)");
+  if (declared >= 0 && static_cast<long>(r.size()) != declared)
+    throw fail(number, 0, "the file declares " + std::to_string(declared) + " components but holds " +
+                              std::to_string(r.size()) + " (truncated file?)");
+  return r;
+}
+
+}  // namespace usv::waves

@@ -1,0 +1,271 @@
+#include "models/waves/wave_kernel.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "core/errors.hpp"
+
+namespace usv::waves {
+
+namespace {
+
+constexpr std::size_t lanes = 8;
+
+// Every operation below is an IEEE +, -, *, / or a bit operation in a fixed order; the compiler
+// may fuse multiply-adds where the instruction set has FMA, so the AVX-512 clone and the
+// others can differ in the last bits (each stays within the tested 1e-12 bound).
+typedef double v8d __attribute__((vector_size(64)));
+typedef long long v8l __attribute__((vector_size(64)));
+
+struct SinCos {
+  v8d s, c;
+};
+
+// sin and cos of x, |x| < 1.6e6: x = n pi/2 + r with pi/2 split into three parts (the first
+// two of 33 bits, so n * part is exact for |n| < 2^20), then Taylor series on |r| <= pi/4
+// and the quadrant n mod 4.
+template <bool wide_range>
+inline __attribute__((always_inline)) SinCos sincos8(v8d x) {
+  const double two_over_pi = 0x1.45f306dc9c883p-1;
+  const double p1 = 0x1.921fb54400000p+0, p2 = 0x1.0b4611a600000p-34, p3 = 0x1.3198a2e037073p-69;
+  const double shifter = 0x1.8p52;  // adding it rounds to an integer, held in the low mantissa bits
+  const v8d shifted = x * two_over_pi + shifter;
+  const v8d n = shifted - shifter;
+  const v8l quadrant = reinterpret_cast<v8l>(shifted) & 3;
+  // E and F stay below 200 rad (|n| < 128): two parts of pi/2 leave an error below 1e-24 there.
+  const v8d r = wide_range ? ((x - n * p1) - n * p2) - n * p3 : (x - n * p1) - n * (p2 + p3);
+  // Estrin's scheme: the polynomials' dependency chains are short (the kernel is latency bound).
+  const v8d z = r * r, z2 = z * z, z4 = z2 * z2;
+  // Taylor to r^13 and r^14: remainders below 2.1e-14 and 1.1e-15 on |r| <= pi/4.
+  const v8d sin_poly = ((-1.0 / 6 + z * (1.0 / 120)) + z2 * (-1.0 / 5040 + z * (1.0 / 362880))) +
+                       z4 * (-1.0 / 39916800 + z * (1.0 / 6227020800));
+  const v8d sin_r = r + (r * z) * sin_poly;
+  const v8d cos_poly = ((1.0 / 24 + z * (-1.0 / 720)) + z2 * (1.0 / 40320 + z * (-1.0 / 3628800))) +
+                       z4 * (1.0 / 479001600 + z * (-1.0 / 87178291200));
+  const v8d cos_r = (1.0 - 0.5 * z) + z2 * cos_poly;
+  const v8l odd = (quadrant & 1) != 0;
+  const v8d s = odd ? cos_r : sin_r;
+  const v8d c = odd ? sin_r : cos_r;
+  const v8l sin_sign = (quadrant & 2) << 62;        // negative in quadrants 2, 3
+  const v8l cos_sign = ((quadrant + 1) & 2) << 62;  // negative in quadrants 1, 2
+  return {reinterpret_cast<v8d>(reinterpret_cast<v8l>(s) ^ sin_sign),
+          reinterpret_cast<v8d>(reinterpret_cast<v8l>(c) ^ cos_sign)};
+}
+
+inline __attribute__((always_inline)) v8d load(const double* p) {
+  v8d v;
+  __builtin_memcpy(&v, p, sizeof v);
+  return v;
+}
+
+struct KernelInput {
+  const double *k, *omega, *eps, *cos_theta, *sin_theta, *a_x, *a_y, *a_n;
+  std::size_t padded;
+  double cos_psi, sin_psi, t, q_cos, q_sin, half_length, half_breadth;
+};
+
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(USVTRACK_NO_CLONES)
+#define USVTRACK_WAVE_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
+#else
+#define USVTRACK_WAVE_CLONES
+#endif
+
+struct Sums {
+  v8d x, y, n;
+};
+
+// Adds the 8 components at c to sums.
+inline __attribute__((always_inline)) void add_block(const KernelInput& in, std::size_t c, Sums& sums) {
+  const v8d k = load(in.k + c), ct = load(in.cos_theta + c), st = load(in.sin_theta + c);
+  const v8d cos_chi = in.cos_psi * ct + in.sin_psi * st;  // cos(psi - theta_j)
+  const v8d sin_chi = in.sin_psi * ct - in.cos_psi * st;  // sin(psi - theta_j)
+  const v8d e = k * (in.half_length * cos_chi);       // E_ij
+  const v8d f = k * (in.half_breadth * sin_chi);      // F_ij
+  const v8d q = in.q_cos * ct + in.q_sin * st;
+  const v8d arg = (load(in.omega + c) * in.t - k * q) - load(in.eps + c);
+  const SinCos se = sincos8<false>(e), sf = sincos8<false>(f), sp = sincos8<true>(arg);
+  // One division for 1/E and 1/F (divisions dominate the cost otherwise); E = 0 (beam seas)
+  // and F = 0 (head and following seas) take the sinc limits instead.
+  const v8d one = v8d{} + 1.0;
+  const v8d e_safe = e == 0.0 ? one : e, f_safe = f == 0.0 ? one : f;
+  const v8d inv_ef = one / (e_safe * f_safe);
+  const v8d inv_e = f_safe * inv_ef, inv_f = e_safe * inv_ef;
+  const v8d sinc_e = e == 0.0 ? one : se.s * inv_e;
+  const v8d sinc_f = f == 0.0 ? one : sf.s * inv_f;
+  const v8d z = e * e;
+  const v8d yaw_series =
+      e * (1.0 / 3 + z * (-1.0 / 30 + z * (1.0 / 840 + z * (-1.0 / 45360 + z * (1.0 / 3991680 +
+                                                                                z * (-1.0 / 518918400))))));
+  const v8d abs_e = reinterpret_cast<v8d>(reinterpret_cast<v8l>(e) & 0x7fffffffffffffffLL);
+  const v8d yaw = abs_e < 0.5 ? yaw_series : (sinc_e - se.c) * inv_e;  // (sin E / E - cos E) / E
+  sums.x += load(in.a_x + c) * se.s * sinc_f * sp.s;  // eq. (15)
+  sums.y += load(in.a_y + c) * sinc_e * sf.s * sp.s;  // eq. (16)
+  sums.n += load(in.a_n + c) * sinc_f * yaw * sp.c;   // eq. (17)
+}
+
+// Sum of eqs. (15)-(17) over the active components, lane by lane, then across lanes in a fixed
+// order. q = q_cos cos(theta) + q_sin sin(theta) is the distance term of the phase: V t cos(chi)
+// for the encounter phase, x cos(theta) + y sin(theta) for the spatial one. Two blocks per step
+// give the processor two independent dependency chains.
+USVTRACK_WAVE_CLONES void first_order_sums(const KernelInput& in, double* out) {
+  Sums a = {}, b = {};
+  for (std::size_t c = 0; c < in.padded; c += 2 * lanes) {
+    add_block(in, c, a);
+    add_block(in, c + lanes, b);
+  }
+  const v8d x = a.x + b.x, y = a.y + b.y, n = a.n + b.n;
+  out[0] = out[1] = out[2] = 0.0;
+  for (std::size_t l = 0; l < lanes; ++l) {
+    out[0] += x[l];
+    out[1] += y[l];
+    out[2] += n[l];
+  }
+}
+
+// The most |sinc(F) (sin E / E - cos E) / E| reaches over all chi, with E = a cos(chi) and
+// F = b sin(chi) (a = k L / 2, b = k B / 2). On each of 512 pieces of [0, pi/2] (the other
+// quarters mirror it) |sinc F| <= min(1, 1 / |F|) at the piece's start, and the yaw factor is
+// bounded by min(1/2, |E|/3, (1 + |E|) / E^2), each term at its worst end of the piece:
+// |sin E - E cos E| = |int_0^E x sin x dx| <= min(E^2/2, |E|^3/3, 1 + |E|).
+double yaw_product_bound(double a, double b) {
+  constexpr int pieces = 512;
+  double worst = 0.0;
+  for (int p = 0; p < pieces; ++p) {
+    const double chi_lo = 0.5 * pi * p / pieces, chi_hi = 0.5 * pi * (p + 1) / pieces;
+    const double f_lo = b * std::sin(chi_lo);
+    const double sinc_bound = f_lo > 1.0 ? 1.0 / f_lo : 1.0;
+    const double e_hi = a * std::cos(chi_lo), e_lo = a * std::cos(chi_hi);
+    double yaw_bound = std::min(0.5, e_hi / 3.0);
+    if (e_lo > 0.0) yaw_bound = std::min(yaw_bound, (1.0 + e_lo) / (e_lo * e_lo));
+    worst = std::max(worst, sinc_bound * yaw_bound);
+  }
+  return worst * (1.0 + 1e-12);  // covers the rounding of sin / cos above
+}
+
+}  // namespace
+
+WaveKernel::WaveKernel(const WaveRealization& r, const VesselDimensions& d, double skip_tolerance) {
+  check_dimensions(d);
+  if (!(skip_tolerance >= 0.0 && skip_tolerance < 1.0))
+    throw ConfigError("waves: skip_tolerance must lie in [0, 1), got " + std::to_string(skip_tolerance));
+  components_ = r.size();
+  half_length_ = 0.5 * d.length;
+  half_breadth_ = 0.5 * d.breadth;
+  gravity_ = d.gravity;
+  const double rho_g = d.water_density * d.gravity;
+
+  // Per-component constants and bounds.
+  const std::size_t n = r.size();
+  std::vector<double> k(n), ax(n), ay(n), an(n);
+  std::vector<Vec3> bound(n);
+  for (std::size_t c = 0; c < n; ++c) {
+    k[c] = r.omega[c] * r.omega[c] / d.gravity;
+    const double c_over_k = depth_factor_over_k(k[c], d.draft);
+    ax[c] = -2.0 * rho_g * d.breadth * r.amplitude[c] * c_over_k;                    // eq. (15)
+    ay[c] = 2.0 * rho_g * d.length * r.amplitude[c] * c_over_k;                      // eq. (16)
+    an[c] = -rho_g * d.length * d.length * d.breadth * r.amplitude[c] * k[c] * c_over_k;  // eq. (17)
+    bound[c] = {std::abs(ax[c]) * std::min(1.0, k[c] * half_length_), std::abs(ay[c]) * std::min(1.0, k[c] * half_breadth_),
+                std::abs(an[c]) * yaw_product_bound(k[c] * half_length_, k[c] * half_breadth_)};
+    bound_total_ += bound[c];
+
+    // Drift: sum over i first, per direction, then the angle-sum identity for chi.
+    const Vec3 along = drift_component(k[c], r.amplitude[c], 0.0, d);        // cos(chi) = 1 part of X_D
+    const Vec3 across = drift_component(k[c], r.amplitude[c], 0.5 * pi, d);  // sin(chi) = 1 part of Y_D, N_D
+    if (!along.allFinite() || !across.allFinite())
+      throw ConfigError("waves: the drift load of component " + std::to_string(c) + " (omega = " +
+                        std::to_string(r.omega[c]) + " rad/s) overflows");
+    const double ct = std::cos(r.theta[c]), st = std::sin(r.theta[c]);
+    dx_c_ += ct * along.x();
+    dx_s_ += st * along.x();
+    dy_c_ += ct * across.y();
+    dy_s_ += st * across.y();
+    dn_c_ += ct * across.z();
+    dn_s_ += st * across.z();
+  }
+
+  // Components to keep: drop the smallest (relative to each DOF's total) while the dropped
+  // bounds stay within the tolerance on every DOF.
+  std::vector<std::size_t> order(n);
+  std::iota(order.begin(), order.end(), 0);
+  std::vector<bool> keep(n, true);
+  if (skip_tolerance > 0.0) {
+    auto weight = [&](std::size_t c) {
+      double w = 0.0;
+      for (int a = 0; a < 3; ++a)
+        if (bound_total_[a] > 0.0) w = std::max(w, bound[c][a] / bound_total_[a]);
+      return w;
+    };
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return weight(a) < weight(b); });
+    for (std::size_t c : order) {
+      const Vec3 next = skip_bound_ + bound[c];
+      if ((next.array() > skip_tolerance * bound_total_.array()).any()) break;
+      skip_bound_ = next;
+      keep[c] = false;
+    }
+  }
+  for (std::size_t c = 0; c < n; ++c) {
+    if (!keep[c]) continue;
+    if ((bound[c].array() == 0.0).all()) keep[c] = false;  // exact zeros cost nothing
+    // Waves longer than 1e60 L load the hull by less than 1e-60 of their amplitude factor; left
+    // out (and counted in the bound) so that E F cannot underflow in the kernel.
+    if (k[c] * d.length < 1e-60) {
+      keep[c] = false;
+      skip_bound_ += bound[c];
+    }
+  }
+
+  for (std::size_t c = 0; c < n; ++c) active_ += keep[c] ? 1 : 0;
+  padded_ = (active_ + 2 * lanes - 1) / (2 * lanes) * (2 * lanes);  // two blocks per step
+  for (auto* v : {&k_, &omega_, &eps_, &cos_theta_, &sin_theta_, &a_x_, &a_y_, &a_n_}) v->assign(padded_, 0.0);
+  std::size_t slot = 0;
+  for (std::size_t c = 0; c < n; ++c) {
+    if (!keep[c]) continue;
+    k_[slot] = k[c];
+    omega_[slot] = r.omega[c];
+    eps_[slot] = r.phase[c];
+    cos_theta_[slot] = std::cos(r.theta[c]);
+    sin_theta_[slot] = std::sin(r.theta[c]);
+    a_x_[slot] = ax[c];
+    a_y_[slot] = ay[c];
+    a_n_[slot] = an[c];
+    ++slot;
+  }
+}
+
+WaveLoads WaveKernel::evaluate(WavePhase phase, double t, const Vec3& eta, const Vec3& nu) const {
+  const double cos_psi = std::cos(eta.z()), sin_psi = std::sin(eta.z());
+  KernelInput in{k_.data(),    omega_.data(), eps_.data(),  cos_theta_.data(), sin_theta_.data(),
+                 a_x_.data(),  a_y_.data(),   a_n_.data(),  padded_,           cos_psi,
+                 sin_psi,      t,             0.0,          0.0,               half_length_,
+                 half_breadth_};
+  if (phase == WavePhase::spatial) {
+    in.q_cos = eta.x();
+    in.q_sin = eta.y();
+  } else {
+    const double vt = std::hypot(nu.x(), nu.y()) * t;  // V t cos(chi) = V t (cos psi cos theta + sin psi sin theta)
+    in.q_cos = vt * cos_psi;
+    in.q_sin = vt * sin_psi;
+  }
+  double sums[3];
+  first_order_sums(in, sums);
+  WaveLoads loads;
+  loads.first_order = {sums[0], sums[1], sums[2]};
+  loads.drift = {cos_psi * dx_c_ + sin_psi * dx_s_,   // eq. (18)
+                 sin_psi * dy_c_ - cos_psi * dy_s_,   // eq. (19)
+                 sin_psi * dn_c_ - cos_psi * dn_s_};  // eq. (20)
+  return loads;
+}
+
+const char* WaveKernel::instruction_set() const {
+#if defined(__x86_64__) && defined(__GNUC__)
+  __builtin_cpu_init();
+  if (__builtin_cpu_supports("avx512f")) return "avx512f";
+  if (__builtin_cpu_supports("avx2")) return "avx2";
+  return "x86-64";
+#else
+  return "generic";
+#endif
+}
+
+}  // namespace usv::waves

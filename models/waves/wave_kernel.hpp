@@ -1,0 +1,48 @@
+#pragma once
+// The fast evaluation of a realization's wave loads, the cost of every right-hand side.
+//
+// Data-oriented: the per-component constants (k_i, the amplitude factors of eqs. 15-17,
+// cos/sin theta_j) are precomputed once in a structure of arrays padded to blocks of 8;
+// cos/sin chi_j follow from cos/sin psi and theta_j by the angle-sum identity. The drift loads
+// (18)-(20) depend on the state only through psi and factor into 2 constants per DOF.
+// The first-order sum runs on 8-wide vectors (GCC/Clang vector extensions, compiled for
+// AVX-512, AVX2 and baseline x86-64 with runtime dispatch) with a branch-free sin/cos
+// (Cody-Waite reduction, Taylor polynomials on [-pi/4, pi/4]), and optionally skips the
+// components whose largest possible contribution is negligible (skip_tolerance, below).
+#include <cstddef>
+#include <vector>
+
+#include "models/waves/wave_loads.hpp"
+
+namespace usv::waves {
+
+class WaveKernel {
+ public:
+  // skip_tolerance = tau >= 0: components are left out, smallest bound first, as long as the
+  // sum of the left-out bounds stays <= tau * (sum of all bounds), per DOF. A component's bound
+  // is the most it can contribute at any state: |X| <= |a_X| min(1, k L / 2), |Y| <= |a_Y| min(1, k B / 2),
+  // |N| <= |a_N| max over chi of |sinc F| |sin E / E - cos E| / |E| (bounded piecewise, see the .cpp).
+  // skip_bound() is the resulting absolute error bound. tau = 0 keeps every component.
+  WaveKernel(const WaveRealization& realization, const VesselDimensions& dims, double skip_tolerance = 0.0);
+
+  // Loads at (t, eta, nu). Phase arguments must stay below 1.6e6 rad (omega t: t < 3.6e4 s
+  // at 14 pi rad/s), the range of the argument reduction. Does not allocate.
+  WaveLoads evaluate(WavePhase phase, double t, const Vec3& eta, const Vec3& nu) const;
+
+  std::size_t components() const { return components_; }
+  std::size_t active_components() const { return active_; }
+  Vec3 skip_bound() const { return skip_bound_; }    // absolute, N, N, N m
+  Vec3 largest_load() const { return bound_total_; }  // sum of the bounds: the most the first-order loads can reach
+  const char* instruction_set() const;               // the clone runtime dispatch picked
+
+ private:
+  std::size_t components_ = 0, active_ = 0, padded_ = 0;
+  // Structure of arrays over the active components, padded with zeros to a multiple of 8.
+  std::vector<double> k_, omega_, eps_, cos_theta_, sin_theta_, a_x_, a_y_, a_n_;
+  double half_length_ = 0.0, half_breadth_ = 0.0, gravity_ = 9.8;
+  // X_D = cos(psi) dx_c + sin(psi) dx_s, Y_D = sin(psi) dy_c - cos(psi) dy_s, N_D likewise.
+  double dx_c_ = 0.0, dx_s_ = 0.0, dy_c_ = 0.0, dy_s_ = 0.0, dn_c_ = 0.0, dn_s_ = 0.0;
+  Vec3 skip_bound_ = Vec3::Zero(), bound_total_ = Vec3::Zero();
+};
+
+}  // namespace usv::waves

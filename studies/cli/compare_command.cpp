@@ -1,0 +1,87 @@
+// usvtrack compare: the same scenario for each of several controllers.
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include <boost/program_options.hpp>
+
+#include "core/errors.hpp"
+#include "studies/cli/command_registry.hpp"
+#include "studies/cli/options.hpp"
+#include "studies/output_dir.hpp"
+#include "studies/study/compare.hpp"
+#include "studies/study/study_cli.hpp"
+
+namespace po = boost::program_options;
+
+namespace usv::cli {
+
+namespace {
+
+std::vector<std::string> split_names(const std::string& text) {
+  std::vector<std::string> names;
+  std::string current;
+  for (char c : text + ",") {
+    if (c == ',') {
+      const auto b = current.find_first_not_of(' ');
+      if (b != std::string::npos) names.push_back(current.substr(b, current.find_last_not_of(' ') - b + 1));
+      current.clear();
+    } else {
+      current += c;
+    }
+  }
+  return names;
+}
+
+int command_compare(int argc, char** argv) {
+  po::options_description desc("options");
+  desc.add_options()("help,h", "show this help")("config,c", po::value<std::string>()->required(), "scenario INI file")(
+      "controllers", po::value<std::string>()->required(), "comma-separated controller names (usvtrack list)")(
+      "set", po::value<std::vector<std::string>>()->composing(), "override a config key for every run: --set key=value")(
+      "out,o", po::value<std::string>()->required(), "output directory");
+  add_study_options(desc);
+  po::variables_map vm;
+  if (!parse_options(argc, argv, desc, vm,
+                     "usage: usvtrack compare --config FILE --controllers a,b,c [--set key=value ...] --out DIR\n"
+                     "Runs the same scenario (same disturbance realization, same initial state) for each controller.\n"
+                     "Writes DIR/metrics.csv (one row per controller), DIR/table.md (the layout of the paper's Tables\n"
+                     "2-5), DIR/timings.csv, DIR/study.json and one run folder DIR/<controller>/ each. Exit status 1\n"
+                     "when a run failed (its row says why; the other runs still run)."))
+    return exit_ok;
+
+  CompareRequest request;
+  request.config = vm["config"].as<std::string>();
+  if (vm.count("set")) request.overrides = vm["set"].as<std::vector<std::string>>();
+  request.controllers = split_names(vm["controllers"].as<std::string>());
+  request.out_dir = vm["out"].as<std::string>();
+  request.options = study_options_from(vm, "compare");
+  // The config is checked before the output directory is touched.
+  check_controller_list(request.controllers);
+  load_scenario_values(request.config, request.overrides);
+  prepare_output_dir(request.out_dir, vm.count("force") > 0);
+
+  const StudyOutcome outcome = run_compare(request);
+  for (std::size_t i = 0; i < outcome.runs.size(); ++i) {
+    const auto& r = outcome.results[i];
+    std::cout << outcome.runs[i].label << ": " << r.status;
+    if (r.status == "completed")
+      std::cout << "; IAE = [" << r.metrics.iae.transpose() << "]; ITAE = [" << r.metrics.itae.transpose() << "]";
+    else
+      std::cout << ": " << r.reason;
+    std::cout << "\n";
+  }
+  std::cout << "wrote " << request.out_dir << "/metrics.csv and table.md\n";
+  const std::size_t failed = count_failed(outcome.results);
+  if (failed) {
+    std::cerr << "usvtrack: " << failed << " of " << outcome.runs.size() << " runs failed; see metrics.csv\n";
+    return exit_run_failed;
+  }
+  return exit_ok;
+}
+
+}  // namespace
+
+USVTRACK_REGISTER_COMMAND(compare, "one scenario, several controllers: --config FILE --controllers a,b,c --out DIR",
+                          command_compare)
+
+}  // namespace usv::cli

@@ -1,0 +1,71 @@
+// usvtrack montecarlo: N realizations of a random disturbance for one controller.
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include <boost/program_options.hpp>
+
+#include "core/errors.hpp"
+#include "studies/cli/command_registry.hpp"
+#include "studies/cli/options.hpp"
+#include "studies/output_dir.hpp"
+#include "studies/scenario.hpp"
+#include "studies/study/montecarlo.hpp"
+#include "studies/study/study_cli.hpp"
+
+namespace po = boost::program_options;
+
+namespace usv::cli {
+
+namespace {
+
+int command_montecarlo(int argc, char** argv) {
+  po::options_description desc("options");
+  desc.add_options()("help,h", "show this help")("config,c", po::value<std::string>(), "scenario INI file")(
+      "controller", po::value<std::string>(), "controller name (overrides controller.name)")(
+      "seeds", po::value<long>()->required(), "number of realizations N")(
+      "first-seed", po::value<long>()->default_value(1), "the first seed (seeds first .. first + N - 1)")(
+      "seed-key", po::value<std::string>(), "the config key of the seed (default: <disturbance.type>.seed)")(
+      "set", po::value<std::vector<std::string>>()->composing(), "override a config key for every run: --set key=value")(
+      "out,o", po::value<std::string>()->required(), "output directory");
+  add_study_options(desc);
+  po::variables_map vm;
+  if (!parse_options(argc, argv, desc, vm,
+                     "usage: usvtrack montecarlo --config FILE --controller NAME --seeds N --out DIR\n"
+                     "Runs N realizations of the disturbance. Writes what a sweep over the seed writes (runs.csv,\n"
+                     "timings.csv, study.json, runs/NNN/) and DIR/statistics.csv, DIR/statistics.md: count, mean,\n"
+                     "standard deviation (n - 1), min, 5/25/50/75/95% quantiles (linear interpolation) and max of\n"
+                     "every metric over the completed runs."))
+    return exit_ok;
+
+  MonteCarloRequest request;
+  if (vm.count("config")) request.config = vm["config"].as<std::string>();
+  if (vm.count("controller")) request.controller = vm["controller"].as<std::string>();
+  if (vm.count("set")) request.overrides = vm["set"].as<std::vector<std::string>>();
+  if (vm.count("seed-key")) request.seed_key = vm["seed-key"].as<std::string>();
+  request.seeds = vm["seeds"].as<long>();
+  request.first_seed = vm["first-seed"].as<long>();
+  request.out_dir = vm["out"].as<std::string>();
+  request.options = study_options_from(vm, "montecarlo");
+  if (request.seeds < 1) throw ConfigError("--seeds: the number of realizations must be at least 1");
+  load_scenario_values(request.config, request.overrides);
+  resolve_seed_key(request);
+  prepare_output_dir(request.out_dir, vm.count("force") > 0);
+
+  const StudyOutcome outcome = run_montecarlo(request);
+  const std::size_t failed = count_failed(outcome.results);
+  std::cout << "montecarlo: " << outcome.runs.size() << " realizations, " << failed << " failed; wrote "
+            << request.out_dir << "/statistics.csv\n";
+  if (failed) {
+    std::cerr << "usvtrack: " << failed << " of " << outcome.runs.size() << " runs failed; see runs.csv\n";
+    return exit_run_failed;
+  }
+  return exit_ok;
+}
+
+}  // namespace
+
+USVTRACK_REGISTER_COMMAND(montecarlo, "N disturbance realizations, statistics of every metric: --seeds N --out DIR",
+                          command_montecarlo)
+
+}  // namespace usv::cli

@@ -1,0 +1,67 @@
+// usvtrack sweep: one controller over the Cartesian product of grids of config keys.
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include <boost/program_options.hpp>
+
+#include "studies/cli/command_registry.hpp"
+#include "studies/cli/options.hpp"
+#include "studies/output_dir.hpp"
+#include "studies/scenario.hpp"
+#include "studies/study/study_cli.hpp"
+#include "studies/study/sweep.hpp"
+
+namespace po = boost::program_options;
+
+namespace usv::cli {
+
+namespace {
+
+int command_sweep(int argc, char** argv) {
+  po::options_description desc("options");
+  desc.add_options()("help,h", "show this help")("config,c", po::value<std::string>(), "scenario INI file")(
+      "controller", po::value<std::string>(), "controller name (overrides controller.name)")(
+      "grid", po::value<std::vector<std::string>>()->composing(), "KEY=VALUES, repeatable (syntax below)")(
+      "set", po::value<std::vector<std::string>>()->composing(), "override a config key for every run: --set key=value")(
+      "out,o", po::value<std::string>()->required(), "output directory");
+  add_study_options(desc);
+  po::variables_map vm;
+  const std::string usage =
+      std::string("usage: usvtrack sweep --config FILE --controller NAME --grid KEY=VALUES [--grid ...] --out DIR\n"
+                  "Runs the Cartesian product of the grids. Writes DIR/runs.csv (one row per run: index, grid values,\n"
+                  "controller, status, reason, metrics; the same for any --jobs), DIR/timings.csv (wall-clock time\n"
+                  "of each run), DIR/study.json and DIR/runs/NNN/ (as usvtrack run writes). Exit status 1 when a\n"
+                  "run failed (its row says why; the other runs still run).\n\n") +
+      grid_syntax_help();
+  if (!parse_options(argc, argv, desc, vm, usage.c_str())) return exit_ok;
+
+  SweepRequest request;
+  if (vm.count("config")) request.config = vm["config"].as<std::string>();
+  if (vm.count("controller")) request.controller = vm["controller"].as<std::string>();
+  if (vm.count("set")) request.overrides = vm["set"].as<std::vector<std::string>>();
+  std::vector<std::string> grids;
+  if (vm.count("grid")) grids = vm["grid"].as<std::vector<std::string>>();
+  request.axes = parse_grids(grids, scenario_schema());
+  request.out_dir = vm["out"].as<std::string>();
+  request.options = study_options_from(vm, "sweep");
+  load_scenario_values(request.config, request.overrides);
+  prepare_output_dir(request.out_dir, vm.count("force") > 0);
+
+  const StudyOutcome outcome = run_sweep(request);
+  const std::size_t failed = count_failed(outcome.results);
+  std::cout << "sweep: " << outcome.runs.size() << " runs, " << failed << " failed; wrote " << request.out_dir
+            << "/runs.csv\n";
+  if (failed) {
+    std::cerr << "usvtrack: " << failed << " of " << outcome.runs.size() << " runs failed; see runs.csv\n";
+    return exit_run_failed;
+  }
+  return exit_ok;
+}
+
+}  // namespace
+
+USVTRACK_REGISTER_COMMAND(sweep, "one controller over grids of config keys: --grid key=v1,v2 ... --out DIR",
+                          command_sweep)
+
+}  // namespace usv::cli

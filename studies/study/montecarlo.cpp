@@ -1,0 +1,103 @@
+#include "studies/study/montecarlo.hpp"
+
+#include <map>
+
+#include "core/errors.hpp"
+#include "studies/run.hpp"
+#include "studies/scenario.hpp"
+#include "studies/study/metrics_table.hpp"
+#include "studies/study/statistics.hpp"
+
+namespace usv {
+
+namespace {
+
+std::vector<std::pair<std::string, SampleStatistics>> statistics_of(const std::vector<StudyRunResult>& results) {
+  std::vector<std::string> order;
+  std::map<std::string, std::vector<double>> samples;
+  for (const auto& [name, value] : numeric_metrics(StudyRunResult{})) {
+    order.push_back(name);
+    samples[name];
+  }
+  for (const auto& r : results)
+    for (const auto& [name, value] : numeric_metrics(r))
+      if (value) samples[name].push_back(*value);
+  std::vector<std::pair<std::string, SampleStatistics>> out;
+  for (const auto& name : order) out.emplace_back(name, describe(samples[name]));
+  return out;
+}
+
+}  // namespace
+
+std::string statistics_csv(const std::vector<StudyRunResult>& results) {
+  std::string csv = csv_line({"metric", "count", "mean", "std", "min", "q05", "q25", "median", "q75", "q95", "max"});
+  for (const auto& [name, s] : statistics_of(results)) {
+    if (s.count == 0) {
+      csv += csv_line({name, "0", "", "", "", "", "", "", "", "", ""});
+      continue;
+    }
+    csv += csv_line({name, std::to_string(s.count), format_real(s.mean), format_real(s.standard_deviation),
+                     format_real(s.min), format_real(s.q05), format_real(s.q25), format_real(s.median),
+                     format_real(s.q75), format_real(s.q95), format_real(s.max)});
+  }
+  return csv;
+}
+
+std::string statistics_markdown(const std::vector<StudyRunResult>& results) {
+  std::vector<std::vector<std::string>> rows;
+  for (const auto& [name, s] : statistics_of(results)) {
+    if (s.count == 0) {
+      rows.push_back({name, "0", "-", "-", "-", "-", "-", "-", "-"});
+      continue;
+    }
+    rows.push_back({name, std::to_string(s.count), fixed(s.mean), fixed(s.standard_deviation), fixed(s.min),
+                    fixed(s.q05), fixed(s.median), fixed(s.q95), fixed(s.max)});
+  }
+  return markdown_table({"metric", "n", "mean", "std", "min", "5%", "median", "95%", "max"}, rows);
+}
+
+std::string resolve_seed_key(const MonteCarloRequest& request) {
+  const ParameterSchema schema = scenario_schema();
+  if (!request.seed_key.empty()) {
+    if (!schema.find(request.seed_key))
+      throw ConfigError("--seed-key: unknown key '" + request.seed_key + "' (usvtrack keys lists every key)");
+    return request.seed_key;
+  }
+  std::vector<std::string> overrides = request.overrides;
+  if (!request.controller.empty()) overrides.push_back("controller.name=" + request.controller);
+  const ParameterValues values = load_scenario_values(request.config, overrides);
+  const std::string key = values.text("disturbance.type") + ".seed";
+  if (!schema.find(key))
+    throw ConfigError("the disturbance '" + values.text("disturbance.type") + "' has no key '" + key +
+                      "'; a Monte Carlo study needs a random disturbance, or name its seed key with --seed-key");
+  return key;
+}
+
+StudyOutcome run_montecarlo(const MonteCarloRequest& request) {
+  if (request.seeds < 1) throw ConfigError("--seeds: the number of realizations must be at least 1");
+  const ParameterSchema schema = scenario_schema();
+  const std::string seed_key = resolve_seed_key(request);
+  SweepRequest sweep;
+  sweep.config = request.config;
+  sweep.overrides = request.overrides;
+  sweep.controller = request.controller;
+  sweep.out_dir = request.out_dir;
+  sweep.kind = "montecarlo";
+  sweep.options = request.options;
+  std::string grid = seed_key + "=";
+  for (long k = 0; k < request.seeds; ++k) {
+    if (k > 0) grid += ';';
+    grid += std::to_string(request.first_seed + k);
+  }
+  sweep.axes = parse_grids({grid}, schema);  // checks every seed against the key's range
+  StudyOutcome outcome = run_sweep(sweep);
+  const std::string dir = request.out_dir + "/";
+  write_file_atomically(dir + "statistics.csv", statistics_csv(outcome.results));
+  std::string md = "# Monte Carlo study\n\nScenario: `" + request.config + "`, " + std::to_string(request.seeds) +
+                   " realizations of " + seed_key + " from " + std::to_string(request.first_seed) + "; " +
+                   std::to_string(outcome.results.size() - count_failed(outcome.results)) + " completed.\n\n";
+  write_file_atomically(dir + "statistics.md", md + statistics_markdown(outcome.results));
+  return outcome;
+}
+
+}  // namespace usv

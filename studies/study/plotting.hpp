@@ -1,0 +1,27 @@
+#pragma once
+// Runs scripts/plot.py (Python 3 with matplotlib and numpy, Debian's python3-matplotlib) on a
+// run or study folder; it writes the folder's figures/ (PNG and SVG).
+#include <string>
+
+namespace usv {
+
+struct PlottingTool {
+  bool available = false;
+  std::string python;  // the interpreter
+  std::string script;  // scripts/plot.py
+  std::string reason;  // why it is not available
+};
+
+// Finds the interpreter (/usr/bin/python3, else python3 on PATH) and checks that it imports
+// matplotlib and numpy and that the script exists.
+PlottingTool find_plotting_tool(const std::string& script);
+
+struct PlotResult {
+  bool ok = false;
+  std::string message;  // on failure: the exit status and where the log is
+};
+
+// Draws the figures of folder; the script's output goes to folder/figures/plot.log.
+PlotResult plot_folder(const PlottingTool& tool, const std::string& folder);
+
+}  // namespace usv

@@ -1,0 +1,301 @@
+#include "studies/study/reproduce.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <sstream>
+
+#include "core/controller_registry.hpp"
+#include "core/errors.hpp"
+#include "studies/run.hpp"
+#include "studies/scenario.hpp"
+#include "studies/study/metrics_table.hpp"
+#include "studies/study/plotting.hpp"
+#include "studies/study/study_manifest.hpp"
+#include "studies/study/sweep.hpp"
+#include "usvtrack/build_info.hpp"
+
+namespace usv {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const char* const dof_labels[3] = {"x", "y", "psi"};
+
+const std::map<std::string, std::string>& figure_captions() {
+  static const std::map<std::string, std::string> captions{
+      {"trajectory", "trajectories in the plane"},
+      {"errors", "position and heading errors"},
+      {"sliding", "sliding variables"},
+      {"inputs", "control inputs"},
+      {"wave_loads", "disturbance loads"},
+      {"velocity", "velocities"},
+      {"adaptive", "adaptive estimate"},
+  };
+  return captions;
+}
+
+void run_study(const PlannedStudy& plan, const ReproduceRequest& request, StudyReport& report) {
+  report.plan = &plan;
+  if (!fs::exists(plan.config)) {
+    report.not_run_reason = "its config " + plan.config + " does not exist";
+    return;
+  }
+  std::vector<std::string> available;
+  for (const auto& c : plan.controllers) {
+    if (ControllerRegistry::instance().find(c)) available.push_back(c);
+    else report.missing_controllers.push_back(c);
+  }
+  if (available.empty()) {
+    std::string names;
+    for (const auto& c : report.missing_controllers) names += (names.empty() ? "" : ", ") + c;
+    report.not_run_reason = "controller" + std::string(report.missing_controllers.size() > 1 ? "s " : " ") + names +
+                            (report.missing_controllers.size() > 1 ? " are" : " is") + " not registered";
+    return;
+  }
+  const std::string dir = (fs::path(request.out_dir) / plan.name).string();
+  try {
+    // Loading the scenario once up front turns a bad config into a reason, not a crash.
+    std::vector<std::string> overrides = plan.overrides;
+    overrides.push_back("controller.name=" + available.front());
+    load_scenario_values(plan.config, overrides);
+    fs::create_directories(dir);
+    StudyOptions options = request.options;
+    options.label = "reproduce " + plan.name;
+    if (plan.kind == "compare") {
+      CompareRequest compare{plan.config, plan.overrides, available, dir, options};
+      report.outcome = run_compare(compare);
+    } else {
+      SweepRequest sweep;
+      sweep.config = plan.config;
+      sweep.overrides = plan.overrides;
+      sweep.controller = available.front();
+      sweep.axes = parse_grids({plan.grid}, scenario_schema());
+      sweep.out_dir = dir;
+      sweep.options = options;
+      report.axes = sweep.axes;
+      report.outcome = run_sweep(sweep);
+    }
+    report.ran = true;
+  } catch (const ConfigError& e) {
+    report.not_run_reason = e.what();
+  }
+}
+
+std::string figure_link(const StudyReport& s, const std::string& out_dir, const std::string& number,
+                        const std::string& name) {
+  const auto captions = figure_captions();
+  const auto it = captions.find(name);
+  std::string text = "- Fig. " + number + " (" + (it != captions.end() ? it->second : name) + "): ";
+  const std::string rel = s.plan->name + "/figures/" + name;
+  const fs::path png = fs::path(out_dir) / (rel + ".png");
+  std::error_code ec;
+  if (s.ran && fs::exists(png, ec) && fs::file_size(png, ec) > 0)
+    return text + "[" + rel + ".png](" + rel + ".png), [svg](" + rel + ".svg)\n";
+  if (!s.ran) return text + "not drawn (the study did not run)\n";
+  return text + "not drawn (" + (s.figures_note.empty() ? "no data for it" : s.figures_note) + ")\n";
+}
+
+std::string paper_comparison_table(const StudyReport& s, const std::map<std::string, Vec3>& paper, bool itae) {
+  std::vector<std::vector<std::string>> rows;
+  for (const auto& controller : s.plan->controllers) {
+    std::vector<std::string> row{display_name(controller)};
+    const StudyRunResult* ours = nullptr;
+    for (std::size_t i = 0; i < s.outcome.runs.size(); ++i)
+      if (s.outcome.runs[i].label == controller) ours = &s.outcome.results[i];
+    const auto published = paper.find(controller);
+    for (int k = 0; k < 3; ++k) {
+      const std::optional<double> p = published != paper.end() ? std::optional<double>(published->second[k]) : std::nullopt;
+      row.push_back(fixed(p));
+      if (!ours) {
+        row.push_back(s.ran ? "not registered" : "not run");
+        row.push_back("");
+      } else if (ours->status != "completed") {
+        row.push_back("failed");
+        row.push_back("");
+      } else {
+        const double v = itae ? ours->metrics.itae[k] : ours->metrics.iae[k];
+        row.push_back(fixed(v));
+        row.push_back(p ? relative_difference(v, *p) : "");
+      }
+    }
+    rows.push_back(row);
+  }
+  const std::string name = itae ? "ITAE" : "IAE";
+  const std::string unit_xy = itae ? "m s" : "m", unit_psi = itae ? "rad s" : "rad";
+  std::vector<std::string> header{"Controller"};
+  for (int k = 0; k < 3; ++k) {
+    const std::string unit = k < 2 ? unit_xy : unit_psi;
+    header.push_back(name + "_" + dof_labels[k] + " paper (" + unit + ")");
+    header.push_back("ours");
+    header.push_back("diff");
+  }
+  return markdown_table(header, rows);
+}
+
+std::string compare_section(const StudyReport& s) {
+  std::string md;
+  const auto& plan = *s.plan;
+  double duration = 0.0;
+  for (const auto& r : s.outcome.results)
+    if (r.status == "completed") duration = r.metrics.duration;
+  if (!plan.paper_iae.empty()) {
+    md += "Table " + (plan.iae_table.empty() ? std::string("?") : plan.iae_table) +
+          ": IAE of each DOF (ours over " + fixed(duration, 1) + " s)\n\n";
+    md += paper_comparison_table(s, plan.paper_iae, false) + "\n";
+  }
+  if (!plan.paper_itae.empty()) {
+    md += "Table " + (plan.itae_table.empty() ? std::string("?") : plan.itae_table) +
+          ": ITAE of each DOF (ours over " + fixed(duration, 1) +
+          " s; the paper does not state its simulation length, and ITAE depends on it)\n\n";
+    md += paper_comparison_table(s, plan.paper_itae, true) + "\n";
+  }
+  md += "All metrics of this study (" + plan.name + "/metrics.csv, " + plan.name + "/table.md):\n\n";
+  md += compare_tables_markdown(s.outcome.results) + "\n";
+  return md;
+}
+
+std::string sweep_section(const StudyReport& s) {
+  const auto& plan = *s.plan;
+  std::vector<std::vector<std::string>> rows;
+  for (std::size_t i = 0; i < s.outcome.runs.size(); ++i) {
+    const auto& r = s.outcome.results[i];
+    const auto& m = r.metrics;
+    std::vector<std::string> row{i < plan.cases.size() ? plan.cases[i] : std::to_string(i + 1)};
+    for (const auto& [key, value] : s.outcome.runs[i].parameters) row.push_back("`" + value + "`");
+    if (r.status != "completed") {
+      row.push_back(fixed(m.predefined_time, 1));
+      row.insert(row.end(), {"failed: " + r.reason, "", "", "", "", "", "yes"});
+      rows.push_back(row);
+      continue;
+    }
+    std::string within = "-";
+    if (m.predefined_time)
+      within = m.convergence_time_overall && *m.convergence_time_overall <= *m.predefined_time ? "yes" : "no";
+    row.insert(row.end(), {fixed(m.predefined_time, 1), fixed(m.convergence_time[0]), fixed(m.convergence_time[1]),
+                           fixed(m.convergence_time[2]),
+                           m.convergence_time_overall ? fixed(m.convergence_time_overall) : "not converged", within,
+                           fixed(m.iae[0]) + ", " + fixed(m.iae[1]) + ", " + fixed(m.iae[2]), "yes"});
+    rows.push_back(row);
+  }
+  std::vector<std::string> header{"Case"};
+  for (const auto& a : s.axes) header.push_back(a.key);
+  header.insert(header.end(), {"T (s)", "t_x (s)", "t_y (s)", "t_psi (s)", "overall (s)", "ours within T", "IAE x, y, psi",
+                               "paper: within T"});
+  double tolerance = 0.0;
+  for (const auto& r : s.outcome.results)
+    if (r.status == "completed") tolerance = r.metrics.tolerance;
+  return "Convergence time: the time after which |eta_e,i| stays below " + format_real(tolerance) +
+         " (m, m, rad), located by rootfinding on every crossing; the paper states that every case converges "
+         "within its T.\n\n" +
+         markdown_table(header, rows) + "\n";
+}
+
+std::string report_text(const ReproduceOutcome& o, const ReproduceRequest& request, double wall_s,
+                        const PlottingTool& tool) {
+  std::ostringstream md;
+  md << "# Reproduction of the paper's section 5\n\n";
+  md << "usvtrack " << build::version << " (" << build::git_revision << "), plan `" << o.plan.path << "`. "
+     << "Each study's folder holds its runs (as `usvtrack run` writes them), its metrics and its figures. "
+     << "diff = (ours - paper) / paper.\n\n";
+  if (!request.figures) md << "Figures: not drawn (--no-figures).\n\n";
+  else if (!tool.available) md << "Figures: not drawn: " << tool.reason << ".\n\n";
+
+  std::vector<std::vector<std::string>> summary;
+  for (const auto& s : o.studies) {
+    std::string status, note;
+    if (!s.ran) {
+      status = "not run";
+      note = s.not_run_reason;
+    } else {
+      const std::size_t failed = count_failed(s.outcome.results);
+      status = failed ? std::to_string(failed) + " of " + std::to_string(s.outcome.runs.size()) + " runs failed"
+                      : "ran (" + std::to_string(s.outcome.runs.size()) + " runs)";
+      if (!s.missing_controllers.empty()) {
+        note = "not registered: ";
+        for (std::size_t i = 0; i < s.missing_controllers.size(); ++i)
+          note += (i ? ", " : "") + s.missing_controllers[i];
+      }
+    }
+    summary.push_back({"[" + s.plan->title + "](#" + s.plan->name + ")", "`" + s.plan->config_name + "`", status, note});
+  }
+  md << "## Summary\n\n" << markdown_table({"Study", "Config", "Status", "Note"}, summary) << "\n";
+
+  for (const auto& s : o.studies) {
+    md << "<a id=\"" << s.plan->name << "\"></a>\n\n## " << s.plan->title << "\n\n";
+    md << "Folder `" << s.plan->name << "/`, config `" << s.plan->config_name << "`";
+    for (const auto& ov : s.plan->overrides) md << ", `" << ov << "`";
+    md << ".\n\n";
+    if (!s.ran) {
+      md << "This study could not run: " << s.not_run_reason << ".\n\n";
+    } else {
+      if (!s.missing_controllers.empty()) {
+        md << "Not registered in this build, so not run: ";
+        for (std::size_t i = 0; i < s.missing_controllers.size(); ++i)
+          md << (i ? ", " : "") << s.missing_controllers[i];
+        md << ".\n\n";
+      }
+      for (std::size_t i = 0; i < s.outcome.results.size(); ++i)
+        if (s.outcome.results[i].status != "completed")
+          md << "Run " << s.outcome.runs[i].label << " failed: " << s.outcome.results[i].reason << "\n\n";
+      md << (s.plan->kind == "compare" ? compare_section(s) : sweep_section(s));
+    }
+    if (!s.plan->figures.empty()) {
+      md << "Figures:\n\n";
+      for (const auto& [number, name] : s.plan->figures) md << figure_link(s, request.out_dir, number, name);
+      md << "\n";
+    }
+  }
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.1f", wall_s);
+  md << "---\nWall-clock time of the whole reproduction: " << buffer << " s.\n";
+  return md.str();
+}
+
+}  // namespace
+
+std::string relative_difference(double ours, double paper) {
+  if (paper == 0.0) return "";
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%+.1f%%", 100.0 * (ours - paper) / paper);
+  return buffer;
+}
+
+ReproduceOutcome run_reproduce(const ReproduceRequest& request) {
+  const auto start = std::chrono::steady_clock::now();
+  ReproduceOutcome o;
+  o.plan = read_reproduce_plan(request.plan_path);
+  o.studies.resize(o.plan.studies.size());
+  const PlottingTool tool = request.figures ? find_plotting_tool(request.plot_script) : PlottingTool{};
+  for (std::size_t i = 0; i < o.plan.studies.size(); ++i) {
+    auto& s = o.studies[i];
+    run_study(o.plan.studies[i], request, s);
+    if (!s.ran) {
+      ++o.not_run;
+      std::cerr << "usvtrack reproduce: study " << s.plan->name << " not run: " << s.not_run_reason << "\n";
+      continue;
+    }
+    o.failed_runs += count_failed(s.outcome.results);
+    if (!request.figures) {
+      s.figures_note = "--no-figures";
+    } else if (!tool.available) {
+      s.figures_note = tool.reason;
+    } else {
+      const PlotResult plotted = plot_folder(tool, (fs::path(request.out_dir) / s.plan->name).string());
+      s.figures_drawn = plotted.ok;
+      if (!plotted.ok) {
+        s.figures_note = plotted.message;
+        o.figure_failure = true;
+        std::cerr << "usvtrack reproduce: figures of " << s.plan->name << ": " << plotted.message << "\n";
+      }
+    }
+  }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  o.report = report_text(o, request, wall, tool);
+  write_file_atomically(request.out_dir + "/REPORT.md", o.report);
+  return o;
+}
+
+}  // namespace usv
