@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# The main job: set up, build, and run the paper's section 5.1 scenario into results/.
+# The main job: set up, build, and reproduce the paper's section 5 into results/ (results/REPORT.md).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh
 scripts/build.sh
-build/usvtrack run --config configs/paper-5.1.ini --controller pt-ntsmc --out results/paper-5.1 --force
+build/usvtrack reproduce --out results --force

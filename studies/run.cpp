@@ -11,6 +11,7 @@
 #include "core/convergence.hpp"
 #include "core/errors.hpp"
 #include "studies/json_writer.hpp"
+#include "studies/plugin_loader.hpp"
 #include "usvtrack/build_info.hpp"
 
 namespace usv {
@@ -195,6 +196,9 @@ void write_summary_json(std::ostream& out, const Scenario& scenario, const RunRe
   j.key("git_revision").value(build::git_revision);
   j.key("compiler").value(build::compiler);
   j.key("sundials_version").value(SUNDIALS_VERSION);
+  j.key("plugins").begin_array();
+  for (const auto& plugin : loaded_plugins()) j.value(plugin);
+  j.end_array();
   j.key("controller").value(scenario.controller_name());
   j.key("status").value(record.status);
   if (!record.failure_reason.empty()) j.key("failure_reason").value(record.failure_reason);

@@ -39,16 +39,6 @@ bool parse(int argc, char** argv, const po::options_description& desc, po::varia
   return parse_options(argc, argv, desc, vm, usage);
 }
 
-// --plugin PATH, repeatable: controller plugins to load before the schema is built.
-void add_plugin_option(po::options_description& desc) {
-  desc.add_options()("plugin", po::value<std::vector<std::string>>()->composing(),
-                     "load a controller plugin (shared library; repeatable; see docs/PLUGINS.md)");
-}
-
-void load_plugin_options(const po::variables_map& vm) {
-  if (vm.count("plugin")) load_plugins(vm["plugin"].as<std::vector<std::string>>());
-}
-
 int command_run(int argc, char** argv) {
   po::options_description desc("options");
   desc.add_options()("help,h", "show this help")("config,c", po::value<std::string>(), "scenario INI file")(
@@ -124,6 +114,16 @@ int command_list(int argc, char** argv) {
 }
 
 }  // namespace
+
+// --plugin PATH, repeatable: controller plugins to load before the schema is built.
+void add_plugin_option(po::options_description& desc) {
+  desc.add_options()("plugin", po::value<std::vector<std::string>>()->composing(),
+                     "load a controller plugin (shared library; repeatable; see docs/PLUGINS.md)");
+}
+
+void load_plugin_options(const po::variables_map& vm) {
+  if (vm.count("plugin")) load_plugins(vm["plugin"].as<std::vector<std::string>>());
+}
 
 bool parse_options(int argc, char** argv, const po::options_description& desc, po::variables_map& vm,
                    const char* usage) {

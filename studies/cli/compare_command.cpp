@@ -40,6 +40,7 @@ int command_compare(int argc, char** argv) {
       "set", po::value<std::vector<std::string>>()->composing(), "override a config key for every run: --set key=value")(
       "out,o", po::value<std::string>()->required(), "output directory");
   add_study_options(desc);
+  add_plugin_option(desc);
   po::variables_map vm;
   if (!parse_options(argc, argv, desc, vm,
                      "usage: usvtrack compare --config FILE --controllers a,b,c [--set key=value ...] --out DIR\n"
@@ -48,6 +49,7 @@ int command_compare(int argc, char** argv) {
                      "2-5), DIR/timings.csv, DIR/study.json and one run folder DIR/<controller>/ each. Exit status 1\n"
                      "when a run failed (its row says why; the other runs still run)."))
     return exit_ok;
+  load_plugin_options(vm);
 
   CompareRequest request;
   request.config = vm["config"].as<std::string>();

@@ -29,6 +29,7 @@ int command_montecarlo(int argc, char** argv) {
       "set", po::value<std::vector<std::string>>()->composing(), "override a config key for every run: --set key=value")(
       "out,o", po::value<std::string>()->required(), "output directory");
   add_study_options(desc);
+  add_plugin_option(desc);
   po::variables_map vm;
   if (!parse_options(argc, argv, desc, vm,
                      "usage: usvtrack montecarlo --config FILE --controller NAME --seeds N --out DIR\n"
@@ -37,6 +38,7 @@ int command_montecarlo(int argc, char** argv) {
                      "standard deviation (n - 1), min, 5/25/50/75/95% quantiles (linear interpolation) and max of\n"
                      "every metric over the completed runs."))
     return exit_ok;
+  load_plugin_options(vm);
 
   MonteCarloRequest request;
   if (vm.count("config")) request.config = vm["config"].as<std::string>();

@@ -26,6 +26,7 @@ int command_sweep(int argc, char** argv) {
       "set", po::value<std::vector<std::string>>()->composing(), "override a config key for every run: --set key=value")(
       "out,o", po::value<std::string>()->required(), "output directory");
   add_study_options(desc);
+  add_plugin_option(desc);
   po::variables_map vm;
   const std::string usage =
       std::string("usage: usvtrack sweep --config FILE --controller NAME --grid KEY=VALUES [--grid ...] --out DIR\n"
@@ -35,6 +36,7 @@ int command_sweep(int argc, char** argv) {
                   "run failed (its row says why; the other runs still run).\n\n") +
       grid_syntax_help();
   if (!parse_options(argc, argv, desc, vm, usage.c_str())) return exit_ok;
+  load_plugin_options(vm);
 
   SweepRequest request;
   if (vm.count("config")) request.config = vm["config"].as<std::string>();

@@ -39,11 +39,13 @@ int command_verify(int argc, char** argv) {
       "s-tolerance", po::value<double>()->default_value(1e-6),
       "|s_i| that reads as 0 when the law switches with sign (sat uses its boundary layer h)")(
       "plot-script", po::value<std::string>(), "plotting script (default: scripts/plot_claims.py of the source tree)");
+  add_plugin_option(desc);
   po::variables_map vm;
   if (!parse_options(argc, argv, desc, vm,
                      "usage: usvtrack verify --config FILE [--controller NAME] [--set key=value ...] --out DIR\n"
                      "       usvtrack verify --sweep DIR [--out DIR]"))
     return exit_ok;
+  load_plugin_options(vm);
 
   if (vm.count("sweep")) {
     if (vm.count("config") || vm.count("controller") || vm.count("set"))
