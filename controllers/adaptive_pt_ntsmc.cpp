@@ -46,19 +46,10 @@ void AdaptivePtNtsmc::compute(const ControlInput& in, ControlOutput& out) const 
   const Vec3 tau_sw = -n.inertia * (rot_t * (adaptation_.L0 * m.s + (D1_hat + switching_.rho) * sw));  // eq. (44)
   out.tau = tau_eq + tau_sw;
   out.sliding = m.s;
-  if (out.signals) {
-    for (int i = 0; i < 3; ++i) {
-      out.signals[i] = m.X[i];
-      out.signals[3 + i] = m.Xdot[i];
-      out.signals[6 + i] = m.gamma.value[i];
-    }
-    out.signals[9] = D1_hat;
-  }
+  if (out.signals) write_manifold_signals(m, D1_hat, out.signals);
 }
 
-std::vector<std::string> AdaptivePtNtsmc::signal_names() const {
-  return {"X_x", "X_y", "X_psi", "Xdot_x", "Xdot_y", "Xdot_psi", "Gamma_x", "Gamma_y", "Gamma_psi", "D1_hat"};
-}
+std::vector<std::string> AdaptivePtNtsmc::signal_names() const { return manifold_signal_names("D1_hat"); }
 
 std::vector<TimeEvent> AdaptivePtNtsmc::time_events() const {
   return {{"predefined_time", manifold_.parameters().predefined_time}};

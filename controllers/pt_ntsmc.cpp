@@ -104,18 +104,22 @@ void PtNtsmc::compute(const ControlInput& in, ControlOutput& out) const {
   const Vec3 tau_sw = -n.inertia * (rot_t * ((D1 + switching_.rho) * sw));  // eq. (32)
   out.tau = tau_eq + tau_sw;                                               // eq. (30)
   out.sliding = m.s;
-  if (out.signals) {
-    for (int i = 0; i < 3; ++i) {
-      out.signals[i] = m.X[i];
-      out.signals[3 + i] = m.Xdot[i];
-      out.signals[6 + i] = m.gamma.value[i];
-    }
-    out.signals[9] = D1;
-  }
+  if (out.signals) write_manifold_signals(m, D1, out.signals);
 }
 
-std::vector<std::string> PtNtsmc::signal_names() const {
-  return {"X_x", "X_y", "X_psi", "Xdot_x", "Xdot_y", "Xdot_psi", "Gamma_x", "Gamma_y", "Gamma_psi", "D1"};
+std::vector<std::string> PtNtsmc::signal_names() const { return manifold_signal_names("D1"); }
+
+std::vector<std::string> manifold_signal_names(const std::string& gain_name) {
+  return {"X_x", "X_y", "X_psi", "Xdot_x", "Xdot_y", "Xdot_psi", "Gamma_x", "Gamma_y", "Gamma_psi", gain_name};
+}
+
+void write_manifold_signals(const ManifoldSample& m, double switching_gain, double* signals) {
+  for (int i = 0; i < 3; ++i) {
+    signals[i] = m.X[i];
+    signals[3 + i] = m.Xdot[i];
+    signals[6 + i] = m.gamma.value[i];
+  }
+  signals[9] = switching_gain;
 }
 
 std::vector<TimeEvent> PtNtsmc::time_events() const { return {{"predefined_time", manifold_.parameters().predefined_time}}; }

@@ -44,6 +44,10 @@ std::vector<ParameterSpec> switching_parameter_specs();
 SwitchingParameters read_switching_parameters(const ParameterView& p);
 // Initial tracking errors eta_e(0), omega_e(0) from the setup.
 void initial_errors(const ControllerSetup& setup, Vec3& e0, Vec3& w0);
+// Time-series channels shared by the PT-NTSMC family: X, X_dot, Gamma per DOF and the
+// switching gain (D_1 or D1_hat).
+std::vector<std::string> manifold_signal_names(const std::string& gain_name);
+void write_manifold_signals(const ManifoldSample& m, double switching_gain, double* signals);
 // Report entries of the manifold (T, T_c, a, chi, ...).
 ParameterReport manifold_report(const PredefinedTimeManifold& manifold);
 // ||M_n^{-1}||_2 at time t (rotation-invariant, so the earth-frame norm of eq. 32).
