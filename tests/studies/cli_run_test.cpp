@@ -99,3 +99,17 @@ TEST_CASE("the CLI answers --help and --version") {
   CHECK(help.output.find("--config") != std::string::npos);
   CHECK(run_cli("no-such-command").status == 2);
 }
+
+TEST_CASE("a solver failure is reported with its CVODE code, time and state, and status failed") {
+  const fs::path out = scratch_path("solver-failure");
+  const auto r = run_cli("run " + config + " --set solver.max_steps=5 --set simulation.output_interval=10 --out " +
+                         out.string());
+  INFO(r.output);
+  CHECK(r.status == 1);
+  CHECK(r.output.find("CV_TOO_MUCH_WORK") != std::string::npos);
+  const std::string summary = read_text(out / "summary.json");
+  CHECK(summary.find("\"status\": \"failed\"") != std::string::npos);
+  CHECK(summary.find("\"cvode_flag\": \"CV_TOO_MUCH_WORK\"") != std::string::npos);
+  CHECK(summary.find("\"cvode_code\": -1") != std::string::npos);
+  CHECK(summary.find("\"state\": [") != std::string::npos);
+}
