@@ -20,11 +20,12 @@ typedef long long v8l __attribute__((vector_size(64)));
 
 struct SinCos {
   v8d s, c;
+  v8d sin_poly, cos_poly;  // the polynomials at r, for the yaw factor of small E (where r = E)
 };
 
 // sin and cos of x, |x| < 1.6e6: x = n pi/2 + r with pi/2 split into three parts (the first
-// two of 33 bits, so n * part is exact for |n| < 2^20), then Taylor series on |r| <= pi/4
-// and the quadrant n mod 4.
+// two of 33 bits, so n * part is exact for |n| < 2^20), then polynomials on |r| <= pi/4 and
+// the quadrant n mod 4.
 template <bool wide_range>
 inline __attribute__((always_inline)) SinCos sincos8(v8d x) {
   const double two_over_pi = 0x1.45f306dc9c883p-1;
@@ -35,22 +36,54 @@ inline __attribute__((always_inline)) SinCos sincos8(v8d x) {
   const v8l quadrant = reinterpret_cast<v8l>(shifted) & 3;
   // E and F stay below 200 rad (|n| < 128): two parts of pi/2 leave an error below 1e-24 there.
   const v8d r = wide_range ? ((x - n * p1) - n * p2) - n * p3 : (x - n * p1) - n * (p2 + p3);
-  // Estrin's scheme: the polynomials' dependency chains are short (the kernel is latency bound).
-  const v8d z = r * r, z2 = z * z, z4 = z2 * z2;
-  // Taylor to r^13 and r^14: remainders below 2.1e-14 and 1.1e-15 on |r| <= pi/4.
-  const v8d sin_poly = ((-1.0 / 6 + z * (1.0 / 120)) + z2 * (-1.0 / 5040 + z * (1.0 / 362880))) +
-                       z4 * (-1.0 / 39916800 + z * (1.0 / 6227020800));
+  // Horner's scheme: the kernel is bound by the number of multiplies and FMAs, not by latency
+  // (the blocks are independent and overlap), so no extra powers of z are formed (Estrin's
+  // scheme measured 14% slower).
+  const v8d z = r * r;
+  // sin r = r + r z S(z), cos r = 1 + z C(z), with S of degree 4 and C of degree 5: the Taylor
+  // series to z^15, economized by Chebyshev polynomials on z in [0, 0.6169] (|r| <= pi/4 +
+  // 3e-5). Dropping the Chebyshev terms moves sin by at most 1.35e-14 and cos by at most
+  // 1.9e-16 (the sum of the dropped coefficients times r^3, r^2); |S - S_exact| <= 2.8e-14.
+  const v8d sin_poly =
+      -0x1.555555555516cp-3 +
+      z * (0x1.1111110fd3e03p-7 + z * (-0x1.a019fd9b43b58p-13 + z * (0x1.71d9a9f62d1c1p-19 + z * -0x1.aa2855967a97ep-26)));
   const v8d sin_r = r + (r * z) * sin_poly;
-  const v8d cos_poly = ((1.0 / 24 + z * (-1.0 / 720)) + z2 * (1.0 / 40320 + z * (-1.0 / 3628800))) +
-                       z4 * (1.0 / 479001600 + z * (-1.0 / 87178291200));
-  const v8d cos_r = (1.0 - 0.5 * z) + z2 * cos_poly;
+  const v8d cos_poly =
+      -0x1.ffffffffffffap-2 +
+      z * (0x1.5555555554137p-5 +
+           z * (-0x1.6c16c1691d879p-10 +
+                z * (0x1.a019fc7b3df0ep-16 + z * (-0x1.27e0f56d92181p-22 + z * 0x1.1c0642e626177p-29))));
+  const v8d cos_r = 1.0 + z * cos_poly;
   const v8l odd = (quadrant & 1) != 0;
   const v8d s = odd ? cos_r : sin_r;
   const v8d c = odd ? sin_r : cos_r;
   const v8l sin_sign = (quadrant & 2) << 62;        // negative in quadrants 2, 3
   const v8l cos_sign = ((quadrant + 1) & 2) << 62;  // negative in quadrants 1, 2
   return {reinterpret_cast<v8d>(reinterpret_cast<v8l>(s) ^ sin_sign),
-          reinterpret_cast<v8d>(reinterpret_cast<v8l>(c) ^ cos_sign)};
+          reinterpret_cast<v8d>(reinterpret_cast<v8l>(c) ^ cos_sign), sin_poly, cos_poly};
+}
+
+// sin x alone, |x| < 200 (F): x = n pi + r, |r| <= pi/2, sin x = (-1)^n sin r. One polynomial
+// and one sign flip, no quadrant selects. pi in two parts (33 bits, then the rest to 1e-24
+// relative), n * part exact for |n| < 2^20. sin r = r + r z S(z), S of degree 6: the Taylor
+// series economized by Chebyshev polynomials on z in [0, 2.4675] (|r| <= pi/2 + 3e-5),
+// within 7.3e-16 of sin r.
+inline __attribute__((always_inline)) v8d sin8(v8d x) {
+  const double inv_pi = 0x1.45f306dc9c883p-2;
+  const double p1 = 0x1.921fb54400000p+1, p23 = 0x1.0b4611a600000p-33 + 0x1.3198a2e037073p-68;
+  const double shifter = 0x1.8p52;
+  const v8d shifted = x * inv_pi + shifter;
+  const v8d n = shifted - shifter;
+  const v8d r = (x - n * p1) - n * p23;
+  const v8d z = r * r;
+  const v8d poly =
+      -0x1.555555555554fp-3 +
+      z * (0x1.111111111006cp-7 +
+           z * (-0x1.a01a019e69eb2p-13 +
+                z * (0x1.71de394e7bfedp-19 +
+                     z * (-0x1.ae63be07e8bffp-26 + z * (0x1.60f6f32a44d83p-33 + z * -0x1.a109a01b366aep-41)))));
+  const v8d s = r + (r * z) * poly;
+  return reinterpret_cast<v8d>(reinterpret_cast<v8l>(s) ^ (reinterpret_cast<v8l>(shifted) << 63));
 }
 
 inline __attribute__((always_inline)) v8d load(const double* p) {
@@ -60,9 +93,11 @@ inline __attribute__((always_inline)) v8d load(const double* p) {
 }
 
 struct KernelInput {
-  const double *k, *omega, *eps, *cos_theta, *sin_theta, *a_x, *a_y, *a_n;
+  const double *k_cos_theta, *k_sin_theta, *omega, *eps, *a_x, *a_y, *a_n;
   std::size_t padded;
-  double cos_psi, sin_psi, t, q_cos, q_sin, half_length, half_breadth;
+  // E = e_c k cos(theta) + e_s k sin(theta) and F = f_c k cos(theta) + f_s k sin(theta): the
+  // angle sums for cos / sin (psi - theta), scaled by L/2 and B/2.
+  double e_c, e_s, f_c, f_s, t, q_cos, q_sin;
 };
 
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(USVTRACK_NO_CLONES)
@@ -77,43 +112,46 @@ struct Sums {
 
 // Adds the 8 components at c to sums.
 inline __attribute__((always_inline)) void add_block(const KernelInput& in, std::size_t c, Sums& sums) {
-  const v8d k = load(in.k + c), ct = load(in.cos_theta + c), st = load(in.sin_theta + c);
-  const v8d cos_chi = in.cos_psi * ct + in.sin_psi * st;  // cos(psi - theta_j)
-  const v8d sin_chi = in.sin_psi * ct - in.cos_psi * st;  // sin(psi - theta_j)
-  const v8d e = k * (in.half_length * cos_chi);       // E_ij
-  const v8d f = k * (in.half_breadth * sin_chi);      // F_ij
-  const v8d q = in.q_cos * ct + in.q_sin * st;
-  const v8d arg = (load(in.omega + c) * in.t - k * q) - load(in.eps + c);
-  const SinCos se = sincos8<false>(e), sf = sincos8<false>(f), sp = sincos8<true>(arg);
-  // One division for 1/E and 1/F (divisions dominate the cost otherwise); E = 0 (beam seas)
-  // and F = 0 (head and following seas) take the sinc limits instead.
-  const v8d one = v8d{} + 1.0;
-  const v8d e_safe = e == 0.0 ? one : e, f_safe = f == 0.0 ? one : f;
-  const v8d inv_ef = one / (e_safe * f_safe);
-  const v8d inv_e = f_safe * inv_ef, inv_f = e_safe * inv_ef;
-  const v8d sinc_e = e == 0.0 ? one : se.s * inv_e;
-  const v8d sinc_f = f == 0.0 ? one : sf.s * inv_f;
-  const v8d z = e * e;
-  const v8d yaw_series =
-      e * (1.0 / 3 + z * (-1.0 / 30 + z * (1.0 / 840 + z * (-1.0 / 45360 + z * (1.0 / 3991680 +
-                                                                                z * (-1.0 / 518918400))))));
+  const v8d kc = load(in.k_cos_theta + c), ks = load(in.k_sin_theta + c);
+  // An exact zero (E at beam seas, F at head and following seas) becomes 2^-500: its sin is then
+  // exactly 2^-500 and sin(x) * (1/x) the sinc limit 1, with no further selects. Otherwise
+  // |E|, |F| exceed about 1e-93 (k L >= 1e-60, and a non-zero sum of two products is at least
+  // about 2^-106 of the larger one), so E F cannot underflow.
+  const v8d tiny = v8d{} + 0x1p-500;
+  const v8d e_raw = in.e_c * kc + in.e_s * ks;  // E_ij = k L/2 cos(psi - theta_j)
+  const v8d f_raw = in.f_c * kc + in.f_s * ks;  // F_ij = k B/2 sin(psi - theta_j)
+  const v8d e = e_raw == 0.0 ? tiny : e_raw, f = f_raw == 0.0 ? tiny : f_raw;
+  const v8d kq = in.q_cos * kc + in.q_sin * ks;  // k q
+  const v8d arg = (load(in.omega + c) * in.t - kq) - load(in.eps + c);
+  const SinCos se = sincos8<false>(e), sp = sincos8<true>(arg);
+  const v8d sin_f = sin8(f);
+  // One division for 1/E and 1/F (divisions dominate the cost otherwise).
+  const v8d inv_ef = 1.0 / (e * f);
+  const v8d inv_e = f * inv_ef, inv_f = e * inv_ef;
+  const v8d sinc_e = se.s * inv_e, sinc_f = sin_f * inv_f;
+  // (sin E / E - cos E) / E. For |E| < 1/2 the quadrant is 0 and r = E exactly, and with
+  // sin r = r + r z S, cos r = 1 + z C: sin r - r cos r = r z (S - C), free of the
+  // cancellation of the direct form (S - C = 1/3 - z/30 + ...). The factor is then E (S - C).
   const v8d abs_e = reinterpret_cast<v8d>(reinterpret_cast<v8l>(e) & 0x7fffffffffffffffLL);
-  const v8d yaw = abs_e < 0.5 ? yaw_series : (sinc_e - se.c) * inv_e;  // (sin E / E - cos E) / E
+  const v8d yaw = abs_e < 0.5 ? e * (se.sin_poly - se.cos_poly) : (sinc_e - se.c) * inv_e;
   sums.x += load(in.a_x + c) * se.s * sinc_f * sp.s;  // eq. (15)
-  sums.y += load(in.a_y + c) * sinc_e * sf.s * sp.s;  // eq. (16)
+  sums.y += load(in.a_y + c) * sinc_e * sin_f * sp.s;  // eq. (16)
   sums.n += load(in.a_n + c) * sinc_f * yaw * sp.c;   // eq. (17)
 }
 
 // Sum of eqs. (15)-(17) over the active components, lane by lane, then across lanes in a fixed
-// order. q = q_cos cos(theta) + q_sin sin(theta) is the distance term of the phase: V t cos(chi)
-// for the encounter phase, x cos(theta) + y sin(theta) for the spatial one. Two blocks per step
-// give the processor two independent dependency chains.
+// order. k q = q_cos k cos(theta) + q_sin k sin(theta) is the distance term of the phase:
+// k V t cos(chi) for the encounter phase, k (x cos(theta) + y sin(theta)) for the spatial one.
+// Two blocks per step, each with its own sums (measured 2% faster than one), and a last single
+// block when the number of blocks is odd.
 USVTRACK_WAVE_CLONES void first_order_sums(const KernelInput& in, double* out) {
   Sums a = {}, b = {};
-  for (std::size_t c = 0; c < in.padded; c += 2 * lanes) {
+  std::size_t c = 0;
+  for (; c + 2 * lanes <= in.padded; c += 2 * lanes) {
     add_block(in, c, a);
     add_block(in, c + lanes, b);
   }
+  if (c < in.padded) add_block(in, c, a);
   const v8d x = a.x + b.x, y = a.y + b.y, n = a.n + b.n;
   out[0] = out[1] = out[2] = 0.0;
   for (std::size_t l = 0; l < lanes; ++l) {
@@ -216,16 +254,15 @@ WaveKernel::WaveKernel(const WaveRealization& r, const VesselDimensions& d, doub
   }
 
   for (std::size_t c = 0; c < n; ++c) active_ += keep[c] ? 1 : 0;
-  padded_ = (active_ + 2 * lanes - 1) / (2 * lanes) * (2 * lanes);  // two blocks per step
-  for (auto* v : {&k_, &omega_, &eps_, &cos_theta_, &sin_theta_, &a_x_, &a_y_, &a_n_}) v->assign(padded_, 0.0);
+  padded_ = (active_ + lanes - 1) / lanes * lanes;
+  for (auto* v : {&k_cos_theta_, &k_sin_theta_, &omega_, &eps_, &a_x_, &a_y_, &a_n_}) v->assign(padded_, 0.0);
   std::size_t slot = 0;
   for (std::size_t c = 0; c < n; ++c) {
     if (!keep[c]) continue;
-    k_[slot] = k[c];
+    k_cos_theta_[slot] = k[c] * std::cos(r.theta[c]);
+    k_sin_theta_[slot] = k[c] * std::sin(r.theta[c]);
     omega_[slot] = r.omega[c];
     eps_[slot] = r.phase[c];
-    cos_theta_[slot] = std::cos(r.theta[c]);
-    sin_theta_[slot] = std::sin(r.theta[c]);
     a_x_[slot] = ax[c];
     a_y_[slot] = ay[c];
     a_n_[slot] = an[c];
@@ -235,10 +272,10 @@ WaveKernel::WaveKernel(const WaveRealization& r, const VesselDimensions& d, doub
 
 WaveLoads WaveKernel::evaluate(WavePhase phase, double t, const Vec3& eta, const Vec3& nu) const {
   const double cos_psi = std::cos(eta.z()), sin_psi = std::sin(eta.z());
-  KernelInput in{k_.data(),    omega_.data(), eps_.data(),  cos_theta_.data(), sin_theta_.data(),
-                 a_x_.data(),  a_y_.data(),   a_n_.data(),  padded_,           cos_psi,
-                 sin_psi,      t,             0.0,          0.0,               half_length_,
-                 half_breadth_};
+  // cos(psi - theta) = cos psi cos theta + sin psi sin theta, sin(psi - theta) = sin psi cos theta - cos psi sin theta.
+  KernelInput in{k_cos_theta_.data(), k_sin_theta_.data(), omega_.data(), eps_.data(), a_x_.data(), a_y_.data(),
+                 a_n_.data(), padded_, half_length_ * cos_psi, half_length_ * sin_psi, half_breadth_ * sin_psi,
+                 -half_breadth_ * cos_psi, t, 0.0, 0.0};
   if (phase == WavePhase::spatial) {
     in.q_cos = eta.x();
     in.q_sin = eta.y();

@@ -1,14 +1,16 @@
 #pragma once
 // The fast evaluation of a realization's wave loads, the cost of every right-hand side.
 //
-// Data-oriented: the per-component constants (k_i, the amplitude factors of eqs. 15-17,
-// cos/sin theta_j) are precomputed once in a structure of arrays padded to blocks of 8;
-// cos/sin chi_j follow from cos/sin psi and theta_j by the angle-sum identity. The drift loads
-// (18)-(20) depend on the state only through psi and factor into 2 constants per DOF.
+// Data-oriented: the per-component constants (k_i cos/sin theta_j, omega_i, eps_ij, the
+// amplitude factors of eqs. 15-17) are precomputed once in a structure of arrays padded to
+// blocks of 8; E, F and the phase's distance term follow from cos/sin psi by the angle-sum
+// identity, two multiply-adds each. The drift loads (18)-(20) depend on the state only through
+// psi and factor into 2 constants per DOF.
 // The first-order sum runs on 8-wide vectors (GCC/Clang vector extensions, compiled for
 // AVX-512, AVX2 and baseline x86-64 with runtime dispatch) with a branch-free sin/cos
-// (Cody-Waite reduction, Taylor polynomials on [-pi/4, pi/4]), and optionally skips the
-// components whose largest possible contribution is negligible (skip_tolerance, below).
+// (Cody-Waite reduction, Chebyshev-economized polynomials; sin F alone by a reduction by pi),
+// and optionally skips the components whose largest possible contribution is negligible
+// (skip_tolerance, below).
 #include <cstddef>
 #include <vector>
 
@@ -38,7 +40,7 @@ class WaveKernel {
  private:
   std::size_t components_ = 0, active_ = 0, padded_ = 0;
   // Structure of arrays over the active components, padded with zeros to a multiple of 8.
-  std::vector<double> k_, omega_, eps_, cos_theta_, sin_theta_, a_x_, a_y_, a_n_;
+  std::vector<double> k_cos_theta_, k_sin_theta_, omega_, eps_, a_x_, a_y_, a_n_;
   double half_length_ = 0.0, half_breadth_ = 0.0, gravity_ = 9.8;
   // X_D = cos(psi) dx_c + sin(psi) dx_s, Y_D = sin(psi) dy_c - cos(psi) dy_s, N_D likewise.
   double dx_c_ = 0.0, dx_s_ = 0.0, dy_c_ = 0.0, dy_s_ = 0.0, dn_c_ = 0.0, dn_s_ = 0.0;

@@ -127,6 +127,29 @@ TEST_CASE("a component with zero frequency contributes nothing and produces no N
   }
 }
 
+TEST_CASE("at head and following seas, where F is exactly zero, the kernel takes the sinc limit", "[waves]") {
+  // theta = 0 and psi = 0 or pi give sin(chi) and the kernel's F exactly zero: sin F / F must
+  // be its limit 1 (X of eq. 15 then carries the full sin E), with nothing infinite or NaN.
+  WaveRealization r;
+  r.push(0, 0, 3.0, 0.0, 0.01, 0.4);
+  r.push(1, 0, 5.5, 0.0, 0.004, 2.1);
+  r.push(2, 0, 9.0, 0.0, 0.001, 5.0);
+  const VesselDimensions d;
+  const WaveKernel kernel(r, d);
+  for (double psi : {0.0, usv::pi})
+    for (double t : {0.7, 31.0}) {
+      const Vec3 eta(0.0, 0.0, psi), nu(0.6, 0.0, 0.0);
+      const WaveLoads l = kernel.evaluate(WavePhase::encounter, t, eta, nu);
+      REQUIRE(l.total().allFinite());
+      const WaveLoads ref = reference_wave_loads(r, d, WavePhase::encounter, t, eta, nu);
+      const WaveLoads scale = absolute_sums(r, d, WavePhase::encounter, t, eta, nu);
+      REQUIRE(scale.first_order.x() > 1e-3);  // X is not zero there: sinc F = 1 carries it
+      // 2^-500 stands in for the exact zero of F, so Y (zero in the scalar loop) may be of order 1e-148 N.
+      for (int a = 0; a < 3; ++a)
+        CHECK(std::abs(l.first_order[a] - ref.first_order[a]) <= 1e-12 * scale.first_order[a] + 1e-100);
+    }
+}
+
 namespace {
 
 // Normalised autocorrelation of x at lag (in samples).
