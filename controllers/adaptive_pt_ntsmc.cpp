@@ -7,17 +7,9 @@
 
 namespace usv {
 
-namespace {
-PredefinedTimeManifold make_manifold(const ControllerSetup& setup, const ManifoldParameters& params) {
-  Vec3 e0, w0;
-  initial_errors(setup, e0, w0);
-  return PredefinedTimeManifold(params, e0, w0);
-}
-}  // namespace
-
 AdaptivePtNtsmc::AdaptivePtNtsmc(const ControllerSetup& setup, const ManifoldParameters& manifold,
                                  const AdaptationParameters& adaptation, const SwitchingParameters& switching)
-    : nominal_(setup.nominal), manifold_(make_manifold(setup, manifold)), adaptation_(adaptation),
+    : nominal_(setup.nominal), manifold_(manifold_from_setup(setup, manifold)), adaptation_(adaptation),
       switching_(switching) {}
 
 void AdaptivePtNtsmc::compute(const ControlInput& in, ControlOutput& out) const {
@@ -60,9 +52,7 @@ ParameterReport AdaptivePtNtsmc::parameters() const {
   r.push_back({"l_hat0", {adaptation_.l_hat0}, "", "l_hat(0), initial estimate of l in eq. (42)"});
   r.push_back({"L0", {adaptation_.L0}, "", "L_0 of eq. (44)"});
   r.push_back({"varsigma", {adaptation_.varsigma}, "", "adaptation gain of eq. (43)"});
-  r.push_back({"rho", {switching_.rho}, "", ""});
-  r.push_back({"boundary_layer", {switching_.boundary_layer}, "", "h of eq. (53)"});
-  r.push_back({"switching", {}, switching_.kind == Switching::sat ? "sat" : "sign", ""});
+  for (auto& entry : switching_report(switching_)) r.push_back(std::move(entry));
   return r;
 }
 

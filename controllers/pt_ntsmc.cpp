@@ -74,17 +74,21 @@ Vec3 equivalent_control(const RigidBodyTerms& nominal, const Vec3& nu, const Mat
          nominal.damping * nu;
 }
 
-namespace {
-PredefinedTimeManifold make_manifold(const ControllerSetup& setup, const ManifoldParameters& params) {
+PredefinedTimeManifold manifold_from_setup(const ControllerSetup& setup, const ManifoldParameters& params) {
   Vec3 e0, w0;
   initial_errors(setup, e0, w0);
   return PredefinedTimeManifold(params, e0, w0);
 }
-}  // namespace
+
+ParameterReport switching_report(const SwitchingParameters& s) {
+  return {{"rho", {s.rho}, "", ""},
+          {"boundary_layer", {s.boundary_layer}, "", "h of eq. (53)"},
+          {"switching", {}, s.kind == Switching::sat ? "sat" : "sign", ""}};
+}
 
 PtNtsmc::PtNtsmc(const ControllerSetup& setup, const ManifoldParameters& manifold, double disturbance_bound_l,
                  const SwitchingParameters& switching)
-    : nominal_(setup.nominal), manifold_(make_manifold(setup, manifold)), l_(disturbance_bound_l),
+    : nominal_(setup.nominal), manifold_(manifold_from_setup(setup, manifold)), l_(disturbance_bound_l),
       switching_(switching) {}
 
 void PtNtsmc::compute(const ControlInput& in, ControlOutput& out) const {
@@ -147,9 +151,7 @@ ParameterReport manifold_report(const PredefinedTimeManifold& manifold) {
 ParameterReport PtNtsmc::parameters() const {
   ParameterReport r = manifold_report(manifold_);
   r.push_back({"disturbance_bound_l", {l_}, "", "l of eq. (11), D_l = l H"});
-  r.push_back({"rho", {switching_.rho}, "", ""});
-  r.push_back({"boundary_layer", {switching_.boundary_layer}, "", "h of eq. (53)"});
-  r.push_back({"switching", {}, switching_.kind == Switching::sat ? "sat" : "sign", ""});
+  for (auto& entry : switching_report(switching_)) r.push_back(std::move(entry));
   return r;
 }
 

@@ -44,6 +44,10 @@ std::vector<ParameterSpec> switching_parameter_specs();
 SwitchingParameters read_switching_parameters(const ParameterView& p);
 // Initial tracking errors eta_e(0), omega_e(0) from the setup.
 void initial_errors(const ControllerSetup& setup, Vec3& e0, Vec3& w0);
+// The manifold with a and chi solved by eq. (41) from the setup's initial state.
+PredefinedTimeManifold manifold_from_setup(const ControllerSetup& setup, const ManifoldParameters& params);
+// Report entries rho, boundary_layer and switching.
+ParameterReport switching_report(const SwitchingParameters& s);
 // Time-series channels shared by the PT-NTSMC family: X, X_dot, Gamma per DOF and the
 // switching gain (D_1 or D1_hat).
 std::vector<std::string> manifold_signal_names(const std::string& gain_name);
