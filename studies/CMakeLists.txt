@@ -9,6 +9,7 @@ add_library(usvtrack_studies OBJECT
   study/progress.cpp
   study/grid.cpp
   study/study_runner.cpp
+  study/run_dispatch.cpp
   study/metrics_table.cpp
   study/study_manifest.cpp
   study/statistics.cpp

@@ -7,7 +7,7 @@
 
 #include "core/errors.hpp"
 #include "studies/scenario.hpp"
-#include "studies/study/thread_pool.hpp"
+#include "studies/study/run_dispatch.hpp"
 
 namespace usv {
 
@@ -66,10 +66,19 @@ std::vector<StudyRunResult> execute_study(const std::string& config_path, const 
   std::vector<StudyRunResult> results(runs.size());
   ProgressLine progress(options.label, runs.size(), progress_enabled(options.progress, runs.size()), std::cerr,
                         stderr_is_terminal());
-  parallel_for(runs.size(), options.jobs, [&](std::size_t i) {
-    run_one(values[i], runs[i], out_dir, results[i]);
-    progress.run_finished(results[i].status != "completed");
-  });
+  std::vector<std::size_t> pending(runs.size());
+  for (std::size_t i = 0; i < runs.size(); ++i) pending[i] = i;
+  dispatch_threaded(
+      pending, options.jobs,
+      [&](std::size_t i) {
+        StudyRunResult result;
+        run_one(values[i], runs[i], out_dir, result);
+        return result;
+      },
+      [&](std::size_t i, StudyRunResult&& result) {
+        results[i] = std::move(result);
+        progress.run_finished(results[i].status != "completed");
+      });
   progress.finish();
   return results;
 }
