@@ -12,15 +12,42 @@ endif()
 option(USVTRACK_WERROR "Treat warnings as errors" OFF)
 option(USVTRACK_BUILD_TESTS "Build the test suite" ON)
 option(USVTRACK_BUILD_BENCH "Build the benchmarks (needs libbenchmark-dev)" ON)
+option(USVTRACK_SANITIZE "Build everything (library, CLI, tests, plugins) with ASan + UBSan" OFF)
+
+# Global, so that the plugins the tests dlopen carry the same instrumentation as the library.
+if(USVTRACK_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# libFuzzer targets (tests/fuzz, scripts/fuzz.sh): clang only; instruments everything built here.
+option(USVTRACK_FUZZ "Build the libFuzzer targets of tests/fuzz (needs clang)" OFF)
+if(USVTRACK_FUZZ)
+  include(tests/fuzz/CMakeLists.txt)
+endif()
 
 find_package(SUNDIALS 6.4 REQUIRED CONFIG)
 find_package(Eigen3 3.4 REQUIRED CONFIG)
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
 find_package(Threads REQUIRED)
+# MPI (docs/SCALING.md): studies run across the processes of an MPI job. On when an MPI library
+# is found; off, the framework is the same without it. Only MPI's C API is used (from C++, so the
+# CXX component, with the deprecated C++ bindings kept out).
+set(MPI_CXX_SKIP_MPICXX ON)
+find_package(MPI COMPONENTS CXX QUIET)
+option(USVTRACK_MPI "Distribute the runs of a study over an MPI job (mpirun -n N usvtrack sweep ...)" ${MPI_CXX_FOUND})
+if(USVTRACK_MPI AND NOT MPI_CXX_FOUND)
+  message(FATAL_ERROR "USVTRACK_MPI is on but no MPI library was found (install libopenmpi-dev, or -DUSVTRACK_MPI=OFF)")
+endif()
 
 add_library(usvtrack_warnings INTERFACE)
 target_compile_options(usvtrack_warnings INTERFACE -Wall -Wextra -Wpedantic
   $<$<BOOL:${USVTRACK_WERROR}>:-Werror>)
+# GCC 12 warns -Wrestrict on "text" + std::string&& inside libstdc++ (GCC bug 105329, a false
+# positive fixed in GCC 13); -Werror would otherwise fail on correct code.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  target_compile_options(usvtrack_warnings INTERFACE -Wno-restrict)
+endif()
 
 execute_process(COMMAND git rev-parse --short=12 HEAD
   WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
@@ -48,8 +75,11 @@ add_library(usvtrack SHARED
   $<TARGET_OBJECTS:usvtrack_integrators>
   $<TARGET_OBJECTS:usvtrack_studies>)
 target_link_libraries(usvtrack PUBLIC usvtrack_headers
-  PRIVATE SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense
+  PRIVATE SUNDIALS::cvodes SUNDIALS::nvecserial SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense
           Boost::program_options Threads::Threads ${CMAKE_DL_LIBS})
+if(USVTRACK_MPI)
+  target_link_libraries(usvtrack PRIVATE MPI::MPI_CXX)  # the objects of studies/study/mpi_*.cpp
+endif()
 set_target_properties(usvtrack PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 
 add_executable(usvtrack_cli studies/cli/main.cpp)

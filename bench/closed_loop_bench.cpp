@@ -1,6 +1,7 @@
-// Whole-run and right-hand-side costs of the paper-5.1 scenario.
+// Whole-run and right-hand-side costs of the paper's scenarios, with the solver's counts.
 #include <benchmark/benchmark.h>
 
+#include <string>
 #include <vector>
 
 #include "studies/run.hpp"
@@ -8,34 +9,64 @@
 
 namespace {
 
-usv::ParameterValues paper_51() {
-  return usv::load_scenario_values(USVTRACK_SOURCE_DIR "/configs/paper-5.1.ini", {"output.timeseries=false"});
+usv::ParameterValues scenario_values(const std::string& config, std::vector<std::string> overrides) {
+  overrides.push_back("output.timeseries=false");
+  return usv::load_scenario_values(USVTRACK_SOURCE_DIR "/configs/" + config, overrides);
 }
 
-void BM_rhs_paper51_pt_ntsmc(benchmark::State& state) {
-  const usv::Scenario scenario(paper_51());
+// One right-hand side at a state along the run: t = 0.3 s (before T) and the initial state.
+void rhs_benchmark(benchmark::State& state, const usv::ParameterValues& values) {
+  const usv::Scenario scenario(values);
   std::vector<double> y = scenario.initial_state(), ydot(y.size());
   double t = 0.3;
   for (auto _ : state) {
     scenario.loop().rhs(t, y.data(), ydot.data());
     benchmark::DoNotOptimize(ydot.data());
+    // A new t each time: the closed loop keeps the reference of the last t.
+    t += 1e-9;
   }
 }
+
+void BM_rhs_paper51_pt_ntsmc(benchmark::State& state) { rhs_benchmark(state, scenario_values("paper-5.1.ini", {})); }
 BENCHMARK(BM_rhs_paper51_pt_ntsmc);
 
-void BM_run_paper51_pt_ntsmc(benchmark::State& state) {
-  const usv::Scenario scenario(paper_51());
+void BM_rhs_paper52_adaptive(benchmark::State& state) { rhs_benchmark(state, scenario_values("paper-5.2.ini", {})); }
+BENCHMARK(BM_rhs_paper52_adaptive);
+
+// A whole run; counters: the solver's steps and RHS evaluations (the integrals included).
+void run_benchmark(benchmark::State& state, const usv::ParameterValues& values) {
+  const usv::Scenario scenario(values);
   long steps = 0, rhs = 0;
+  std::string status;
   for (auto _ : state) {
     const auto record = usv::execute_run(scenario);
     steps = record.simulation.stats.steps;
     rhs = record.simulation.stats.rhs_evals;
+    status = record.status;
     benchmark::DoNotOptimize(record.metrics.iae.data());
   }
+  if (status != "completed") state.SkipWithError(("the run " + status).c_str());
   state.counters["steps"] = static_cast<double>(steps);
   state.counters["rhs_evals"] = static_cast<double>(rhs);
 }
+
+void BM_run_paper51_pt_ntsmc(benchmark::State& state) { run_benchmark(state, scenario_values("paper-5.1.ini", {})); }
 BENCHMARK(BM_run_paper51_pt_ntsmc)->Unit(benchmark::kMillisecond);
+
+void BM_run_paper52_adaptive_40s(benchmark::State& state) {
+  run_benchmark(state, scenario_values("paper-5.2.ini", {"simulation.duration=40"}));
+}
+BENCHMARK(BM_run_paper52_adaptive_40s)->Unit(benchmark::kMillisecond);
+
+// Building a run: the scenario (wave realization and kernel tables, eq. 41's solve).
+void BM_build_scenario_paper52(benchmark::State& state) {
+  const auto values = scenario_values("paper-5.2.ini", {});
+  for (auto _ : state) {
+    const usv::Scenario scenario(values);
+    benchmark::DoNotOptimize(&scenario);
+  }
+}
+BENCHMARK(BM_build_scenario_paper52)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 

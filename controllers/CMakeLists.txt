@@ -2,6 +2,7 @@
 # plus one line in this list. The OBJECT library keeps every registration in the binary.
 add_library(usvtrack_controllers OBJECT
   predefined_time_manifold.cpp
+  inertia_norm.cpp
   pt_ntsmc.cpp
   adaptive_pt_ntsmc.cpp
   sliding_integral_manifold.cpp

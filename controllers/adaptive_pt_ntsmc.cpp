@@ -22,14 +22,13 @@ void AdaptivePtNtsmc::compute(const ControlInput& in, ControlOutput& out) const 
   nominal_.evaluate(in.t, in.nu, n);
   const Mat3 rot_t = rotation(in.eta[2]).transpose();
   const double H = disturbance_bound_growth(in.eta_dot);        // eq. (11)
-  const double inv_norm = inverse_inertia_norm(n.inertia);
+  const double inv_norm = inverse_inertia_norm_(n.inertia);
   const double D1_hat = inv_norm * l_hat * H;                    // eq. (42)
 
   // eq. (43) with ||s^T|| |X_dot|^(alpha-1) read as sum_i |s_i| |X_dot_i|^(alpha-1) (NOTES item 4);
   // every term is non-negative, so l_hat never decreases.
-  const double alpha = manifold_.parameters().alpha;
   double weighted_s = 0.0;
-  for (int i = 0; i < 3; ++i) weighted_s += std::abs(m.s[i]) * std::pow(std::abs(m.Xdot[i]), alpha - 1.0);
+  for (int i = 0; i < 3; ++i) weighted_s += std::abs(m.s[i]) * m.Xdot_pow_alpha_minus_1[i];
   out.state_derivative[0] = adaptation_.varsigma * inv_norm * weighted_s * H;  // eq. (43)
 
   const Vec3 desired_accel = m.Xddot_equivalent + m.gamma.acceleration + in.ref.acceleration;

@@ -40,6 +40,7 @@ class AdaptivePtNtsmc final : public Controller, public ManifoldProvider {
   PredefinedTimeManifold manifold_;
   AdaptationParameters adaptation_;
   SwitchingParameters switching_;
+  InverseInertiaNorm inverse_inertia_norm_;
 };
 
 }  // namespace usv

@@ -128,10 +128,17 @@ ManifoldSample PredefinedTimeManifold::evaluate(double t, const Vec3& eta_e, con
   for (int i = 0; i < 3; ++i) {
     const double absXg = std::pow(std::abs(m.X[i]), gamma_exp);
     m.gain[i] = solution_.a[i] * std::exp(-p_.b * absXg);
-    m.s[i] = m.gain[i] * m.X[i] + sig(m.Xdot[i], p_.alpha);  // eq. (25)
+    // One power per DOF: |X_dot|^alpha = |X_dot|^2 / |X_dot|^(2-alpha) and
+    // |X_dot|^(alpha-1) = |X_dot| / |X_dot|^(2-alpha) (to a few ulp; this runs in every RHS).
+    const double abs_rate = std::abs(m.Xdot[i]);
+    const double pow_2_minus_alpha = std::pow(abs_rate, 2.0 - p_.alpha);
+    const double pow_alpha = pow_2_minus_alpha > 0.0 ? abs_rate * abs_rate / pow_2_minus_alpha : 0.0;
+    m.Xdot_pow_alpha_minus_1[i] = pow_2_minus_alpha > 0.0 ? abs_rate / pow_2_minus_alpha : 0.0;
+    const double direction = sign(m.Xdot[i]);
+    m.s[i] = m.gain[i] * m.X[i] + direction * pow_alpha;  // eq. (25)
     // s_dot = 0 solved for X_ddot (eq. 31's bracket, with NOTES item 1's factor)
     m.Xddot_equivalent[i] =
-        -(m.gain[i] / p_.alpha) * (1.0 - p_.b * gamma_exp * absXg) * sig(m.Xdot[i], 2.0 - p_.alpha);
+        -(m.gain[i] / p_.alpha) * (1.0 - p_.b * gamma_exp * absXg) * direction * pow_2_minus_alpha;
   }
   return m;
 }

@@ -55,13 +55,6 @@ void initial_errors(const ControllerSetup& setup, Vec3& e0, Vec3& w0) {
   w0 = rotation(setup.eta0[2]) * setup.nu0 - ref.velocity;
 }
 
-double inverse_inertia_norm(const Mat3& inertia) {
-  // spectral norm of M^{-1} = 1 / smallest singular value of M = 1 / sqrt(lambda_min(M^T M))
-  Eigen::SelfAdjointEigenSolver<Mat3> eig;
-  eig.computeDirect(inertia.transpose() * inertia, Eigen::EigenvaluesOnly);
-  return 1.0 / std::sqrt(eig.eigenvalues()[0]);
-}
-
 double disturbance_bound_growth(const Vec3& eta_dot) {
   const double speed = eta_dot.norm();
   return 1.0 + speed + speed * speed;  // eq. (11)
@@ -100,7 +93,7 @@ void PtNtsmc::compute(const ControlInput& in, ControlOutput& out) const {
   nominal_.evaluate(in.t, in.nu, n);
   const Mat3 rot_t = rotation(in.eta[2]).transpose();
   const double H = disturbance_bound_growth(in.eta_dot);                  // eq. (11)
-  const double D1 = inverse_inertia_norm(n.inertia) * l_ * H;             // eq. (32)
+  const double D1 = inverse_inertia_norm_(n.inertia) * l_ * H;            // eq. (32)
   const Vec3 desired_accel = m.Xddot_equivalent + m.gamma.acceleration + in.ref.acceleration;  // eq. (31)
   const Vec3 sw = switching(m.s, switching_.kind, switching_.boundary_layer);  // eq. (53) or sign
 

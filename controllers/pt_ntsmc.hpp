@@ -5,6 +5,7 @@
 //   tau_sw = -R^T M_n (D_1 + rho) sw(s),  D_1 = ||M_n^{-1}|| l H,  H = 1 + ||eta_dot|| + ||eta_dot||^2   (32), (11)
 // with sw = sat of eq. (53) (or sign). Earth-frame matrices of eq. (6) are applied in the
 // body frame: R^T Cbar_n eta_dot = C_n nu - M_n S(r) nu.
+#include "controllers/inertia_norm.hpp"
 #include "controllers/manifold_provider.hpp"
 #include "controllers/predefined_time_manifold.hpp"
 #include "core/controller.hpp"
@@ -35,6 +36,7 @@ class PtNtsmc final : public Controller, public ManifoldProvider {
   PredefinedTimeManifold manifold_;
   double l_;
   SwitchingParameters switching_;
+  InverseInertiaNorm inverse_inertia_norm_;
 };
 
 // Parameter declarations shared by the PT-NTSMC family.
@@ -54,8 +56,6 @@ std::vector<std::string> manifold_signal_names(const std::string& gain_name);
 void write_manifold_signals(const ManifoldSample& m, double switching_gain, double* signals);
 // Report entries of the manifold (T, T_c, a, chi, ...).
 ParameterReport manifold_report(const PredefinedTimeManifold& manifold);
-// ||M_n^{-1}||_2 at time t (rotation-invariant, so the earth-frame norm of eq. 32).
-double inverse_inertia_norm(const Mat3& inertia);
 // H = 1 + ||eta_dot|| + ||eta_dot||^2 of eq. (11): the growth of the disturbance bound.
 double disturbance_bound_growth(const Vec3& eta_dot);
 // tau_eq of eq. (31) (and of eq. 44) in the body frame for the earth-frame acceleration

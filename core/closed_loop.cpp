@@ -1,6 +1,8 @@
 #include "core/closed_loop.hpp"
 
+#include <array>
 #include <cmath>
+#include <vector>
 
 #include "core/notation.hpp"
 
@@ -11,6 +13,17 @@ bool all_finite(const double* v, std::size_t n) {
   for (std::size_t i = 0; i < n; ++i)
     if (!std::isfinite(v[i])) return false;
   return true;
+}
+
+// The integrands of the metrics: IAE = int |eta_e| dt (under Table 3), ITAE = int t |eta_e| dt,
+// control energy = int tau_i^2 dt.
+void write_quadrature_rates(double t, const LoopSample& s, double* q) {
+  for (int i = 0; i < 3; ++i) {
+    const double abs_error = std::abs(s.eta_e[i]);
+    q[i] = abs_error;
+    q[3 + i] = t * abs_error;
+    q[6 + i] = s.tau_applied[i] * s.tau_applied[i];
+  }
 }
 }  // namespace
 
@@ -30,16 +43,15 @@ std::vector<double> ClosedLoop::initial_state(double /*t0*/, const Vec3& eta0, c
   return y;
 }
 
-int ClosedLoop::evaluate(double t, const double* y, double* ydot, LoopSample& s, double* controller_signals,
-                         double* disturbance_signals) const {
-  if (!all_finite(y, size())) return rhs_unrecoverable;
+void ClosedLoop::control_part(double t, const double* y, LoopSample& s, double* state_derivative,
+                              double* controller_signals) const {
   s.t = t;
   s.eta = Vec3(y[0], y[1], y[2]);
   s.nu = Vec3(y[3], y[4], y[5]);
   const Mat3 rot = rotation(s.eta[2]);
   s.eta_dot = rot * s.nu;  // eq. (1), kinematics
 
-  const ReferenceSample ref = parts_.reference.at(t);
+  const ReferenceSample& ref = reference_at(t);
   s.eta_d = ref.position;
   s.eta_d_dot = ref.velocity;
   s.eta_d_ddot = ref.acceleration;
@@ -48,12 +60,18 @@ int ClosedLoop::evaluate(double t, const double* y, double* ydot, LoopSample& s,
 
   ControlInput in{t, s.eta, s.nu, s.eta_dot, ref, y + controller_offset};
   ControlOutput out;
-  out.state_derivative = ydot + controller_offset;
+  out.state_derivative = state_derivative;
   out.signals = controller_signals;
   parts_.controller.compute(in, out);
   s.tau_commanded = out.tau;
   s.sliding = out.sliding;
   s.tau_applied = parts_.actuator.apply(out.tau);
+}
+
+int ClosedLoop::evaluate(double t, const double* y, double* ydot, LoopSample& s, double* controller_signals,
+                         double* disturbance_signals) const {
+  if (!all_finite(y, size() - quadrature_size())) return rhs_unrecoverable;
+  control_part(t, y, s, ydot + controller_offset, controller_signals);
   s.disturbance = parts_.disturbance.force(t, s.eta, s.nu);
   if (disturbance_signals) parts_.disturbance.signals(t, s.eta, s.nu, disturbance_signals);
 
@@ -66,12 +84,46 @@ int ClosedLoop::evaluate(double t, const double* y, double* ydot, LoopSample& s,
   for (int i = 0; i < 3; ++i) {
     ydot[eta_offset + i] = s.eta_dot[i];
     ydot[nu_offset + i] = s.nu_dot[i];
-    const double abs_error = std::abs(s.eta_e[i]);
-    ydot[iae_offset() + i] = abs_error;        // IAE = int |eta_e| dt (under Table 3)
-    ydot[itae_offset() + i] = t * abs_error;   // ITAE = int t |eta_e| dt
-    ydot[energy_offset() + i] = s.tau_applied[i] * s.tau_applied[i];
   }
+  write_quadrature_rates(t, s, ydot + iae_offset());
   return all_finite(ydot, size()) ? rhs_ok : rhs_recoverable;
+}
+
+int ClosedLoop::quadrature_rhs(double t, const double* y, double* qdot) const {
+  if (!all_finite(y, size() - quadrature_size())) return rhs_unrecoverable;
+  // The controller states' derivatives are not wanted here; a controller has few states.
+  std::array<double, 16> small{};
+  std::vector<double> large;
+  double* state_derivative = small.data();
+  if (controller_states_ > small.size()) {
+    large.resize(controller_states_);
+    state_derivative = large.data();
+  }
+  LoopSample s;
+  control_part(t, y, s, state_derivative, nullptr);
+  write_quadrature_rates(t, s, qdot);
+  return all_finite(qdot, quadrature_size()) ? rhs_ok : rhs_recoverable;
+}
+
+int ClosedLoop::control(double t, const double* y, LoopSample& sample) const {
+  if (!all_finite(y, size() - quadrature_size())) return rhs_unrecoverable;
+  std::array<double, 16> small{};
+  std::vector<double> large;
+  double* state_derivative = small.data();
+  if (controller_states_ > small.size()) {
+    large.resize(controller_states_);
+    state_derivative = large.data();
+  }
+  control_part(t, y, sample, state_derivative, nullptr);
+  return rhs_ok;
+}
+
+const ReferenceSample& ClosedLoop::reference_at(double t) const {
+  if (!(t == reference_time_)) {  // NaN at first: never equal
+    reference_ = parts_.reference.at(t);
+    reference_time_ = t;
+  }
+  return reference_;
 }
 
 int ClosedLoop::rhs(double t, const double* y, double* ydot) const {
@@ -80,7 +132,7 @@ int ClosedLoop::rhs(double t, const double* y, double* ydot) const {
 }
 
 void ClosedLoop::witness_values(double t, const double* y, double* g) const {
-  const ReferenceSample ref = parts_.reference.at(t);
+  const ReferenceSample& ref = reference_at(t);
   for (int i = 0; i < 3; ++i) g[i] = std::abs(y[eta_offset + i] - ref.position[i]) - options_.convergence_tolerance[i];
 }
 

@@ -5,6 +5,7 @@
 // plant, disturbance, actuator and controller in one place for both the right-hand side
 // and the recorded outputs.
 #include <cstddef>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -47,6 +48,8 @@ class ClosedLoop final : public OdeSystem {
   ClosedLoop(ClosedLoopParts parts, ClosedLoopOptions options = {});
 
   std::size_t size() const override { return controller_offset + controller_states_ + 9; }
+  // IAE, ITAE and control energy are integrals of the states: the integrator keeps them apart.
+  std::size_t quadrature_size() const override { return 9; }
   std::size_t controller_state_count() const { return controller_states_; }
   std::size_t iae_offset() const { return controller_offset + controller_states_; }
   std::size_t itae_offset() const { return iae_offset() + 3; }
@@ -55,6 +58,12 @@ class ClosedLoop final : public OdeSystem {
   std::vector<double> initial_state(double t0, const Vec3& eta0, const Vec3& nu0) const;
 
   int rhs(double t, const double* y, double* ydot) const override;
+  // d/dt [IAE, ITAE, energy]: needs the controller and the actuator but neither the plant nor
+  // the disturbance (the controller does not measure them), so it skips the wave loads.
+  int quadrature_rhs(double t, const double* y, double* qdot) const override;
+  // The control part alone at (t, y): eta_e, omega_e, reference, tau commanded and applied,
+  // sliding variable (the fields of sample the plant and the disturbance do not set).
+  int control(double t, const double* y, LoopSample& sample) const;
   // Fills sample (and controller/disturbance signals when non-null); same code path as rhs.
   int evaluate(double t, const double* y, double* ydot, LoopSample& sample, double* controller_signals,
                double* disturbance_signals) const;
@@ -68,8 +77,20 @@ class ClosedLoop final : public OdeSystem {
   const ClosedLoopOptions& options() const { return options_; }
 
  private:
+  // Kinematics, reference and controller at (t, y); writes the controller states' derivatives
+  // (n_c entries) and its signals (or none when null).
+  void control_part(double t, const double* y, LoopSample& s, double* state_derivative,
+                    double* controller_signals) const;
+
+  // The reference at t, kept for the next call: the Newton iterations, the Jacobian's columns,
+  // the integrals and the witness functions of one step all ask at the same t. The cache makes
+  // a ClosedLoop serve one simulation at a time (each run builds its own).
+  const ReferenceSample& reference_at(double t) const;
+
   ClosedLoopParts parts_;
   ClosedLoopOptions options_;
+  mutable double reference_time_ = std::numeric_limits<double>::quiet_NaN();
+  mutable ReferenceSample reference_;
   std::size_t controller_states_;
   std::vector<WitnessSpec> witnesses_;
 };

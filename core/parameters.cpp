@@ -154,7 +154,7 @@ std::string kind_name(ValueKind kind) {
   switch (kind) {
     case ValueKind::real: return "a real number";
     case ValueKind::integer: return "an integer";
-    case ValueKind::boolean: return "true or false";
+    case ValueKind::boolean: return "true or false (also on, off, yes, no, 1, 0)";
     case ValueKind::choice: return "a name";
     case ValueKind::vec3: return "three comma-separated real numbers";
     case ValueKind::text: return "text";
@@ -179,7 +179,7 @@ std::string check_value(const ParameterSpec& spec, const std::string& value) {
       return "";
     }
     case ValueKind::boolean:
-      return parse_bool(value) ? "" : "is not a boolean; allowed: true, false, on, off, yes, no, 1, 0";
+      return parse_bool(value) ? "" : "is not a boolean; allowed: " + allowed;
     case ValueKind::choice:
       return std::find(spec.choices.begin(), spec.choices.end(), value) != spec.choices.end()
                  ? ""
@@ -195,6 +195,25 @@ std::string check_value(const ParameterSpec& spec, const std::string& value) {
       return "";
   }
   return "";
+}
+
+// What an unknown key could have been: the keys of its section when the section exists,
+// else the sections.
+std::string known_keys_hint(const ParameterSchema& schema, const std::string& key) {
+  const auto dot = key.find('.');
+  const std::string section = dot == std::string::npos ? "" : key.substr(0, dot + 1);
+  std::string names;
+  std::vector<std::string> sections;
+  for (const auto& s : schema.specs()) {
+    if (!section.empty() && s.key.compare(0, section.size(), section) == 0)
+      names += (names.empty() ? "" : ", ") + s.key.substr(section.size());
+    const std::string own = s.key.substr(0, s.key.find('.'));
+    if (std::find(sections.begin(), sections.end(), own) == sections.end()) sections.push_back(own);
+  }
+  if (!names.empty()) return "; allowed in [" + section.substr(0, section.size() - 1) + "]: " + names;
+  std::string list;
+  for (const auto& s : sections) list += (list.empty() ? "" : ", ") + s;
+  return "; allowed sections: " + list;
 }
 
 }  // namespace
@@ -295,6 +314,21 @@ std::optional<bool> parse_bool(const std::string& text) {
   return std::nullopt;
 }
 
+std::string printable(const std::string& text, std::size_t max_length) {
+  std::string out;
+  for (unsigned char c : text) {
+    if (out.size() >= max_length) return out + "...";
+    if (c >= 0x20 && c < 0x7f) {
+      out.push_back(static_cast<char>(c));
+    } else {
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "\\x%02x", c);
+      out += hex;
+    }
+  }
+  return out;
+}
+
 std::string format_real(double value) {
   char buf[64];
   const auto result = std::to_chars(buf, buf + sizeof buf, value);  // shortest text that reads back exactly
@@ -317,6 +351,12 @@ const ParameterSpec* ParameterSchema::find(const std::string& key) const {
 }
 
 std::optional<std::string> ParameterSchema::nearest(const std::string& key) const {
+  // A name without its section (a key above every [section] of an INI file): the key it ends.
+  if (key.find('.') == std::string::npos)
+    for (const auto& s : specs_)
+      if (s.key.size() > key.size() && s.key.compare(s.key.size() - key.size(), key.size(), key) == 0 &&
+          s.key[s.key.size() - key.size() - 1] == '.')
+        return s.key;
   std::optional<std::string> best;
   std::size_t best_distance = std::max<std::size_t>(3, key.size() / 3) + 1;
   for (const auto& s : specs_) {
@@ -338,8 +378,11 @@ ParameterValues ParameterValues::resolve(const ParameterSchema& schema, const st
   };
   for (const auto& [key, value] : given) {
     if (!schema.find(key)) {
-      std::string msg = origin_of(key) + ": unknown key '" + key + "'";
-      if (auto near = schema.nearest(key)) msg += "; did you mean '" + *near + "'?";
+      std::string msg = origin_of(key) + ": unknown key '" + printable(key) + "'";
+      if (auto near = schema.nearest(key))
+        msg += "; did you mean '" + *near + "'?";
+      else
+        msg += known_keys_hint(schema, key);
       throw ConfigError(msg);
     }
   }
@@ -351,7 +394,7 @@ ParameterValues ParameterValues::resolve(const ParameterSchema& schema, const st
       if (!spec.optional)
         throw ConfigError(origin_of(spec.key) + ": key '" + spec.key + "' has no value; allowed: " + spec.allowed());
     } else if (auto problem = check_value(spec, value); !problem.empty()) {
-      throw ConfigError(origin_of(spec.key) + ": key '" + spec.key + "' = '" + value + "' " + problem);
+      throw ConfigError(origin_of(spec.key) + ": key '" + spec.key + "' = '" + printable(value) + "' " + problem);
     }
     values.text_[spec.key] = value;
   }

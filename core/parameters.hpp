@@ -50,6 +50,10 @@ std::optional<double> parse_real(const std::string& text);
 std::optional<Vec3> parse_vec3(const std::string& text);
 std::optional<bool> parse_bool(const std::string& text);
 std::string format_real(double value);  // shortest text that reads back to the same double
+// Text from a config file or command line as it may be quoted in an error message: control and
+// non-ASCII bytes as \xNN, cut to max_length characters ("...") so that a message stays one
+// readable line whatever the input holds.
+std::string printable(const std::string& text, std::size_t max_length = 120);
 
 class ParameterSchema {
  public:

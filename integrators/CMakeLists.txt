@@ -1,5 +1,6 @@
 add_library(usvtrack_integrators OBJECT
   cvode_solver.cpp
-  simulator.cpp)
+  simulator.cpp
+  rk4_integrator.cpp)
 target_link_libraries(usvtrack_integrators PRIVATE usvtrack_headers usvtrack_warnings
-  SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense)
+  SUNDIALS::cvodes SUNDIALS::nvecserial SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense)

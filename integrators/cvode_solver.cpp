@@ -1,29 +1,41 @@
 #include "integrators/cvode_solver.hpp"
 
-#include <cvode/cvode.h>
+#include <cvodes/cvodes.h>
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <exception>
 #include <stdexcept>
 
 #include "core/errors.hpp"
+#include "core/parameters.hpp"
 
 namespace usv {
 
-const char* method_name(IntegrationMethod m) { return m == IntegrationMethod::bdf ? "bdf" : "adams"; }
+const char* method_name(IntegrationMethod m) {
+  return m == IntegrationMethod::bdf ? "bdf" : m == IntegrationMethod::adams ? "adams" : "rk4";
+}
 
 struct CvodeSolver::Impl {
   const OdeSystem* system = nullptr;
   SUNContext ctx = nullptr;
+  std::size_t n_states = 0;       // differential states: CVODE's y
+  std::size_t n_quadratures = 0;  // the system's integrals: CVODE's quadratures
   N_Vector y = nullptr;
+  N_Vector q = nullptr;
+  std::vector<double> full;            // [states, quadratures] where the solver stands
+  std::vector<double> scratch_y, scratch_ydot;  // the full vectors the system's rhs() sees
   SUNMatrix A = nullptr;
   SUNLinearSolver LS = nullptr;
   void* mem = nullptr;
-  std::string message;
+  std::string message;  // what went wrong in the last call: a callback's exception, then CVODE's text
+  long recoverable_returns = 0;  // the right-hand side's recoverable errors (a non-finite derivative)
+  double last_recoverable_time = 0.0;
+  mutable std::string full_message;
   std::vector<int> root_directions;
   SolverStats carried;  // counters of the segments before the last CVodeReInit (which resets them)
 
@@ -31,6 +43,7 @@ struct CvodeSolver::Impl {
     if (mem) CVodeFree(&mem);
     if (LS) SUNLinSolFree(LS);
     if (A) SUNMatDestroy(A);
+    if (q) N_VDestroy(q);
     if (y) N_VDestroy(y);
     if (ctx) SUNContext_Free(&ctx);
   }
@@ -42,12 +55,51 @@ void check(int flag, const char* call) {
   if (flag < 0) throw SolverError(std::string(call) + " failed: " + CvodeSolver::flag_name(flag));
 }
 
+// Evaluates the system's full right-hand side at the states y; the integrals' current values
+// do not matter (nothing depends on them), so they are left at zero.
+int full_rhs(CvodeSolver::Impl& impl, sunrealtype t, N_Vector y) {
+  const double* ys = N_VGetArrayPointer(y);
+  std::copy(ys, ys + impl.n_states, impl.scratch_y.begin());
+  try {
+    return impl.system->rhs(t, impl.scratch_y.data(), impl.scratch_ydot.data());
+  } catch (const std::exception& e) {
+    impl.message = std::string("exception in the right-hand side: ") + e.what();
+    return rhs_unrecoverable;
+  }
+}
+
+int note_flag(CvodeSolver::Impl& impl, double t, int flag) {
+  if (flag > 0) {
+    ++impl.recoverable_returns;
+    impl.last_recoverable_time = t;
+  }
+  return flag;
+}
+
 int rhs_callback(sunrealtype t, N_Vector y, N_Vector ydot, void* user_data) {
   auto* impl = static_cast<CvodeSolver::Impl*>(user_data);
+  if (impl->n_quadratures == 0) {
+    try {
+      return note_flag(*impl, t, impl->system->rhs(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot)));
+    } catch (const std::exception& e) {
+      impl->message = std::string("exception in the right-hand side: ") + e.what();
+      return rhs_unrecoverable;
+    }
+  }
+  const int flag = full_rhs(*impl, t, y);
+  std::copy(impl->scratch_ydot.begin(), impl->scratch_ydot.begin() + static_cast<long>(impl->n_states),
+            N_VGetArrayPointer(ydot));
+  return note_flag(*impl, t, flag);
+}
+
+int quadrature_callback(sunrealtype t, N_Vector y, N_Vector qdot, void* user_data) {
+  auto* impl = static_cast<CvodeSolver::Impl*>(user_data);
+  const double* ys = N_VGetArrayPointer(y);
+  std::copy(ys, ys + impl->n_states, impl->scratch_y.begin());
   try {
-    return impl->system->rhs(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
+    return note_flag(*impl, t, impl->system->quadrature_rhs(t, impl->scratch_y.data(), N_VGetArrayPointer(qdot)));
   } catch (const std::exception& e) {
-    impl->message = std::string("exception in the right-hand side: ") + e.what();
+    impl->message = std::string("exception in the integrals' right-hand side: ") + e.what();
     return rhs_unrecoverable;
   }
 }
@@ -65,7 +117,9 @@ int root_callback(sunrealtype t, N_Vector y, sunrealtype* g, void* user_data) {
 
 void error_handler(int /*code*/, const char* module, const char* function, char* msg, void* data) {
   auto* impl = static_cast<CvodeSolver::Impl*>(data);
-  impl->message = std::string(module) + "." + function + ": " + msg;
+  // A callback's own explanation (an exception's text) comes first; CVODE's follows.
+  const std::string cvode_text = std::string(module) + "." + function + ": " + msg;
+  impl->message = impl->message.empty() ? cvode_text : impl->message + "; " + cvode_text;
 }
 
 }  // namespace
@@ -83,10 +137,16 @@ CvodeSolver::CvodeSolver(const OdeSystem& system, double t0, const std::vector<d
   if (y0.size() != n_) throw std::invalid_argument("initial state has the wrong size");
   Impl& s = *impl_;
   s.system = &system;
+  s.n_quadratures = std::min(system.quadrature_size(), n_);
+  s.n_states = n_ - s.n_quadratures;
+  if (s.n_states == 0) throw std::invalid_argument("a system of integrals only has nothing to integrate");
+  s.full = y0;
+  s.scratch_y.assign(n_, 0.0);
+  s.scratch_ydot.assign(n_, 0.0);
   check(SUNContext_Create(nullptr, &s.ctx), "SUNContext_Create");
-  s.y = N_VNew_Serial(static_cast<sunindextype>(n_), s.ctx);
+  s.y = N_VNew_Serial(static_cast<sunindextype>(s.n_states), s.ctx);
   if (!s.y) throw SolverError("N_VNew_Serial failed");
-  std::copy(y0.begin(), y0.end(), N_VGetArrayPointer(s.y));
+  std::copy(y0.begin(), y0.begin() + static_cast<long>(s.n_states), N_VGetArrayPointer(s.y));
 
   s.mem = CVodeCreate(options.method == IntegrationMethod::bdf ? CV_BDF : CV_ADAMS, s.ctx);
   if (!s.mem) throw SolverError("CVodeCreate failed");
@@ -94,7 +154,20 @@ CvodeSolver::CvodeSolver(const OdeSystem& system, double t0, const std::vector<d
   check(CVodeInit(s.mem, rhs_callback, t0, s.y), "CVodeInit");
   check(CVodeSetUserData(s.mem, &s), "CVodeSetUserData");
   check(CVodeSStolerances(s.mem, options.rtol, options.atol), "CVodeSStolerances");
-  s.A = SUNDenseMatrix(static_cast<sunindextype>(n_), static_cast<sunindextype>(n_), s.ctx);
+  if (s.n_quadratures > 0) {
+    // The integrals ride along (CVodeQuadInit): they leave the Newton system and its dense
+    // Jacobian, which is what makes a step cost O(states^2) rather than O(size^2).
+    s.q = N_VNew_Serial(static_cast<sunindextype>(s.n_quadratures), s.ctx);
+    if (!s.q) throw SolverError("N_VNew_Serial failed");
+    std::copy(y0.begin() + static_cast<long>(s.n_states), y0.end(), N_VGetArrayPointer(s.q));
+    check(CVodeQuadInit(s.mem, quadrature_callback, s.q), "CVodeQuadInit");
+    if (options.quadrature_error_control) {
+      check(CVodeSetQuadErrCon(s.mem, SUNTRUE), "CVodeSetQuadErrCon");
+      check(CVodeQuadSStolerances(s.mem, options.rtol, options.atol), "CVodeQuadSStolerances");
+    }
+  }
+  const auto ns = static_cast<sunindextype>(s.n_states);
+  s.A = SUNDenseMatrix(ns, ns, s.ctx);
   if (!s.A) throw SolverError("SUNDenseMatrix failed");
   s.LS = SUNLinSol_Dense(s.y, s.A, s.ctx);
   if (!s.LS) throw SolverError("SUNLinSol_Dense failed");
@@ -117,25 +190,49 @@ CvodeSolver::CvodeSolver(const OdeSystem& system, double t0, const std::vector<d
 CvodeSolver::~CvodeSolver() = default;
 
 int CvodeSolver::advance(double tout, double& t) {
+  impl_->message.clear();
   sunrealtype tret = t;
   const int flag = CVode(impl_->mem, tout, impl_->y, &tret, CV_NORMAL);
   t = tret;
+  sync_full(t);
   return flag;
 }
 
 int CvodeSolver::step_once(double tout, double& t) {
+  impl_->message.clear();
   sunrealtype tret = t;
   const int flag = CVode(impl_->mem, tout, impl_->y, &tret, CV_ONE_STEP);
   t = tret;
+  sync_full(t);
   return flag;
 }
 
+void CvodeSolver::sync_full(double t) {
+  Impl& s = *impl_;
+  const double* ys = N_VGetArrayPointer(s.y);
+  std::copy(ys, ys + s.n_states, s.full.begin());
+  if (s.n_quadratures == 0) return;
+  sunrealtype tq = t;
+  // After a failed step the integrals stay at their last good values (CVodeGetQuad refuses).
+  if (CVodeGetQuad(s.mem, &tq, s.q) == CV_SUCCESS) {
+    const double* qs = N_VGetArrayPointer(s.q);
+    std::copy(qs, qs + s.n_quadratures, s.full.begin() + static_cast<long>(s.n_states));
+  }
+}
+
 void CvodeSolver::interpolate(double t, double* out) const {
-  N_Vector v = N_VMake_Serial(static_cast<sunindextype>(n_), out, impl_->ctx);
+  const Impl& s = *impl_;
+  N_Vector v = N_VMake_Serial(static_cast<sunindextype>(s.n_states), out, s.ctx);
   if (!v) throw SolverError("N_VMake_Serial failed");
-  const int flag = CVodeGetDky(impl_->mem, t, 0, v);
+  const int flag = CVodeGetDky(s.mem, t, 0, v);
   N_VDestroy(v);
   check(flag, "CVodeGetDky");
+  if (s.n_quadratures == 0) return;
+  N_Vector w = N_VMake_Serial(static_cast<sunindextype>(s.n_quadratures), out + s.n_states, s.ctx);
+  if (!w) throw SolverError("N_VMake_Serial failed");
+  const int qflag = CVodeGetQuadDky(s.mem, t, 0, w);
+  N_VDestroy(w);
+  check(qflag, "CVodeGetQuadDky");
 }
 
 void CvodeSolver::set_stop_time(double t_stop) { check(CVodeSetStopTime(impl_->mem, t_stop), "CVodeSetStopTime"); }
@@ -144,6 +241,7 @@ void CvodeSolver::reinit(double t) {
   impl_->carried = stats();
   ++impl_->carried.restarts;
   check(CVodeReInit(impl_->mem, t, impl_->y), "CVodeReInit");
+  if (impl_->q) check(CVodeQuadReInit(impl_->mem, impl_->q), "CVodeQuadReInit");
   if (!impl_->root_directions.empty())
     check(CVodeSetRootDirection(impl_->mem, impl_->root_directions.data()), "CVodeSetRootDirection");
 }
@@ -154,10 +252,19 @@ std::vector<int> CvodeSolver::root_info() const {
   return info;
 }
 
-double* CvodeSolver::y() { return N_VGetArrayPointer(impl_->y); }
-const double* CvodeSolver::y() const { return N_VGetArrayPointer(impl_->y); }
+const double* CvodeSolver::y() const { return impl_->full.data(); }
 
-const std::string& CvodeSolver::last_message() const { return impl_->message; }
+const std::string& CvodeSolver::last_message() const {
+  const Impl& s = *impl_;
+  s.full_message = s.message;
+  if (s.recoverable_returns > 0) {
+    // Without this a NaN load reads as CV_TOO_MUCH_WORK or CV_CONV_FAILURE and nothing more.
+    s.full_message += (s.full_message.empty() ? "" : "; ") + std::string("the right-hand side returned ") +
+                      std::to_string(s.recoverable_returns) + " recoverable errors (a non-finite derivative), the last at t = " +
+                      format_real(s.last_recoverable_time);
+  }
+  return s.full_message;
+}
 
 SolverStats CvodeSolver::stats() const {
   void* mem = impl_->mem;
@@ -170,6 +277,11 @@ SolverStats CvodeSolver::stats() const {
   CVodeGetNumNonlinSolvIters(mem, &nni);
   CVodeGetNumNonlinSolvConvFails(mem, &nncf);
   CVodeGetNumGEvals(mem, &nge);
+  if (impl_->q) {
+    long nfq = 0;
+    CVodeGetQuadNumRhsEvals(mem, &nfq);
+    nfe += nfq;  // each is a full right-hand side of the system
+  }
   SolverStats st = impl_->carried;
   st.steps += steps;
   st.rhs_evals += nfe + nfels;

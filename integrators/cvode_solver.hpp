@@ -1,7 +1,8 @@
 #pragma once
 // RAII wrapper over SUNDIALS CVODE: the context, vector, dense matrix, linear solver and
 // integrator memory are created together, every return code is checked, and all are freed
-// in the destructor. One CvodeSolver integrates one OdeSystem.
+// in the destructor. One CvodeSolver integrates one OdeSystem; the system's integrals
+// (quadrature_size()) are CVODE quadratures, outside the Newton system.
 #include <memory>
 #include <string>
 #include <vector>
@@ -32,7 +33,7 @@ class CvodeSolver {
   // The root functions found at the last CV_ROOT_RETURN: +1 rising, -1 falling, 0 none.
   std::vector<int> root_info() const;
 
-  double* y();
+  // The full state [differential states, integrals] where the solver stands.
   const double* y() const;
   std::size_t size() const { return n_; }
   SolverStats stats() const;
@@ -44,6 +45,7 @@ class CvodeSolver {
   struct Impl;  // defined in the .cpp; public so the C callbacks can reach it
 
  private:
+  void sync_full(double t);
   std::unique_ptr<Impl> impl_;
   std::size_t n_;
 };

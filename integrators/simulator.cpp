@@ -4,14 +4,16 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
-#include <cvode/cvode.h>
+#include <cvodes/cvodes.h>
 
 #include "integrators/cvode_solver.hpp"
+#include "integrators/rk4_integrator.hpp"
 
 namespace usv {
 
 SimulationResult simulate(const OdeSystem& system, const std::vector<double>& y0, const SimulationSpan& span,
                           const SolverOptions& options, SimulationObserver* observer) {
+  if (options.method == IntegrationMethod::rk4) return simulate_rk4(system, y0, span, options, observer);
   const auto wall_start = std::chrono::steady_clock::now();
   SimulationResult result;
   CvodeSolver solver(system, span.t0, y0, options);

@@ -4,16 +4,18 @@
 
 namespace usv {
 
-enum class IntegrationMethod { bdf, adams };
+enum class IntegrationMethod { bdf, adams, rk4 };  // rk4: fixed-step, integrators/rk4_integrator.hpp
 
 struct SolverOptions {
   IntegrationMethod method = IntegrationMethod::bdf;
-  double rtol = 1e-8;
-  double atol = 1e-10;
+  double rtol = 1e-7;
+  double atol = 1e-9;
   double max_step = 0.0;      // 0: no limit
   double initial_step = 0.0;  // 0: the solver's estimate
   long max_steps = 100000;    // per output interval
   int max_order = 0;          // 0: the method's maximum (5 for BDF, 12 for Adams)
+  double fixed_step = 0.001;  // the step of rk4 (s); the CVODE methods ignore it
+  bool quadrature_error_control = false;  // whether the integrals (IAE, ITAE, energy) limit the step
 };
 
 struct SolverStats {

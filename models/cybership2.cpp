@@ -27,14 +27,20 @@ void CybershipII::evaluate(double t, const Vec3& nu, RigidBodyTerms& out) const 
   double f_m11 = 1.0, f_m22 = 1.0, f_m23 = 1.0, f_m33 = 1.0, f_d11 = 1.0, f_d22 = 1.0, f_d23 = 1.0, f_d32 = 1.0;
   if (variation_.enabled) {
     const double k = variation_.scale;
-    f_m11 = 1.0 + k * std::sin(0.1 * t);             // eq. (56)
-    f_m22 = 1.0 + k * std::sin(0.2 * t + pi / 4.0);
-    f_m23 = 1.0 + k * std::sin(0.1 * t + pi / 3.0);
-    f_m33 = 1.0 + k * std::sin(0.1 * t + pi / 6.0);
-    f_d11 = 1.0 + k * std::sin(0.1 * t + pi / 3.0);
-    f_d22 = 1.0 + k * std::sin(0.2 * t + pi / 2.0);
-    f_d23 = 1.0 + k * std::sin(0.2 * t);
-    f_d32 = 1.0 + k * std::sin(0.2 * t + pi / 6.0);
+    // sin(w t + phi) = sin(w t) cos(phi) + cos(w t) sin(phi): one sin/cos pair for the eight
+    // terms (0.2 t by the double angle), which matters because this runs in every RHS.
+    const double s1 = std::sin(0.1 * t), c1 = std::cos(0.1 * t);
+    const double s2 = 2.0 * s1 * c1, c2 = (c1 - s1) * (c1 + s1);
+    constexpr double half_sqrt2 = 0.70710678118654752440, half_sqrt3 = 0.86602540378443864676;
+    const double s1_pi3 = 0.5 * s1 + half_sqrt3 * c1;  // sin(0.1 t + pi/3)
+    f_m11 = 1.0 + k * s1;                                      // eq. (56)
+    f_m22 = 1.0 + k * half_sqrt2 * (s2 + c2);                  // sin(0.2 t + pi/4)
+    f_m23 = 1.0 + k * s1_pi3;                                  // sin(0.1 t + pi/3)
+    f_m33 = 1.0 + k * (half_sqrt3 * s1 + 0.5 * c1);            // sin(0.1 t + pi/6)
+    f_d11 = 1.0 + k * s1_pi3;                                  // sin(0.1 t + pi/3)
+    f_d22 = 1.0 + k * c2;                                      // sin(0.2 t + pi/2)
+    f_d23 = 1.0 + k * s2;                                      // sin(0.2 t)
+    f_d32 = 1.0 + k * (half_sqrt3 * s2 + 0.5 * c2);            // sin(0.2 t + pi/6)
   }
   const double m11 = f_m11 * m11_, m22 = f_m22 * m22_, m23 = f_m23 * m23_, m32 = m32_, m33 = f_m33 * m33_;
   out.inertia << m11, 0.0, 0.0, 0.0, m22, m23, 0.0, m32, m33;  // eq. (3)

@@ -3,6 +3,7 @@ add_library(usvtrack_studies OBJECT
   json_writer.cpp
   scenario.cpp
   run.cpp
+  file_checksum.cpp
   output_dir.cpp
   plugin_loader.cpp
   study/thread_pool.cpp
@@ -10,6 +11,9 @@ add_library(usvtrack_studies OBJECT
   study/grid.cpp
   study/study_runner.cpp
   study/run_dispatch.cpp
+  study/study_messages.cpp
+  study/interrupt.cpp
+  study/study_journal.cpp
   study/metrics_table.cpp
   study/study_manifest.cpp
   study/statistics.cpp
@@ -19,12 +23,14 @@ add_library(usvtrack_studies OBJECT
   study/reproduce_plan.cpp
   study/reproduce.cpp
   study/plotting.cpp
+  study/work_precision.cpp
   study/study_cli.cpp
   cli/commands.cpp
   cli/compare_command.cpp
   cli/sweep_command.cpp
   cli/montecarlo_command.cpp
   cli/reproduce_command.cpp
+  cli/distributed_command.cpp
   verify/json_reader.cpp
   verify/lyapunov_trace.cpp
   verify/claims.cpp
@@ -33,7 +39,15 @@ add_library(usvtrack_studies OBJECT
   verify/verify.cpp
   cli/verify_command.cpp
   cli/waves_command.cpp
+  cli/work_precision_command.cpp
   cli/command_registry.cpp)
 target_link_libraries(usvtrack_studies PRIVATE usvtrack_headers usvtrack_warnings
-  SUNDIALS::cvode Boost::program_options Threads::Threads)
+  SUNDIALS::cvodes Boost::program_options Threads::Threads)
 target_compile_definitions(usvtrack_studies PRIVATE USVTRACK_SOURCE_TREE="${PROJECT_SOURCE_DIR}")
+# The MPI dispatcher, or its stand-in for a build without MPI (a job of one process).
+if(USVTRACK_MPI)
+  target_sources(usvtrack_studies PRIVATE study/mpi_session.cpp study/mpi_dispatch.cpp)
+  target_link_libraries(usvtrack_studies PRIVATE MPI::MPI_CXX)
+else()
+  target_sources(usvtrack_studies PRIVATE study/mpi_none.cpp)
+endif()

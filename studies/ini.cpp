@@ -1,10 +1,12 @@
 #include "studies/ini.hpp"
 
 #include <cctype>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
 #include "core/errors.hpp"
+#include "core/parameters.hpp"
 
 namespace usv {
 
@@ -41,17 +43,19 @@ IniContents parse_ini(const std::string& text, const std::string& source) {
     const std::string line = trim(strip_comment(raw));
     if (line.empty()) continue;
     if (line.front() == '[') {
-      if (line.back() != ']') throw ConfigError(where + ": malformed section header '" + line + "'; expected [name]");
+      if (line.back() != ']')
+        throw ConfigError(where + ": malformed section header '" + printable(line) + "'; expected [name]");
       section = trim(line.substr(1, line.size() - 2));
       if (!valid_name(section))
-        throw ConfigError(where + ": invalid section name '" + section + "'; allowed: letters, digits, _ - .");
+        throw ConfigError(where + ": invalid section name '" + printable(section) + "'; allowed: letters, digits, _ - .");
       continue;
     }
     const auto eq = line.find('=');
-    if (eq == std::string::npos) throw ConfigError(where + ": expected 'key = value', got '" + line + "'");
+    if (eq == std::string::npos) throw ConfigError(where + ": expected 'key = value', got '" + printable(line) + "'");
     const std::string name = trim(line.substr(0, eq));
     const std::string value = trim(line.substr(eq + 1));
-    if (!valid_name(name)) throw ConfigError(where + ": invalid key '" + name + "'; allowed: letters, digits, _ - .");
+    if (!valid_name(name))
+      throw ConfigError(where + ": invalid key '" + printable(name) + "'; allowed: letters, digits, _ - .");
     const std::string key = section.empty() ? name : section + "." + name;
     if (out.values.count(key))
       throw ConfigError(where + ": key '" + key + "' is given twice (first at " + out.origins[key] + ")");
@@ -62,6 +66,11 @@ IniContents parse_ini(const std::string& text, const std::string& source) {
 }
 
 IniContents read_ini_file(const std::string& path) {
+  if (path.empty()) throw ConfigError("config file: the name is empty; allowed: the path of an INI file");
+  std::error_code ec;
+  // A directory opens as a stream on Linux and reads as empty: it would pass for an empty config.
+  if (std::filesystem::is_directory(path, ec))
+    throw ConfigError("config file '" + path + "' is a directory; allowed: an INI file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ConfigError("cannot read config file '" + path + "': it is missing or unreadable");
   std::ostringstream buffer;

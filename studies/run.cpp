@@ -10,6 +10,7 @@
 
 #include "core/convergence.hpp"
 #include "core/errors.hpp"
+#include "studies/file_checksum.hpp"
 #include "studies/json_writer.hpp"
 #include "studies/plugin_loader.hpp"
 #include "usvtrack/build_info.hpp"
@@ -34,9 +35,13 @@ class TimeSeriesWriter final : public SimulationObserver {
   void on_sample(double t, const double* y) override {
     LoopSample s;
     const auto& loop = scenario_.loop();
+    if (!csv_) {  // only tau is kept: the plant and the disturbance (the wave loads) are not needed
+      loop.control(t, y, s);
+      accumulate_input_statistics(s.tau_applied);
+      return;
+    }
     loop.evaluate(t, y, ydot_.data(), s, controller_signals_.data(), disturbance_signals_.data());
     accumulate_input_statistics(s.tau_applied);
-    if (!csv_) return;
     std::ostream& o = *csv_;
     o << format_real(t);
     auto put = [&](const Vec3& v) {
@@ -105,6 +110,35 @@ class TimeSeriesWriter final : public SimulationObserver {
 
 void write_vec(JsonWriter& j, const Vec3& v) { j.array({v[0], v[1], v[2]}); }
 
+// The key "file" of the sections in use (the disturbance's, the controller's) names an input
+// file (waves.file); its checksum lets a rerun from the summary see a changed file.
+std::vector<std::string> input_file_keys(const ParameterValues& values) {
+  std::vector<std::string> keys;
+  for (const std::string& section : {values.text("disturbance.type"), values.text("controller.name")}) {
+    const std::string key = section + ".file";
+    const auto it = values.all().find(key);
+    if (it != values.all().end() && !it->second.empty()) keys.push_back(key);
+  }
+  return keys;
+}
+
+// Removes a temporary file unless release() was called: an exception never leaves one behind.
+class TemporaryFileGuard {
+ public:
+  explicit TemporaryFileGuard(std::string path) : path_(std::move(path)) {}
+  ~TemporaryFileGuard() {
+    if (path_.empty()) return;
+    std::error_code ec;
+    std::filesystem::remove(path_, ec);
+  }
+  TemporaryFileGuard(const TemporaryFileGuard&) = delete;
+  TemporaryFileGuard& operator=(const TemporaryFileGuard&) = delete;
+  void release() { path_.clear(); }
+
+ private:
+  std::string path_;
+};
+
 }  // namespace
 
 void write_file_atomically(const std::string& path, const std::string& text) {
@@ -137,6 +171,7 @@ RunRecord execute_run(const Scenario& scenario, const std::string& out_dir) {
   const bool want_csv = !out_dir.empty() && scenario.values().boolean("output.timeseries");
   const std::string csv_path = out_dir + "/timeseries.csv";
   std::ofstream csv;
+  TemporaryFileGuard csv_guard(want_csv ? csv_path + ".tmp" : "");
   if (want_csv) {
     csv.open(csv_path + ".tmp", std::ios::binary | std::ios::trunc);
     if (!csv) throw ConfigError("cannot write '" + csv_path + ".tmp'");
@@ -144,12 +179,21 @@ RunRecord execute_run(const Scenario& scenario, const std::string& out_dir) {
   TimeSeriesWriter writer(scenario, want_csv ? &csv : nullptr, tracker);
 
   RunRecord record;
-  record.simulation = simulate(loop, y0, scenario.span(), scenario.solver_options(), &writer);
+  try {
+    record.simulation = simulate(loop, y0, scenario.span(), scenario.solver_options(), &writer);
+  } catch (const std::exception& e) {
+    // Raised outside CVODE's callbacks (the first output sample, the solver's set-up): the run
+    // failed where it started; the summary says why instead of being left unwritten.
+    record.simulation = SimulationResult{};
+    record.simulation.t_final = scenario.span().t0;
+    record.simulation.y_final = y0;
+    record.failure_reason = std::string("exception while simulating: ") + e.what();
+  }
   record.status = record.simulation.completed ? "completed" : "failed";
   if (record.simulation.failure) {
     const auto& f = *record.simulation.failure;
     record.failure_reason = f.flag_name + " at t = " + format_real(f.time) + ": " + f.message;
-  } else if (!record.simulation.completed) {
+  } else if (!record.simulation.completed && record.failure_reason.empty()) {
     record.failure_reason = "the simulation stopped at t = " + format_real(record.simulation.t_final);
   }
 
@@ -179,6 +223,7 @@ RunRecord execute_run(const Scenario& scenario, const std::string& out_dir) {
       std::error_code ec;
       std::filesystem::rename(csv_path + ".tmp", csv_path, ec);
       if (ec) throw ConfigError("cannot rename '" + csv_path + ".tmp': " + ec.message());
+      csv_guard.release();
     }
     std::ostringstream summary;
     write_summary_json(summary, scenario, record);
@@ -211,8 +256,20 @@ void write_summary_json(std::ostream& out, const Scenario& scenario, const RunRe
     j.key("state").array(sim.failure->state);
     j.end_object();
   }
+  // Every resolved key (defaults included): `usvtrack run --from summary.json` reruns from it.
   j.key("scenario").begin_object();
   for (const auto& [key, value] : scenario.values().all()) j.key(key).value(value);
+  j.end_object();
+  j.key("input_files").begin_object();
+  for (const auto& key : input_file_keys(scenario.values())) {
+    const std::string& path = scenario.values().text(key);
+    const FileChecksum sum = file_checksum(path);
+    j.key(key).begin_object();
+    j.key("path").value(path);
+    j.key("sha256").value(sum.sha256);
+    j.key("bytes").value(static_cast<long>(sum.bytes));
+    j.end_object();
+  }
   j.end_object();
 
   j.key("metrics").begin_object();
@@ -242,6 +299,28 @@ void write_summary_json(std::ostream& out, const Scenario& scenario, const RunRe
   write_vec(j, m.chattering_index);
   j.key("input_statistics_samples").value(static_cast<long>(m.samples));
   j.end_object();
+
+  // Where the run ended (t_final, or the last time the solver reached before a failure).
+  {
+    const auto& loop = scenario.loop();
+    const auto& y = sim.y_final;
+    j.key("final_state").begin_object();
+    j.key("t").value(sim.t_final);
+    if (y.size() == loop.size()) {
+      const Vec3 eta(y[ClosedLoop::eta_offset], y[ClosedLoop::eta_offset + 1], y[ClosedLoop::eta_offset + 2]);
+      const Vec3 nu(y[ClosedLoop::nu_offset], y[ClosedLoop::nu_offset + 1], y[ClosedLoop::nu_offset + 2]);
+      j.key("eta");
+      write_vec(j, eta);
+      j.key("nu");
+      write_vec(j, nu);
+      j.key("eta_e");
+      write_vec(j, eta - scenario.reference().at(sim.t_final).position);
+      j.key("controller_state")
+          .array(std::vector<double>(y.begin() + ClosedLoop::controller_offset,
+                                     y.begin() + ClosedLoop::controller_offset + loop.controller_state_count()));
+    }
+    j.end_object();
+  }
 
   j.key("events").begin_array();
   for (const auto& e : sim.events) {
@@ -282,6 +361,9 @@ void write_summary_json(std::ostream& out, const Scenario& scenario, const RunRe
   j.key("nonlinear_failures").value(st.nonlinear_failures);
   j.key("root_function_evals").value(st.root_function_evals);
   j.key("restarts").value(st.restarts);
+  j.end_object();
+  // The only entries that differ between two runs of the same scenario on the same build.
+  j.key("timing").begin_object();
   j.key("wall_s").value(st.wall_s);
   j.end_object();
   j.end_object();

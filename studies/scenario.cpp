@@ -20,11 +20,12 @@ std::vector<ParameterSpec> base_specs() {
   auto interval = real_param("simulation.output_interval", "0.01", "time-series sampling interval (0: ends only)", "s");
   auto tol = real_param("simulation.convergence_tolerance", "1e-3",
                         "|eta_e,i| below this counts as converged (m, m, rad)");
-  auto rtol = real_param("solver.rtol", "1e-8", "CVODE relative tolerance");
-  auto atol = real_param("solver.atol", "1e-10", "CVODE absolute tolerance");
+  auto rtol = real_param("solver.rtol", "1e-7", "CVODE relative tolerance");
+  auto atol = real_param("solver.atol", "1e-9", "CVODE absolute tolerance");
   auto max_step = real_param("solver.max_step", "0", "largest step (0: no limit)", "s");
   auto max_steps = int_param("solver.max_steps", "100000", "most steps between two outputs");
   auto max_order = int_param("solver.max_order", "0", "largest method order (0: the method's own)");
+  auto rk4_step = real_param("solver.step", "0.001", "the rk4 step (ignored by bdf and adams)", "s");
   auto unc_scale = real_param("vessel.uncertainty_scale", "0.2", "relative amplitude of eq. (56)'s variations");
   auto limits = vec3_param("saturation.limits", "50,50,30", "tau_lim of eq. (60), per axis", "N, N, N m");
   auto ref_scale = real_param("reference.scale", "0.2", "epicycle: overall scale (0.2 in eq. 55)", "m");
@@ -38,12 +39,16 @@ std::vector<ParameterSpec> base_specs() {
       above(duration, 0.0),
       above(interval, 0.0, false),
       above(tol, 0.0),
-      choice_param("solver.method", "bdf", {"bdf", "adams"}, "CVODE linear multistep method"),
+      choice_param("solver.method", "bdf", {"bdf", "adams", "rk4"},
+                   "CVODE linear multistep method (bdf, adams) or fixed-step Runge-Kutta 4 (rk4)"),
+      above(rk4_step, 0.0),
       below(above(rtol, 0.0), 1.0),
       above(atol, 0.0),
       above(max_step, 0.0, false),
       above(max_steps, 1.0, false),
       below(above(max_order, 0.0, false), 12.0, false),
+      bool_param("solver.quadrature_error_control", "false",
+                 "whether the integrals (IAE, ITAE, control energy) take part in CVODE's error test"),
       vec3_param("initial.eta", "-1,-2,-pi/6", "eta(0) = [x, y, psi]", "m, m, rad"),
       vec3_param("initial.nu", "0,0,0", "nu(0) = [u, v, r]", "m/s, m/s, rad/s"),
       choice_param("vessel.model", "cybership2", {"cybership2"}, "vessel model, eqs. (1)-(5)"),
@@ -98,8 +103,15 @@ ParameterSchema scenario_schema() {
 }
 
 ParameterValues load_scenario_values(const std::string& config_path, const std::vector<std::string>& overrides) {
-  IniContents ini;
-  if (!config_path.empty()) ini = read_ini_file(config_path);
+  return ScenarioSource(config_path).resolve(overrides);
+}
+
+ScenarioSource::ScenarioSource(const std::string& config_path) : schema_(scenario_schema()) {
+  if (!config_path.empty()) ini_ = read_ini_file(config_path);
+}
+
+ParameterValues ScenarioSource::resolve(const std::vector<std::string>& overrides) const {
+  IniContents ini = ini_;
   for (const auto& item : overrides) {
     const auto eq = item.find('=');
     if (eq == std::string::npos || eq == 0)
@@ -108,7 +120,7 @@ ParameterValues load_scenario_values(const std::string& config_path, const std::
     ini.values[key] = item.substr(eq + 1);
     ini.origins[key] = "--set " + key;
   }
-  return ParameterValues::resolve(scenario_schema(), ini.values, ini.origins);
+  return ParameterValues::resolve(schema_, ini.values, ini.origins);
 }
 
 Scenario::Scenario(const ParameterValues& values) : values_(values) {
@@ -120,11 +132,14 @@ Scenario::Scenario(const ParameterValues& values) : values_(values) {
   span_.t_final = v.real("simulation.duration");
   span_.output_interval = v.real("simulation.output_interval");
   solver_.method = v.text("solver.method") == "adams" ? IntegrationMethod::adams : IntegrationMethod::bdf;
+  if (v.text("solver.method") == "rk4") solver_.method = IntegrationMethod::rk4;
+  solver_.fixed_step = v.real("solver.step");
   solver_.rtol = v.real("solver.rtol");
   solver_.atol = v.real("solver.atol");
   solver_.max_step = v.real("solver.max_step");
   solver_.max_steps = v.integer("solver.max_steps");
   solver_.max_order = static_cast<int>(v.integer("solver.max_order"));
+  solver_.quadrature_error_control = v.boolean("solver.quadrature_error_control");
 
   ParameterVariation variation;
   variation.enabled = v.text("vessel.uncertainty") == "eq56";

@@ -14,6 +14,7 @@
 #include "core/reference.hpp"
 #include "integrators/simulator.hpp"
 #include "models/cybership2.hpp"
+#include "studies/ini.hpp"
 
 namespace usv {
 
@@ -24,6 +25,18 @@ ParameterSchema scenario_schema();
 // Config file (optional: empty path) plus "key=value" overrides, resolved and checked.
 // Throws ConfigError naming the key or file, the value and what is allowed.
 ParameterValues load_scenario_values(const std::string& config_path, const std::vector<std::string>& overrides);
+
+// A config file read and parsed once, and the schema built once, to resolve the values of many
+// runs that differ only in their overrides (a study's). resolve() is const and thread-safe.
+class ScenarioSource {
+ public:
+  explicit ScenarioSource(const std::string& config_path);  // empty: no file; throws ConfigError
+  ParameterValues resolve(const std::vector<std::string>& overrides) const;
+
+ private:
+  IniContents ini_;
+  ParameterSchema schema_;
+};
 
 class Scenario {
  public:

@@ -53,8 +53,8 @@ std::vector<ParameterSpec> wave_parameter_specs() {
       below(above(main, 0.0, false), 360.0),
       below(above(dmin, 0.0, false), 360.0),
       below(above(dmax, 0.0, false), 360.0),
-      above(bands, 1.0, false),
-      above(dirs, 1.0, false),
+      below(above(bands, 1.0, false), 100000.0, false),  // bounded: a realization holds bands x directions
+      below(above(dirs, 1.0, false), 100000.0, false),   // components, counted in int
       above(wmax, 0.0),
       below(above(seed, 0.0, false), 9007199254740992.0, false),
       file,

@@ -3,6 +3,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <vector>
@@ -67,8 +68,20 @@ void write_wave_file(const std::string& path, const WaveRealization& r, const st
 }
 
 WaveRealization read_wave_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ConfigError("wave file '" + path + "': cannot be opened");
+  std::error_code ec;
+  // A directory opens as a stream on Linux and reads as empty.
+  if (std::filesystem::is_directory(path, ec))
+    throw ConfigError("wave file '" + path + "': is a directory; allowed: a CSV file (" + header + ")");
+  std::ifstream file(path, std::ios::binary);
+  if (!file) throw ConfigError("wave file '" + path + "': cannot be opened (missing or unreadable)");
+  std::ostringstream buffer;
+  buffer << file.rdbuf();
+  if (file.bad()) throw ConfigError("wave file '" + path + "': reading failed");
+  return parse_wave_file(buffer.str(), path);
+}
+
+WaveRealization parse_wave_file(const std::string& text, const std::string& path) {
+  std::istringstream in(text);
   auto fail = [&](long line, int column, const std::string& what) -> ConfigError {
     std::string where = "wave file '" + path + "', line " + std::to_string(line);
     if (column > 0) where += ", column " + std::to_string(column) + " (" + column_names[column - 1] + ")";
@@ -87,19 +100,20 @@ WaveRealization read_wave_file(const std::string& path) {
       const std::string n = trim(t.substr(13));
       const auto res = std::from_chars(n.data(), n.data() + n.size(), declared);
       if (res.ec != std::errc() || res.ptr != n.data() + n.size() || declared < 0)
-        throw fail(number, 0, "malformed component count '" + n + "'");
+        throw fail(number, 0, "malformed component count '" + printable(n) + "'; allowed: a whole number >= 0");
       continue;
     }
     if (t.empty() || t[0] == '#') continue;
     if (!have_header) {
-      if (t != header) throw fail(number, 0, "expected the header '" + std::string(header) + "', found '" + t + "'");
+      if (t != header)
+        throw fail(number, 0, "expected the header '" + std::string(header) + "', found '" + printable(t) + "'");
       have_header = true;
       continue;
     }
     const auto cells = split(line);
     if (cells.size() != 6)
       throw fail(number, 0, "expected 6 comma-separated cells (" + std::string(header) + "), found " +
-                                std::to_string(cells.size()));
+                                std::to_string(cells.size()) + " in '" + printable(t) + "'");
     double v[6];
     for (int k = 0; k < 6; ++k) {
       const std::string cell = trim(cells[k]);
@@ -107,16 +121,17 @@ WaveRealization read_wave_file(const std::string& path) {
       const char* last = first + cell.size();
       const auto res = std::from_chars(first, last, v[k]);
       if (cell.empty() || res.ec != std::errc() || res.ptr != last)
-        throw fail(number, k + 1, "'" + cell + "' is not a number");
-      if (!std::isfinite(v[k])) throw fail(number, k + 1, "'" + cell + "' is not a finite number");
+        throw fail(number, k + 1, "'" + printable(cell) + "' is not a number");
+      if (!std::isfinite(v[k])) throw fail(number, k + 1, "'" + printable(cell) + "' is not a finite number");
     }
     for (int k = 0; k < 2; ++k)
       if (v[k] < 0.0 || v[k] != std::floor(v[k]) || v[k] > 1e9)
         throw fail(number, k + 1, "an index must be a whole number >= 0, got '" + trim(cells[k]) + "'");
-    if (v[2] < 0.0) throw fail(number, 3, "omega must be >= 0 rad/s");
-    if (!(v[3] >= 0.0 && v[3] < 2.0 * pi)) throw fail(number, 4, "theta must lie in [0, 2 pi) rad");
-    if (v[4] < 0.0) throw fail(number, 5, "the amplitude must be >= 0 m");
-    if (!(v[5] >= 0.0 && v[5] < 2.0 * pi)) throw fail(number, 6, "the phase must lie in [0, 2 pi) rad");
+    auto got = [&](int k) { return ", got '" + trim(cells[k]) + "'"; };
+    if (v[2] < 0.0) throw fail(number, 3, "omega must be >= 0 rad/s" + got(2));
+    if (!(v[3] >= 0.0 && v[3] < 2.0 * pi)) throw fail(number, 4, "theta must lie in [0, 2 pi) rad" + got(3));
+    if (v[4] < 0.0) throw fail(number, 5, "the amplitude must be >= 0 m" + got(4));
+    if (!(v[5] >= 0.0 && v[5] < 2.0 * pi)) throw fail(number, 6, "the phase must lie in [0, 2 pi) rad" + got(5));
     r.push(static_cast<int>(v[0]), static_cast<int>(v[1]), v[2], v[3], v[4], v[5]);
   }
   if (!have_header) throw fail(number, 0, "no header '" + std::string(header) + "' found (empty or truncated file)");

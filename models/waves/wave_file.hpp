@@ -20,5 +20,7 @@ void write_wave_file(const std::string& path, const WaveRealization& realization
 // header, wrong number of cells, a cell that is not a number, NaN or infinity, a value out of
 // range, no components).
 WaveRealization read_wave_file(const std::string& path);
+// The same for the contents of a file; path names it in the messages.
+WaveRealization parse_wave_file(const std::string& text, const std::string& path);
 
 }  // namespace usv::waves

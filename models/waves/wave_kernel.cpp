@@ -1,6 +1,7 @@
 #include "models/waves/wave_kernel.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numeric>
 
@@ -166,14 +167,34 @@ USVTRACK_WAVE_CLONES void first_order_sums(const KernelInput& in, double* out) {
 // quarters mirror it) |sinc F| <= min(1, 1 / |F|) at the piece's start, and the yaw factor is
 // bounded by min(1/2, |E|/3, (1 + |E|) / E^2), each term at its worst end of the piece:
 // |sin E - E cos E| = |int_0^E x sin x dx| <= min(E^2/2, |E|^3/3, 1 + |E|).
+constexpr int yaw_bound_pieces = 512;
+
+// sin and cos at the ends of the pieces, the same for every component: computed once, so that
+// building the kernel of a 2500-component sea costs multiplies, not 4 million sin/cos calls.
+struct PieceEnds {
+  std::array<double, yaw_bound_pieces + 1> sin_chi, cos_chi;
+};
+
+const PieceEnds& piece_ends() {
+  static const PieceEnds ends = [] {
+    PieceEnds e;
+    for (int p = 0; p <= yaw_bound_pieces; ++p) {
+      const double chi = 0.5 * pi * p / yaw_bound_pieces;
+      e.sin_chi[static_cast<std::size_t>(p)] = std::sin(chi);
+      e.cos_chi[static_cast<std::size_t>(p)] = std::cos(chi);
+    }
+    return e;
+  }();
+  return ends;
+}
+
 double yaw_product_bound(double a, double b) {
-  constexpr int pieces = 512;
+  const PieceEnds& ends = piece_ends();
   double worst = 0.0;
-  for (int p = 0; p < pieces; ++p) {
-    const double chi_lo = 0.5 * pi * p / pieces, chi_hi = 0.5 * pi * (p + 1) / pieces;
-    const double f_lo = b * std::sin(chi_lo);
+  for (std::size_t p = 0; p < static_cast<std::size_t>(yaw_bound_pieces); ++p) {
+    const double f_lo = b * ends.sin_chi[p];
     const double sinc_bound = f_lo > 1.0 ? 1.0 / f_lo : 1.0;
-    const double e_hi = a * std::cos(chi_lo), e_lo = a * std::cos(chi_hi);
+    const double e_hi = a * ends.cos_chi[p], e_lo = a * ends.cos_chi[p + 1];
     double yaw_bound = std::min(0.5, e_hi / 3.0);
     if (e_lo > 0.0) yaw_bound = std::min(yaw_bound, (1.0 + e_lo) / (e_lo * e_lo));
     worst = std::max(worst, sinc_bound * yaw_bound);

@@ -54,6 +54,11 @@ void check(const RealizationSettings& s) {
                       std::to_string(s.frequency_bands));
   if (s.directions < 1)
     throw ConfigError("waves: directions must be >= 1, got " + std::to_string(s.directions));
+  const double components =
+      static_cast<double>(s.frequency_bands) * (s.crest == CrestKind::long_crested ? 1 : s.directions);
+  if (components > 1e7)  // the memory of the realization, not a physical limit
+    throw ConfigError("waves: frequency_bands x directions = " + text(components) +
+                      " components; allowed: at most 1e7 (the paper's sea has 2500)");
   for (auto [name, v] : {std::pair{"main_direction", s.main_direction}, std::pair{"direction_min", s.direction_min},
                          std::pair{"direction_max", s.direction_max}})
     if (!(v >= 0.0 && v < 2.0 * pi))

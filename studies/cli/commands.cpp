@@ -5,6 +5,7 @@
 
 #include <boost/program_options.hpp>
 
+#include <algorithm>
 #include <filesystem>
 #include <functional>
 #include <iostream>
@@ -15,10 +16,12 @@
 #include "core/controller_registry.hpp"
 #include "core/disturbance_registry.hpp"
 #include "core/errors.hpp"
+#include "studies/file_checksum.hpp"
 #include "studies/output_dir.hpp"
 #include "studies/plugin_loader.hpp"
 #include "studies/run.hpp"
 #include "studies/scenario.hpp"
+#include "studies/verify/json_reader.hpp"
 #include "usvtrack/build_info.hpp"
 
 namespace po = boost::program_options;
@@ -39,9 +42,68 @@ bool parse(int argc, char** argv, const po::options_description& desc, po::varia
   return parse_options(argc, argv, desc, vm, usage);
 }
 
+const std::string& summary_text(const JsonValue& summary, const std::string& key, const std::string& path) {
+  const JsonValue* v = summary.find(key);
+  if (!v || v->kind() != JsonValue::Kind::string)
+    throw ConfigError("'" + path + "' has no \"" + key + "\" entry; allowed: a summary.json written by usvtrack run");
+  return v->string();
+}
+
+// The resolved values recorded in a summary.json ("scenario"), checked against this build's
+// schema. A summary from another version or revision is accepted with a warning; an input
+// file whose checksum changed since is refused (the run would not be the same).
+ParameterValues values_from_summary(const std::string& path) {
+  const JsonValue summary = read_json_file(path);
+  const JsonValue* scenario = summary.find("scenario");
+  if (!scenario || !scenario->is_object())
+    throw ConfigError("'" + path + "' has no \"scenario\" object; allowed: a summary.json written by usvtrack run");
+  for (const char* key : {"usvtrack_version", "git_revision"}) {
+    const std::string& recorded = summary_text(summary, key, path);
+    const std::string current = std::string(key) == "usvtrack_version" ? build::version : build::git_revision;
+    if (recorded != current)
+      std::cerr << "usvtrack: warning: '" << path << "' was written by " << key << " " << recorded << ", this is "
+                << current << "; the results may differ\n";
+  }
+  const ParameterSchema schema = scenario_schema();
+  std::map<std::string, std::string> given, origins;
+  for (const auto& [key, v] : scenario->members()) {
+    const ParameterSpec* spec = schema.find(key);
+    if (!spec) {
+      std::string plugins;
+      if (const JsonValue* list = summary.find("plugins"); list && list->is_array())
+        for (const auto& p : list->items()) plugins += " --plugin " + p.string();
+      throw ConfigError("'" + path + "': scenario key '" + key + "' is not a key of this usvtrack" +
+                        (plugins.empty() ? std::string(" (see usvtrack keys)")
+                                         : "; the run used plugins, load them with" + plugins));
+    }
+    if (v.kind() != JsonValue::Kind::string)
+      throw ConfigError("'" + path + "': scenario key '" + key + "' is not a string");
+    if (v.string().empty() && spec->optional) continue;  // recorded as unset
+    given[key] = v.string();
+    origins[key] = "'" + path + "' (scenario." + key + ")";
+  }
+  ParameterValues values = ParameterValues::resolve(schema, given, origins);
+  if (const JsonValue* files = summary.find("input_files"); files && files->is_object()) {
+    for (const auto& spec : schema.specs()) {
+      const JsonValue* entry = files->find(spec.key);
+      if (!entry) continue;
+      const JsonValue* sha = entry->find("sha256");
+      if (!sha || sha->kind() != JsonValue::Kind::string)
+        throw ConfigError("'" + path + "': input_files." + spec.key + " has no sha256");
+      const std::string& file = values.text(spec.key);
+      const FileChecksum now = file_checksum(file);
+      if (now.sha256 != sha->string())
+        throw ConfigError(spec.key + " = '" + file + "' has changed since '" + path + "' was written: sha256 " +
+                          now.sha256 + ", recorded " + sha->string() + "; allowed: the same file");
+    }
+  }
+  return values;
+}
+
 int command_run(int argc, char** argv) {
   po::options_description desc("options");
   desc.add_options()("help,h", "show this help")("config,c", po::value<std::string>(), "scenario INI file")(
+      "from", po::value<std::string>(), "redo the run recorded in a summary.json (excludes --config, --set, --controller)")(
       "controller", po::value<std::string>(), "controller name (overrides controller.name)")(
       "set", po::value<std::vector<std::string>>()->composing(), "override a config key: --set key=value")(
       "out,o", po::value<std::string>()->required(), "output directory")(
@@ -49,9 +111,17 @@ int command_run(int argc, char** argv) {
   add_plugin_option(desc);
   po::variables_map vm;
   if (!parse(argc, argv, desc, vm,
-             "usage: usvtrack run --config FILE [--plugin LIB ...] [--controller NAME] [--set key=value ...] --out DIR"))
+             "usage: usvtrack run --config FILE [--plugin LIB ...] [--controller NAME] [--set key=value ...] --out DIR\n"
+             "       usvtrack run --from DIR/summary.json [--plugin LIB ...] --out DIR"))
     return exit_ok;
   load_plugin_options(vm);
+
+  if (vm.count("from"))
+    for (const char* other : {"config", "set", "controller"})
+      if (vm.count(other))
+        throw ConfigError(std::string("--from and --") + other +
+                          " exclude each other: a run from a summary takes every value from it; allowed: --from "
+                          "SUMMARY --out DIR, or --config FILE [--set key=value ...] --out DIR");
 
   std::vector<std::string> overrides;
   if (vm.count("set")) overrides = vm["set"].as<std::vector<std::string>>();
@@ -59,7 +129,8 @@ int command_run(int argc, char** argv) {
   const std::string config = vm.count("config") ? vm["config"].as<std::string>() : "";
 
   // Everything is checked and built before the output directory is touched.
-  const ParameterValues values = load_scenario_values(config, overrides);
+  const ParameterValues values =
+      vm.count("from") ? values_from_summary(vm["from"].as<std::string>()) : load_scenario_values(config, overrides);
   const Scenario scenario(values);
   const std::string out = vm["out"].as<std::string>();
   prepare_output_dir(out, vm.count("force") > 0);
@@ -76,6 +147,10 @@ int command_run(int argc, char** argv) {
     const auto& f = *record.simulation.failure;
     std::cerr << "usvtrack: the solver failed at t = " << f.time << " with " << f.flag_name << " (" << f.code
               << "): " << f.message << "\n";
+    return exit_run_failed;
+  }
+  if (record.status != "completed") {
+    std::cerr << "usvtrack: the run failed: " << record.failure_reason << "\n";
     return exit_run_failed;
   }
   return exit_ok;
@@ -128,7 +203,15 @@ void load_plugin_options(const po::variables_map& vm) {
 bool parse_options(int argc, char** argv, const po::options_description& desc, po::variables_map& vm,
                    const char* usage) {
   try {
-    po::store(po::command_line_parser(argc, argv).options(desc).run(), vm);
+    // A stray word is an error, not ignored: it is collected under a hidden name and refused.
+    po::options_description all;
+    all.add(desc).add_options()("stray-argument", po::value<std::vector<std::string>>());
+    po::positional_options_description stray;
+    stray.add("stray-argument", -1);
+    po::store(po::command_line_parser(argc, argv).options(all).positional(stray).run(), vm);
+    if (vm.count("stray-argument"))
+      throw ConfigError("command line: unexpected argument '" + vm["stray-argument"].as<std::vector<std::string>>()[0] +
+                        "'; allowed: options only (see --help)");
     if (vm.count("help")) {
       std::cout << usage << "\n" << desc << "\n";
       return false;
@@ -137,10 +220,19 @@ bool parse_options(int argc, char** argv, const po::options_description& desc, p
   } catch (const po::error& e) {
     throw ConfigError(std::string("command line: ") + e.what());
   }
+  // An empty path or name would read as "not given" (--config "" as no config file).
+  for (const auto& [name, value] : vm) {
+    const auto* option = desc.find_nothrow(name, false);
+    if (!option || option->semantic()->max_tokens() == 0) continue;  // a flag such as --force
+    const auto* text = boost::any_cast<std::string>(&value.value());
+    const auto* texts = boost::any_cast<std::vector<std::string>>(&value.value());
+    if ((text && text->empty()) || (texts && std::find(texts->begin(), texts->end(), "") != texts->end()))
+      throw ConfigError("command line: option '--" + name + "' is empty; allowed: a non-empty value");
+  }
   return true;
 }
 
-USVTRACK_REGISTER_COMMAND(run, "one closed-loop simulation: --config FILE [--plugin LIB] [--controller NAME] [--set k=v ...] --out DIR",
+USVTRACK_REGISTER_COMMAND(run, "one closed-loop simulation: --config FILE [--plugin LIB] [--controller NAME] [--set k=v ...] --out DIR, or --from SUMMARY --out DIR",
                           command_run)
 USVTRACK_REGISTER_COMMAND(keys, "every config key with its default and allowed values", command_keys)
 USVTRACK_REGISTER_COMMAND(list, "the registered controllers and disturbances", command_list)
@@ -168,6 +260,7 @@ int main(int argc, char** argv) {
   try {
     return it->second.run(argc - 1, argv + 1);
   } catch (const ConfigError& e) {
+    discard_created_output_dirs();
     std::cerr << "usvtrack: " << e.what() << "\n";
     return exit_bad_input;
   } catch (const SolverError& e) {

@@ -7,8 +7,8 @@
 
 #include "core/errors.hpp"
 #include "studies/cli/command_registry.hpp"
+#include "studies/cli/distributed_command.hpp"
 #include "studies/cli/options.hpp"
-#include "studies/output_dir.hpp"
 #include "studies/study/compare.hpp"
 #include "studies/study/study_cli.hpp"
 
@@ -47,7 +47,8 @@ int command_compare(int argc, char** argv) {
                      "Runs the same scenario (same disturbance realization, same initial state) for each controller.\n"
                      "Writes DIR/metrics.csv (one row per controller), DIR/table.md (the layout of the paper's Tables\n"
                      "2-5), DIR/timings.csv, DIR/study.json and one run folder DIR/<controller>/ each. Exit status 1\n"
-                     "when a run failed (its row says why; the other runs still run)."))
+                     "when a run failed (its row says why; the other runs still run). An interrupted study\n"
+                     "(SIGINT/SIGTERM: exit status 130/143, or a kill) goes on with the same command and --resume."))
     return exit_ok;
   load_plugin_options(vm);
 
@@ -60,9 +61,15 @@ int command_compare(int argc, char** argv) {
   // The config is checked before the output directory is touched.
   check_controller_list(request.controllers);
   load_scenario_values(request.config, request.overrides);
-  prepare_output_dir(request.out_dir, vm.count("force") > 0);
+  prepare_study_output(vm, request.out_dir);
 
-  const StudyOutcome outcome = run_compare(request);
+  install_interrupt_handlers();
+  StudyOutcome outcome;
+  try {
+    outcome = run_compare(request);
+  } catch (const StudyInterrupted& e) {
+    return report_interruption(e, argc, argv);
+  }
   for (std::size_t i = 0; i < outcome.runs.size(); ++i) {
     const auto& r = outcome.results[i];
     std::cout << outcome.runs[i].label << ": " << r.status;
@@ -84,6 +91,6 @@ int command_compare(int argc, char** argv) {
 }  // namespace
 
 USVTRACK_REGISTER_COMMAND(compare, "one scenario, several controllers: --config FILE --controllers a,b,c --out DIR",
-                          command_compare)
+                          distributed<command_compare>)
 
 }  // namespace usv::cli

@@ -7,8 +7,8 @@
 
 #include "core/errors.hpp"
 #include "studies/cli/command_registry.hpp"
+#include "studies/cli/distributed_command.hpp"
 #include "studies/cli/options.hpp"
-#include "studies/output_dir.hpp"
 #include "studies/scenario.hpp"
 #include "studies/study/montecarlo.hpp"
 #include "studies/study/study_cli.hpp"
@@ -36,7 +36,8 @@ int command_montecarlo(int argc, char** argv) {
                      "Runs N realizations of the disturbance. Writes what a sweep over the seed writes (runs.csv,\n"
                      "timings.csv, study.json, runs/NNN/) and DIR/statistics.csv, DIR/statistics.md: count, mean,\n"
                      "standard deviation (n - 1), min, 5/25/50/75/95% quantiles (linear interpolation) and max of\n"
-                     "every metric over the completed runs."))
+                     "every metric over the completed runs. An interrupted study (SIGINT/SIGTERM: exit status\n"
+                     "130/143, or a kill) goes on with the same command and --resume."))
     return exit_ok;
   load_plugin_options(vm);
 
@@ -52,9 +53,15 @@ int command_montecarlo(int argc, char** argv) {
   if (request.seeds < 1) throw ConfigError("--seeds: the number of realizations must be at least 1");
   load_scenario_values(request.config, request.overrides);
   resolve_seed_key(request);
-  prepare_output_dir(request.out_dir, vm.count("force") > 0);
+  prepare_study_output(vm, request.out_dir);
 
-  const StudyOutcome outcome = run_montecarlo(request);
+  install_interrupt_handlers();
+  StudyOutcome outcome;
+  try {
+    outcome = run_montecarlo(request);
+  } catch (const StudyInterrupted& e) {
+    return report_interruption(e, argc, argv);
+  }
   const std::size_t failed = count_failed(outcome.results);
   std::cout << "montecarlo: " << outcome.runs.size() << " realizations, " << failed << " failed; wrote "
             << request.out_dir << "/statistics.csv\n";
@@ -68,6 +75,6 @@ int command_montecarlo(int argc, char** argv) {
 }  // namespace
 
 USVTRACK_REGISTER_COMMAND(montecarlo, "N disturbance realizations, statistics of every metric: --seeds N --out DIR",
-                          command_montecarlo)
+                          distributed<command_montecarlo>)
 
 }  // namespace usv::cli

@@ -7,8 +7,8 @@
 
 #include "core/errors.hpp"
 #include "studies/cli/command_registry.hpp"
+#include "studies/cli/distributed_command.hpp"
 #include "studies/cli/options.hpp"
-#include "studies/output_dir.hpp"
 #include "studies/study/reproduce.hpp"
 #include "studies/study/study_cli.hpp"
 
@@ -39,7 +39,8 @@ int command_reproduce(int argc, char** argv) {
                      "Runs every study of the paper's section 5 listed in configs/reproduce.ini (Tables 2-5, cases\n"
                      "1-9), draws figures 4-20 with scripts/plot.py and writes DIR/REPORT.md with each number beside\n"
                      "the paper's. A study whose config or controller is missing is reported and skipped. Exit status\n"
-                     "1 when a run failed or a figure could not be drawn."))
+                     "1 when a run failed or a figure could not be drawn. An interrupted reproduction (SIGINT/SIGTERM:\n"
+                     "exit status 130/143, or a kill) goes on with the same command and --resume."))
     return exit_ok;
 
   ReproduceRequest request;
@@ -49,9 +50,15 @@ int command_reproduce(int argc, char** argv) {
   request.out_dir = vm["out"].as<std::string>();
   request.options = study_options_from(vm, "reproduce");
   read_reproduce_plan(request.plan_path);  // a bad plan is refused before the output directory is touched
-  prepare_output_dir(request.out_dir, vm.count("force") > 0);
+  prepare_study_output(vm, request.out_dir, true);
 
-  const ReproduceOutcome outcome = run_reproduce(request);
+  install_interrupt_handlers();
+  ReproduceOutcome outcome;
+  try {
+    outcome = run_reproduce(request);
+  } catch (const StudyInterrupted& e) {
+    return report_interruption(e, argc, argv);
+  }
   std::cout << "reproduce: " << outcome.studies.size() - outcome.not_run << " of " << outcome.studies.size()
             << " studies ran, " << outcome.failed_runs << " runs failed; wrote " << request.out_dir << "/REPORT.md\n";
   if (outcome.failed_runs > 0 || outcome.figure_failure) return exit_run_failed;
@@ -62,6 +69,6 @@ int command_reproduce(int argc, char** argv) {
 }  // namespace
 
 USVTRACK_REGISTER_COMMAND(reproduce, "the paper's section 5 (Tables 2-5, cases 1-9, figures): --out DIR",
-                          command_reproduce)
+                          distributed<command_reproduce>)
 
 }  // namespace usv::cli

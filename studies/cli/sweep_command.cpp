@@ -6,8 +6,8 @@
 #include <boost/program_options.hpp>
 
 #include "studies/cli/command_registry.hpp"
+#include "studies/cli/distributed_command.hpp"
 #include "studies/cli/options.hpp"
-#include "studies/output_dir.hpp"
 #include "studies/scenario.hpp"
 #include "studies/study/study_cli.hpp"
 #include "studies/study/sweep.hpp"
@@ -33,7 +33,9 @@ int command_sweep(int argc, char** argv) {
                   "Runs the Cartesian product of the grids. Writes DIR/runs.csv (one row per run: index, grid values,\n"
                   "controller, status, reason, metrics; the same for any --jobs), DIR/timings.csv (wall-clock time\n"
                   "of each run), DIR/study.json and DIR/runs/NNN/ (as usvtrack run writes). Exit status 1 when a\n"
-                  "run failed (its row says why; the other runs still run).\n\n") +
+                  "run failed (its row says why; the other runs still run). DIR/journal records each finished run:\n"
+                  "after SIGINT/SIGTERM (exit status 130/143) or a kill, the same command with --resume runs only\n"
+                  "the others.\n\n") +
       grid_syntax_help();
   if (!parse_options(argc, argv, desc, vm, usage.c_str())) return exit_ok;
   load_plugin_options(vm);
@@ -48,9 +50,15 @@ int command_sweep(int argc, char** argv) {
   request.out_dir = vm["out"].as<std::string>();
   request.options = study_options_from(vm, "sweep");
   load_scenario_values(request.config, request.overrides);
-  prepare_output_dir(request.out_dir, vm.count("force") > 0);
+  prepare_study_output(vm, request.out_dir);
 
-  const StudyOutcome outcome = run_sweep(request);
+  install_interrupt_handlers();
+  StudyOutcome outcome;
+  try {
+    outcome = run_sweep(request);
+  } catch (const StudyInterrupted& e) {
+    return report_interruption(e, argc, argv);
+  }
   const std::size_t failed = count_failed(outcome.results);
   std::cout << "sweep: " << outcome.runs.size() << " runs, " << failed << " failed; wrote " << request.out_dir
             << "/runs.csv\n";
@@ -64,6 +72,6 @@ int command_sweep(int argc, char** argv) {
 }  // namespace
 
 USVTRACK_REGISTER_COMMAND(sweep, "one controller over grids of config keys: --grid key=v1,v2 ... --out DIR",
-                          command_sweep)
+                          distributed<command_sweep>)
 
 }  // namespace usv::cli

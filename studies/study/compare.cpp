@@ -91,7 +91,9 @@ StudyOutcome run_compare(const CompareRequest& request) {
     spec.subdir = name;
     outcome.runs.push_back(spec);
   }
-  outcome.results = execute_study(request.config, request.overrides, outcome.runs, request.out_dir, request.options);
+  StudyOptions options = request.options;
+  options.kind = "compare";
+  outcome.results = execute_study(request.config, request.overrides, outcome.runs, request.out_dir, options);
 
   std::string csv;
   {

@@ -12,6 +12,8 @@
 #include "studies/scenario.hpp"
 #include "studies/study/metrics_table.hpp"
 #include "studies/study/plotting.hpp"
+#include "studies/study/interrupt.hpp"
+#include "studies/study/study_journal.hpp"
 #include "studies/study/study_manifest.hpp"
 #include "studies/study/sweep.hpp"
 #include "usvtrack/build_info.hpp"
@@ -79,6 +81,8 @@ void run_study(const PlannedStudy& plan, const ReproduceRequest& request, StudyR
       report.outcome = run_sweep(sweep);
     }
     report.ran = true;
+  } catch (const JournalMismatch&) {
+    throw;  // --resume into the folder of another plan: refused, not a study that could not run
   } catch (const ConfigError& e) {
     report.not_run_reason = e.what();
   }
@@ -291,6 +295,12 @@ ReproduceOutcome run_reproduce(const ReproduceRequest& request) {
         std::cerr << "usvtrack reproduce: figures of " << s.plan->name << ": " << plotted.message << "\n";
       }
     }
+  }
+  // A signal while the last figures were drawn: REPORT.md waits for --resume.
+  if (interrupt_requested() && !o.studies.empty()) {
+    const auto& last = o.studies.back();
+    const std::size_t n = last.outcome.runs.size();
+    throw StudyInterrupted(interrupt_signal(), (fs::path(request.out_dir) / last.plan->name).string(), n, n);
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   o.report = report_text(o, request, wall, tool);

@@ -52,7 +52,9 @@ ReproducePlan read_reproduce_plan(const std::string& path) {
     PlannedStudy study;
     study.name = name;
     const std::string prefix = name + ".";
-    for (const auto& [key, value] : ini.values) {
+    for (const auto& entry : ini.values) {
+      const std::string& key = entry.first;  // not a structured binding: clang 14 cannot capture one
+      const std::string& value = entry.second;
       if (key.rfind(prefix, 0) != 0) continue;
       const std::string field = key.substr(prefix.size());
       auto vector_of = [&](const std::string& text) {

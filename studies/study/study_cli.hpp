@@ -1,14 +1,29 @@
 #pragma once
 // Command-line options shared by the study commands (compare, sweep, montecarlo, reproduce):
-// --jobs, --progress, --quiet, --force.
+// --jobs, --progress, --quiet, --force, --resume; the output folder of a study, and what a
+// command does when a signal interrupts its study.
+#include <string>
+
 #include <boost/program_options.hpp>
 
+#include "studies/study/interrupt.hpp"
 #include "studies/study/study_runner.hpp"
 
 namespace usv {
 
 void add_study_options(boost::program_options::options_description& desc);
-// Reads --jobs, --progress and --quiet. Throws ConfigError on a bad --jobs.
+// Reads --jobs, --progress, --quiet and --resume. Throws ConfigError on a bad --jobs.
 StudyOptions study_options_from(const boost::program_options::variables_map& vm, const std::string& label);
+
+// Makes out_dir ready for the study: without --resume as prepare_output_dir does (a folder
+// that holds a study's journal is named as such); with --resume it must hold the journal
+// (out_dir/journal, or with nested_studies one in a sub-folder, as reproduce writes), and
+// --force is refused. Throws ConfigError.
+void prepare_study_output(const boost::program_options::variables_map& vm, const std::string& out_dir,
+                          bool nested_studies = false);
+
+// Tells the user that the study stopped, what is kept and the command that resumes it (argv
+// of the command, argv[0] being its name); returns the exit status (130 SIGINT, 143 SIGTERM).
+int report_interruption(const StudyInterrupted& interruption, int argc, char** argv);
 
 }  // namespace usv

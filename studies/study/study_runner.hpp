@@ -36,10 +36,17 @@ struct StudyOptions {
   unsigned jobs = 0;  // 0: every core
   ProgressMode progress;
   std::string label = "study";  // names the progress line
+  std::string kind;             // names the study in its journal (empty: the label)
+  bool resume = false;          // --resume: keep the runs out_dir/journal records, run the others
 };
 
 // Resolves every run's values first (config file, base overrides, the run's overrides); a
 // bad value throws ConfigError before anything runs. Run folders are created under out_dir.
+// Each finished run is appended to out_dir/journal (studies/study/study_journal.hpp) as it
+// finishes. With options.resume, the runs the journal there records are taken from it (a
+// journal of another study throws JournalMismatch), the folders of the others are emptied,
+// and only those run. After SIGINT/SIGTERM (studies/study/interrupt.hpp) no new run starts;
+// once the runs in flight are journaled, StudyInterrupted is thrown.
 std::vector<StudyRunResult> execute_study(const std::string& config_path, const std::vector<std::string>& base_overrides,
                                           const std::vector<StudyRunSpec>& runs, const std::string& out_dir,
                                           const StudyOptions& options);

@@ -51,7 +51,9 @@ StudyOutcome run_sweep(const SweepRequest& request) {
   }
   StudyOutcome outcome;
   outcome.runs = sweep_runs(request.axes);
-  outcome.results = execute_study(request.config, overrides, outcome.runs, request.out_dir, request.options);
+  StudyOptions options = request.options;
+  options.kind = request.kind;
+  outcome.results = execute_study(request.config, overrides, outcome.runs, request.out_dir, options);
 
   const std::string dir = request.out_dir + "/";
   write_file_atomically(dir + "runs.csv", runs_csv(request.axes, outcome));

@@ -25,6 +25,7 @@ class JsonValue {
   const std::vector<JsonValue>& items() const;  // array elements
   // Object member, or null when absent (or when this is not an object).
   const JsonValue* find(const std::string& key) const;
+  const std::map<std::string, JsonValue>& members() const { return members_; }  // empty unless an object
   // A number member, empty when absent or null.
   std::optional<double> optional_number(const std::string& key) const;
 

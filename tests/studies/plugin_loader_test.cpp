@@ -183,3 +183,40 @@ TEST_CASE("the CLI refuses a bad plugin with exit status 2, names the file and w
     CHECK_FALSE(fs::exists(out));
   }
 }
+
+namespace {
+
+// Runs the CLI from working directory `cwd` with LD_LIBRARY_PATH set, as a user's shell would.
+CliResult run_cli_in(const fs::path& cwd, const std::string& library_path, const std::string& args) {
+  const std::string cmd = "cd '" + cwd.string() + "' && LD_LIBRARY_PATH='" + library_path + "' " + USVTRACK_CLI +
+                          " " + args + " 2>&1";
+  CliResult r;
+  FILE* pipe = popen(cmd.c_str(), "r");
+  if (!pipe) return r;
+  char buf[4096];
+  std::size_t n;
+  while ((n = std::fread(buf, 1, sizeof buf, pipe)) > 0) r.output.append(buf, n);
+  const int raw = pclose(pipe);
+  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  return r;
+}
+
+}  // namespace
+
+TEST_CASE("a bare plugin name is not looked up in LD_LIBRARY_PATH, only relative to the working directory") {
+  const fs::path plugin = fs::canonical(USVTRACK_TEST_PD_PLUGIN);
+  const std::string name = plugin.filename().string();
+  const fs::path elsewhere = scratch_path("plugin-elsewhere");
+  fs::create_directories(elsewhere);
+  // The plugin's own folder is on the loader's search path, but the name is not a file here.
+  const CliResult refused = run_cli_in(elsewhere, plugin.parent_path().string(), "list --plugin " + name);
+  INFO(refused.output);
+  CHECK(refused.status == 2);
+  CHECK(contains(refused.output, "plugin '" + name + "': no such file"));
+  CHECK_FALSE(contains(refused.output, "\n  pd  "));
+  // From the plugin's folder the same name is a relative path to an existing file: loaded.
+  const CliResult loaded = run_cli_in(plugin.parent_path(), "", "list --plugin " + name);
+  INFO(loaded.output);
+  CHECK(loaded.status == 0);
+  CHECK(contains(loaded.output, "\n  pd  "));
+}

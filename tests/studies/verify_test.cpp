@@ -63,7 +63,10 @@ TEST_CASE("the lumped disturbance of eq. (7) closes eq. (8): PT-NTSMC's switchin
 }
 
 TEST_CASE("dV1/dt from eq. (29) at the plant's acceleration matches the finite differences of V1") {
-  const Scenario scenario = scenario_51({"simulation.duration=2", "simulation.output_interval=0.0005"});
+  // Tight tolerances: the test is of eq. (29), so the sampled V1 must be accurate far beyond the
+  // finite differences' own error (at rtol 1e-7 the interpolated samples' error shows).
+  const Scenario scenario = scenario_51({"simulation.duration=2", "simulation.output_interval=0.0005",
+                                         "solver.rtol=1e-10", "solver.atol=1e-12"});
   const VerifyRunResult r = verify_run(scenario, "", quiet());
   const auto& s = r.trace.samples;
   REQUIRE(s.size() > 100);

@@ -1,0 +1,102 @@
+// Peak heap of a run against its simulated length, and of a study against its number of runs.
+// Every operator new/delete of this executable is counted, so the numbers are exact bytes of
+// live heap, not page-granular RSS. Counter peak_heap_bytes: the peak above what was live
+// before the run (or study) started.
+#include <benchmark/benchmark.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <filesystem>
+#include <new>
+#include <string>
+#include <vector>
+
+#include "studies/run.hpp"
+#include "studies/scenario.hpp"
+#include "studies/study/study_runner.hpp"
+
+namespace {
+
+std::atomic<long long> live_bytes{0}, peak_bytes{0};
+
+void note_allocation(std::size_t n) {
+  const long long now = live_bytes.fetch_add(static_cast<long long>(n)) + static_cast<long long>(n);
+  long long peak = peak_bytes.load();
+  while (now > peak && !peak_bytes.compare_exchange_weak(peak, now)) {
+  }
+}
+
+}  // namespace
+
+// The size is stored in front of each block so that delete knows what it frees.
+void* operator new(std::size_t n) {
+  auto* p = static_cast<std::size_t*>(std::malloc(n + sizeof(std::max_align_t)));
+  if (!p) throw std::bad_alloc();
+  *p = n;
+  note_allocation(n);
+  return reinterpret_cast<char*>(p) + sizeof(std::max_align_t);
+}
+void operator delete(void* q) noexcept {
+  if (!q) return;
+  auto* p = reinterpret_cast<std::size_t*>(static_cast<char*>(q) - sizeof(std::max_align_t));
+  live_bytes.fetch_sub(static_cast<long long>(*p));
+  std::free(p);
+}
+void operator delete(void* q, std::size_t) noexcept { operator delete(q); }
+
+namespace {
+
+long long start_measuring() {
+  const long long base = live_bytes.load();
+  peak_bytes.store(base);
+  return base;
+}
+
+void BM_run_peak_heap(benchmark::State& state) {
+  const std::string duration = std::to_string(state.range(0));
+  const auto values = usv::load_scenario_values(USVTRACK_SOURCE_DIR "/configs/paper-5.1.ini",
+                                                {"output.timeseries=false", "simulation.duration=" + duration});
+  long long peak = 0;
+  for (auto _ : state) {
+    const long long base = start_measuring();
+    {
+      const usv::Scenario scenario(values);
+      const auto record = usv::execute_run(scenario);
+      benchmark::DoNotOptimize(record.metrics.iae.data());
+    }
+    peak = peak_bytes.load() - base;
+  }
+  state.counters["peak_heap_bytes"] = static_cast<double>(peak);
+}
+BENCHMARK(BM_run_peak_heap)->Arg(50)->Arg(500)->Arg(5000)->Unit(benchmark::kMillisecond)->Iterations(1);
+
+void BM_sweep_peak_heap(benchmark::State& state) {
+  namespace fs = std::filesystem;
+  const auto runs_wanted = static_cast<std::size_t>(state.range(0));
+  std::vector<usv::StudyRunSpec> runs;
+  for (std::size_t i = 0; i < runs_wanted; ++i) {
+    usv::StudyRunSpec spec;
+    spec.label = std::to_string(i);
+    spec.overrides = {"initial.eta=-1," + std::to_string(-2.0 + 1e-3 * static_cast<double>(i)) + ",-pi/6"};
+    runs.push_back(spec);
+  }
+  usv::StudyOptions options;
+  options.jobs = 1;
+  options.progress.quiet = true;
+  long long peak = 0;
+  for (auto _ : state) {
+    const long long base = start_measuring();
+    const auto results = usv::execute_study(USVTRACK_SOURCE_DIR "/configs/paper-5.1.ini",
+                                            {"output.timeseries=false", "simulation.duration=0.5"}, runs, "",
+                                            options);
+    benchmark::DoNotOptimize(results.data());
+    peak = peak_bytes.load() - base;
+  }
+  state.counters["peak_heap_bytes"] = static_cast<double>(peak);
+  state.counters["bytes_per_run"] = static_cast<double>(peak) / static_cast<double>(runs_wanted);
+}
+BENCHMARK(BM_sweep_peak_heap)->Arg(10)->Arg(100)->Arg(1000)->Unit(benchmark::kMillisecond)->Iterations(1);
+
+}  // namespace
+
+BENCHMARK_MAIN();

@@ -1,0 +1,276 @@
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <vector>
+
+#include "core/types.hpp"
+#include "integrators/rk4_integrator.hpp"
+#include "integrators/simulator.hpp"
+
+using namespace usv;
+
+namespace {
+
+// y' = y cos t: y = exp(sin t). Non-autonomous and nonlinear in t, smooth.
+class ExpSine final : public OdeSystem {
+ public:
+  std::size_t size() const override { return 1; }
+  int rhs(double t, const double* y, double* ydot) const override {
+    ydot[0] = y[0] * std::cos(t);
+    return rhs_ok;
+  }
+};
+
+// y'' = -y: y = cos t. Witness y (falling zeros at pi/2 + 2 k pi) and y' (either direction).
+class Oscillator final : public OdeSystem {
+ public:
+  std::size_t size() const override { return 2; }
+  int rhs(double, const double* y, double* ydot) const override {
+    ydot[0] = y[1];
+    ydot[1] = -y[0];
+    return rhs_ok;
+  }
+  const std::vector<WitnessSpec>& witnesses() const override { return witnesses_; }
+  void witness_values(double, const double* y, double* g) const override {
+    g[0] = y[0];
+    g[1] = y[1];
+  }
+
+ private:
+  std::vector<WitnessSpec> witnesses_{{"y_zero", Crossing::falling}, {"ydot_zero", Crossing::either}};
+};
+
+// y' = +1 before the switch time and -1 from it on: y(T) = T, y(2T) = 0.
+class Switched final : public OdeSystem {
+ public:
+  explicit Switched(double t_switch) : t_switch_(t_switch) {}
+  std::size_t size() const override { return 1; }
+  int rhs(double t, const double*, double* ydot) const override {
+    ydot[0] = t < t_switch_ ? 1.0 : -1.0;
+    return rhs_ok;
+  }
+  std::vector<TimeEvent> time_events() const override { return {{"switch", t_switch_}}; }
+
+ private:
+  double t_switch_;
+};
+
+// y' = -y until t passes 0.5, then NaN, flagged as the given code (or not flagged at all).
+class NanAfterHalf final : public OdeSystem {
+ public:
+  explicit NanAfterHalf(int code) : code_(code) {}
+  std::size_t size() const override { return 1; }
+  int rhs(double t, const double* y, double* ydot) const override {
+    if (t <= 0.5) {
+      ydot[0] = -y[0];
+      return rhs_ok;
+    }
+    ydot[0] = std::numeric_limits<double>::quiet_NaN();
+    return code_;
+  }
+
+ private:
+  int code_;
+};
+
+class Recorder final : public SimulationObserver {
+ public:
+  void on_sample(double t, const double* y) override {
+    times.push_back(t);
+    values.push_back(y[0]);
+  }
+  void on_event(const EventRecord& e, const double* y) override {
+    event_times.push_back(e.time);
+    event_values.push_back(y[0]);
+  }
+  std::vector<double> times, values, event_times, event_values;
+};
+
+SolverOptions rk4_options(double step) {
+  SolverOptions o;
+  o.method = IntegrationMethod::rk4;
+  o.fixed_step = step;
+  return o;
+}
+
+struct ExpSineErrors {
+  double final_error;
+  double grid_error;  // max over the output samples
+};
+
+ExpSineErrors exp_sine_errors(double step) {
+  Recorder rec;
+  const auto r = simulate_rk4(ExpSine{}, {1.0}, {0.0, 10.0, 0.001}, rk4_options(step), &rec);
+  REQUIRE(r.completed);
+  // Output samples fall inside the steps (0.001 s apart), where the interpolant works.
+  ExpSineErrors e{std::abs(r.y_final[0] - std::exp(std::sin(10.0))), 0.0};
+  for (std::size_t k = 0; k < rec.times.size(); ++k)
+    e.grid_error = std::max(e.grid_error, std::abs(rec.values[k] - std::exp(std::sin(rec.times[k]))));
+  return e;
+}
+
+}  // namespace
+
+TEST_CASE("RK4 is fourth order: halving the step divides the error by about 16, at the end and on the output grid") {
+  const auto coarse = exp_sine_errors(0.04);
+  const auto medium = exp_sine_errors(0.02);
+  const auto fine = exp_sine_errors(0.01);
+  // 2^4 = 16; the leading term dominates at these steps, so each ratio lies within 15% of it.
+  CHECK(coarse.final_error / medium.final_error == Approx(16.0).epsilon(0.15));
+  CHECK(medium.final_error / fine.final_error == Approx(16.0).epsilon(0.15));
+  // The cubic Hermite interpolant is fourth order as well, so the samples between steps keep the order.
+  CHECK(coarse.grid_error / medium.grid_error == Approx(16.0).epsilon(0.15));
+  CHECK(medium.grid_error / fine.grid_error == Approx(16.0).epsilon(0.15));
+  CHECK(fine.grid_error < 1e-7);
+}
+
+TEST_CASE("RK4 spends four right-hand-side evaluations per step, reusing the end slope as the next first stage") {
+  const auto r = simulate_rk4(ExpSine{}, {1.0}, {0.0, 1.0, 0.1}, rk4_options(0.01));
+  REQUIRE(r.completed);
+  CHECK(r.stats.steps == 100);
+  CHECK(r.stats.rhs_evals == 4 * r.stats.steps + 1);
+  CHECK(r.stats.last_step == Approx(0.01));
+  CHECK(r.t_final == 1.0);
+}
+
+TEST_CASE("simulate() hands method rk4 to the RK4 integrator") {
+  const auto direct = simulate_rk4(ExpSine{}, {1.0}, {0.0, 2.0, 0.1}, rk4_options(0.05));
+  const auto dispatched = simulate(ExpSine{}, {1.0}, {0.0, 2.0, 0.1}, rk4_options(0.05));
+  CHECK(dispatched.stats.steps == direct.stats.steps);
+  CHECK(dispatched.y_final[0] == direct.y_final[0]);
+}
+
+TEST_CASE("RK4 lands exactly on a time event by shortening the one step that crosses it") {
+  const double t_switch = 1.2345678;
+  Recorder rec;
+  const auto r = simulate_rk4(Switched(t_switch), {0.0}, {0.0, 2 * t_switch, 0.0}, rk4_options(0.1), &rec);
+  REQUIRE(r.completed);
+  REQUIRE(r.events.size() == 1);
+  CHECK(r.events[0].name == "switch");
+  CHECK(r.events[0].time == t_switch);
+  CHECK(r.events[0].direction == 0);
+  CHECK(r.stats.restarts == 1);
+  // 12 full steps and one of 0.0345678 on each side; only that one is shortened.
+  CHECK(r.stats.steps == 26);
+  // y' is piecewise constant, which RK4 integrates exactly when no stage straddles the switch.
+  REQUIRE(rec.event_values.size() == 1);
+  CHECK(rec.event_values[0] == Approx(t_switch).margin(1e-13));
+  CHECK(r.y_final[0] == Approx(0.0).margin(1e-13));
+  CHECK(r.t_final == 2 * t_switch);
+}
+
+// Two time events at one time (y' = 1 throughout): both are reported, nothing is integrated between.
+class TwoEventsAtOnce final : public OdeSystem {
+ public:
+  std::size_t size() const override { return 1; }
+  int rhs(double, const double*, double* ydot) const override {
+    ydot[0] = 1.0;
+    return rhs_ok;
+  }
+  std::vector<TimeEvent> time_events() const override { return {{"first", 0.5}, {"second", 0.5}}; }
+};
+
+TEST_CASE("two RK4 time events at the same time are both reported and take no step between them") {
+  const auto r = simulate_rk4(TwoEventsAtOnce{}, {0.0}, {0.0, 1.0, 0.1}, rk4_options(0.1));
+  REQUIRE(r.completed);
+  REQUIRE(r.events.size() == 2);
+  CHECK(r.events[0].time == 0.5);
+  CHECK(r.events[1].time == 0.5);
+  CHECK(r.stats.restarts == 2);
+  CHECK(r.stats.steps == 10);
+  CHECK(r.y_final[0] == Approx(1.0).margin(1e-14));
+}
+
+TEST_CASE("an RK4 time event within rounding of an output time neither fails nor loses a sample") {
+  // 140 * 0.01 = 1.4000000000000001 lies one rounding step past the event at 1.4.
+  Recorder rec;
+  const auto r = simulate_rk4(Switched(1.4), {0.0}, {0.0, 2.0, 0.01}, rk4_options(0.003), &rec);
+  REQUIRE(r.completed);
+  REQUIRE(rec.times.size() == 201);
+  for (std::size_t k = 0; k < rec.times.size(); ++k) {
+    const double t = rec.times[k];
+    CHECK(rec.values[k] == Approx(t < 1.4 ? t : 2.8 - t).margin(1e-12));
+  }
+  CHECK(r.y_final[0] == Approx(0.8).margin(1e-12));
+}
+
+TEST_CASE("RK4 locates witness crossings on the interpolant, in the requested directions, to O(h^4)") {
+  auto crossings = [](double step) {
+    const auto r = simulate_rk4(Oscillator{}, {1.0, 0.0}, {0.0, 10.0, 0.0}, rk4_options(step));
+    REQUIRE(r.completed);
+    return r.events;
+  };
+  const auto events = crossings(0.05);
+  std::vector<EventRecord> y_zero, ydot_zero;
+  for (const auto& e : events) (e.name == "y_zero" ? y_zero : ydot_zero).push_back(e);
+  // cos t falls through zero at pi/2 and 5 pi/2 (it rises at 3 pi/2, not asked for).
+  REQUIRE(y_zero.size() == 2);
+  CHECK(y_zero[0].direction == -1);
+  CHECK(y_zero[0].time == Approx(pi / 2).margin(1e-6));
+  CHECK(y_zero[1].time == Approx(5 * pi / 2).margin(1e-6));
+  // -sin t crosses zero at pi (rising), 2 pi (falling), 3 pi (rising): both directions reported.
+  REQUIRE(ydot_zero.size() == 3);
+  CHECK(ydot_zero[0].direction == 1);
+  CHECK(ydot_zero[1].direction == -1);
+  CHECK(ydot_zero[2].direction == 1);
+  for (int k = 0; k < 3; ++k) CHECK(ydot_zero[k].time == Approx((k + 1) * pi).margin(1e-6));
+  // Events come in time order.
+  for (std::size_t k = 1; k < events.size(); ++k) CHECK(events[k].time >= events[k - 1].time);
+
+  // The location error follows the solution's: about 16 times smaller at half the step.
+  const double coarse = std::abs(crossings(0.2)[0].time - pi / 2);
+  const double fine = std::abs(crossings(0.1)[0].time - pi / 2);
+  CHECK(fine < coarse / 8.0);
+}
+
+TEST_CASE("RK4 output samples change neither the steps nor the solution") {
+  Recorder dense_rec;
+  const auto coarse = simulate_rk4(Oscillator{}, {1.0, 0.0}, {0.0, 10.0, 0.0}, rk4_options(0.0137));
+  const auto dense = simulate_rk4(Oscillator{}, {1.0, 0.0}, {0.0, 10.0, 0.001}, rk4_options(0.0137), &dense_rec);
+  CHECK(dense.stats.steps == coarse.stats.steps);
+  CHECK(dense.stats.rhs_evals == coarse.stats.rhs_evals);
+  CHECK(dense.y_final == coarse.y_final);
+  REQUIRE(dense_rec.times.size() == 10001);
+  for (std::size_t k = 0; k < dense_rec.times.size(); k += 250) {
+    CHECK(dense_rec.times[k] == Approx(0.001 * static_cast<double>(k)));
+    CHECK(dense_rec.values[k] == Approx(std::cos(dense_rec.times[k])).margin(1e-7));
+  }
+  CHECK(dense_rec.times.back() == 10.0);
+}
+
+TEST_CASE("an RK4 run whose right-hand side fails ends as failed with its code, time and last finite state") {
+  struct Case {
+    int rhs_code;
+    int expected_code;
+    const char* expected_name;
+  };
+  const Case cases[] = {{rhs_recoverable, rk4_rhs_recoverable_fail, "RK4_RHS_RECOVERABLE_FAIL"},
+                        {rhs_unrecoverable, rk4_rhs_fail, "RK4_RHS_FAIL"},
+                        {rhs_ok, rk4_nonfinite_state, "RK4_NONFINITE_STATE"}};  // NaN not flagged
+  for (const auto& c : cases) {
+    Recorder rec;
+    const auto r = simulate_rk4(NanAfterHalf(c.rhs_code), {1.0}, {0.0, 2.0, 0.1}, rk4_options(0.03), &rec);
+    CHECK_FALSE(r.completed);
+    REQUIRE(r.failure);
+    CHECK(r.failure->code == c.expected_code);
+    CHECK(r.failure->flag_name == c.expected_name);
+    CHECK(!r.failure->message.empty());
+    // The last accepted step ends at 0.48: the next one evaluates past 0.5.
+    CHECK(r.failure->time == Approx(0.48));
+    REQUIRE(r.failure->state.size() == 1);
+    CHECK(r.failure->state[0] == Approx(std::exp(-0.48)).epsilon(1e-6));
+    CHECK(r.t_final == r.failure->time);
+    // Samples up to the failure were delivered, none after it.
+    REQUIRE(!rec.times.empty());
+    CHECK(rec.times.back() <= r.failure->time);
+    CHECK(rec.times.size() == 5);
+  }
+}
+
+TEST_CASE("RK4 refuses a step that is not positive") {
+  CHECK_THROWS_AS(simulate_rk4(ExpSine{}, {1.0}, {0.0, 1.0, 0.1}, rk4_options(0.0)), std::invalid_argument);
+  CHECK_THROWS_AS(simulate_rk4(ExpSine{}, {1.0}, {0.0, 1.0, 0.1}, rk4_options(-0.1)), std::invalid_argument);
+}

@@ -1,0 +1,372 @@
+// Studies that survive interruption: usvtrack is started as a child process, stopped by a
+// signal (or killed) part-way, resumed with --resume, and its outputs are held byte for byte
+// against the same study run without interruption.
+#include <catch2/catch.hpp>
+
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "studies/study/study_journal.hpp"
+#include "tests/studies/cli_test_support.hpp"
+
+extern char** environ;
+
+using namespace usv;
+using namespace usv::testing;
+namespace fs = std::filesystem;
+
+namespace {
+
+using Args = std::vector<std::string>;
+
+const std::string paper_51 = std::string(USVTRACK_SOURCE_DIR) + "/configs/paper-5.1.ini";
+const std::string paper_52 = std::string(USVTRACK_SOURCE_DIR) + "/configs/paper-5.2.ini";
+
+// 30 short runs: 5 predefined times by 6 initial states, 4 s each, no time series (about a
+// second on two workers: long enough to be stopped part-way).
+Args sweep_of_30(const fs::path& out) {
+  return {"sweep",
+          "--config",
+          paper_51,
+          "--controller",
+          "pt-ntsmc",
+          "--grid",
+          "pt-ntsmc.predefined_time=1,1.5,2,2.5,3",
+          "--grid",
+          "initial.eta=-1,-2,-pi/6;-0.5,-6,pi/6;1,-2.5,-2*pi/3;-1.5,-5,pi/3;1.5,-5.5,pi/4;0,-3,0",
+          "--set",
+          "simulation.duration=4",
+          "--set",
+          "output.timeseries=false",
+          "--jobs",
+          "2",
+          "--out",
+          out.string()};
+}
+
+Args with(Args args, const Args& more) {
+  args.insert(args.end(), more.begin(), more.end());
+  return args;
+}
+
+// Starts usvtrack with args (no shell), stdout and stderr to log.
+pid_t spawn_cli(const Args& args, const fs::path& log) {
+  std::vector<std::string> words{USVTRACK_CLI};
+  words.insert(words.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (auto& w : words) argv.push_back(w.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t files;
+  posix_spawn_file_actions_init(&files);
+  posix_spawn_file_actions_addopen(&files, STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_adddup2(&files, STDOUT_FILENO, STDERR_FILENO);
+  posix_spawnattr_t attributes;
+  posix_spawnattr_init(&attributes);
+  sigset_t none;
+  sigemptyset(&none);
+  posix_spawnattr_setsigmask(&attributes, &none);  // the child sees the signals sent to it
+  posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETSIGMASK);
+  pid_t pid = -1;
+  const int rc = posix_spawn(&pid, USVTRACK_CLI, &files, &attributes, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&files);
+  posix_spawnattr_destroy(&attributes);
+  return rc == 0 ? pid : -1;
+}
+
+struct Ended {
+  bool exited = false;
+  int status = -1;  // exit status, when exited
+  int signal = 0;   // the signal that ended it, when not
+  std::string output;
+};
+
+Ended wait_for(pid_t pid, const fs::path& log) {
+  int raw = 0;
+  Ended e;
+  if (waitpid(pid, &raw, 0) != pid) return e;
+  e.exited = WIFEXITED(raw);
+  if (e.exited) e.status = WEXITSTATUS(raw);
+  if (WIFSIGNALED(raw)) e.signal = WTERMSIG(raw);
+  e.output = read_text(log);
+  return e;
+}
+
+Ended run_to_end(const Args& args, const fs::path& log) {
+  const pid_t pid = spawn_cli(args, log);
+  REQUIRE(pid > 0);
+  return wait_for(pid, log);
+}
+
+std::string read_bytes(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+// The runs the journal in dir records now (the study may be writing it).
+JournalContents journal_of(const fs::path& dir) {
+  if (!fs::exists(dir / "journal")) return {};
+  return parse_journal(read_bytes(dir / "journal"), "journal");
+}
+
+// Waits until the child has journaled at least `runs` runs; false when it ended first.
+bool wait_for_journal(pid_t pid, const fs::path& dir, std::size_t runs) {
+  const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  while (std::chrono::steady_clock::now() < give_up) {
+    if (journal_of(dir).finished.size() >= runs) return true;
+    int raw = 0;
+    if (waitpid(pid, &raw, WNOHANG) == pid) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  return false;
+}
+
+std::set<std::string> run_folders(const fs::path& dir) {
+  std::set<std::string> names;
+  if (fs::exists(dir / "runs"))
+    for (const auto& e : fs::directory_iterator(dir / "runs")) names.insert(e.path().filename().string());
+  return names;
+}
+
+}  // namespace
+
+TEST_CASE("a sweep killed with SIGKILL part-way and resumed writes the runs.csv and study.json of an uninterrupted one") {
+  const auto reference = scratch_path("resume-kill-reference"), out = scratch_path("resume-kill");
+  const auto log = scratch_path("resume-kill.log");
+  const Ended full = run_to_end(sweep_of_30(reference), log);
+  REQUIRE(full.status == 0);
+
+  const pid_t pid = spawn_cli(sweep_of_30(out), log);
+  REQUIRE(pid > 0);
+  const bool started = wait_for_journal(pid, out, 4);
+  kill(pid, SIGKILL);
+  const Ended killed = wait_for(pid, log);
+  REQUIRE(started);
+  REQUIRE(killed.signal == SIGKILL);
+  const std::string journal_before = read_bytes(out / "journal");
+  const JournalContents before = parse_journal(journal_before, "journal");
+  INFO("journaled before the kill: " << before.finished.size());
+  REQUIRE(before.finished.size() >= 4);
+  REQUIRE(before.finished.size() < 30);  // killed mid-way
+  CHECK_FALSE(fs::exists(out / "runs.csv"));  // an unfinished study writes no outputs
+
+  const Ended resumed = run_to_end(with(sweep_of_30(out), {"--resume"}), log);
+  INFO(resumed.output);
+  REQUIRE(resumed.status == 0);
+  CHECK(read_bytes(out / "runs.csv") == read_bytes(reference / "runs.csv"));
+  CHECK(read_bytes(out / "study.json") == read_bytes(reference / "study.json"));
+  // Only the missing runs ran again: the journal of the first session is kept as it was
+  // (less a torn last record) and the resumed one appended the others.
+  const std::string journal_after = read_bytes(out / "journal");
+  CHECK(journal_after.compare(0, before.valid_bytes, journal_before, 0, before.valid_bytes) == 0);
+  CHECK(journal_of(out).finished.size() == 30);
+  CHECK(run_folders(out) == run_folders(reference));
+  for (const auto& name : run_folders(out)) CHECK(fs::exists(out / "runs" / name / "summary.json"));
+  CHECK(read_text(out / "timings.csv").size() > 0);
+}
+
+TEST_CASE("SIGTERM stops a sweep after its runs in flight with exit status 143, and --resume completes it") {
+  const auto reference = scratch_path("resume-term-reference"), out = scratch_path("resume-term");
+  const auto log = scratch_path("resume-term.log");
+  const Ended full = run_to_end(sweep_of_30(reference), log);
+  REQUIRE(full.status == 0);
+
+  const pid_t pid = spawn_cli(sweep_of_30(out), log);
+  REQUIRE(pid > 0);
+  const bool started = wait_for_journal(pid, out, 4);
+  kill(pid, SIGTERM);
+  const Ended stopped = wait_for(pid, log);
+  REQUIRE(started);
+  INFO(stopped.output);
+  REQUIRE(stopped.exited);
+  CHECK(stopped.status == 143);
+  CHECK_THAT(stopped.output, Catch::Contains("SIGTERM") && Catch::Contains("--resume"));
+  const JournalContents journal = journal_of(out);
+  CHECK_FALSE(journal.torn_tail);
+  REQUIRE(journal.finished.size() < 30);
+  // The runs in flight finished: every run folder started is complete and journaled, and no
+  // folder was left half written.
+  std::set<std::string> journaled;
+  for (const auto& [index, label] : journal.labels) journaled.insert(label);
+  CHECK(run_folders(out) == journaled);
+  for (const auto& name : run_folders(out)) CHECK(fs::exists(out / "runs" / name / "summary.json"));
+  CHECK_FALSE(fs::exists(out / "runs.csv"));
+  CHECK_FALSE(fs::exists(out / "study.json"));
+
+  const Ended resumed = run_to_end(with(sweep_of_30(out), {"--resume"}), log);
+  INFO(resumed.output);
+  REQUIRE(resumed.status == 0);
+  CHECK(read_bytes(out / "runs.csv") == read_bytes(reference / "runs.csv"));
+  CHECK(read_bytes(out / "study.json") == read_bytes(reference / "study.json"));
+}
+
+TEST_CASE("a second SIGINT ends a Monte Carlo study at once with status 130, and --resume still completes it") {
+  // A small sea and 10 s runs (about 0.1 s each): the second signal finds runs in flight.
+  const auto montecarlo = [](const fs::path& out) -> Args {
+    return {"montecarlo", "--config", paper_52, "--controller", "adaptive-pt-ntsmc", "--seeds", "16",
+            "--set", "simulation.duration=10", "--set", "output.timeseries=false", "--set", "waves.frequency_bands=8",
+            "--set", "waves.directions=4", "--jobs", "2", "--out", out.string()};
+  };
+  const auto reference = scratch_path("resume-int-reference"), out = scratch_path("resume-int");
+  const auto log = scratch_path("resume-int.log");
+  const Ended full = run_to_end(montecarlo(reference), log);
+  REQUIRE(full.status == 0);
+
+  const pid_t pid = spawn_cli(montecarlo(out), log);
+  REQUIRE(pid > 0);
+  const bool started = wait_for_journal(pid, out, 3);
+  kill(pid, SIGINT);
+  // The second signal only once the first has been handled (two pending SIGINTs are one).
+  const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+  while (read_text(log).find("stopping") == std::string::npos && std::chrono::steady_clock::now() < give_up)
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  kill(pid, SIGINT);
+  const Ended stopped = wait_for(pid, log);
+  REQUIRE(started);
+  INFO(stopped.output);
+  REQUIRE(stopped.exited);
+  CHECK(stopped.status == 130);
+  CHECK_THAT(stopped.output, Catch::Contains("stopped at once") && Catch::Contains("--resume"));
+  // The runs in flight were discarded: a folder the journal does not record is unfinished
+  // (--resume deletes it and runs it again), and every journaled run has its summary.
+  const JournalContents journal = journal_of(out);
+  REQUIRE(journal.finished.size() < 16);
+  std::set<std::string> journaled;
+  for (const auto& [index, label] : journal.labels) journaled.insert(label);
+  for (const auto& name : run_folders(out))
+    CHECK(fs::exists(out / "runs" / name / "summary.json") == (journaled.count(name) == 1));
+  CHECK_FALSE(fs::exists(out / "statistics.csv"));
+
+  const Ended resumed = run_to_end(with(montecarlo(out), {"--resume"}), log);
+  INFO(resumed.output);
+  REQUIRE(resumed.status == 0);
+  for (const char* file : {"runs.csv", "study.json", "statistics.csv", "statistics.md"})
+    CHECK(read_bytes(out / file) == read_bytes(reference / file));
+  for (const auto& name : run_folders(out)) CHECK(fs::exists(out / "runs" / name / "summary.json"));
+}
+
+TEST_CASE("a compare resumed from a journal cut after its first run writes the tables of an uninterrupted one") {
+  const Args compare{"compare", "--config", paper_51, "--controllers", "pt-ntsmc,ftsmc,ai-ftsmc", "--set",
+                     "simulation.duration=2", "--set", "output.timeseries=false", "--jobs", "1", "--out"};
+  const auto reference = scratch_path("resume-compare-reference"), out = scratch_path("resume-compare");
+  const auto log = scratch_path("resume-compare.log");
+  REQUIRE(run_to_end(with(compare, {reference.string()}), log).status == 0);
+  REQUIRE(run_to_end(with(compare, {out.string()}), log).status == 0);
+  // What a kill during the second run's record leaves: the header, the first record and half
+  // of the second; no tables.
+  const std::string journal = read_bytes(out / "journal");
+  REQUIRE(parse_journal(journal, "journal").finished.size() == 3);
+  const std::size_t second = journal.find('\n', journal.find('\n') + 1) + 1;
+  const std::size_t third = journal.find('\n', second) + 1;
+  {
+    std::ofstream cut(out / "journal", std::ios::binary | std::ios::trunc);
+    cut << journal.substr(0, second + (third - second) / 2);
+  }
+  for (const char* file : {"metrics.csv", "table.md", "study.json", "timings.csv"}) fs::remove(out / file);
+  const Ended resumed = run_to_end(with(compare, {out.string(), "--resume"}), log);
+  INFO(resumed.output);
+  REQUIRE(resumed.status == 0);
+  CHECK_THAT(resumed.output, Catch::Contains("resuming: 1 of 3 runs"));
+  for (const char* file : {"metrics.csv", "table.md", "study.json"})
+    CHECK(read_bytes(out / file) == read_bytes(reference / file));
+  CHECK(journal_of(out).finished.size() == 3);
+}
+
+TEST_CASE("a resume is refused for another study, a folder without a journal and with --force, naming what is wrong") {
+  const auto out = scratch_path("resume-refused"), empty = scratch_path("resume-no-journal");
+  const auto log = scratch_path("resume-refused.log");
+  const Args sweep{"sweep", "--config", paper_51, "--grid", "pt-ntsmc.predefined_time=1,2", "--set",
+                   "simulation.duration=0.5", "--set", "output.timeseries=false", "--out", out.string()};
+  REQUIRE(run_to_end(sweep, log).status == 0);
+  const std::string journal = read_bytes(out / "journal");
+  const std::string runs_csv = read_bytes(out / "runs.csv");
+
+  // Other grid values: the same kind and number of runs, other resolved values.
+  Args other = sweep;
+  other[4] = "pt-ntsmc.predefined_time=1,3";
+  const Ended a = run_to_end(with(other, {"--resume"}), log);
+  CHECK(a.status == 2);
+  CHECK_THAT(a.output, Catch::Contains("different study") && Catch::Contains((out / "journal").string()));
+  // Another number of runs.
+  other[4] = "pt-ntsmc.predefined_time=1,2,3";
+  const Ended b = run_to_end(with(other, {"--resume"}), log);
+  CHECK(b.status == 2);
+  CHECK_THAT(b.output, Catch::Contains("a sweep of 2 runs, this is a sweep of 3 runs"));
+  // A changed --set is another study too.
+  Args longer = sweep;
+  longer[6] = "simulation.duration=0.6";
+  CHECK(run_to_end(with(longer, {"--resume"}), log).status == 2);
+  // Nothing was touched by the refused attempts.
+  CHECK(read_bytes(out / "journal") == journal);
+  CHECK(read_bytes(out / "runs.csv") == runs_csv);
+
+  const Ended c = run_to_end(with(sweep, {"--resume", "--force"}), log);
+  CHECK(c.status == 2);
+  CHECK_THAT(c.output, Catch::Contains("--resume and --force"));
+  Args elsewhere = sweep;
+  elsewhere.back() = empty.string();
+  fs::create_directories(empty);
+  const Ended d = run_to_end(with(elsewhere, {"--resume"}), log);
+  CHECK(d.status == 2);
+  CHECK_THAT(d.output, Catch::Contains("no study journal") && Catch::Contains(empty.string()));
+  // Without --resume, a folder holding a study is not overwritten by accident.
+  const Ended e = run_to_end(sweep, log);
+  CHECK(e.status == 2);
+  CHECK_THAT(e.output, Catch::Contains("--resume") && Catch::Contains("--force"));
+  // Resuming a finished study runs nothing and writes the same outputs.
+  const Ended f = run_to_end(with(sweep, {"--resume"}), log);
+  CHECK(f.status == 0);
+  CHECK(read_bytes(out / "journal") == journal);
+  CHECK(read_bytes(out / "runs.csv") == runs_csv);
+}
+
+TEST_CASE("a reproduction stopped inside its second study resumes it and writes the same study files") {
+  const auto plan = scratch_path("resume-plan.ini");
+  {
+    std::ofstream p(plan);
+    p << "[reproduce]\nstudies = cmp, sw\n\n"
+      << "[cmp]\ntitle = Compare\nkind = compare\nconfig = " << paper_51
+      << "\ncontrollers = pt-ntsmc, ftsmc\nset.simulation.duration = 2\nset.output.timeseries = false\n\n"
+      << "[sw]\ntitle = Sweep\nkind = sweep\nconfig = " << paper_51
+      << "\ncontroller = pt-ntsmc\ngrid = pt-ntsmc.predefined_time=1;1.5;2;2.5\nset.simulation.duration = 2\n"
+      << "set.output.timeseries = false\n";
+  }
+  const Args reproduce{"reproduce", "--plan", plan.string(), "--no-figures", "--jobs", "2", "--out"};
+  const auto reference = scratch_path("resume-reproduce-reference"), out = scratch_path("resume-reproduce");
+  const auto log = scratch_path("resume-reproduce.log");
+  const Ended none = run_to_end(with(reproduce, {out.string(), "--resume"}), log);
+  CHECK(none.status == 2);
+  CHECK_THAT(none.output, Catch::Contains("no study journal") && Catch::Contains(out.string()));
+  REQUIRE(run_to_end(with(reproduce, {reference.string()}), log).status == 0);
+  REQUIRE(run_to_end(with(reproduce, {out.string()}), log).status == 0);
+  // What a kill after two runs of the sweep leaves: the compare done, the sweep's journal with
+  // two records, no sweep outputs and no REPORT.md.
+  const std::string journal = read_bytes(out / "sw" / "journal");
+  std::size_t keep = 0;
+  for (int line = 0; line < 3; ++line) keep = journal.find('\n', keep) + 1;
+  {
+    std::ofstream cut(out / "sw" / "journal", std::ios::binary | std::ios::trunc);
+    cut << journal.substr(0, keep);
+  }
+  for (const char* file : {"sw/runs.csv", "sw/study.json", "sw/timings.csv", "REPORT.md"}) fs::remove(out / file);
+  const Ended resumed = run_to_end(with(reproduce, {out.string(), "--resume"}), log);
+  INFO(resumed.output);
+  REQUIRE(resumed.status == 0);
+  CHECK_THAT(resumed.output, Catch::Contains("reproduce sw: resuming: 2 of 4 runs"));
+  for (const char* file : {"cmp/metrics.csv", "cmp/table.md", "cmp/study.json", "sw/runs.csv", "sw/study.json"})
+    CHECK(read_bytes(out / file) == read_bytes(reference / file));
+  // REPORT.md differs only in its wall-clock line.
+  const auto without_wall_time = [](std::string text) { return text.substr(0, text.find("Wall-clock time")); };
+  CHECK(without_wall_time(read_text(out / "REPORT.md")) == without_wall_time(read_text(reference / "REPORT.md")));
+  CHECK(journal_of(out / "sw").finished.size() == 4);
+}
