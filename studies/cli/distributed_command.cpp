@@ -1,6 +1,9 @@
 #include "studies/cli/distributed_command.hpp"
 
+#include <iostream>
+
 #include "core/errors.hpp"
+#include "studies/output_dir.hpp"
 #include "studies/cli/command_registry.hpp"
 #include "studies/study/mpi_dispatch.hpp"
 #include "studies/study/mpi_session.hpp"
@@ -13,9 +16,13 @@ int run_study_command(int argc, char** argv, int (*command)(int, char**)) {
   int status = exit_run_failed;
   try {
     status = command(argc, argv);
-  } catch (const ConfigError&) {
-    end_studies(exit_bad_input);  // the statuses main gives these exceptions
-    throw;
+  } catch (const ConfigError& e) {
+    // Said here, as main would say it, before the other ranks are let go: once one of them exits
+    // with a non-zero status, mpirun may end this process before main prints anything.
+    discard_created_output_dirs();
+    std::cerr << "usvtrack: " << e.what() << std::endl;
+    end_studies(exit_bad_input);
+    return exit_bad_input;
   } catch (...) {
     end_studies(exit_run_failed);
     throw;
