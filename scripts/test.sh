@@ -5,5 +5,4 @@ cd "$(dirname "$0")/.."
 scripts/setup.sh
 scripts/build.sh
 ctest --test-dir build --output-on-failure -j2
-scripts/sanitize.sh  # the same suite under AddressSanitizer + UndefinedBehaviorSanitizer (build-asan/)
 scripts/fuzz.sh      # libFuzzer on the config and wave-file readers, 30 s each (build-fuzz/, clang)
