@@ -90,23 +90,16 @@ int ClosedLoop::evaluate(double t, const double* y, double* ydot, LoopSample& s,
 }
 
 int ClosedLoop::quadrature_rhs(double t, const double* y, double* qdot) const {
-  if (!all_finite(y, size() - quadrature_size())) return rhs_unrecoverable;
-  // The controller states' derivatives are not wanted here; a controller has few states.
-  std::array<double, 16> small{};
-  std::vector<double> large;
-  double* state_derivative = small.data();
-  if (controller_states_ > small.size()) {
-    large.resize(controller_states_);
-    state_derivative = large.data();
-  }
   LoopSample s;
-  control_part(t, y, s, state_derivative, nullptr);
+  const int flag = control(t, y, s);
+  if (flag != rhs_ok) return flag;
   write_quadrature_rates(t, s, qdot);
   return all_finite(qdot, quadrature_size()) ? rhs_ok : rhs_recoverable;
 }
 
 int ClosedLoop::control(double t, const double* y, LoopSample& sample) const {
   if (!all_finite(y, size() - quadrature_size())) return rhs_unrecoverable;
+  // The controller states' derivatives are not wanted here; a controller has few states.
   std::array<double, 16> small{};
   std::vector<double> large;
   double* state_derivative = small.data();
