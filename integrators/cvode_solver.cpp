@@ -176,6 +176,9 @@ CvodeSolver::CvodeSolver(const OdeSystem& system, double t0, const std::vector<d
   if (options.max_step > 0.0) check(CVodeSetMaxStep(s.mem, options.max_step), "CVodeSetMaxStep");
   if (options.initial_step > 0.0) check(CVodeSetInitStep(s.mem, options.initial_step), "CVodeSetInitStep");
   if (options.max_order > 0) check(CVodeSetMaxOrd(s.mem, options.max_order), "CVodeSetMaxOrd");
+  check(CVodeSetMaxNonlinIters(s.mem, options.max_nonlinear_iterations), "CVodeSetMaxNonlinIters");
+  check(CVodeSetMaxConvFails(s.mem, options.max_convergence_failures), "CVodeSetMaxConvFails");
+  check(CVodeSetMaxErrTestFails(s.mem, options.max_error_test_failures), "CVodeSetMaxErrTestFails");
 
   const auto& witnesses = system.witnesses();
   if (!witnesses.empty()) {

@@ -16,6 +16,10 @@ struct SolverOptions {
   int max_order = 0;          // 0: the method's maximum (5 for BDF, 12 for Adams)
   double fixed_step = 0.001;  // the step of rk4 (s); the CVODE methods ignore it
   bool quadrature_error_control = false;  // whether the integrals (IAE, ITAE, energy) limit the step
+  // CVODE's limits within one step; beyond them a step fails with CV_CONV_FAILURE or CV_ERR_FAILURE.
+  int max_nonlinear_iterations = 3;   // Newton iterations per attempt (CVodeSetMaxNonlinIters)
+  int max_convergence_failures = 10;  // Newton failures per step (CVodeSetMaxConvFails)
+  int max_error_test_failures = 7;    // error-test failures per step (CVodeSetMaxErrTestFails)
 };
 
 struct SolverStats {

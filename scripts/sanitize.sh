@@ -8,8 +8,9 @@ cd "$(dirname "$0")/.."
 werror=OFF
 [[ "${CI:-}" == "true" ]] && werror=ON
 start=$(date +%s)
-# -O1: fast enough to run the suite, little enough inlining for readable reports.
-cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" \
+# -O1: fast enough to run the suite, little enough inlining for readable reports; -g1: file and
+# line in every stack frame of a report, at less build time than full debug information.
+cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" \
   -DUSVTRACK_SANITIZE=ON -DUSVTRACK_BUILD_BENCH=OFF -DUSVTRACK_WERROR="$werror" >/dev/null
 cmake --build build-asan -j2
 built=$(date +%s)

@@ -10,6 +10,7 @@
 
 #include "core/convergence.hpp"
 #include "core/errors.hpp"
+#include "models/waves/wave_kernel.hpp"
 #include "studies/file_checksum.hpp"
 #include "studies/json_writer.hpp"
 #include "studies/plugin_loader.hpp"
@@ -347,7 +348,7 @@ void write_summary_json(std::ostream& out, const Scenario& scenario, const RunRe
   const auto& st = sim.stats;
   const auto& opt = scenario.solver_options();
   j.key("solver").begin_object();
-  j.key("integrator").value("CVODE");
+  j.key("integrator").value(opt.method == IntegrationMethod::rk4 ? "RK4" : "CVODE");
   j.key("method").value(method_name(opt.method));
   j.key("rtol").value(opt.rtol);
   j.key("atol").value(opt.atol);
@@ -365,6 +366,11 @@ void write_summary_json(std::ostream& out, const Scenario& scenario, const RunRe
   // The only entries that differ between two runs of the same scenario on the same build.
   j.key("timing").begin_object();
   j.key("wall_s").value(st.wall_s);
+  j.end_object();
+  // The machine's part: the wave kernel's clone (AVX-512 fuses multiply-adds) can move the last
+  // bits of the wave loads, so summaries from machines of different instruction sets may differ.
+  j.key("host").begin_object();
+  j.key("wave_kernel_instruction_set").value(waves::WaveKernel::instruction_set());
   j.end_object();
   j.end_object();
 }

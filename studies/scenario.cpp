@@ -26,6 +26,11 @@ std::vector<ParameterSpec> base_specs() {
   auto max_steps = int_param("solver.max_steps", "100000", "most steps between two outputs");
   auto max_order = int_param("solver.max_order", "0", "largest method order (0: the method's own)");
   auto rk4_step = real_param("solver.step", "0.001", "the rk4 step (ignored by bdf and adams)", "s");
+  auto max_nonlin = int_param("solver.max_nonlinear_iterations", "3", "most Newton iterations per step attempt");
+  auto max_conv_fails = int_param("solver.max_convergence_failures", "10",
+                                  "most Newton failures in one step before CV_CONV_FAILURE");
+  auto max_err_fails = int_param("solver.max_error_test_failures", "7",
+                                 "most error-test failures in one step before CV_ERR_FAILURE");
   auto unc_scale = real_param("vessel.uncertainty_scale", "0.2", "relative amplitude of eq. (56)'s variations");
   auto limits = vec3_param("saturation.limits", "50,50,30", "tau_lim of eq. (60), per axis", "N, N, N m");
   auto ref_scale = real_param("reference.scale", "0.2", "epicycle: overall scale (0.2 in eq. 55)", "m");
@@ -47,6 +52,9 @@ std::vector<ParameterSpec> base_specs() {
       above(max_step, 0.0, false),
       above(max_steps, 1.0, false),
       below(above(max_order, 0.0, false), 12.0, false),
+      below(above(max_nonlin, 1.0, false), 1000.0, false),
+      below(above(max_conv_fails, 1.0, false), 1000.0, false),
+      below(above(max_err_fails, 1.0, false), 1000.0, false),
       bool_param("solver.quadrature_error_control", "false",
                  "whether the integrals (IAE, ITAE, control energy) take part in CVODE's error test"),
       vec3_param("initial.eta", "-1,-2,-pi/6", "eta(0) = [x, y, psi]", "m, m, rad"),
@@ -102,6 +110,8 @@ ParameterSchema scenario_schema() {
   return schema;
 }
 
+std::string override_key(const std::string& item) { return item.substr(0, item.find('=')); }
+
 ParameterValues load_scenario_values(const std::string& config_path, const std::vector<std::string>& overrides) {
   return ScenarioSource(config_path).resolve(overrides);
 }
@@ -140,6 +150,9 @@ Scenario::Scenario(const ParameterValues& values) : values_(values) {
   solver_.max_steps = v.integer("solver.max_steps");
   solver_.max_order = static_cast<int>(v.integer("solver.max_order"));
   solver_.quadrature_error_control = v.boolean("solver.quadrature_error_control");
+  solver_.max_nonlinear_iterations = static_cast<int>(v.integer("solver.max_nonlinear_iterations"));
+  solver_.max_convergence_failures = static_cast<int>(v.integer("solver.max_convergence_failures"));
+  solver_.max_error_test_failures = static_cast<int>(v.integer("solver.max_error_test_failures"));
 
   ParameterVariation variation;
   variation.enabled = v.text("vessel.uncertainty") == "eq56";

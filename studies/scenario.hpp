@@ -25,6 +25,8 @@ ParameterSchema scenario_schema();
 // Config file (optional: empty path) plus "key=value" overrides, resolved and checked.
 // Throws ConfigError naming the key or file, the value and what is allowed.
 ParameterValues load_scenario_values(const std::string& config_path, const std::vector<std::string>& overrides);
+// The key of a --set item "key=value" (the whole item when it has no '=').
+std::string override_key(const std::string& item);
 
 // A config file read and parsed once, and the schema built once, to resolve the values of many
 // runs that differ only in their overrides (a study's). resolve() is const and thread-safe.

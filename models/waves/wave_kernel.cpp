@@ -315,7 +315,7 @@ WaveLoads WaveKernel::evaluate(WavePhase phase, double t, const Vec3& eta, const
   return loads;
 }
 
-const char* WaveKernel::instruction_set() const {
+const char* WaveKernel::instruction_set() {
 #if defined(__x86_64__) && defined(__GNUC__)
   __builtin_cpu_init();
   if (__builtin_cpu_supports("avx512f")) return "avx512f";

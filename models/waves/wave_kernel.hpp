@@ -35,7 +35,7 @@ class WaveKernel {
   std::size_t active_components() const { return active_; }
   Vec3 skip_bound() const { return skip_bound_; }    // absolute, N, N, N m
   Vec3 largest_load() const { return bound_total_; }  // sum of the bounds: the most the first-order loads can reach
-  const char* instruction_set() const;               // the clone runtime dispatch picked
+  static const char* instruction_set();              // the clone runtime dispatch picks on this machine
 
  private:
   std::size_t components_ = 0, active_ = 0, padded_ = 0;

@@ -200,6 +200,25 @@ void load_plugin_options(const po::variables_map& vm) {
   if (vm.count("plugin")) load_plugins(vm["plugin"].as<std::vector<std::string>>());
 }
 
+namespace {
+
+// A key given twice (--set k=1 --set k=2, or --controller with --set controller.name) is
+// refused: which value was meant cannot be told from the command line.
+void check_repeated_keys(const po::variables_map& vm) {
+  if (!vm.count("set")) return;
+  std::map<std::string, std::string> seen;  // key -> the --set item that gave it
+  if (vm.count("controller")) seen["controller.name"] = "--controller " + vm["controller"].as<std::string>();
+  for (const auto& item : vm["set"].as<std::vector<std::string>>()) {
+    const std::string key = override_key(item);
+    const auto [it, inserted] = seen.emplace(key, "--set " + item);
+    if (!inserted)
+      throw ConfigError("command line: config key '" + printable(key) + "' is given twice ('" + printable(it->second) +
+                        "' and '--set " + printable(item) + "'); allowed: each key once");
+  }
+}
+
+}  // namespace
+
 bool parse_options(int argc, char** argv, const po::options_description& desc, po::variables_map& vm,
                    const char* usage) {
   try {
@@ -229,6 +248,7 @@ bool parse_options(int argc, char** argv, const po::options_description& desc, p
     if ((text && text->empty()) || (texts && std::find(texts->begin(), texts->end(), "") != texts->end()))
       throw ConfigError("command line: option '--" + name + "' is empty; allowed: a non-empty value");
   }
+  check_repeated_keys(vm);
   return true;
 }
 

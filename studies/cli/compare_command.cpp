@@ -9,6 +9,7 @@
 #include "studies/cli/command_registry.hpp"
 #include "studies/cli/distributed_command.hpp"
 #include "studies/cli/options.hpp"
+#include "studies/scenario.hpp"
 #include "studies/study/compare.hpp"
 #include "studies/study/study_cli.hpp"
 
@@ -55,6 +56,10 @@ int command_compare(int argc, char** argv) {
   CompareRequest request;
   request.config = vm["config"].as<std::string>();
   if (vm.count("set")) request.overrides = vm["set"].as<std::vector<std::string>>();
+  for (const auto& item : request.overrides)
+    if (override_key(item) == "controller.name")
+      throw ConfigError("command line: '--set " + item +
+                        "' would be replaced by each controller of the comparison; allowed: --controllers a,b,c");
   request.controllers = split_names(vm["controllers"].as<std::string>());
   request.out_dir = vm["out"].as<std::string>();
   request.options = study_options_from(vm, "compare");

@@ -36,7 +36,8 @@ int command_montecarlo(int argc, char** argv) {
                      "Runs N realizations of the disturbance. Writes what a sweep over the seed writes (runs.csv,\n"
                      "timings.csv, study.json, runs/NNN/) and DIR/statistics.csv, DIR/statistics.md: count, mean,\n"
                      "standard deviation (n - 1), min, 5/25/50/75/95% quantiles (linear interpolation) and max of\n"
-                     "every metric over the completed runs. An interrupted study (SIGINT/SIGTERM: exit status\n"
+                     "every metric over the completed runs. The runs write no timeseries.csv unless the config or\n"
+                     "--set output.timeseries=true asks for it. An interrupted study (SIGINT/SIGTERM: exit status\n"
                      "130/143, or a kill) goes on with the same command and --resume."))
     return exit_ok;
   load_plugin_options(vm);

@@ -5,6 +5,7 @@
 
 #include <boost/program_options.hpp>
 
+#include "core/errors.hpp"
 #include "studies/cli/command_registry.hpp"
 #include "studies/cli/distributed_command.hpp"
 #include "studies/cli/options.hpp"
@@ -47,6 +48,11 @@ int command_sweep(int argc, char** argv) {
   std::vector<std::string> grids;
   if (vm.count("grid")) grids = vm["grid"].as<std::vector<std::string>>();
   request.axes = parse_grids(grids, scenario_schema());
+  for (const auto& axis : request.axes)
+    for (const auto& item : request.overrides)
+      if (override_key(item) == axis.key)
+        throw ConfigError("command line: config key '" + axis.key + "' is given by --grid and by '--set " + item +
+                          "'; allowed: one of them");
   request.out_dir = vm["out"].as<std::string>();
   request.options = study_options_from(vm, "sweep");
   load_scenario_values(request.config, request.overrides);

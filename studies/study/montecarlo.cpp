@@ -3,6 +3,7 @@
 #include <map>
 
 #include "core/errors.hpp"
+#include "studies/ini.hpp"
 #include "studies/run.hpp"
 #include "studies/scenario.hpp"
 #include "studies/study/metrics_table.hpp"
@@ -56,12 +57,31 @@ std::string statistics_markdown(const std::vector<StudyRunResult>& results) {
   return markdown_table({"metric", "n", "mean", "std", "min", "5%", "median", "95%", "max"}, rows);
 }
 
+namespace {
+
+bool sets_key(const std::vector<std::string>& overrides, const std::string& key) {
+  for (const auto& item : overrides)
+    if (override_key(item) == key) return true;
+  return false;
+}
+
+// The study sets the seed key itself; a --set of it would be overridden without a word.
+const std::string& refuse_set_seed(const MonteCarloRequest& request, const std::string& key) {
+  for (const auto& item : request.overrides)
+    if (override_key(item) == key)
+      throw ConfigError("command line: '--set " + item + "' sets the seed key '" + key +
+                        "', which the Monte Carlo study varies; allowed: --first-seed to choose the first seed");
+  return key;
+}
+
+}  // namespace
+
 std::string resolve_seed_key(const MonteCarloRequest& request) {
   const ParameterSchema schema = scenario_schema();
   if (!request.seed_key.empty()) {
     if (!schema.find(request.seed_key))
       throw ConfigError("--seed-key: unknown key '" + request.seed_key + "' (usvtrack keys lists every key)");
-    return request.seed_key;
+    return refuse_set_seed(request, request.seed_key);
   }
   std::vector<std::string> overrides = request.overrides;
   if (!request.controller.empty()) overrides.push_back("controller.name=" + request.controller);
@@ -70,7 +90,7 @@ std::string resolve_seed_key(const MonteCarloRequest& request) {
   if (!schema.find(key))
     throw ConfigError("the disturbance '" + values.text("disturbance.type") + "' has no key '" + key +
                       "'; a Monte Carlo study needs a random disturbance, or name its seed key with --seed-key");
-  return key;
+  return refuse_set_seed(request, key);
 }
 
 StudyOutcome run_montecarlo(const MonteCarloRequest& request) {
@@ -80,6 +100,11 @@ StudyOutcome run_montecarlo(const MonteCarloRequest& request) {
   SweepRequest sweep;
   sweep.config = request.config;
   sweep.overrides = request.overrides;
+  // The product of a Monte Carlo study is its statistics and the summaries; every realization's
+  // time series (4 MB for 50 s of paper-5.2) only when the config or a --set asks for them.
+  if (!sets_key(request.overrides, "output.timeseries") &&
+      (request.config.empty() || !read_ini_file(request.config).values.count("output.timeseries")))
+    sweep.overrides.insert(sweep.overrides.begin(), "output.timeseries=false");
   sweep.controller = request.controller;
   sweep.out_dir = request.out_dir;
   sweep.kind = "montecarlo";

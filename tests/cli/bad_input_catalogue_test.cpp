@@ -561,6 +561,17 @@ TEST_CASE("conflicting, repeated, incomplete or stray command-line options are r
   add("--set without key=value", {"run", "--config", paper51, "--set", "justtext", "--out", "OUT"}, {"'justtext'", "key=value"});
   add("--set with an empty key", {"run", "--config", paper51, "--set", "=1", "--out", "OUT"}, {"'=1'", "key=value"});
   add("--out empty", {"run", "--config", paper51, "--out", ""}, {"--out", "empty"});
+  add("--set of one key twice", {"run", "--config", paper51, "--set", "pt-ntsmc.b=0.1", "--set", "pt-ntsmc.b=0.2", "--out", "OUT"},
+      {"'pt-ntsmc.b'", "twice", "pt-ntsmc.b=0.1", "pt-ntsmc.b=0.2", "each key once"});
+  add("compare with --set controller.name", {"compare", "--config", paper51, "--controllers", "pt-ntsmc", "--set",
+      "controller.name=ftsmc", "--out", "OUT"}, {"controller.name=ftsmc", "--controllers"});
+  add("--controller and --set controller.name", {"sweep", "--config", paper51, "--controller", "pt-ntsmc", "--set",
+      "controller.name=ftsmc", "--grid", "pt-ntsmc.alpha=1.2,1.3", "--out", "OUT"},
+      {"'controller.name'", "--controller pt-ntsmc", "--set controller.name=ftsmc"});
+  add("a key in --grid and in --set", {"sweep", "--config", paper51, "--set", "pt-ntsmc.alpha=1.4", "--grid",
+      "pt-ntsmc.alpha=1.2,1.3", "--out", "OUT"}, {"'pt-ntsmc.alpha'", "--grid", "--set pt-ntsmc.alpha=1.4"});
+  add("--set of the Monte Carlo seed key", {"montecarlo", "--config", paper52, "--seeds", "2", "--set", "waves.seed=7",
+      "--out", "OUT"}, {"waves.seed=7", "'waves.seed'", "--first-seed"});
   add("an unknown controller", {"run", "--config", paper51, "--controller", "no-such", "--out", "OUT"},
       {"controller.name", "'no-such'", "pt-ntsmc"});
   add("--quiet with --progress", {"compare", "--config", paper51, "--controllers", "pt-ntsmc", "--quiet", "--progress", "--out", "OUT"},

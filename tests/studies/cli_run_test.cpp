@@ -81,7 +81,8 @@ TEST_CASE("a run writes the time series and a summary with the required fields")
   for (const char* key : {"\"usvtrack_version\"", "\"scenario\"", "\"controller\": \"pt-ntsmc\"",
                           "\"status\": \"completed\"", "\"iae\"", "\"itae\"", "\"convergence_time\"", "\"events\"",
                           "\"name\": \"predefined_time\"", "\"controller_parameters\"", "\"chi\"", "\"solver\"",
-                          "\"rtol\"", "\"steps\"", "\"rhs_evals\"", "\"wall_s\"", "\"sundials_version\""})
+                          "\"rtol\"", "\"steps\"", "\"rhs_evals\"", "\"wall_s\"", "\"sundials_version\"",
+                          "\"integrator\": \"CVODE\"", "\"wave_kernel_instruction_set\""})
     CHECK(summary.find(key) != std::string::npos);
   const std::string csv = read_text(out / "timeseries.csv");
   const std::string header = csv.substr(0, csv.find('\n'));
@@ -90,6 +91,18 @@ TEST_CASE("a run writes the time series and a summary with the required fields")
   // 2 s at 0.01 s: 201 rows plus the header
   CHECK(std::count(csv.begin(), csv.end(), '\n') == 202);
   CHECK_FALSE(fs::exists(out / "summary.json.tmp"));
+}
+
+TEST_CASE("a fixed-step run names RK4 as its integrator, not CVODE") {
+  const fs::path out = scratch_path("rk4-run");
+  const auto r = run_cli("run " + config + " --set simulation.duration=0.1 --set solver.method=rk4 --set solver.step=1e-3 "
+                         "--set output.timeseries=false --out " + out.string());
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  const std::string summary = read_text(out / "summary.json");
+  CHECK(summary.find("\"integrator\": \"RK4\"") != std::string::npos);
+  CHECK(summary.find("\"method\": \"rk4\"") != std::string::npos);
+  CHECK(summary.find("CVODE") == std::string::npos);
 }
 
 TEST_CASE("the CLI answers --help and --version") {

@@ -188,6 +188,30 @@ TEST_CASE("a load switching sign every few picoseconds exhausts a small step bud
   CHECK(r.record.simulation.failure->time < 1.01);
 }
 
+TEST_CASE("a load jump that Newton cannot follow within its iteration limit fails with CV_CONV_FAILURE") {
+  // Section 5.1 restarts CVODE at T = 1 s; the load jumps 1e-7 s later, inside every one of the
+  // first step's attempts (each a quarter of the one before). With one Newton iteration per
+  // attempt, the first correction (about h amplitude / m) is far above the tolerances, so all
+  // three attempts the step is allowed fail. CVODE's defaults (3 iterations, 10 failures) pass
+  // the same jump: the second iteration absorbs it, the load being smooth in the state.
+  for (const char* amplitude : {"100", "1000", "1e5"}) {
+    INFO("amplitude " << amplitude);
+    const std::vector<std::string> jump{"fault-injection.onset=1.0000001",
+                                        std::string("fault-injection.amplitude=") + amplitude};
+    std::vector<std::string> tight = jump;
+    tight.insert(tight.end(), {"solver.max_nonlinear_iterations=1", "solver.max_convergence_failures=3"});
+    const FaultRun r = run_with_fault(std::string("step-") + amplitude, fault_overrides("step", tight));
+    check_failure_summary(r, "CV_CONV_FAILURE");
+    CHECK(r.record.simulation.failure->time >= 1.0);
+    CHECK(r.record.simulation.failure->time <= 1.0000001);
+    CHECK(r.record.simulation.stats.nonlinear_failures >= 3);
+    CHECK(r.summary.find("failure")->find("message")->string().find("convergence") != std::string::npos);
+
+    const FaultRun passed = run_with_fault(std::string("step-defaults-") + amplitude, fault_overrides("step", jump));
+    CHECK(passed.record.status == "completed");
+  }
+}
+
 TEST_CASE("a load continuous nowhere in time fails the local error test repeatedly") {
   for (const char* amplitude : {"1", "1000"}) {
     INFO("amplitude " << amplitude);

@@ -71,3 +71,19 @@ TEST_CASE("montecarlo runs one realization per seed and summarizes every metric 
   CHECK(mean > 0.0);
   CHECK(std_dev > 0.0);
 }
+
+TEST_CASE("montecarlo writes the realizations' time series only when asked for them") {
+  const std::string base = std::string("montecarlo --config ") + USVTRACK_SOURCE_DIR +
+                           "/configs/paper-5.2.ini --seeds 2 --set simulation.duration=0.2 --quiet --out ";
+  const auto summaries_only = scratch_path("montecarlo-no-series");
+  REQUIRE(run_cli(base + summaries_only.string()).status == 0);
+  for (const char* run : {"0", "1"}) {
+    CHECK(fs::exists(summaries_only / "runs" / run / "summary.json"));
+    CHECK_FALSE(fs::exists(summaries_only / "runs" / run / "timeseries.csv"));
+  }
+  const auto with_series = scratch_path("montecarlo-series");
+  REQUIRE(run_cli(base + with_series.string() + " --set output.timeseries=true").status == 0);
+  for (const char* run : {"0", "1"}) CHECK(fs::exists(with_series / "runs" / run / "timeseries.csv"));
+  // Writing the series does not change a metric.
+  CHECK(read_text(summaries_only / "runs.csv") == read_text(with_series / "runs.csv"));
+}

@@ -87,7 +87,7 @@ TEST_CASE("a sweep of section 5.1 writes the same run summaries with one worker 
 }
 
 TEST_CASE("a sweep over wave seeds of section 5.2 writes the same run summaries with one worker as with two") {
-  sweep_with_one_and_two_workers("sweep-5.2", short_waves + " --controller adaptive-pt-ntsmc --set simulation.duration=0.3",
+  sweep_with_one_and_two_workers("sweep-5.2", paper_52 + " --controller adaptive-pt-ntsmc --set simulation.duration=0.3",
                                  "--grid waves.seed=1..3", 3);
 }
 

@@ -18,7 +18,7 @@ namespace usv::testing {
 
 namespace {
 
-enum class FaultKind { none, nan, latched_nan, inf, throws, chatter, rough };
+enum class FaultKind { none, nan, latched_nan, inf, throws, chatter, rough, step };
 
 
 FaultKind fault_kind_from_name(const std::string& name) {
@@ -28,6 +28,7 @@ FaultKind fault_kind_from_name(const std::string& name) {
   if (name == "throw") return FaultKind::throws;
   if (name == "chatter") return FaultKind::chatter;
   if (name == "rough") return FaultKind::rough;
+  if (name == "step") return FaultKind::step;
   return FaultKind::none;
 }
 
@@ -76,6 +77,10 @@ class FaultInjectionDisturbance final : public Disturbance {
       case FaultKind::rough:
         tripped_ = true;
         return rough(d, t, previous);
+      case FaultKind::step:
+        // A jump of the load at the onset, smooth in the state: the first step past it needs a
+        // Newton correction of about h amplitude / m, far above the tolerances.
+        return d + Vec3(amplitude_, 0.0, 0.0);
     }
     return d;
   }
@@ -104,9 +109,9 @@ DisturbanceFactory fault_injection_factory() {
   f.name = "fault-injection";
   f.summary = "test only: eq. (54) until onset, then an injected fault";
   auto onset = real_param("onset", "1", "time from which the fault acts", "s");
-  auto amplitude = real_param("amplitude", "1e5", "size of the chatter and rough loads", "N");
+  auto amplitude = real_param("amplitude", "1e5", "size of the chatter, rough and step loads", "N");
   auto rate = real_param("rate", "1e12", "chatter: sign flips every pi / rate seconds", "rad/s");
-  f.parameters = {choice_param("kind", "none", {"none", "nan", "latched-nan", "inf", "throw", "chatter", "rough"},
+  f.parameters = {choice_param("kind", "none", {"none", "nan", "latched-nan", "inf", "throw", "chatter", "rough", "step"},
                                "the injected fault"),
                   above(onset, 0.0, false), above(amplitude, 0.0, false), above(rate, 0.0, false)};
   f.create = [](const ParameterView& p) -> std::unique_ptr<Disturbance> {
