@@ -48,6 +48,12 @@ target_compile_options(usvtrack_warnings INTERFACE -Wall -Wextra -Wpedantic
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
   target_compile_options(usvtrack_warnings INTERFACE -Wno-restrict)
 endif()
+# Under -fsanitize=address GCC 12's -Wmaybe-uninitialized reports libstdc++'s own <regex> (a
+# std::function moved out of a local _State): GCC's manual notes that the sanitizers raise the
+# rate of false positives of this warning. The Release build keeps it.
+if(USVTRACK_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_compile_options(usvtrack_warnings INTERFACE -Wno-maybe-uninitialized)
+endif()
 
 execute_process(COMMAND git rev-parse --short=12 HEAD
   WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
