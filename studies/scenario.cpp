@@ -112,6 +112,12 @@ ParameterSchema scenario_schema() {
 
 std::string override_key(const std::string& item) { return item.substr(0, item.find('=')); }
 
+const std::string* find_override(const std::vector<std::string>& overrides, const std::string& key) {
+  for (const auto& item : overrides)
+    if (override_key(item) == key) return &item;
+  return nullptr;
+}
+
 ParameterValues load_scenario_values(const std::string& config_path, const std::vector<std::string>& overrides) {
   return ScenarioSource(config_path).resolve(overrides);
 }

@@ -27,6 +27,8 @@ ParameterSchema scenario_schema();
 ParameterValues load_scenario_values(const std::string& config_path, const std::vector<std::string>& overrides);
 // The key of a --set item "key=value" (the whole item when it has no '=').
 std::string override_key(const std::string& item);
+// The first item of overrides that sets key, or nullptr.
+const std::string* find_override(const std::vector<std::string>& overrides, const std::string& key);
 
 // A config file read and parsed once, and the schema built once, to resolve the values of many
 // runs that differ only in their overrides (a study's). resolve() is const and thread-safe.

@@ -56,10 +56,9 @@ int command_compare(int argc, char** argv) {
   CompareRequest request;
   request.config = vm["config"].as<std::string>();
   if (vm.count("set")) request.overrides = vm["set"].as<std::vector<std::string>>();
-  for (const auto& item : request.overrides)
-    if (override_key(item) == "controller.name")
-      throw ConfigError("command line: '--set " + item +
-                        "' would be replaced by each controller of the comparison; allowed: --controllers a,b,c");
+  if (const std::string* item = find_override(request.overrides, "controller.name"))
+    throw ConfigError("command line: '--set " + *item +
+                      "' would be replaced by each controller of the comparison; allowed: --controllers a,b,c");
   request.controllers = split_names(vm["controllers"].as<std::string>());
   request.out_dir = vm["out"].as<std::string>();
   request.options = study_options_from(vm, "compare");
@@ -85,12 +84,7 @@ int command_compare(int argc, char** argv) {
     std::cout << "\n";
   }
   std::cout << "wrote " << request.out_dir << "/metrics.csv and table.md\n";
-  const std::size_t failed = count_failed(outcome.results);
-  if (failed) {
-    std::cerr << "usvtrack: " << failed << " of " << outcome.runs.size() << " runs failed; see metrics.csv\n";
-    return exit_run_failed;
-  }
-  return exit_ok;
+  return report_failed_runs(outcome.results, "metrics.csv");
 }
 
 }  // namespace

@@ -63,14 +63,9 @@ int command_montecarlo(int argc, char** argv) {
   } catch (const StudyInterrupted& e) {
     return report_interruption(e, argc, argv);
   }
-  const std::size_t failed = count_failed(outcome.results);
-  std::cout << "montecarlo: " << outcome.runs.size() << " realizations, " << failed << " failed; wrote "
-            << request.out_dir << "/statistics.csv\n";
-  if (failed) {
-    std::cerr << "usvtrack: " << failed << " of " << outcome.runs.size() << " runs failed; see runs.csv\n";
-    return exit_run_failed;
-  }
-  return exit_ok;
+  std::cout << "montecarlo: " << outcome.runs.size() << " realizations, " << count_failed(outcome.results)
+            << " failed; wrote " << request.out_dir << "/statistics.csv\n";
+  return report_failed_runs(outcome.results, "runs.csv");
 }
 
 }  // namespace

@@ -49,10 +49,9 @@ int command_sweep(int argc, char** argv) {
   if (vm.count("grid")) grids = vm["grid"].as<std::vector<std::string>>();
   request.axes = parse_grids(grids, scenario_schema());
   for (const auto& axis : request.axes)
-    for (const auto& item : request.overrides)
-      if (override_key(item) == axis.key)
-        throw ConfigError("command line: config key '" + axis.key + "' is given by --grid and by '--set " + item +
-                          "'; allowed: one of them");
+    if (const std::string* item = find_override(request.overrides, axis.key))
+      throw ConfigError("command line: config key '" + axis.key + "' is given by --grid and by '--set " + *item +
+                        "'; allowed: one of them");
   request.out_dir = vm["out"].as<std::string>();
   request.options = study_options_from(vm, "sweep");
   load_scenario_values(request.config, request.overrides);
@@ -65,14 +64,9 @@ int command_sweep(int argc, char** argv) {
   } catch (const StudyInterrupted& e) {
     return report_interruption(e, argc, argv);
   }
-  const std::size_t failed = count_failed(outcome.results);
-  std::cout << "sweep: " << outcome.runs.size() << " runs, " << failed << " failed; wrote " << request.out_dir
-            << "/runs.csv\n";
-  if (failed) {
-    std::cerr << "usvtrack: " << failed << " of " << outcome.runs.size() << " runs failed; see runs.csv\n";
-    return exit_run_failed;
-  }
-  return exit_ok;
+  std::cout << "sweep: " << outcome.runs.size() << " runs, " << count_failed(outcome.results) << " failed; wrote "
+            << request.out_dir << "/runs.csv\n";
+  return report_failed_runs(outcome.results, "runs.csv");
 }
 
 }  // namespace

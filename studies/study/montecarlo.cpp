@@ -59,18 +59,11 @@ std::string statistics_markdown(const std::vector<StudyRunResult>& results) {
 
 namespace {
 
-bool sets_key(const std::vector<std::string>& overrides, const std::string& key) {
-  for (const auto& item : overrides)
-    if (override_key(item) == key) return true;
-  return false;
-}
-
 // The study sets the seed key itself; a --set of it would be overridden without a word.
 const std::string& refuse_set_seed(const MonteCarloRequest& request, const std::string& key) {
-  for (const auto& item : request.overrides)
-    if (override_key(item) == key)
-      throw ConfigError("command line: '--set " + item + "' sets the seed key '" + key +
-                        "', which the Monte Carlo study varies; allowed: --first-seed to choose the first seed");
+  if (const std::string* item = find_override(request.overrides, key))
+    throw ConfigError("command line: '--set " + *item + "' sets the seed key '" + key +
+                      "', which the Monte Carlo study varies; allowed: --first-seed to choose the first seed");
   return key;
 }
 
@@ -102,7 +95,7 @@ StudyOutcome run_montecarlo(const MonteCarloRequest& request) {
   sweep.overrides = request.overrides;
   // The product of a Monte Carlo study is its statistics and the summaries; every realization's
   // time series (4 MB for 50 s of paper-5.2) only when the config or a --set asks for them.
-  if (!sets_key(request.overrides, "output.timeseries") &&
+  if (!find_override(request.overrides, "output.timeseries") &&
       (request.config.empty() || !read_ini_file(request.config).values.count("output.timeseries")))
     sweep.overrides.insert(sweep.overrides.begin(), "output.timeseries=false");
   sweep.controller = request.controller;

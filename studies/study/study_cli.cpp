@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "core/errors.hpp"
+#include "studies/cli/command_registry.hpp"
 #include "studies/output_dir.hpp"
 #include "studies/study/study_journal.hpp"
 
@@ -108,6 +109,13 @@ int report_interruption(const StudyInterrupted& interruption, int argc, char** a
             << "usvtrack: to run the other " << interruption.total - interruption.done << " runs, resume with:\n  "
             << command << "\n";
   return interrupt_exit_status(interruption.signal == 0 ? SIGINT : interruption.signal);
+}
+
+int report_failed_runs(const std::vector<StudyRunResult>& results, const std::string& listing) {
+  const std::size_t failed = count_failed(results);
+  if (failed == 0) return cli::exit_ok;
+  std::cerr << "usvtrack: " << failed << " of " << results.size() << " runs failed; see " << listing << "\n";
+  return cli::exit_run_failed;
 }
 
 }  // namespace usv

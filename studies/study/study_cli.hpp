@@ -3,6 +3,7 @@
 // --jobs, --progress, --quiet, --force, --resume; the output folder of a study, and what a
 // command does when a signal interrupts its study.
 #include <string>
+#include <vector>
 
 #include <boost/program_options.hpp>
 
@@ -25,5 +26,9 @@ void prepare_study_output(const boost::program_options::variables_map& vm, const
 // Tells the user that the study stopped, what is kept and the command that resumes it (argv
 // of the command, argv[0] being its name); returns the exit status (130 SIGINT, 143 SIGTERM).
 int report_interruption(const StudyInterrupted& interruption, int argc, char** argv);
+
+// Tells the user how many runs failed, pointing to the file that lists them (runs.csv,
+// metrics.csv); returns the exit status: 0 when every run completed, 1 otherwise.
+int report_failed_runs(const std::vector<StudyRunResult>& results, const std::string& listing);
 
 }  // namespace usv
