@@ -13,7 +13,8 @@
 
 #include "studies/run.hpp"
 #include "studies/scenario.hpp"
-#include "studies/study/study_runner.hpp"
+#include "studies/study/grid.hpp"
+#include "studies/study/sweep.hpp"
 
 namespace {
 
@@ -70,32 +71,51 @@ void BM_run_peak_heap(benchmark::State& state) {
 }
 BENCHMARK(BM_run_peak_heap)->Arg(50)->Arg(500)->Arg(5000)->Unit(benchmark::kMillisecond)->Iterations(1);
 
-void BM_sweep_peak_heap(benchmark::State& state) {
+// A sweep of N runs through run_sweep, writing everything a sweep writes (runs.csv, timings.csv,
+// study.json, the journal, a summary.json per run) into a scratch folder.
+long long sweep_peak(const std::string& grid, const std::string& name) {
   namespace fs = std::filesystem;
-  const auto runs_wanted = static_cast<std::size_t>(state.range(0));
-  std::vector<usv::StudyRunSpec> runs;
-  for (std::size_t i = 0; i < runs_wanted; ++i) {
-    usv::StudyRunSpec spec;
-    spec.label = std::to_string(i);
-    spec.overrides = {"initial.eta=-1," + std::to_string(-2.0 + 1e-3 * static_cast<double>(i)) + ",-pi/6"};
-    runs.push_back(spec);
-  }
-  usv::StudyOptions options;
-  options.jobs = 1;
-  options.progress.quiet = true;
-  long long peak = 0;
-  for (auto _ : state) {
-    const long long base = start_measuring();
-    const auto results = usv::execute_study(USVTRACK_SOURCE_DIR "/configs/paper-5.1.ini",
-                                            {"output.timeseries=false", "simulation.duration=0.5"}, runs, "",
-                                            options);
-    benchmark::DoNotOptimize(results.data());
-    peak = peak_bytes.load() - base;
-  }
-  state.counters["peak_heap_bytes"] = static_cast<double>(peak);
-  state.counters["bytes_per_run"] = static_cast<double>(peak) / static_cast<double>(runs_wanted);
+  const fs::path dir = fs::temp_directory_path() / ("usvtrack-memory-bench-" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  usv::SweepRequest request;
+  request.config = USVTRACK_SOURCE_DIR "/configs/paper-5.1.ini";
+  request.overrides = {"output.timeseries=false", "simulation.duration=0.5"};
+  request.axes = usv::parse_grids({grid}, usv::scenario_schema());
+  request.out_dir = dir.string();
+  request.options.jobs = 1;
+  request.options.progress.quiet = true;
+  const long long base = start_measuring();
+  const usv::StudyTally tally = usv::run_sweep(request);
+  benchmark::DoNotOptimize(tally.failed);
+  const long long peak = peak_bytes.load() - base;
+  fs::remove_all(dir);
+  return peak;
 }
-BENCHMARK(BM_sweep_peak_heap)->Arg(10)->Arg(100)->Arg(1000)->Unit(benchmark::kMillisecond)->Iterations(1);
+
+// The runs differ in solver.max_steps, an integer range: the grid is two numbers whatever N is.
+void BM_sweep_peak_heap(benchmark::State& state) {
+  const auto runs = state.range(0);
+  long long peak = 0;
+  for (auto _ : state)
+    peak = sweep_peak("solver.max_steps=100000.." + std::to_string(100000 + runs - 1), "range");
+  state.counters["peak_heap_bytes"] = static_cast<double>(peak);
+  state.counters["bytes_per_run"] = static_cast<double>(peak) / static_cast<double>(runs);
+}
+BENCHMARK(BM_sweep_peak_heap)->Arg(10)->Arg(100)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond)->Iterations(1);
+
+// The runs differ in initial.eta, N listed values: the grid itself, the study's input, is held.
+void BM_sweep_listed_grid_peak_heap(benchmark::State& state) {
+  const auto runs = state.range(0);
+  std::string grid = "initial.eta=";
+  for (long i = 0; i < runs; ++i)
+    grid += (i ? ";" : "") + std::string("-1,") + std::to_string(-2.0 + 1e-4 * static_cast<double>(i)) + ",-pi/6";
+  long long peak = 0;
+  for (auto _ : state) peak = sweep_peak(grid, "listed");
+  state.counters["peak_heap_bytes"] = static_cast<double>(peak);
+  state.counters["bytes_per_run"] = static_cast<double>(peak) / static_cast<double>(runs);
+}
+BENCHMARK(BM_sweep_listed_grid_peak_heap)->Arg(10)->Arg(100)->Arg(1000)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 }  // namespace
 

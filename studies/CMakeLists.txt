@@ -3,12 +3,14 @@ add_library(usvtrack_studies OBJECT
   json_writer.cpp
   scenario.cpp
   run.cpp
+  atomic_file.cpp
   file_checksum.cpp
   output_dir.cpp
   plugin_loader.cpp
   study/thread_pool.cpp
   study/progress.cpp
   study/grid.cpp
+  study/study_runs.cpp
   study/study_runner.cpp
   study/run_dispatch.cpp
   study/study_messages.cpp

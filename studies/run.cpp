@@ -11,6 +11,7 @@
 #include "core/convergence.hpp"
 #include "core/errors.hpp"
 #include "models/waves/wave_kernel.hpp"
+#include "studies/atomic_file.hpp"
 #include "studies/file_checksum.hpp"
 #include "studies/json_writer.hpp"
 #include "studies/plugin_loader.hpp"
@@ -143,17 +144,9 @@ class TemporaryFileGuard {
 }  // namespace
 
 void write_file_atomically(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw ConfigError("cannot write '" + tmp + "'");
-    out << text;
-    out.flush();
-    if (!out) throw ConfigError("writing '" + tmp + "' failed (disk full?)");
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) throw ConfigError("cannot rename '" + tmp + "' to '" + path + "': " + ec.message());
+  AtomicFile file(path);
+  file.write(text);
+  file.commit();
 }
 
 RunRecord execute_run(const Scenario& scenario, const std::string& out_dir) {

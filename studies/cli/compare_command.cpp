@@ -84,7 +84,7 @@ int command_compare(int argc, char** argv) {
     std::cout << "\n";
   }
   std::cout << "wrote " << request.out_dir << "/metrics.csv and table.md\n";
-  return report_failed_runs(outcome.results, "metrics.csv");
+  return report_failed_runs(count_failed(outcome.results), outcome.results.size(), "metrics.csv");
 }
 
 }  // namespace

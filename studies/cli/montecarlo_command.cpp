@@ -57,15 +57,15 @@ int command_montecarlo(int argc, char** argv) {
   prepare_study_output(vm, request.out_dir);
 
   install_interrupt_handlers();
-  StudyOutcome outcome;
+  StudyTally tally;
   try {
-    outcome = run_montecarlo(request);
+    tally = run_montecarlo(request);
   } catch (const StudyInterrupted& e) {
     return report_interruption(e, argc, argv);
   }
-  std::cout << "montecarlo: " << outcome.runs.size() << " realizations, " << count_failed(outcome.results)
-            << " failed; wrote " << request.out_dir << "/statistics.csv\n";
-  return report_failed_runs(outcome.results, "runs.csv");
+  std::cout << "montecarlo: " << tally.runs << " realizations, " << tally.failed << " failed; wrote "
+            << request.out_dir << "/statistics.csv\n";
+  return report_failed_runs(tally.failed, tally.runs, "runs.csv");
 }
 
 }  // namespace

@@ -58,15 +58,15 @@ int command_sweep(int argc, char** argv) {
   prepare_study_output(vm, request.out_dir);
 
   install_interrupt_handlers();
-  StudyOutcome outcome;
+  StudyTally tally;
   try {
-    outcome = run_sweep(request);
+    tally = run_sweep(request);
   } catch (const StudyInterrupted& e) {
     return report_interruption(e, argc, argv);
   }
-  std::cout << "sweep: " << outcome.runs.size() << " runs, " << count_failed(outcome.results) << " failed; wrote "
-            << request.out_dir << "/runs.csv\n";
-  return report_failed_runs(outcome.results, "runs.csv");
+  std::cout << "sweep: " << tally.runs << " runs, " << tally.failed << " failed; wrote " << request.out_dir
+            << "/runs.csv\n";
+  return report_failed_runs(tally.failed, tally.runs, "runs.csv");
 }
 
 }  // namespace

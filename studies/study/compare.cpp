@@ -82,18 +82,18 @@ void check_controller_list(const std::vector<std::string>& controllers) {
 
 StudyOutcome run_compare(const CompareRequest& request) {
   check_controller_list(request.controllers);
-  StudyOutcome outcome;
+  std::vector<StudyRunSpec> runs;
   for (const auto& name : request.controllers) {
     StudyRunSpec spec;
     spec.label = name;
     spec.parameters = {{"controller.name", name}};
     spec.overrides = {"controller.name=" + name};
     spec.subdir = name;
-    outcome.runs.push_back(spec);
+    runs.push_back(spec);
   }
   StudyOptions options = request.options;
   options.kind = "compare";
-  outcome.results = execute_study(request.config, request.overrides, outcome.runs, request.out_dir, options);
+  const StudyOutcome outcome = collect_study(request.config, request.overrides, std::move(runs), request.out_dir, options);
 
   std::string csv;
   {
@@ -101,20 +101,23 @@ StudyOutcome run_compare(const CompareRequest& request) {
     for (const auto& c : metric_columns()) header.push_back(c);
     csv = csv_line(header);
   }
+  std::string timings = timings_header();
   for (std::size_t i = 0; i < outcome.runs.size(); ++i) {
     std::vector<std::string> row{outcome.runs[i].label};
     for (const auto& c : metric_cells(outcome.results[i])) row.push_back(c);
     csv += csv_line(row);
+    timings += timings_row(i, outcome.runs[i], outcome.results[i]);
   }
   const std::string dir = request.out_dir + "/";
   write_file_atomically(dir + "metrics.csv", csv);
-  write_file_atomically(dir + "timings.csv", timings_csv(outcome.runs, outcome.results));
+  write_file_atomically(dir + "timings.csv", timings);
   std::string md = "# Controller comparison\n\nScenario: `" + request.config + "`";
   for (const auto& o : request.overrides) md += ", `" + o + "`";
   md += "\n\n" + compare_tables_markdown(outcome.results);
   write_file_atomically(dir + "table.md", md);
-  write_file_atomically(dir + "study.json",
-                        study_json({"compare", request.config, request.overrides, {}}, outcome.runs, outcome.results));
+  StudyManifestWriter manifest(dir + "study.json", {"compare", request.config, request.overrides, {}});
+  for (std::size_t i = 0; i < outcome.runs.size(); ++i) manifest.add_run(i, outcome.runs[i], outcome.results[i]);
+  manifest.commit();
   return outcome;
 }
 

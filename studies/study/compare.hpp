@@ -17,11 +17,6 @@ struct CompareRequest {
   StudyOptions options;
 };
 
-struct StudyOutcome {
-  std::vector<StudyRunSpec> runs;
-  std::vector<StudyRunResult> results;
-};
-
 // Throws ConfigError for an empty list or an unknown or repeated controller.
 void check_controller_list(const std::vector<std::string>& controllers);
 

@@ -1,5 +1,8 @@
 #include "studies/study/grid.hpp"
 
+#include <algorithm>
+#include <iterator>
+#include <limits>
 #include <set>
 
 #include "core/errors.hpp"
@@ -37,21 +40,20 @@ void check_value(const ParameterSpec& spec, const std::string& value, const Para
 }
 
 // "FIRST..LAST" of an integer key, inclusive.
-bool expand_range(const std::string& value, std::vector<std::string>& out) {
+bool parse_range(const std::string& value, long& first, long& last) {
   const auto dots = value.find("..");
   if (dots == std::string::npos) return false;
   const std::string a = trim(value.substr(0, dots)), b = trim(value.substr(dots + 2));
   std::size_t ia = 0, ib = 0;
-  long first = 0, last = 0;
   try {
     first = std::stol(a, &ia);
     last = std::stol(b, &ib);
   } catch (const std::exception&) {
     return false;
   }
-  if (ia != a.size() || ib != b.size() || last < first || last - first > 1000000) return false;
-  for (long v = first; v <= last; ++v) out.push_back(std::to_string(v));
-  return true;
+  // Kept as its two ends, so any length will do; one short of every long, so that its size counts.
+  return ia == a.size() && ib == b.size() && last >= first &&
+         static_cast<unsigned long>(last) - static_cast<unsigned long>(first) < std::numeric_limits<unsigned long>::max();
 }
 
 }  // namespace
@@ -84,10 +86,17 @@ GridAxis parse_grid(const std::string& argument, const ParameterSchema& schema) 
     if (value.empty())
       throw ConfigError("--grid " + axis.key + ": an empty value in '" + argument.substr(eq + 1) +
                         "'; values are separated by ';'" + (vector_key ? "" : " or ','"));
-    if (spec->kind == ValueKind::integer && expand_range(value, axis.values)) continue;
-    axis.values.push_back(value);
+    long first = 0, last = 0;
+    if (spec->kind == ValueKind::integer && parse_range(value, first, last)) {
+      // An integer key's bounds are an interval: its two ends check every value between.
+      check_value(*spec, std::to_string(first), schema);
+      check_value(*spec, std::to_string(last), schema);
+      axis.add_range(first, last);
+      continue;
+    }
+    check_value(*spec, value, schema);
+    axis.add_value(value);
   }
-  for (const auto& value : axis.values) check_value(*spec, value, schema);
   return axis;
 }
 
@@ -103,23 +112,60 @@ std::vector<GridAxis> parse_grids(const std::vector<std::string>& arguments, con
   return axes;
 }
 
-std::vector<std::vector<std::pair<std::string, std::string>>> cartesian_product(const std::vector<GridAxis>& axes) {
+void GridAxis::add_value(std::string text) {
+  Piece piece;
+  piece.start = size_;
+  piece.text = std::move(text);
+  pieces_.push_back(std::move(piece));
+  ++size_;
+}
+
+void GridAxis::add_range(long first, long last) {
+  Piece piece;
+  piece.start = size_;
+  piece.range = true;
+  piece.first = first;
+  piece.last = last;
+  pieces_.push_back(piece);
+  size_ += static_cast<std::size_t>(static_cast<unsigned long>(last) - static_cast<unsigned long>(first)) + 1;
+}
+
+std::string GridAxis::value(std::size_t i) const {
+  // The last piece that starts at or before i.
+  const auto it = std::upper_bound(pieces_.begin(), pieces_.end(), i,
+                                   [](std::size_t at, const Piece& p) { return at < p.start; });
+  const Piece& piece = *std::prev(it);
+  if (!piece.range) return piece.text;
+  return std::to_string(static_cast<long>(static_cast<unsigned long>(piece.first) + (i - piece.start)));
+}
+
+std::vector<std::string> GridAxis::values() const {
+  std::vector<std::string> out;
+  out.reserve(size_);
+  for (std::size_t i = 0; i < size_; ++i) out.push_back(value(i));
+  return out;
+}
+
+std::size_t grid_size(const std::vector<GridAxis>& axes) {
   std::size_t count = 1;
-  for (const auto& a : axes) count *= a.values.size();
-  std::vector<std::vector<std::pair<std::string, std::string>>> points;
-  points.reserve(count);
-  for (std::size_t index = 0; index < count; ++index) {
-    std::vector<std::pair<std::string, std::string>> point(axes.size());
-    std::size_t rest = index;
-    // The last axis varies fastest: peel indices from the back.
-    for (std::size_t k = axes.size(); k-- > 0;) {
-      const auto& values = axes[k].values;
-      point[k] = {axes[k].key, values[rest % values.size()]};
-      rest /= values.size();
-    }
-    points.push_back(std::move(point));
+  for (const auto& a : axes) {
+    if (a.size() == 0) return 0;
+    if (count > std::numeric_limits<std::size_t>::max() / a.size())
+      throw ConfigError("--grid: the grids have more points than can be counted; split the study");
+    count *= a.size();
   }
-  return points;
+  return count;
+}
+
+std::vector<std::pair<std::string, std::string>> grid_point(const std::vector<GridAxis>& axes, std::size_t index) {
+  std::vector<std::pair<std::string, std::string>> point(axes.size());
+  std::size_t rest = index;
+  // The last axis varies fastest: peel indices from the back.
+  for (std::size_t k = axes.size(); k-- > 0;) {
+    point[k] = {axes[k].key, axes[k].value(rest % axes[k].size())};
+    rest /= axes[k].size();
+  }
+  return point;
 }
 
 }  // namespace usv

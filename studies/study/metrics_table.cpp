@@ -75,11 +75,10 @@ std::string csv_line(const std::vector<std::string>& cells) {
   return line + "\n";
 }
 
-std::string timings_csv(const std::vector<StudyRunSpec>& runs, const std::vector<StudyRunResult>& results) {
-  std::string text = csv_line({"index", "label", "wall_s"});
-  for (std::size_t i = 0; i < runs.size(); ++i)
-    text += csv_line({std::to_string(i), runs[i].label, format_real(results[i].wall_s)});
-  return text;
+std::string timings_header() { return csv_line({"index", "label", "wall_s"}); }
+
+std::string timings_row(std::size_t index, const StudyRunSpec& spec, const StudyRunResult& result) {
+  return csv_line({std::to_string(index), spec.label, format_real(result.wall_s)});
 }
 
 std::string markdown_table(const std::vector<std::string>& header, const std::vector<std::vector<std::string>>& rows) {

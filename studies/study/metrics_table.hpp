@@ -20,8 +20,10 @@ std::vector<std::pair<std::string, std::optional<double>>> numeric_metrics(const
 std::string csv_field(const std::string& text);  // quoted when it holds , " or a line break
 std::string csv_line(const std::vector<std::string>& cells);
 
-// timings.csv: run index, label and wall-clock seconds (the only non-deterministic numbers).
-std::string timings_csv(const std::vector<StudyRunSpec>& runs, const std::vector<StudyRunResult>& results);
+// timings.csv: run index, label and wall-clock seconds (the only non-deterministic numbers),
+// a header line and one line per run.
+std::string timings_header();
+std::string timings_row(std::size_t index, const StudyRunSpec& spec, const StudyRunResult& result);
 
 // A Markdown table: header row, alignment row, body rows.
 std::string markdown_table(const std::vector<std::string>& header, const std::vector<std::vector<std::string>>& rows);

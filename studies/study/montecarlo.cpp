@@ -1,6 +1,6 @@
 #include "studies/study/montecarlo.hpp"
 
-#include <map>
+#include <limits>
 
 #include "core/errors.hpp"
 #include "studies/ini.hpp"
@@ -11,28 +11,26 @@
 
 namespace usv {
 
-namespace {
+MetricSamples::MetricSamples() {
+  for (const auto& [name, value] : numeric_metrics(StudyRunResult{})) names_.push_back(name);
+  samples_.resize(names_.size());
+}
 
-std::vector<std::pair<std::string, SampleStatistics>> statistics_of(const std::vector<StudyRunResult>& results) {
-  std::vector<std::string> order;
-  std::map<std::string, std::vector<double>> samples;
-  for (const auto& [name, value] : numeric_metrics(StudyRunResult{})) {
-    order.push_back(name);
-    samples[name];
-  }
-  for (const auto& r : results)
-    for (const auto& [name, value] : numeric_metrics(r))
-      if (value) samples[name].push_back(*value);
+void MetricSamples::add(const StudyRunResult& result) {
+  const auto metrics = numeric_metrics(result);
+  for (std::size_t k = 0; k < metrics.size() && k < samples_.size(); ++k)
+    if (metrics[k].second) samples_[k].push_back(*metrics[k].second);
+}
+
+std::vector<std::pair<std::string, SampleStatistics>> MetricSamples::statistics() const {
   std::vector<std::pair<std::string, SampleStatistics>> out;
-  for (const auto& name : order) out.emplace_back(name, describe(samples[name]));
+  for (std::size_t k = 0; k < names_.size(); ++k) out.emplace_back(names_[k], describe(samples_[k]));
   return out;
 }
 
-}  // namespace
-
-std::string statistics_csv(const std::vector<StudyRunResult>& results) {
+std::string statistics_csv(const MetricSamples& samples) {
   std::string csv = csv_line({"metric", "count", "mean", "std", "min", "q05", "q25", "median", "q75", "q95", "max"});
-  for (const auto& [name, s] : statistics_of(results)) {
+  for (const auto& [name, s] : samples.statistics()) {
     if (s.count == 0) {
       csv += csv_line({name, "0", "", "", "", "", "", "", "", "", ""});
       continue;
@@ -44,9 +42,9 @@ std::string statistics_csv(const std::vector<StudyRunResult>& results) {
   return csv;
 }
 
-std::string statistics_markdown(const std::vector<StudyRunResult>& results) {
+std::string statistics_markdown(const MetricSamples& samples) {
   std::vector<std::vector<std::string>> rows;
-  for (const auto& [name, s] : statistics_of(results)) {
+  for (const auto& [name, s] : samples.statistics()) {
     if (s.count == 0) {
       rows.push_back({name, "0", "-", "-", "-", "-", "-", "-", "-"});
       continue;
@@ -86,7 +84,7 @@ std::string resolve_seed_key(const MonteCarloRequest& request) {
   return refuse_set_seed(request, key);
 }
 
-StudyOutcome run_montecarlo(const MonteCarloRequest& request) {
+StudyTally run_montecarlo(const MonteCarloRequest& request) {
   if (request.seeds < 1) throw ConfigError("--seeds: the number of realizations must be at least 1");
   const ParameterSchema schema = scenario_schema();
   const std::string seed_key = resolve_seed_key(request);
@@ -102,20 +100,24 @@ StudyOutcome run_montecarlo(const MonteCarloRequest& request) {
   sweep.out_dir = request.out_dir;
   sweep.kind = "montecarlo";
   sweep.options = request.options;
-  std::string grid = seed_key + "=";
-  for (long k = 0; k < request.seeds; ++k) {
-    if (k > 0) grid += ';';
-    grid += std::to_string(request.first_seed + k);
-  }
-  sweep.axes = parse_grids({grid}, schema);  // checks every seed against the key's range
-  StudyOutcome outcome = run_sweep(sweep);
+  // One range of seeds: the axis holds its two ends, not a text per realization.
+  if (request.first_seed > std::numeric_limits<long>::max() - (request.seeds - 1))
+    throw ConfigError("--first-seed: " + std::to_string(request.first_seed) + " + " + std::to_string(request.seeds) +
+                      " seeds pass the largest integer; allowed: a first seed up to " +
+                      std::to_string(std::numeric_limits<long>::max() - (request.seeds - 1)));
+  const long last_seed = request.first_seed + (request.seeds - 1);
+  sweep.axes = parse_grids({seed_key + "=" + std::to_string(request.first_seed) + ".." + std::to_string(last_seed)},
+                           schema);  // checks both ends against the key's range
+  MetricSamples samples;
+  const StudyTally tally =
+      run_sweep(sweep, [&](std::size_t, const StudyRunSpec&, const StudyRunResult& result) { samples.add(result); });
   const std::string dir = request.out_dir + "/";
-  write_file_atomically(dir + "statistics.csv", statistics_csv(outcome.results));
+  write_file_atomically(dir + "statistics.csv", statistics_csv(samples));
   std::string md = "# Monte Carlo study\n\nScenario: `" + request.config + "`, " + std::to_string(request.seeds) +
                    " realizations of " + seed_key + " from " + std::to_string(request.first_seed) + "; " +
-                   std::to_string(outcome.results.size() - count_failed(outcome.results)) + " completed.\n\n";
-  write_file_atomically(dir + "statistics.md", md + statistics_markdown(outcome.results));
-  return outcome;
+                   std::to_string(tally.runs - tally.failed) + " completed.\n\n";
+  write_file_atomically(dir + "statistics.md", md + statistics_markdown(samples));
+  return tally;
 }
 
 }  // namespace usv

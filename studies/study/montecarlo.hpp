@@ -5,8 +5,10 @@
 // over the completed runs (a DOF that did not converge adds no convergence time; count says
 // how many did).
 #include <string>
+#include <utility>
 #include <vector>
 
+#include "studies/study/statistics.hpp"
 #include "studies/study/sweep.hpp"
 
 namespace usv {
@@ -26,9 +28,23 @@ struct MonteCarloRequest {
 // when the key does not exist.
 std::string resolve_seed_key(const MonteCarloRequest& request);
 
-StudyOutcome run_montecarlo(const MonteCarloRequest& request);
+StudyTally run_montecarlo(const MonteCarloRequest& request);
 
-std::string statistics_csv(const std::vector<StudyRunResult>& results);
-std::string statistics_markdown(const std::vector<StudyRunResult>& results);
+// The numeric metrics (numeric_metrics) of a study's runs, one sample each: exact quantiles
+// need the whole sample, 8 bytes per metric and realization (26 metrics: 208 bytes), which
+// is all a Monte Carlo study keeps of its runs.
+class MetricSamples {
+ public:
+  MetricSamples();
+  void add(const StudyRunResult& result);  // an undefined value adds nothing to its metric
+  std::vector<std::pair<std::string, SampleStatistics>> statistics() const;  // in column order
+
+ private:
+  std::vector<std::string> names_;
+  std::vector<std::vector<double>> samples_;
+};
+
+std::string statistics_csv(const MetricSamples& samples);
+std::string statistics_markdown(const MetricSamples& samples);
 
 }  // namespace usv

@@ -84,7 +84,7 @@ std::size_t chunk_size(std::size_t remaining, std::size_t threads) {
 // Rank 0's side: the pending indices, taken by its own threads and by the requests of the others.
 class Coordinator {
  public:
-  Coordinator(const std::vector<std::size_t>& pending, const RunFinished& finished)
+  Coordinator(const PendingRuns& pending, const RunFinished& finished)
       : pending_(pending), finished_(finished) {}
 
   std::vector<std::uint64_t> take(std::size_t most) {
@@ -119,7 +119,7 @@ class Coordinator {
   }
 
  private:
-  const std::vector<std::size_t>& pending_;
+  const PendingRuns& pending_;
   const RunFinished& finished_;
   std::mutex take_mutex_;
   std::size_t next_ = 0;
@@ -128,7 +128,7 @@ class Coordinator {
   std::exception_ptr failure_;
 };
 
-void coordinate(const StudyArguments& study, const std::vector<std::size_t>& pending, const RunTask& task,
+void coordinate(const StudyArguments& study, const PendingRuns& pending, const RunTask& task,
                 const RunFinished& finished) {
   MPI_Comm comm = study_communicator();
   const int ranks = MpiSession::size();
@@ -252,17 +252,17 @@ void work(const StudyArguments& study, const RunTask& task) {
 
 }  // namespace
 
-void dispatch_mpi(const StudyArguments& study, const std::vector<std::size_t>& pending, const RunTask& task,
+void dispatch_mpi(const StudyArguments& study, const PendingRuns& pending, const RunTask& task,
                   const RunFinished& finished) {
   if (!MpiSession::is_root()) {
     work(study, task);
     return;
   }
-  if (pending.empty()) return;  // nothing to announce: the other ranks wait for the next study
+  if (pending.size() == 0) return;  // nothing to announce: the other ranks wait for the next study
   coordinate(study, pending, task, finished);
 }
 
-void dispatch_study(const StudyArguments& study, const std::vector<std::size_t>& pending, const RunTask& task,
+void dispatch_study(const StudyArguments& study, const PendingRuns& pending, const RunTask& task,
                     const RunFinished& finished) {
   if (MpiSession::size() > 1)
     dispatch_mpi(study, pending, task, finished);
@@ -285,7 +285,7 @@ int serve_studies() {
     try {
       const StudyDefinition study = decode_study(payload);
       load_plugins(study.plugins);  // before the values: a plugin's controllers have keys of their own
-      execute_study(study.config_path, study.base_overrides, study.runs, study.out_dir, study.options);
+      execute_study(study.config_path, study.base_overrides, study.runs, study.out_dir, study.options, {});
     } catch (const std::exception& e) {
       std::cerr << "usvtrack: rank " << MpiSession::rank() << ": " << e.what() << "\n";
       // Once its threads took indices, rank 0 counts on their results: the job cannot go on.

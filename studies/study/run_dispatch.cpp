@@ -6,7 +6,7 @@
 
 namespace usv {
 
-void dispatch_threaded(const std::vector<std::size_t>& pending, unsigned jobs, const RunTask& task,
+void dispatch_threaded(const PendingRuns& pending, unsigned jobs, const RunTask& task,
                        const RunFinished& finished) {
   std::mutex finished_mutex;
   parallel_for(pending.size(), jobs, [&](std::size_t k) {

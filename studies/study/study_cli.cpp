@@ -111,10 +111,9 @@ int report_interruption(const StudyInterrupted& interruption, int argc, char** a
   return interrupt_exit_status(interruption.signal == 0 ? SIGINT : interruption.signal);
 }
 
-int report_failed_runs(const std::vector<StudyRunResult>& results, const std::string& listing) {
-  const std::size_t failed = count_failed(results);
+int report_failed_runs(std::size_t failed, std::size_t runs, const std::string& listing) {
   if (failed == 0) return cli::exit_ok;
-  std::cerr << "usvtrack: " << failed << " of " << results.size() << " runs failed; see " << listing << "\n";
+  std::cerr << "usvtrack: " << failed << " of " << runs << " runs failed; see " << listing << "\n";
   return cli::exit_run_failed;
 }
 

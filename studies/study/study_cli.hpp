@@ -2,6 +2,7 @@
 // Command-line options shared by the study commands (compare, sweep, montecarlo, reproduce):
 // --jobs, --progress, --quiet, --force, --resume; the output folder of a study, and what a
 // command does when a signal interrupts its study.
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,6 @@ int report_interruption(const StudyInterrupted& interruption, int argc, char** a
 
 // Tells the user how many runs failed, pointing to the file that lists them (runs.csv,
 // metrics.csv); returns the exit status: 0 when every run completed, 1 otherwise.
-int report_failed_runs(const std::vector<StudyRunResult>& results, const std::string& listing);
+int report_failed_runs(std::size_t failed, std::size_t runs, const std::string& listing);
 
 }  // namespace usv

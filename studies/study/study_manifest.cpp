@@ -1,9 +1,6 @@
 #include "studies/study/study_manifest.hpp"
 
 #include <cctype>
-#include <sstream>
-
-#include "studies/json_writer.hpp"
 
 namespace usv {
 
@@ -18,38 +15,40 @@ std::string display_name(const std::string& controller) {
   return prefix + rest;
 }
 
-std::string study_json(const StudyManifest& manifest, const std::vector<StudyRunSpec>& runs,
-                       const std::vector<StudyRunResult>& results) {
-  std::ostringstream out;
-  JsonWriter j(out);
-  j.begin_object();
-  j.key("kind").value(manifest.kind);
-  j.key("config").value(manifest.config);
-  j.key("overrides").begin_array();
-  for (const auto& o : manifest.overrides) j.value(o);
-  j.end_array();
-  j.key("grid_keys").begin_array();
-  for (const auto& k : manifest.grid_keys) j.value(k);
-  j.end_array();
-  j.key("runs").begin_array();
-  for (std::size_t i = 0; i < runs.size(); ++i) {
-    j.begin_object();
-    j.key("index").value(static_cast<long>(i));
-    j.key("label").value(runs[i].label);
-    j.key("dir").value(runs[i].subdir);
-    j.key("controller").value(results[i].controller);
-    j.key("status").value(results[i].status);
-    if (!results[i].reason.empty()) j.key("reason").value(results[i].reason);
-    j.key("parameters").begin_object();
-    for (const auto& [k, v] : runs[i].parameters) j.key(k).value(v);
-    j.end_object();
-    if (results[i].metrics.predefined_time) j.key("predefined_time").value(*results[i].metrics.predefined_time);
-    j.end_object();
-  }
-  j.end_array();
-  j.end_object();
-  out << "\n";
-  return out.str();
+StudyManifestWriter::StudyManifestWriter(const std::string& path, const StudyManifest& manifest)
+    : file_(path), json_(file_.stream()) {
+  json_.begin_object();
+  json_.key("kind").value(manifest.kind);
+  json_.key("config").value(manifest.config);
+  json_.key("overrides").begin_array();
+  for (const auto& o : manifest.overrides) json_.value(o);
+  json_.end_array();
+  json_.key("grid_keys").begin_array();
+  for (const auto& k : manifest.grid_keys) json_.value(k);
+  json_.end_array();
+  json_.key("runs").begin_array();
+}
+
+void StudyManifestWriter::add_run(std::size_t index, const StudyRunSpec& spec, const StudyRunResult& result) {
+  json_.begin_object();
+  json_.key("index").value(static_cast<long>(index));
+  json_.key("label").value(spec.label);
+  json_.key("dir").value(spec.subdir);
+  json_.key("controller").value(result.controller);
+  json_.key("status").value(result.status);
+  if (!result.reason.empty()) json_.key("reason").value(result.reason);
+  json_.key("parameters").begin_object();
+  for (const auto& [k, v] : spec.parameters) json_.key(k).value(v);
+  json_.end_object();
+  if (result.metrics.predefined_time) json_.key("predefined_time").value(*result.metrics.predefined_time);
+  json_.end_object();
+}
+
+void StudyManifestWriter::commit() {
+  json_.end_array();
+  json_.end_object();
+  file_.stream() << "\n";
+  file_.commit();
 }
 
 }  // namespace usv

@@ -1,9 +1,12 @@
 #pragma once
 // study.json: what a study folder holds (its kind, config, the runs with their folders and
 // parameters), so scripts/plot.py and readers find every run without guessing.
+#include <cstddef>
 #include <string>
 #include <vector>
 
+#include "studies/atomic_file.hpp"
+#include "studies/json_writer.hpp"
 #include "studies/study/study_runner.hpp"
 
 namespace usv {
@@ -15,8 +18,18 @@ struct StudyManifest {
   std::vector<std::string> grid_keys;  // sweep axes, in order
 };
 
-std::string study_json(const StudyManifest& manifest, const std::vector<StudyRunSpec>& runs,
-                       const std::vector<StudyRunResult>& results);
+// Writes DIR/study.json as the runs arrive (add_run in run order), through an AtomicFile:
+// the file appears, whole, on commit().
+class StudyManifestWriter {
+ public:
+  StudyManifestWriter(const std::string& path, const StudyManifest& manifest);
+  void add_run(std::size_t index, const StudyRunSpec& spec, const StudyRunResult& result);
+  void commit();
+
+ private:
+  AtomicFile file_;
+  JsonWriter json_;
+};
 
 // Display name of a controller in tables: "pt-ntsmc" -> "PT-NTSMC",
 // "adaptive-pt-ntsmc" -> "Adaptive PT-NTSMC".

@@ -158,21 +158,102 @@ StudyRunResult read_run_result(std::string_view bytes, std::size_t& offset) {
   return r;
 }
 
+namespace {
+
+void append_spec(std::string& bytes, const StudyRunSpec& run) {
+  append_text(bytes, run.label);
+  append_raw<std::uint64_t>(bytes, run.parameters.size());
+  for (const auto& [key, value] : run.parameters) {
+    append_text(bytes, key);
+    append_text(bytes, value);
+  }
+  append_texts(bytes, run.overrides);
+  append_text(bytes, run.subdir);
+}
+
+StudyRunSpec read_spec(std::string_view bytes, std::size_t& offset) {
+  StudyRunSpec run;
+  run.label = read_text(bytes, offset);
+  const auto parameters = read_raw<std::uint64_t>(bytes, offset);
+  if (parameters > (bytes.size() - offset) / 16) throw std::runtime_error("study message: more parameters than the message can hold");
+  run.parameters.resize(parameters);
+  for (auto& [key, value] : run.parameters) {
+    key = read_text(bytes, offset);
+    value = read_text(bytes, offset);
+  }
+  run.overrides = read_texts(bytes, offset);
+  run.subdir = read_text(bytes, offset);
+  return run;
+}
+
+// A listed study sends its specs; a grid study its axes, whatever its number of runs.
+constexpr std::uint8_t runs_listed = 0, runs_grid = 1;
+
+void append_runs(std::string& bytes, const StudyRuns& runs) {
+  if (!runs.is_grid()) {
+    append_raw(bytes, runs_listed);
+    append_raw<std::uint64_t>(bytes, runs.listed_runs().size());
+    for (const auto& run : runs.listed_runs()) append_spec(bytes, run);
+    return;
+  }
+  append_raw(bytes, runs_grid);
+  append_raw<std::uint64_t>(bytes, runs.axes().size());
+  for (const auto& axis : runs.axes()) {
+    append_text(bytes, axis.key);
+    append_raw<std::uint64_t>(bytes, axis.pieces().size());
+    for (const auto& piece : axis.pieces()) {
+      append_raw<std::uint8_t>(bytes, piece.range ? 1 : 0);
+      if (piece.range) {
+        append_raw<std::int64_t>(bytes, piece.first);
+        append_raw<std::int64_t>(bytes, piece.last);
+      } else {
+        append_text(bytes, piece.text);
+      }
+    }
+  }
+}
+
+StudyRuns read_runs(std::string_view bytes, std::size_t& offset) {
+  const auto form = read_raw<std::uint8_t>(bytes, offset);
+  const auto count = read_raw<std::uint64_t>(bytes, offset);
+  if (form == runs_listed) {
+    // Each run takes at least its four counts: a count beyond that is a corrupt message.
+    if (count > (bytes.size() - offset) / 32) throw std::runtime_error("study message: more runs than the message can hold");
+    std::vector<StudyRunSpec> runs;
+    runs.reserve(count);
+    for (std::uint64_t i = 0; i < count; ++i) runs.push_back(read_spec(bytes, offset));
+    return StudyRuns::listed(std::move(runs));
+  }
+  if (form != runs_grid) throw std::runtime_error("study message: an unknown form of the runs");
+  if (count > (bytes.size() - offset) / 16) throw std::runtime_error("study message: more axes than the message can hold");
+  std::vector<GridAxis> axes(count);
+  for (auto& axis : axes) {
+    axis.key = read_text(bytes, offset);
+    const auto pieces = read_raw<std::uint64_t>(bytes, offset);
+    if (pieces > (bytes.size() - offset) / 9) throw std::runtime_error("study message: more values than the message can hold");
+    for (std::uint64_t k = 0; k < pieces; ++k) {
+      const auto range = read_raw<std::uint8_t>(bytes, offset);
+      if (range > 1) throw std::runtime_error("study message: a malformed grid value");
+      if (range) {
+        const auto first = read_raw<std::int64_t>(bytes, offset);
+        const auto last = read_raw<std::int64_t>(bytes, offset);
+        if (last < first) throw std::runtime_error("study message: a grid range that ends before it starts");
+        axis.add_range(static_cast<long>(first), static_cast<long>(last));
+      } else {
+        axis.add_value(read_text(bytes, offset));
+      }
+    }
+  }
+  return StudyRuns::grid(std::move(axes));
+}
+
+}  // namespace
+
 std::string encode_study(const StudyArguments& study, const std::vector<std::string>& plugins) {
   std::string bytes;
   append_text(bytes, study.config_path);
   append_texts(bytes, study.base_overrides);
-  append_raw<std::uint64_t>(bytes, study.runs.size());
-  for (const auto& run : study.runs) {
-    append_text(bytes, run.label);
-    append_raw<std::uint64_t>(bytes, run.parameters.size());
-    for (const auto& [key, value] : run.parameters) {
-      append_text(bytes, key);
-      append_text(bytes, value);
-    }
-    append_texts(bytes, run.overrides);
-    append_text(bytes, run.subdir);
-  }
+  append_runs(bytes, study.runs);
   append_text(bytes, study.out_dir);
   append_raw<std::uint32_t>(bytes, study.options.jobs);
   append_text(bytes, study.options.label);
@@ -185,22 +266,7 @@ StudyDefinition decode_study(std::string_view bytes) {
   StudyDefinition study;
   study.config_path = read_text(bytes, offset);
   study.base_overrides = read_texts(bytes, offset);
-  const auto runs = read_raw<std::uint64_t>(bytes, offset);
-  // Each run takes at least its four counts: a count beyond that is a corrupt message.
-  if (runs > (bytes.size() - offset) / 32) throw std::runtime_error("study message: more runs than the message can hold");
-  study.runs.resize(runs);
-  for (auto& run : study.runs) {
-    run.label = read_text(bytes, offset);
-    const auto parameters = read_raw<std::uint64_t>(bytes, offset);
-    if (parameters > (bytes.size() - offset) / 16) throw std::runtime_error("study message: more parameters than the message can hold");
-    run.parameters.resize(parameters);
-    for (auto& [key, value] : run.parameters) {
-      key = read_text(bytes, offset);
-      value = read_text(bytes, offset);
-    }
-    run.overrides = read_texts(bytes, offset);
-    run.subdir = read_text(bytes, offset);
-  }
+  study.runs = read_runs(bytes, offset);
   study.out_dir = read_text(bytes, offset);
   study.options.jobs = read_raw<std::uint32_t>(bytes, offset);
   study.options.label = read_text(bytes, offset);

@@ -1,6 +1,6 @@
 #pragma once
-// What the processes of a distributed study send each other, as bytes: the study (its runs and
-// where they write) and each run's StudyRunResult. Every result field is kept; doubles travel
+// What the processes of a distributed study send each other, as bytes: the study (its runs, as
+// listed specs or as a sweep's grid axes, and where they write) and each run's StudyRunResult. Every result field is kept; doubles travel
 // as their bit patterns, so a decoded result is identical to the encoded one (NaN payloads and
 // -0.0 included) and runs.csv does not depend on where a run ran. The bytes are in host byte
 // order: both ends are the same kind of machine (one cluster).
@@ -24,7 +24,7 @@ StudyRunResult read_run_result(std::string_view bytes, std::size_t& offset);
 struct StudyArguments {
   const std::string& config_path;
   const std::vector<std::string>& base_overrides;
-  const std::vector<StudyRunSpec>& runs;
+  const StudyRuns& runs;
   const std::string& out_dir;
   const StudyOptions& options;
 };
@@ -33,7 +33,7 @@ struct StudyArguments {
 struct StudyDefinition {
   std::string config_path;
   std::vector<std::string> base_overrides;
-  std::vector<StudyRunSpec> runs;
+  StudyRuns runs;
   std::string out_dir;
   StudyOptions options;  // jobs and label; the progress line and the journal are rank 0's alone
   std::vector<std::string> plugins;  // the controller plugins loaded where the study was defined

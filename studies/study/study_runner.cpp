@@ -1,8 +1,10 @@
 #include "studies/study/study_runner.hpp"
 
+#include <atomic>
 #include <chrono>
 #include <filesystem>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <optional>
 
@@ -58,11 +60,10 @@ void check_same_study(const JournalHeader& recorded, const JournalHeader& now, c
 }
 
 // The journal of the study in out_dir: a new one, or with resume the one there (checked to be
-// this study's), whose runs are copied into results.
+// this study's), whose runs are copied into `journaled`.
 std::optional<JournalWriter> open_journal(const std::string& out_dir, const JournalHeader& header, bool resume,
-                                          const std::vector<StudyRunSpec>& runs,
-                                          std::vector<StudyRunResult>& results) {
-  if (out_dir.empty() || !MpiSession::is_root()) return std::nullopt;  // in an MPI job, rank 0 journals
+                                          const StudyRuns& runs, std::map<std::size_t, StudyRunResult>& journaled) {
+  if (out_dir.empty()) return std::nullopt;
   const std::string path = journal_path(out_dir);
   std::error_code ec;
   if (resume && std::filesystem::exists(path, ec)) {
@@ -70,10 +71,11 @@ std::optional<JournalWriter> open_journal(const std::string& out_dir, const Jour
     if (journal.has_header) {  // else it was cut before its header: no run finished
       check_same_study(journal.header, header, path);
       for (auto& [i, result] : journal.finished) {
-        if (journal.labels[i] != runs[i].label)
+        const std::string label = runs.at(i).label;
+        if (journal.labels[i] != label)
           throw JournalMismatch("--resume: " + path + " records run " + std::to_string(i) + " as '" +
-                                journal.labels[i] + "', this study calls it '" + runs[i].label + "'");
-        results[i] = std::move(result);
+                                journal.labels[i] + "', this study calls it '" + label + "'");
+        journaled.emplace(i, std::move(result));
       }
       return JournalWriter::resume(path, journal.valid_bytes);
     }
@@ -89,11 +91,9 @@ std::size_t count_failed(const std::vector<StudyRunResult>& results) {
   return n;
 }
 
-std::vector<StudyRunResult> execute_study(const std::string& config_path, const std::vector<std::string>& base_overrides,
-                                          const std::vector<StudyRunSpec>& runs, const std::string& out_dir,
-                                          const StudyOptions& options) {
-  // Every run's values are resolved here, so that a bad value stops the study before anything
-  // runs, but only their fingerprint is kept: a run resolves its values again when it starts.
+StudyTally execute_study(const std::string& config_path, const std::vector<std::string>& base_overrides,
+                         const StudyRuns& runs, const std::string& out_dir, const StudyOptions& options,
+                         const StudyRowSink& rows) {
   const ScenarioSource source(config_path);
   auto run_overrides = [&](const StudyRunSpec& spec) {
     std::vector<std::string> overrides = base_overrides;
@@ -108,57 +108,106 @@ std::vector<StudyRunResult> execute_study(const std::string& config_path, const 
     }
   };
   const std::string kind = options.kind.empty() ? options.label : options.kind;
-  StudyFingerprint fingerprint(kind);
-  for (const auto& spec : runs) {
-    const ParameterValues values = resolve_run(spec);
-    fingerprint.add_run(spec, &values);
-  }
+  const bool root = MpiSession::is_root();  // in an MPI job, rank 0 checks, journals and reports
 
-  std::vector<StudyRunResult> results(runs.size());
+  // Finished runs not yet handed to `rows`, by index: the journaled ones of a resumed study, and
+  // runs that finished before an earlier one.
+  std::map<std::size_t, StudyRunResult> waiting;
+  // Every run's values are resolved here, so that a bad value stops the study before anything
+  // runs, but only their fingerprint is kept: a run resolves its values again when it starts.
+  // Other ranks of an MPI job leave this to rank 0.
+  const auto fingerprint_runs = [&] {
+    StudyFingerprint fingerprint(kind);
+    for (std::size_t i = 0; i < runs.size(); ++i) {
+      const StudyRunSpec spec = runs.at(i);
+      const ParameterValues values = resolve_run(spec);
+      fingerprint.add_run(spec, &values);
+    }
+    return fingerprint.finish();
+  };
   std::optional<JournalWriter> journal =
-      open_journal(out_dir, {kind, runs.size(), fingerprint.finish()}, options.resume, runs, results);
-  std::vector<std::size_t> pending;
-  for (std::size_t i = 0; i < runs.size(); ++i) {
-    if (results[i].status != "not run") continue;  // journaled by an earlier session
-    pending.push_back(i);
-    // A run that was in flight when that session died may have left a partial folder.
-    if (options.resume && !out_dir.empty() && !runs[i].subdir.empty())
-      std::filesystem::remove_all(std::filesystem::path(out_dir) / runs[i].subdir);
+      root ? open_journal(out_dir, {kind, runs.size(), fingerprint_runs()}, options.resume, runs, waiting)
+           : std::nullopt;
+
+  PendingRuns pending = PendingRuns::all(runs.size());
+  if (options.resume && root) {
+    std::vector<std::size_t> listed;
+    for (std::size_t i = 0; i < runs.size(); ++i) {
+      if (waiting.count(i)) continue;  // journaled by an earlier session
+      listed.push_back(i);
+      // A run that was in flight when that session died may have left a partial folder.
+      const StudyRunSpec spec = runs.at(i);
+      if (!out_dir.empty() && !spec.subdir.empty()) std::filesystem::remove_all(std::filesystem::path(out_dir) / spec.subdir);
+    }
+    pending = PendingRuns::listed(std::move(listed));
   }
   if (options.resume && !options.progress.quiet && pending.size() < runs.size())
     std::cerr << options.label << ": resuming: " << runs.size() - pending.size() << " of " << runs.size()
               << " runs are in " << journal_path(out_dir) << ", " << pending.size() << " to run\n";
+
+  StudyTally tally;
+  tally.runs = runs.size();
+  std::size_t next_row = 0;  // the first run not yet handed to `rows`
+  std::atomic<bool> stopping{false};  // `rows` failed: no new run starts
+  auto flush_rows = [&] {
+    for (auto it = waiting.begin(); it != waiting.end() && it->first == next_row; it = waiting.erase(it), ++next_row) {
+      tally.failed += it->second.status != "completed";
+      if (!rows || stopping.load()) continue;
+      try {
+        rows(next_row, runs.at(next_row), it->second);
+      } catch (...) {
+        stopping.store(true);
+        throw;  // the dispatcher stops handing out runs and rethrows it once the runs in flight are done
+      }
+    }
+  };
+  if (root) flush_rows();
+
   ProgressLine progress(options.label, pending.size(), progress_enabled(options.progress, pending.size()), std::cerr,
                         stderr_is_terminal());
   dispatch_study(
       {config_path, base_overrides, runs, out_dir, options}, pending,
       [&](std::size_t i) {
         StudyRunResult result;
-        if (interrupt_requested()) return result;  // "not run": the study is stopping
+        if (interrupt_requested() || stopping.load()) return result;  // "not run": the study is stopping
+        const StudyRunSpec spec = runs.at(i);
         ParameterValues values;
         try {
-          values = resolve_run(runs[i]);
+          values = resolve_run(spec);
         } catch (const std::exception& e) {  // resolved once already; reported, never thrown from a worker
           result.status = "failed";
           result.reason = e.what();
           return result;
         }
-        run_one(values, runs[i], out_dir, result);
+        run_one(values, spec, out_dir, result);
         return result;
       },
       [&](std::size_t i, StudyRunResult&& result) {
         if (result.status == "not run") return;
         // Journaled before it counts as done, on the process that writes the outputs.
-        if (journal) journal->append_run(i, runs[i].label, result);
-        results[i] = std::move(result);
-        progress.run_finished(results[i].status != "completed");
+        if (journal) journal->append_run(i, runs.at(i).label, result);
+        progress.run_finished(result.status != "completed");
+        waiting.emplace(i, std::move(result));
+        flush_rows();
       });
   progress.finish();
-  if (!MpiSession::is_root()) return results;  // another rank of an MPI job: rank 0 holds them
-  std::size_t done = 0;
-  for (const auto& r : results) done += r.status != "not run";
-  if (done < results.size()) throw StudyInterrupted(interrupt_signal(), out_dir, done, results.size());
-  return results;
+  if (!root) return tally;  // another rank of an MPI job: rank 0 holds the results
+  const std::size_t done = next_row + waiting.size();
+  if (done < runs.size()) throw StudyInterrupted(interrupt_signal(), out_dir, done, runs.size());
+  return tally;
+}
+
+StudyOutcome collect_study(const std::string& config_path, const std::vector<std::string>& base_overrides,
+                           std::vector<StudyRunSpec> runs, const std::string& out_dir, const StudyOptions& options) {
+  StudyOutcome outcome;
+  outcome.runs.reserve(runs.size());
+  outcome.results.reserve(runs.size());
+  execute_study(config_path, base_overrides, StudyRuns::listed(std::move(runs)), out_dir, options,
+                [&](std::size_t, const StudyRunSpec& spec, const StudyRunResult& result) {
+                  outcome.runs.push_back(spec);
+                  outcome.results.push_back(result);
+                });
+  return outcome;
 }
 
 }  // namespace usv

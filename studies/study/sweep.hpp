@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "studies/study/compare.hpp"
+#include "studies/study/study_runner.hpp"
 #include "studies/study/grid.hpp"
 
 namespace usv {
@@ -20,11 +21,9 @@ struct SweepRequest {
   StudyOptions options;
 };
 
-StudyOutcome run_sweep(const SweepRequest& request);
-
-// The runs of a sweep, in the order of cartesian_product.
-std::vector<StudyRunSpec> sweep_runs(const std::vector<GridAxis>& axes);
-
-std::string runs_csv(const std::vector<GridAxis>& axes, const StudyOutcome& outcome);
+// Runs the sweep, streaming runs.csv, timings.csv and study.json row by row as the runs come in
+// (in run order), so that its memory does not grow with its number of runs; each file appears,
+// whole, when the study has finished. `rows`, when given, receives every run as well.
+StudyTally run_sweep(const SweepRequest& request, const StudyRowSink& rows = {});
 
 }  // namespace usv

@@ -240,7 +240,7 @@ TEST_CASE("a study with one faulty run records its failure and completes the oth
   }
   StudyOptions options;
   options.jobs = 2;
-  const auto results = execute_study(paper_config, base, runs, dir.string(), options);
+  const auto results = collect_study(paper_config, base, runs, dir.string(), options).results;
   REQUIRE(results.size() == runs.size());
   CHECK(count_failed(results) == 2);
   for (std::size_t i = 0; i < runs.size(); ++i) {

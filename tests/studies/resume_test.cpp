@@ -202,6 +202,8 @@ TEST_CASE("SIGTERM stops a sweep after its runs in flight with exit status 143, 
   for (const auto& name : run_folders(out)) CHECK(fs::exists(out / "runs" / name / "summary.json"));
   CHECK_FALSE(fs::exists(out / "runs.csv"));
   CHECK_FALSE(fs::exists(out / "study.json"));
+  // The tables streamed while the runs came in were temporary files, removed on the way out.
+  for (const char* name : {"runs.csv.tmp", "timings.csv.tmp", "study.json.tmp"}) CHECK_FALSE(fs::exists(out / name));
 
   const Ended resumed = run_to_end(with(sweep_of_30(out), {"--resume"}), log);
   INFO(resumed.output);

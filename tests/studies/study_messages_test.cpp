@@ -7,6 +7,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "studies/scenario.hpp"
+#include "studies/study/grid.hpp"
 #include "studies/study/study_messages.hpp"
 
 using namespace usv;
@@ -110,15 +112,16 @@ TEST_CASE("a study crosses the message with every run, its options and the plugi
   options.label = "montecarlo";
   const std::vector<std::string> plugins{"/opt/lib/libpd.so"};
 
-  const StudyDefinition got = decode_study(encode_study({config, overrides, runs, out, options}, plugins));
+  const StudyRuns listed = StudyRuns::listed(runs);
+  const StudyDefinition got = decode_study(encode_study({config, overrides, listed, out, options}, plugins));
   CHECK(got.config_path == config);
   CHECK(got.base_overrides == overrides);
   REQUIRE(got.runs.size() == runs.size());
   for (std::size_t i = 0; i < runs.size(); ++i) {
-    CHECK(got.runs[i].label == runs[i].label);
-    CHECK(got.runs[i].parameters == runs[i].parameters);
-    CHECK(got.runs[i].overrides == runs[i].overrides);
-    CHECK(got.runs[i].subdir == runs[i].subdir);
+    CHECK(got.runs.at(i).label == runs[i].label);
+    CHECK(got.runs.at(i).parameters == runs[i].parameters);
+    CHECK(got.runs.at(i).overrides == runs[i].overrides);
+    CHECK(got.runs.at(i).subdir == runs[i].subdir);
   }
   CHECK(got.out_dir == out);
   CHECK(got.options.jobs == 3);
@@ -127,19 +130,43 @@ TEST_CASE("a study crosses the message with every run, its options and the plugi
   CHECK(got.plugins == plugins);
 }
 
+TEST_CASE("a grid study of a million runs crosses the message as its axes and builds the same runs") {
+  const std::string config = "configs/paper-5.2.ini", out = "out";
+  const std::vector<std::string> none;
+  const StudyRuns runs =
+      StudyRuns::grid(parse_grids({"initial.eta=-1,-2,-pi/6; 1,2,pi/6", "waves.seed=1..500000"}, scenario_schema()));
+  REQUIRE(runs.size() == 1000000);
+  const std::string bytes = encode_study({config, none, runs, out, StudyOptions{}}, none);
+  CHECK(bytes.size() < 200);  // a spec per run would be about 100 MB
+  const StudyDefinition got = decode_study(bytes);
+  REQUIRE(got.runs.size() == runs.size());
+  for (const std::size_t i : {std::size_t{0}, std::size_t{1}, std::size_t{499999}, std::size_t{500000}, std::size_t{999999}}) {
+    const StudyRunSpec a = runs.at(i), b = got.runs.at(i);
+    CHECK(a.label == b.label);
+    CHECK(a.parameters == b.parameters);
+    CHECK(a.overrides == b.overrides);
+    CHECK(a.subdir == b.subdir);
+  }
+}
+
 TEST_CASE("a study message that is cut short or has bytes after it is refused") {
   const std::vector<std::string> none;
-  std::vector<StudyRunSpec> runs(2);
-  runs[0].label = "a";
+  std::vector<StudyRunSpec> specs(2);
+  specs[0].label = "a";
   const std::string c = "c.ini", o = "out";
-  const std::string bytes = encode_study({c, none, runs, o, StudyOptions{}}, none);
-  for (std::size_t n = 0; n < bytes.size(); ++n)
-    CHECK_THROWS_AS(decode_study(std::string_view(bytes).substr(0, n)), std::runtime_error);
-  CHECK_THROWS_AS(decode_study(bytes + "x"), std::runtime_error);
+  for (const StudyRuns& runs : {StudyRuns::listed(specs),
+                                StudyRuns::grid(parse_grids({"waves.seed=1..9, 12", "pt-ntsmc.alpha=1.2"},
+                                                            scenario_schema()))}) {
+    const std::string bytes = encode_study({c, none, runs, o, StudyOptions{}}, none);
+    for (std::size_t n = 0; n < bytes.size(); ++n)
+      CHECK_THROWS_AS(decode_study(std::string_view(bytes).substr(0, n)), std::runtime_error);
+    CHECK_THROWS_AS(decode_study(bytes + "x"), std::runtime_error);
+  }
   // A count that claims more runs than the bytes hold is refused before anything is allocated.
   std::string huge;
   append_u64(huge, 0);  // empty config path
   append_u64(huge, 0);  // no overrides
+  huge.push_back('\0');  // listed runs
   append_u64(huge, ~0ULL);
   CHECK_THROWS_AS(decode_study(huge), std::runtime_error);
 }
