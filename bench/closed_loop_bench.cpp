@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "integrators/cvode_solver.hpp"
 #include "studies/run.hpp"
 #include "studies/scenario.hpp"
 
@@ -67,6 +68,27 @@ void BM_build_scenario_paper52(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_build_scenario_paper52)->Unit(benchmark::kMicrosecond);
+
+void BM_build_scenario_paper51(benchmark::State& state) {
+  const auto values = scenario_values("paper-5.1.ini", {});
+  for (auto _ : state) {
+    const usv::Scenario scenario(values);
+    benchmark::DoNotOptimize(&scenario);
+  }
+}
+BENCHMARK(BM_build_scenario_paper51)->Unit(benchmark::kMicrosecond);
+
+// Creating and freeing the CVODE objects of a run (memory, dense matrix and linear solver, root
+// functions, quadratures): what keeping them between the runs of a study would save.
+void BM_solver_setup_paper52(benchmark::State& state) {
+  const usv::Scenario scenario(scenario_values("paper-5.2.ini", {}));
+  const std::vector<double> y0 = scenario.initial_state();
+  for (auto _ : state) {
+    const usv::CvodeSolver solver(scenario.loop(), scenario.span().t0, y0, scenario.solver_options());
+    benchmark::DoNotOptimize(solver.y());
+  }
+}
+BENCHMARK(BM_solver_setup_paper52)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 

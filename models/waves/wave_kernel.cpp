@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <numeric>
 
 #include "core/errors.hpp"
@@ -218,14 +219,21 @@ WaveKernel::WaveKernel(const WaveRealization& r, const VesselDimensions& d, doub
   const std::size_t n = r.size();
   std::vector<double> k(n), ax(n), ay(n), an(n);
   std::vector<Vec3> bound(n);
+  // The yaw bound depends on k alone, and the components of one frequency band are consecutive
+  // and share it: one evaluation per band (50) instead of per component (2500).
+  double yaw_bound_k = std::numeric_limits<double>::quiet_NaN(), yaw_bound = 0.0;
   for (std::size_t c = 0; c < n; ++c) {
     k[c] = r.omega[c] * r.omega[c] / d.gravity;
     const double c_over_k = depth_factor_over_k(k[c], d.draft);
     ax[c] = -2.0 * rho_g * d.breadth * r.amplitude[c] * c_over_k;                    // eq. (15)
     ay[c] = 2.0 * rho_g * d.length * r.amplitude[c] * c_over_k;                      // eq. (16)
     an[c] = -rho_g * d.length * d.length * d.breadth * r.amplitude[c] * k[c] * c_over_k;  // eq. (17)
+    if (!(k[c] == yaw_bound_k)) {
+      yaw_bound_k = k[c];
+      yaw_bound = yaw_product_bound(k[c] * half_length_, k[c] * half_breadth_);
+    }
     bound[c] = {std::abs(ax[c]) * std::min(1.0, k[c] * half_length_), std::abs(ay[c]) * std::min(1.0, k[c] * half_breadth_),
-                std::abs(an[c]) * yaw_product_bound(k[c] * half_length_, k[c] * half_breadth_)};
+                std::abs(an[c]) * yaw_bound};
     bound_total_ += bound[c];
 
     // Drift: sum over i first, per direction, then the angle-sum identity for chi.
