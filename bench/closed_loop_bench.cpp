@@ -60,22 +60,17 @@ void BM_run_paper52_adaptive_40s(benchmark::State& state) {
 BENCHMARK(BM_run_paper52_adaptive_40s)->Unit(benchmark::kMillisecond);
 
 // Building a run: the scenario (wave realization and kernel tables, eq. 41's solve).
-void BM_build_scenario_paper52(benchmark::State& state) {
-  const auto values = scenario_values("paper-5.2.ini", {});
+void build_benchmark(benchmark::State& state, const usv::ParameterValues& values) {
   for (auto _ : state) {
     const usv::Scenario scenario(values);
     benchmark::DoNotOptimize(&scenario);
   }
 }
+
+void BM_build_scenario_paper52(benchmark::State& state) { build_benchmark(state, scenario_values("paper-5.2.ini", {})); }
 BENCHMARK(BM_build_scenario_paper52)->Unit(benchmark::kMicrosecond);
 
-void BM_build_scenario_paper51(benchmark::State& state) {
-  const auto values = scenario_values("paper-5.1.ini", {});
-  for (auto _ : state) {
-    const usv::Scenario scenario(values);
-    benchmark::DoNotOptimize(&scenario);
-  }
-}
+void BM_build_scenario_paper51(benchmark::State& state) { build_benchmark(state, scenario_values("paper-5.1.ini", {})); }
 BENCHMARK(BM_build_scenario_paper51)->Unit(benchmark::kMicrosecond);
 
 // Creating and freeing the CVODE objects of a run (memory, dense matrix and linear solver, root
