@@ -4,8 +4,7 @@
 
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
+#include <optional>
 #include <sstream>
 
 #include "core/convergence.hpp"
@@ -124,23 +123,6 @@ std::vector<std::string> input_file_keys(const ParameterValues& values) {
   return keys;
 }
 
-// Removes a temporary file unless release() was called: an exception never leaves one behind.
-class TemporaryFileGuard {
- public:
-  explicit TemporaryFileGuard(std::string path) : path_(std::move(path)) {}
-  ~TemporaryFileGuard() {
-    if (path_.empty()) return;
-    std::error_code ec;
-    std::filesystem::remove(path_, ec);
-  }
-  TemporaryFileGuard(const TemporaryFileGuard&) = delete;
-  TemporaryFileGuard& operator=(const TemporaryFileGuard&) = delete;
-  void release() { path_.clear(); }
-
- private:
-  std::string path_;
-};
-
 }  // namespace
 
 void write_file_atomically(const std::string& path, const std::string& text) {
@@ -163,14 +145,9 @@ RunRecord execute_run(const Scenario& scenario, const std::string& out_dir) {
   ConvergenceTracker tracker({"converged.x", "converged.y", "converged.psi"}, initially_below, scenario.span().t0);
 
   const bool want_csv = !out_dir.empty() && scenario.values().boolean("output.timeseries");
-  const std::string csv_path = out_dir + "/timeseries.csv";
-  std::ofstream csv;
-  TemporaryFileGuard csv_guard(want_csv ? csv_path + ".tmp" : "");
-  if (want_csv) {
-    csv.open(csv_path + ".tmp", std::ios::binary | std::ios::trunc);
-    if (!csv) throw ConfigError("cannot write '" + csv_path + ".tmp'");
-  }
-  TimeSeriesWriter writer(scenario, want_csv ? &csv : nullptr, tracker);
+  std::optional<AtomicFile> csv;  // an exception never leaves its temporary file behind
+  if (want_csv) csv.emplace(out_dir + "/timeseries.csv");
+  TimeSeriesWriter writer(scenario, csv ? &csv->stream() : nullptr, tracker);
 
   RunRecord record;
   try {
@@ -211,14 +188,7 @@ RunRecord execute_run(const Scenario& scenario, const std::string& out_dir) {
   if (m.duration > 0.0) m.chattering_index = m.tau_total_variation / m.duration;
 
   if (!out_dir.empty()) {
-    if (want_csv) {
-      csv.close();
-      if (!csv) throw ConfigError("writing '" + csv_path + ".tmp' failed");
-      std::error_code ec;
-      std::filesystem::rename(csv_path + ".tmp", csv_path, ec);
-      if (ec) throw ConfigError("cannot rename '" + csv_path + ".tmp': " + ec.message());
-      csv_guard.release();
-    }
+    if (csv) csv->commit();
     std::ostringstream summary;
     write_summary_json(summary, scenario, record);
     write_file_atomically(out_dir + "/summary.json", summary.str());
