@@ -78,10 +78,7 @@ void run_study(const PlannedStudy& plan, const ReproduceRequest& request, StudyR
       sweep.out_dir = dir;
       sweep.options = options;
       report.axes = sweep.axes;
-      run_sweep(sweep, [&](std::size_t, const StudyRunSpec& spec, const StudyRunResult& result) {
-        report.outcome.runs.push_back(spec);
-        report.outcome.results.push_back(result);
-      });
+      run_sweep(sweep, collect_into(report.outcome));
     }
     report.ran = true;
   } catch (const JournalMismatch&) {

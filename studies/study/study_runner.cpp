@@ -197,16 +197,20 @@ StudyTally execute_study(const std::string& config_path, const std::vector<std::
   return tally;
 }
 
+StudyRowSink collect_into(StudyOutcome& outcome) {
+  return [&outcome](std::size_t, const StudyRunSpec& spec, const StudyRunResult& result) {
+    outcome.runs.push_back(spec);
+    outcome.results.push_back(result);
+  };
+}
+
 StudyOutcome collect_study(const std::string& config_path, const std::vector<std::string>& base_overrides,
                            std::vector<StudyRunSpec> runs, const std::string& out_dir, const StudyOptions& options) {
   StudyOutcome outcome;
   outcome.runs.reserve(runs.size());
   outcome.results.reserve(runs.size());
   execute_study(config_path, base_overrides, StudyRuns::listed(std::move(runs)), out_dir, options,
-                [&](std::size_t, const StudyRunSpec& spec, const StudyRunResult& result) {
-                  outcome.runs.push_back(spec);
-                  outcome.results.push_back(result);
-                });
+                collect_into(outcome));
   return outcome;
 }
 

@@ -65,6 +65,9 @@ struct StudyOutcome {
   std::vector<StudyRunResult> results;
 };
 
+// A row sink that appends every spec and result to outcome.
+StudyRowSink collect_into(StudyOutcome& outcome);
+
 // execute_study of these runs, keeping every spec and result.
 StudyOutcome collect_study(const std::string& config_path, const std::vector<std::string>& base_overrides,
                            std::vector<StudyRunSpec> runs, const std::string& out_dir, const StudyOptions& options);
