@@ -11,5 +11,6 @@ add_library(usvtrack_core OBJECT
   controller_registry.cpp
   disturbance_registry.cpp
   closed_loop.cpp
-  convergence.cpp)
+  settling.cpp
+  actuator.cpp)
 target_link_libraries(usvtrack_core PRIVATE usvtrack_headers usvtrack_warnings)

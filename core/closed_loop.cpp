@@ -28,7 +28,8 @@ void write_quadrature_rates(double t, const LoopSample& s, double* q) {
 }  // namespace
 
 ClosedLoop::ClosedLoop(ClosedLoopParts parts, ClosedLoopOptions options)
-    : parts_(parts), options_(options), controller_states_(parts.controller.state_size()) {
+    : parts_(parts), options_(options), controller_states_(parts.controller.state_size()),
+      actuator_states_(parts.actuator.state_size()) {
   witnesses_ = {{"converged.x", Crossing::either}, {"converged.y", Crossing::either},
                 {"converged.psi", Crossing::either}};
 }
@@ -40,11 +41,12 @@ std::vector<double> ClosedLoop::initial_state(double /*t0*/, const Vec3& eta0, c
     y[nu_offset + i] = nu0[i];
   }
   parts_.controller.initial_state(y.data() + controller_offset);
+  parts_.actuator.initial_state(y.data() + actuator_offset());
   return y;
 }
 
 void ClosedLoop::control_part(double t, const double* y, LoopSample& s, double* state_derivative,
-                              double* controller_signals) const {
+                              double* actuator_derivative, double* controller_signals) const {
   s.t = t;
   s.eta = Vec3(y[0], y[1], y[2]);
   s.nu = Vec3(y[3], y[4], y[5]);
@@ -58,20 +60,22 @@ void ClosedLoop::control_part(double t, const double* y, LoopSample& s, double* 
   s.eta_e = s.eta - s.eta_d;
   s.omega_e = s.eta_dot - s.eta_d_dot;
 
-  ControlInput in{t, s.eta, s.nu, s.eta_dot, ref, y + controller_offset};
+  const double* actuator_state = y + actuator_offset();
+  const ActuatorView actuator(parts_.actuator, actuator_state);
+  ControlInput in{t, s.eta, s.nu, s.eta_dot, ref, y + controller_offset, &actuator};
   ControlOutput out;
   out.state_derivative = state_derivative;
   out.signals = controller_signals;
   parts_.controller.compute(in, out);
   s.tau_commanded = out.tau;
   s.sliding = out.sliding;
-  s.tau_applied = parts_.actuator.apply(out.tau);
+  s.tau_applied = parts_.actuator.apply(out.tau, actuator_state, actuator_derivative);
 }
 
 int ClosedLoop::evaluate(double t, const double* y, double* ydot, LoopSample& s, double* controller_signals,
                          double* disturbance_signals) const {
   if (!all_finite(y, size() - quadrature_size())) return rhs_unrecoverable;
-  control_part(t, y, s, ydot + controller_offset, controller_signals);
+  control_part(t, y, s, ydot + controller_offset, ydot + actuator_offset(), controller_signals);
   s.disturbance = parts_.disturbance.force(t, s.eta, s.nu);
   if (disturbance_signals) parts_.disturbance.signals(t, s.eta, s.nu, disturbance_signals);
 
@@ -107,7 +111,7 @@ int ClosedLoop::control(double t, const double* y, LoopSample& sample) const {
     large.resize(controller_states_);
     state_derivative = large.data();
   }
-  control_part(t, y, sample, state_derivative, nullptr);
+  control_part(t, y, sample, state_derivative, nullptr, nullptr);
   return rhs_ok;
 }
 

@@ -1,6 +1,6 @@
 #pragma once
 // The closed loop as an ODE. Core assembles the state
-//   y = [eta (3), nu (3), controller states (n_c), IAE (3), ITAE (3), control energy (3)]
+//   y = [eta (3), nu (3), controller states (n_c), actuator states (n_a), IAE (3), ITAE (3), control energy (3)]
 // so that the metrics of Table 2-5 are integrated to the solver's accuracy, and evaluates
 // plant, disturbance, actuator and controller in one place for both the right-hand side
 // and the recorded outputs.
@@ -47,11 +47,13 @@ class ClosedLoop final : public OdeSystem {
 
   ClosedLoop(ClosedLoopParts parts, ClosedLoopOptions options = {});
 
-  std::size_t size() const override { return controller_offset + controller_states_ + 9; }
+  std::size_t size() const override { return controller_offset + controller_states_ + actuator_states_ + 9; }
   // IAE, ITAE and control energy are integrals of the states: the integrator keeps them apart.
   std::size_t quadrature_size() const override { return 9; }
   std::size_t controller_state_count() const { return controller_states_; }
-  std::size_t iae_offset() const { return controller_offset + controller_states_; }
+  std::size_t actuator_offset() const { return controller_offset + controller_states_; }
+  std::size_t actuator_state_count() const { return actuator_states_; }
+  std::size_t iae_offset() const { return actuator_offset() + actuator_states_; }
   std::size_t itae_offset() const { return iae_offset() + 3; }
   std::size_t energy_offset() const { return iae_offset() + 6; }
 
@@ -77,10 +79,11 @@ class ClosedLoop final : public OdeSystem {
   const ClosedLoopOptions& options() const { return options_; }
 
  private:
-  // Kinematics, reference and controller at (t, y); writes the controller states' derivatives
-  // (n_c entries) and its signals (or none when null).
+  // Kinematics, reference, controller and actuator at (t, y); writes the derivatives of the
+  // controller's and the actuator's states (n_c + n_a entries from state_derivative, or the
+  // controller's alone when actuator_derivative is null) and its signals (or none when null).
   void control_part(double t, const double* y, LoopSample& s, double* state_derivative,
-                    double* controller_signals) const;
+                    double* actuator_derivative, double* controller_signals) const;
 
   // The reference at t, kept for the next call: the Newton iterations, the Jacobian's columns,
   // the integrals and the witness functions of one step all ask at the same t. The cache makes
@@ -92,6 +95,7 @@ class ClosedLoop final : public OdeSystem {
   mutable double reference_time_ = std::numeric_limits<double>::quiet_NaN();
   mutable ReferenceSample reference_;
   std::size_t controller_states_;
+  std::size_t actuator_states_;
   std::vector<WitnessSpec> witnesses_;
 };
 

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "core/actuator.hpp"
 #include "core/events.hpp"
 #include "core/parameters.hpp"
 #include "core/reference.hpp"
@@ -31,7 +32,15 @@ struct ControlInput {
   Vec3 eta_dot;           // R(psi) nu
   ReferenceSample ref;    // eta_d and its derivatives
   const double* state;    // the controller's own states (state_size() entries)
+  // The actuators as they are at t: what they deliver for a command and their limits, for
+  // anti-windup (controllers/anti_windup.hpp). The closed loop always sets it; a law evaluated
+  // on its own may leave it null, which reads as ideal actuators (actuator_of below).
+  const ActuatorView* actuator = nullptr;
 };
+
+inline const ActuatorView& actuator_of(const ControlInput& in) {
+  return in.actuator ? *in.actuator : ActuatorView::ideal();
+}
 
 struct ControlOutput {
   Vec3 tau = Vec3::Zero();      // commanded generalized force, body frame

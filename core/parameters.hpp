@@ -27,6 +27,8 @@ struct ParameterSpec {
   bool upper_open = false;
   std::vector<std::string> choices;  // for ValueKind::choice
   bool optional = false;
+  // For ValueKind::vec3: what the components are, for table columns (initial.eta.x, ...).
+  std::vector<std::string> components{"x", "y", "psi"};
 
   std::string allowed() const;  // "1 < value < 2", "one of: sign, sat", ...
 };

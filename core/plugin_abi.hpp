@@ -16,10 +16,13 @@
 // Raise USVTRACK_PLUGIN_ABI_VERSION whenever a type a plugin sees changes its layout or
 // virtual functions: Controller, ControllerSetup, ControlInput, ControlOutput, ControllerFactory,
 // ParameterSpec, ParameterView, ParameterValues, ReportValue, VesselModel, RigidBodyTerms,
-// Reference, ReferenceSample, TimeEvent.
+// Reference, ReferenceSample, TimeEvent, Actuator, ActuatorView.
+//
+// Versions: 1, the first; 2, ControlInput carries the ActuatorView (what the actuators deliver
+// and their limits, for anti-windup) and Actuator has states of its own.
 #include <vector>
 
-#define USVTRACK_PLUGIN_ABI_VERSION 1
+#define USVTRACK_PLUGIN_ABI_VERSION 2
 
 namespace usv {
 

@@ -2,6 +2,7 @@ add_library(usvtrack_models OBJECT
   cybership2.cpp
   sinusoidal_disturbance.cpp
   input_saturation.cpp
+  thruster_dynamics.cpp
   references.cpp)
 target_link_libraries(usvtrack_models PRIVATE usvtrack_headers usvtrack_warnings)
 target_sources(usvtrack_models PRIVATE waves/spectrum.cpp waves/wave_realization.cpp waves/wave_file.cpp

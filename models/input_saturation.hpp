@@ -1,16 +1,26 @@
 #pragma once
-// Smooth input saturation of eq. (60), read as tau_lim,i tanh(tau_i / tau_lim,i) per axis.
+// Input saturation: the smooth saturation of eq. (60), read as tau_lim,i tanh(tau_i / tau_lim,i)
+// per axis (the default), and a hard clip to [-tau_lim,i, tau_lim,i].
 #include "core/actuator.hpp"
 
 namespace usv {
 
-class SmoothSaturation final : public Actuator {
+enum class SaturationShape { smooth, clip };
+const char* saturation_shape_name(SaturationShape shape);  // "smooth", "clip"
+
+// The saturated force of one axis.
+double saturate(SaturationShape shape, double tau, double limit);
+
+class InputSaturation final : public Actuator {
  public:
-  explicit SmoothSaturation(const Vec3& limits);  // all limits > 0
-  Vec3 apply(const Vec3& tau_commanded) const override;
-  const Vec3& limits() const { return limits_; }
+  InputSaturation(SaturationShape shape, const Vec3& limits);  // all limits > 0
+  Vec3 apply(const Vec3& tau_commanded, const double* state, double* state_derivative) const override;
+  Vec3 limits() const override { return limits_; }
+  ParameterReport report() const override;
+  SaturationShape shape() const { return shape_; }
 
  private:
+  SaturationShape shape_;
   Vec3 limits_;
 };
 

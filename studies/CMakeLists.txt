@@ -1,6 +1,7 @@
 add_library(usvtrack_studies OBJECT
   ini.cpp
   json_writer.cpp
+  result_fields.cpp
   scenario.cpp
   run.cpp
   atomic_file.cpp
@@ -19,6 +20,7 @@ add_library(usvtrack_studies OBJECT
   study/metrics_table.cpp
   study/study_manifest.cpp
   study/statistics.cpp
+  study/controller_variant.cpp
   study/compare.cpp
   study/sweep.cpp
   study/montecarlo.cpp

@@ -7,12 +7,13 @@
 #include <optional>
 #include <sstream>
 
-#include "core/convergence.hpp"
+#include "core/settling.hpp"
 #include "core/errors.hpp"
 #include "models/waves/wave_kernel.hpp"
 #include "studies/atomic_file.hpp"
 #include "studies/file_checksum.hpp"
 #include "studies/json_writer.hpp"
+#include "studies/result_fields.hpp"
 #include "studies/plugin_loader.hpp"
 #include "usvtrack/build_info.hpp"
 
@@ -26,7 +27,7 @@ const std::array<std::string, 3> dof_names{"x", "y", "psi"};
 // so that every recorded quantity is exactly what the right-hand side saw.
 class TimeSeriesWriter final : public SimulationObserver {
  public:
-  TimeSeriesWriter(const Scenario& scenario, std::ostream* csv, ConvergenceTracker& tracker)
+  TimeSeriesWriter(const Scenario& scenario, std::ostream* csv, SettlingTracker& tracker)
       : scenario_(scenario), csv_(csv), tracker_(tracker), ydot_(scenario.loop().size()),
         controller_signals_(scenario.controller().signal_names().size()),
         disturbance_signals_(scenario.disturbance().signal_names().size()) {
@@ -36,13 +37,13 @@ class TimeSeriesWriter final : public SimulationObserver {
   void on_sample(double t, const double* y) override {
     LoopSample s;
     const auto& loop = scenario_.loop();
-    if (!csv_) {  // only tau is kept: the plant and the disturbance (the wave loads) are not needed
+    if (!csv_) {  // only the control part is kept: the plant and the disturbance (the wave loads) are not needed
       loop.control(t, y, s);
-      accumulate_input_statistics(s.tau_applied);
+      accumulate(s);
       return;
     }
     loop.evaluate(t, y, ydot_.data(), s, controller_signals_.data(), disturbance_signals_.data());
-    accumulate_input_statistics(s.tau_applied);
+    accumulate(s);
     std::ostream& o = *csv_;
     o << format_real(t);
     auto put = [&](const Vec3& v) {
@@ -66,9 +67,12 @@ class TimeSeriesWriter final : public SimulationObserver {
 
   void on_event(const EventRecord& event, const double*) override { tracker_.on_event(event); }
 
-  // Peak |tau_i| and total variation of tau_i over the output samples.
+  // Over the output samples: peak |tau_i| applied and commanded, total variation of tau_i, and
+  // how many samples had |tau_cmd,i| above the actuator's limit.
   const Vec3& peak_tau() const { return peak_tau_; }
+  const Vec3& peak_tau_commanded() const { return peak_commanded_; }
   const Vec3& tau_total_variation() const { return tau_variation_; }
+  const std::array<std::size_t, 3>& saturated_samples() const { return saturated_; }
   std::size_t samples() const { return samples_; }
 
  private:
@@ -94,22 +98,49 @@ class TimeSeriesWriter final : public SimulationObserver {
     o << '\n';
   }
 
-  void accumulate_input_statistics(const Vec3& tau) {
+  void accumulate(const LoopSample& s) {
+    tracker_.on_sample(s.t, s.eta_e);
+    const Vec3& tau = s.tau_applied;
     peak_tau_ = peak_tau_.cwiseMax(tau.cwiseAbs());
+    peak_commanded_ = peak_commanded_.cwiseMax(s.tau_commanded.cwiseAbs());
     if (samples_ > 0) tau_variation_ += (tau - previous_tau_).cwiseAbs();
+    const Vec3 limits = scenario_.loop().parts().actuator.limits();
+    for (int i = 0; i < 3; ++i) saturated_[i] += std::abs(s.tau_commanded[i]) > limits[i];
     previous_tau_ = tau;
     ++samples_;
   }
 
   const Scenario& scenario_;
   std::ostream* csv_;
-  Vec3 peak_tau_ = Vec3::Zero(), tau_variation_ = Vec3::Zero(), previous_tau_ = Vec3::Zero();
+  Vec3 peak_tau_ = Vec3::Zero(), peak_commanded_ = Vec3::Zero(), tau_variation_ = Vec3::Zero(),
+       previous_tau_ = Vec3::Zero();
+  std::array<std::size_t, 3> saturated_{0, 0, 0};
   std::size_t samples_ = 0;
-  ConvergenceTracker& tracker_;
+  SettlingTracker& tracker_;
   std::vector<double> ydot_, controller_signals_, disturbance_signals_;
 };
 
 void write_vec(JsonWriter& j, const Vec3& v) { j.array({v[0], v[1], v[2]}); }
+
+void json_scalar(JsonWriter& j, double v) { j.value(v); }
+void json_scalar(JsonWriter& j, const std::optional<double>& v) { v ? j.value(*v) : j.null(); }
+void json_scalar(JsonWriter& j, bool v) { j.value(v); }
+void json_scalar(JsonWriter& j, const std::optional<bool>& v) { v ? j.value(*v) : j.null(); }
+void json_scalar(JsonWriter& j, int v) { j.value(v); }
+void json_scalar(JsonWriter& j, long v) { j.value(v); }
+void json_scalar(JsonWriter& j, std::size_t v) { j.value(static_cast<long>(v)); }
+void json_scalar(JsonWriter& j, const std::string& v) { j.value(v); }
+
+// summary.json's "metrics": every field of studies/result_fields.hpp, a 3-component field as an array.
+void write_metrics_json(JsonWriter& j, const RunMetrics& m) {
+  visit_run_metrics(m, [&](const FieldInfo& field, const auto& value) {
+    j.key(field.name);
+    const bool three = field.axes != FieldAxes::none;
+    if (three) j.begin_array();
+    for_each_column(field, value, [&](const Column&, const auto& scalar) { json_scalar(j, scalar); });
+    if (three) j.end_array();
+  });
+}
 
 // The key "file" of the sections in use (the disturbance's, the controller's) names an input
 // file (waves.file); its checksum lets a rerun from the summary see a changed file.
@@ -142,7 +173,8 @@ RunRecord execute_run(const Scenario& scenario, const std::string& out_dir) {
     loop.witness_values(scenario.span().t0, y0.data(), g.data());
     for (int i = 0; i < 3; ++i) initially_below[i] = g[i] < 0.0;
   }
-  ConvergenceTracker tracker({"converged.x", "converged.y", "converged.psi"}, initially_below, scenario.span().t0);
+  const SettlingOptions& settling = scenario.settling_options();
+  SettlingTracker tracker({"converged.x", "converged.y", "converged.psi"}, initially_below, settling);
 
   const bool want_csv = !out_dir.empty() && scenario.values().boolean("output.timeseries");
   std::optional<AtomicFile> csv;  // an exception never leaves its temporary file behind
@@ -175,17 +207,33 @@ RunRecord execute_run(const Scenario& scenario, const std::string& out_dir) {
     m.itae[i] = y[loop.itae_offset() + i];
     m.control_energy[i] = y[loop.energy_offset() + i];
   }
-  m.convergence_time = tracker.convergence_times();
-  m.convergence_time_overall = tracker.overall();
-  m.tolerance_crossings = tracker.crossings();
   m.duration = record.simulation.t_final - scenario.span().t0;
   m.tolerance = tol[0];
-  for (const auto& e : scenario.controller().time_events())
-    if (e.name == "predefined_time") m.predefined_time = e.time;
+  m.settling_hold = settling.hold;
+  const SettlingReport settled = tracker.finish(record.simulation.t_final);
+  for (int i = 0; i < 3; ++i) {
+    const DofSettling& d = settled.dof[i];
+    m.convergence_time[i] = d.settling_time;
+    m.censored[i] = d.censored;
+    m.first_entry[i] = d.first_entry;
+    m.tolerance_crossings[i] = d.crossings;
+    m.fraction_in_band_after_T[i] = d.fraction_in_band_after;
+    m.sup_abs_error_after_T[i] = d.sup_abs_error_after;
+  }
+  m.convergence_time_overall = settled.overall;
+  m.converged = !settled.overall_censored;
+  m.converged_within_T = settled.within_predefined_time;
+  m.predefined_time = settling.predefined_time;
+  m.steady_state_start = settling.window_start;
   m.peak_tau = writer.peak_tau();
+  m.peak_tau_commanded = writer.peak_tau_commanded();
   m.tau_total_variation = writer.tau_total_variation();
   m.samples = writer.samples();
   if (m.duration > 0.0) m.chattering_index = m.tau_total_variation / m.duration;
+  const Vec3 limits = loop.parts().actuator.limits();
+  for (int i = 0; i < 3; ++i)
+    if (std::isfinite(limits[i]) && m.samples > 0)
+      m.saturated_fraction[i] = static_cast<double>(writer.saturated_samples()[i]) / static_cast<double>(m.samples);
 
   if (!out_dir.empty()) {
     if (csv) csv->commit();
@@ -237,31 +285,7 @@ void write_summary_json(std::ostream& out, const Scenario& scenario, const RunRe
   j.end_object();
 
   j.key("metrics").begin_object();
-  j.key("duration").value(m.duration);
-  j.key("iae");
-  write_vec(j, m.iae);
-  j.key("itae");
-  write_vec(j, m.itae);
-  j.key("control_energy");
-  write_vec(j, m.control_energy);
-  j.key("convergence_tolerance").value(m.tolerance);
-  j.key("convergence_time").begin_array();
-  for (const auto& t : m.convergence_time) t ? j.value(*t) : j.null();
-  j.end_array();
-  j.key("convergence_time_overall");
-  m.convergence_time_overall ? j.value(*m.convergence_time_overall) : j.null();
-  j.key("converged").value(m.convergence_time_overall.has_value());
-  j.key("tolerance_crossings").array({double(m.tolerance_crossings[0]), double(m.tolerance_crossings[1]),
-                                      double(m.tolerance_crossings[2])});
-  for (const auto& e : scenario.controller().time_events())
-    if (e.name == "predefined_time") j.key("predefined_time").value(e.time);
-  j.key("peak_tau");
-  write_vec(j, m.peak_tau);
-  j.key("tau_total_variation");
-  write_vec(j, m.tau_total_variation);
-  j.key("chattering_index");
-  write_vec(j, m.chattering_index);
-  j.key("input_statistics_samples").value(static_cast<long>(m.samples));
+  write_metrics_json(j, m);
   j.end_object();
 
   // Where the run ended (t_final, or the last time the solver reached before a failure).
@@ -282,6 +306,10 @@ void write_summary_json(std::ostream& out, const Scenario& scenario, const RunRe
       j.key("controller_state")
           .array(std::vector<double>(y.begin() + ClosedLoop::controller_offset,
                                      y.begin() + ClosedLoop::controller_offset + loop.controller_state_count()));
+      if (loop.actuator_state_count() > 0)
+        j.key("actuator_state")
+            .array(std::vector<double>(y.begin() + loop.actuator_offset(),
+                                       y.begin() + loop.actuator_offset() + loop.actuator_state_count()));
     }
     j.end_object();
   }
@@ -296,17 +324,23 @@ void write_summary_json(std::ostream& out, const Scenario& scenario, const RunRe
   }
   j.end_array();
 
-  j.key("controller_parameters").begin_object();
-  for (const auto& p : scenario.controller().parameters()) {
-    j.key(p.name);
-    if (p.numbers.size() == 1)
-      j.value(p.numbers[0]);
-    else if (!p.numbers.empty())
-      j.array(p.numbers);
-    else
-      j.value(p.text);
-  }
-  j.end_object();
+  auto write_report = [&](const ParameterReport& report) {
+    j.begin_object();
+    for (const auto& p : report) {
+      j.key(p.name);
+      if (p.numbers.size() == 1)
+        j.value(p.numbers[0]);
+      else if (!p.numbers.empty())
+        j.array(p.numbers);
+      else
+        j.value(p.text);
+    }
+    j.end_object();
+  };
+  j.key("controller_parameters");
+  write_report(scenario.controller().parameters());
+  j.key("actuator");
+  write_report(scenario.actuator().report());
 
   const auto& st = sim.stats;
   const auto& opt = scenario.solver_options();

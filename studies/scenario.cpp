@@ -1,11 +1,13 @@
 #include "studies/scenario.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "core/controller_registry.hpp"
 #include "core/disturbance_registry.hpp"
 #include "core/errors.hpp"
 #include "models/input_saturation.hpp"
+#include "models/thruster_dynamics.hpp"
 #include "models/references.hpp"
 #include "studies/ini.hpp"
 
@@ -20,6 +22,16 @@ std::vector<ParameterSpec> base_specs() {
   auto interval = real_param("simulation.output_interval", "0.01", "time-series sampling interval (0: ends only)", "s");
   auto tol = real_param("simulation.convergence_tolerance", "1e-3",
                         "|eta_e,i| below this counts as converged (m, m, rad)");
+  auto hold = real_param("simulation.settling_hold", "",
+                         "a DOF has settled at t_s only if it stays in the band to the end and the run goes on for "
+                         "this long after t_s; empty: 5 s, or a fifth of the run when that is shorter",
+                         "s");
+  hold.optional = true;
+  auto steady = real_param("simulation.steady_state_start", "",
+                           "start of the window of the after-T figures (time in band, sup |eta_e|); empty: the "
+                           "controller's predefined time T (none for a controller without T)",
+                           "s");
+  steady.optional = true;
   auto rtol = real_param("solver.rtol", "1e-7", "CVODE relative tolerance");
   auto atol = real_param("solver.atol", "1e-9", "CVODE absolute tolerance");
   auto max_step = real_param("solver.max_step", "0", "largest step (0: no limit)", "s");
@@ -33,6 +45,16 @@ std::vector<ParameterSpec> base_specs() {
                                  "most error-test failures in one step before CV_ERR_FAILURE");
   auto unc_scale = real_param("vessel.uncertainty_scale", "0.2", "relative amplitude of eq. (56)'s variations");
   auto limits = vec3_param("saturation.limits", "50,50,30", "tau_lim of eq. (60), per axis", "N, N, N m");
+  auto lag = real_param("actuator.time_constant", "0",
+                        "T_a of the thruster lag d tau_a/dt = (sat(tau_cmd) - tau_a) / T_a (0: no lag, tau_applied = "
+                        "sat(tau_cmd))",
+                        "s");
+  auto rate = vec3_param("actuator.rate_limit", "", "largest |d tau_a/dt| per axis, on the thruster lag (empty: none)",
+                         "N/s, N/s, N m/s");
+  rate.optional = true;
+  rate.components = limits.components = {"X", "Y", "N"};
+  auto nu0 = vec3_param("initial.nu", "0,0,0", "nu(0) = [u, v, r]", "m/s, m/s, rad/s");
+  nu0.components = {"u", "v", "r"};
   auto ref_scale = real_param("reference.scale", "0.2", "epicycle: overall scale (0.2 in eq. 55)", "m");
   auto ref_a1 = real_param("reference.a1", "20", "epicycle: main amplitude (20 in eq. 55)");
   auto ref_a2 = real_param("reference.a2", "1.2", "epicycle: second amplitude (1.2 in eq. 55)");
@@ -44,6 +66,8 @@ std::vector<ParameterSpec> base_specs() {
       above(duration, 0.0),
       above(interval, 0.0, false),
       above(tol, 0.0),
+      above(hold, 0.0, false),
+      above(steady, 0.0, false),
       choice_param("solver.method", "bdf", {"bdf", "adams", "rk4"},
                    "CVODE linear multistep method (bdf, adams) or fixed-step Runge-Kutta 4 (rk4)"),
       above(rk4_step, 0.0),
@@ -58,7 +82,7 @@ std::vector<ParameterSpec> base_specs() {
       bool_param("solver.quadrature_error_control", "false",
                  "whether the integrals (IAE, ITAE, control energy) take part in CVODE's error test"),
       vec3_param("initial.eta", "-1,-2,-pi/6", "eta(0) = [x, y, psi]", "m, m, rad"),
-      vec3_param("initial.nu", "0,0,0", "nu(0) = [u, v, r]", "m/s, m/s, rad/s"),
+      nu0,
       choice_param("vessel.model", "cybership2", {"cybership2"}, "vessel model, eqs. (1)-(5)"),
       choice_param("vessel.uncertainty", "eq56", {"eq56", "none"}, "parameter variations of the plant, eq. (56)"),
       above(unc_scale, 0.0, false),
@@ -76,8 +100,12 @@ std::vector<ParameterSpec> base_specs() {
       real_param("reference.heading", "0", "line: heading", "rad"),
       speed,
       choice_param("disturbance.type", "sinusoid", disturbances, "external load model"),
-      bool_param("saturation.enabled", "false", "apply the smooth input saturation of eq. (60)"),
+      bool_param("saturation.enabled", "false", "limit the commanded tau to saturation.limits (eq. 60)"),
+      choice_param("saturation.model", "smooth", {"smooth", "clip"},
+                   "smooth: tau_lim tanh(tau / tau_lim), eq. (60); clip: a hard clip to [-tau_lim, tau_lim]"),
       above(limits, 0.0),
+      above(lag, 0.0, false),
+      above(rate, 0.0),
       choice_param("controller.name", "pt-ntsmc", controllers, "control law"),
       bool_param("output.timeseries", "true", "write timeseries.csv"),
   };
@@ -98,6 +126,27 @@ std::unique_ptr<Reference> make_reference(const ParameterValues& v) {
   } catch (const std::invalid_argument& e) {
     throw ConfigError(std::string("reference (type ") + type + "): " + e.what());
   }
+}
+
+std::unique_ptr<Actuator> make_actuator(const ParameterValues& v) {
+  const bool saturated = v.boolean("saturation.enabled");
+  const SaturationShape shape = v.text("saturation.model") == "clip" ? SaturationShape::clip : SaturationShape::smooth;
+  const double lag = v.real("actuator.time_constant");
+  if (lag == 0.0) {
+    if (v.is_set("actuator.rate_limit"))
+      throw ConfigError("key 'actuator.rate_limit' acts on the thruster lag, which actuator.time_constant = 0 turns "
+                        "off; allowed: actuator.time_constant > 0 with it, or no rate limit");
+    if (!saturated) return std::make_unique<IdealActuator>();
+    return std::make_unique<InputSaturation>(shape, v.vec3("saturation.limits"));
+  }
+  ThrusterDynamicsParameters p;
+  if (saturated) {
+    p.saturation = shape;
+    p.limits = v.vec3("saturation.limits");
+  }
+  p.time_constant = lag;
+  if (v.is_set("actuator.rate_limit")) p.rate_limit = v.vec3("actuator.rate_limit");
+  return std::make_unique<ThrusterDynamics>(p);
 }
 
 }  // namespace
@@ -172,13 +221,16 @@ Scenario::Scenario(const ParameterValues& values) : values_(values) {
   if (!factory) throw ConfigError("unknown disturbance type '" + dist + "'");
   disturbance_ = factory->create(ParameterView(v, dist + "."));
 
-  if (v.boolean("saturation.enabled"))
-    actuator_ = std::make_unique<SmoothSaturation>(v.vec3("saturation.limits"));
-  else
-    actuator_ = std::make_unique<IdealActuator>();
+  actuator_ = make_actuator(v);
+  settling_.t0 = span_.t0;
+  settling_.hold = v.optional_real("simulation.settling_hold").value_or(std::min(5.0, 0.2 * (span_.t_final - span_.t0)));
+  settling_.window_start = v.optional_real("simulation.steady_state_start");
 
   ControllerSetup setup{*nominal_, *reference_, span_.t0, eta0_, nu0_};
   controller_ = make_controller(controller_name_, setup, v);
+  for (const auto& e : controller_->time_events())
+    if (e.name == "predefined_time") settling_.predefined_time = e.time;
+  if (!settling_.window_start) settling_.window_start = settling_.predefined_time;
 
   ClosedLoopOptions options;
   options.convergence_tolerance = Vec3::Constant(v.real("simulation.convergence_tolerance"));

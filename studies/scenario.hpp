@@ -12,6 +12,7 @@
 #include "core/disturbance.hpp"
 #include "core/parameters.hpp"
 #include "core/reference.hpp"
+#include "core/settling.hpp"
 #include "integrators/simulator.hpp"
 #include "models/cybership2.hpp"
 #include "studies/ini.hpp"
@@ -55,6 +56,10 @@ class Scenario {
   const Disturbance& disturbance() const { return *disturbance_; }
   const Reference& reference() const { return *reference_; }
   const SimulationSpan& span() const { return span_; }
+  const Actuator& actuator() const { return *actuator_; }
+  // The settling rule of simulation.* (core/settling.hpp): the hold time, the controller's
+  // predefined time T (its time event "predefined_time", if any) and the after-T window.
+  const SettlingOptions& settling_options() const { return settling_; }
   const SolverOptions& solver_options() const { return solver_; }
   const Vec3& eta0() const { return eta0_; }
   const Vec3& nu0() const { return nu0_; }
@@ -65,6 +70,7 @@ class Scenario {
   std::string controller_name_;
   Vec3 eta0_, nu0_;
   SimulationSpan span_;
+  SettlingOptions settling_;
   SolverOptions solver_;
   std::unique_ptr<CybershipII> plant_, nominal_;
   std::unique_ptr<Disturbance> disturbance_;

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <functional>
+#include <cmath>
 #include <iostream>
 #include <map>
 #include <string>
@@ -29,6 +30,18 @@ namespace po = boost::program_options;
 namespace usv::cli {
 
 namespace {
+
+// "x at 2.93 s, y at 2.82 s, psi not settled"
+std::string settled_dofs(const RunMetrics& m) {
+  const char* names[3] = {"x", "y", "psi"};
+  std::string text;
+  for (int i = 0; i < 3; ++i) {
+    text += std::string(i ? ", " : "") + names[i];
+    text += m.convergence_time[i] ? " at " + format_real(std::round(*m.convergence_time[i] * 1e4) / 1e4) + " s"
+                                  : std::string(" not settled");
+  }
+  return text;
+}
 
 std::string usage_text() {
   std::string text = "usage: usvtrack <command> [options]\n\ncommands:\n";
@@ -138,9 +151,9 @@ int command_run(int argc, char** argv) {
   const RunRecord record = execute_run(scenario, out);
   const auto& m = record.metrics;
   std::cout << scenario.controller_name() << ": " << record.status << " at t = " << record.simulation.t_final
-            << " s; IAE = [" << m.iae.transpose() << "]; ITAE = [" << m.itae.transpose() << "]; convergence "
-            << (m.convergence_time_overall ? "at t = " + std::to_string(*m.convergence_time_overall) + " s"
-                                           : std::string("not reached"))
+            << " s; IAE = [" << m.iae.transpose() << "]; ITAE = [" << m.itae.transpose() << "]; "
+            << (m.convergence_time_overall ? "settled at t = " + std::to_string(*m.convergence_time_overall) + " s"
+                                           : std::string("not settled by t_end (") + settled_dofs(m) + ")")
             << "; " << record.simulation.stats.steps << " steps, " << record.simulation.stats.rhs_evals
             << " RHS evaluations, " << record.simulation.stats.wall_s * 1e3 << " ms\n";
   if (record.simulation.failure) {

@@ -19,25 +19,11 @@ namespace usv::cli {
 
 namespace {
 
-std::vector<std::string> split_names(const std::string& text) {
-  std::vector<std::string> names;
-  std::string current;
-  for (char c : text + ",") {
-    if (c == ',') {
-      const auto b = current.find_first_not_of(' ');
-      if (b != std::string::npos) names.push_back(current.substr(b, current.find_last_not_of(' ') - b + 1));
-      current.clear();
-    } else {
-      current += c;
-    }
-  }
-  return names;
-}
-
 int command_compare(int argc, char** argv) {
   po::options_description desc("options");
   desc.add_options()("help,h", "show this help")("config,c", po::value<std::string>()->required(), "scenario INI file")(
-      "controllers", po::value<std::string>()->required(), "comma-separated controller names (usvtrack list)")(
+      "controllers", po::value<std::string>()->required(),
+      "comma-separated controllers (usvtrack list), each NAME or NAME[key=value,...] with keys of its own section")(
       "set", po::value<std::vector<std::string>>()->composing(), "override a config key for every run: --set key=value")(
       "out,o", po::value<std::string>()->required(), "output directory");
   add_study_options(desc);
@@ -46,6 +32,9 @@ int command_compare(int argc, char** argv) {
   if (!parse_options(argc, argv, desc, vm,
                      "usage: usvtrack compare --config FILE --controllers a,b,c [--set key=value ...] --out DIR\n"
                      "Runs the same scenario (same disturbance realization, same initial state) for each controller.\n"
+                     "An entry NAME[key=value,...] is that controller with those keys of its section set for its run\n"
+                     "only: --controllers 'ai-ftsmc,ai-ftsmc[anti_windup=conditional]' compares the law as written with\n"
+                     "its anti-windup variant.\n"
                      "Writes DIR/metrics.csv (one row per controller), DIR/table.md (the layout of the paper's Tables\n"
                      "2-5), DIR/timings.csv, DIR/study.json and one run folder DIR/<controller>/ each. Exit status 1\n"
                      "when a run failed (its row says why; the other runs still run). An interrupted study\n"
@@ -59,7 +48,7 @@ int command_compare(int argc, char** argv) {
   if (const std::string* item = find_override(request.overrides, "controller.name"))
     throw ConfigError("command line: '--set " + *item +
                       "' would be replaced by each controller of the comparison; allowed: --controllers a,b,c");
-  request.controllers = split_names(vm["controllers"].as<std::string>());
+  request.controllers = split_controller_list(vm["controllers"].as<std::string>());
   request.out_dir = vm["out"].as<std::string>();
   request.options = study_options_from(vm, "compare");
   // The config is checked before the output directory is touched.

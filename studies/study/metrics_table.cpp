@@ -2,75 +2,128 @@
 
 #include <cstdio>
 #include <sstream>
+#include <type_traits>
 
-#include "core/parameters.hpp"
+#include "studies/result_fields.hpp"
 
 namespace usv {
 
 namespace {
 
-const char* const dofs[3] = {"x", "y", "psi"};
-const char* const axes[3] = {"X", "Y", "N"};
+template <class T>
+std::optional<double> as_number(const T& v) {
+  if constexpr (std::is_same_v<T, std::string>) {
+    return std::nullopt;
+  } else if constexpr (std::is_same_v<T, std::optional<double>>) {
+    return v;
+  } else if constexpr (std::is_same_v<T, std::optional<bool>>) {
+    return v ? std::optional<double>(*v ? 1.0 : 0.0) : std::nullopt;
+  } else {
+    return static_cast<double>(v);
+  }
+}
 
-std::string cell(std::optional<double> v) { return v ? format_real(*v) : std::string(); }
+bool completed(const StudyRunResult& r) { return r.status == "completed"; }
 
 }  // namespace
 
-std::vector<std::pair<std::string, std::optional<double>>> numeric_metrics(const StudyRunResult& r) {
-  const auto& m = r.metrics;
-  const bool ok = r.status == "completed";
-  std::vector<std::pair<std::string, std::optional<double>>> out;
-  auto add = [&](const std::string& name, std::optional<double> v) { out.emplace_back(name, ok ? v : std::nullopt); };
-  for (int i = 0; i < 3; ++i) add(std::string("iae_") + dofs[i], m.iae[i]);
-  for (int i = 0; i < 3; ++i) add(std::string("itae_") + dofs[i], m.itae[i]);
-  for (int i = 0; i < 3; ++i) add(std::string("convergence_time_") + dofs[i], m.convergence_time[i]);
-  add("convergence_time", m.convergence_time_overall);
-  add("predefined_time", m.predefined_time);
-  for (int i = 0; i < 3; ++i) add(std::string("peak_tau_") + axes[i], m.peak_tau[i]);
-  for (int i = 0; i < 3; ++i) add(std::string("control_energy_") + axes[i], m.control_energy[i]);
-  for (int i = 0; i < 3; ++i) add(std::string("chattering_") + axes[i], m.chattering_index[i]);
-  add("duration", m.duration);
-  add("convergence_tolerance", m.tolerance);
-  out.emplace_back("t_final", r.t_final);
-  out.emplace_back("steps", static_cast<double>(r.steps));
-  out.emplace_back("rhs_evals", static_cast<double>(r.rhs_evals));
-  return out;
-}
-
 std::vector<std::string> metric_columns() {
-  std::vector<std::string> names{"status", "reason", "converged", "converged_within_T"};
-  for (const auto& [name, value] : numeric_metrics(StudyRunResult{})) names.push_back(name);
+  std::vector<std::string> names;
+  StudyRunResult r;
+  visit_study_run_result(r, [&](const FieldInfo& field, auto& value) {
+    if (!field.tabulated) return;
+    for_each_column(field, value, [&](const Column& c, auto&) { names.push_back(c.name()); });
+  });
   return names;
 }
 
 std::vector<std::string> metric_cells(const StudyRunResult& r) {
-  const auto& m = r.metrics;
-  const bool ok = r.status == "completed";
-  std::vector<std::string> cells{r.status, r.reason};
-  cells.push_back(ok ? (m.convergence_time_overall ? "true" : "false") : "");
-  std::string within;
-  if (ok && m.predefined_time)
-    within = m.convergence_time_overall && *m.convergence_time_overall <= *m.predefined_time ? "true" : "false";
-  cells.push_back(within);
-  for (const auto& [name, value] : numeric_metrics(r)) cells.push_back(cell(value));
+  std::vector<std::string> cells;
+  auto put = [&](bool keep) {
+    return [&cells, keep](const FieldInfo& field, const auto& value) {
+      if (!field.tabulated) return;
+      for_each_column(field, value,
+                      [&](const Column&, const auto& scalar) { cells.push_back(keep ? scalar_text(scalar) : ""); });
+    };
+  };
+  visit_run_identity(r, put(true));
+  visit_run_metrics(r.metrics, put(completed(r)));
+  visit_run_cost(r, put(true));
   return cells;
 }
 
-std::string csv_field(const std::string& text) {
-  if (text.find_first_of(",\"\n\r") == std::string::npos) return text;
-  std::string out = "\"";
-  for (char c : text) {
-    if (c == '"') out += '"';
-    out += c;
+std::vector<std::pair<std::string, std::optional<double>>> numeric_metrics(const StudyRunResult& r) {
+  std::vector<std::pair<std::string, std::optional<double>>> out;
+  auto put = [&](bool keep) {
+    return [&out, keep](const FieldInfo& field, const auto& value) {
+      if (!field.tabulated) return;
+      for_each_column(field, value, [&](const Column& c, const auto& scalar) {
+        using T = std::decay_t<decltype(scalar)>;
+        if constexpr (!std::is_same_v<T, std::string>) out.emplace_back(c.name(), keep ? as_number(scalar) : std::nullopt);
+      });
+    };
+  };
+  visit_run_metrics(r.metrics, put(completed(r)));
+  visit_run_cost(r, put(true));
+  return out;
+}
+
+std::vector<std::string> parameter_columns(const std::string& key, const ParameterSchema& schema) {
+  const ParameterSpec* spec = schema.find(key);
+  if (!spec || spec->kind != ValueKind::vec3) return {key};
+  std::vector<std::string> names;
+  for (std::size_t k = 0; k < 3; ++k)
+    names.push_back(key + "." + (k < spec->components.size() ? spec->components[k] : std::to_string(k)));
+  return names;
+}
+
+std::vector<std::string> parameter_cells(const std::string& key, const std::string& value,
+                                         const ParameterSchema& schema) {
+  const ParameterSpec* spec = schema.find(key);
+  if (!spec) return {csv_text(value)};
+  switch (spec->kind) {
+    case ValueKind::vec3: {
+      const auto v = parse_vec3(value);
+      if (!v) return {"", "", ""};
+      return {format_real((*v)[0]), format_real((*v)[1]), format_real((*v)[2])};
+    }
+    case ValueKind::real: {
+      const auto v = parse_real(value);
+      return {v ? format_real(*v) : std::string()};
+    }
+    case ValueKind::integer: {
+      const auto v = parse_real(value);
+      return {v ? std::to_string(static_cast<long long>(*v)) : std::string()};
+    }
+    case ValueKind::boolean: {
+      const auto v = parse_bool(value);
+      return {v ? scalar_text(*v) : std::string()};
+    }
+    default:
+      return {csv_text(value)};
   }
-  return out + "\"";
+}
+
+std::string csv_text(const std::string& text) {
+  std::string out;
+  out.reserve(text.size());
+  for (char c : text) {
+    switch (c) {
+      case ',': out += ';'; break;
+      case '"': out += '\''; break;
+      case '\n':
+      case '\r': out += ' '; break;
+      default: out += c;
+    }
+  }
+  return out;
 }
 
 std::string csv_line(const std::vector<std::string>& cells) {
   std::string line;
   for (std::size_t i = 0; i < cells.size(); ++i) {
     if (i) line += ',';
-    line += csv_field(cells[i]);
+    line += csv_text(cells[i]);
   }
   return line + "\n";
 }

@@ -47,7 +47,7 @@ void run_study(const PlannedStudy& plan, const ReproduceRequest& request, StudyR
   }
   std::vector<std::string> available;
   for (const auto& c : plan.controllers) {
-    if (ControllerRegistry::instance().find(c)) available.push_back(c);
+    if (ControllerRegistry::instance().find(variant_controller(c))) available.push_back(c);
     else report.missing_controllers.push_back(c);
   }
   if (available.empty()) {
@@ -61,7 +61,7 @@ void run_study(const PlannedStudy& plan, const ReproduceRequest& request, StudyR
   try {
     // Loading the scenario once up front turns a bad config into a reason, not a crash.
     std::vector<std::string> overrides = plan.overrides;
-    overrides.push_back("controller.name=" + available.front());
+    overrides.push_back("controller.name=" + variant_controller(available.front()));
     load_scenario_values(plan.config, overrides);
     fs::create_directories(dir);
     StudyOptions options = request.options;
@@ -104,12 +104,18 @@ std::string figure_link(const StudyReport& s, const std::string& out_dir, const 
 
 std::string paper_comparison_table(const StudyReport& s, const std::map<std::string, Vec3>& paper, bool itae) {
   std::vector<std::vector<std::string>> rows;
+  // One row per run of the study (a controller, or a variant of one beside the paper's row of
+  // that controller), then one per planned controller that did not run.
+  std::vector<std::pair<std::string, const StudyRunResult*>> entries;
+  for (std::size_t i = 0; i < s.outcome.runs.size(); ++i) entries.emplace_back(s.outcome.runs[i].label, &s.outcome.results[i]);
   for (const auto& controller : s.plan->controllers) {
-    std::vector<std::string> row{display_name(controller)};
-    const StudyRunResult* ours = nullptr;
-    for (std::size_t i = 0; i < s.outcome.runs.size(); ++i)
-      if (s.outcome.runs[i].label == controller) ours = &s.outcome.results[i];
-    const auto published = paper.find(controller);
+    bool ran = false;
+    for (const auto& [label, result] : entries) ran = ran || label == controller;
+    if (!ran) entries.emplace_back(controller, nullptr);
+  }
+  for (const auto& [label, ours] : entries) {
+    std::vector<std::string> row{variant_display_name(label)};
+    const auto published = paper.find(variant_controller(label));
     for (int k = 0; k < 3; ++k) {
       const std::optional<double> p = published != paper.end() ? std::optional<double>(published->second[k]) : std::nullopt;
       row.push_back(fixed(p));
@@ -128,7 +134,7 @@ std::string paper_comparison_table(const StudyReport& s, const std::map<std::str
     rows.push_back(row);
   }
   const std::string name = itae ? "ITAE" : "IAE";
-  const std::string unit_xy = itae ? "m s" : "m", unit_psi = itae ? "rad s" : "rad";
+  const std::string unit_xy = itae ? "m s^2" : "m s", unit_psi = itae ? "rad s^2" : "rad s";
   std::vector<std::string> header{"Controller"};
   for (int k = 0; k < 3; ++k) {
     const std::string unit = k < 2 ? unit_xy : unit_psi;
@@ -157,7 +163,7 @@ std::string compare_section(const StudyReport& s) {
     md += paper_comparison_table(s, plan.paper_itae, true) + "\n";
   }
   md += "All metrics of this study (" + plan.name + "/metrics.csv, " + plan.name + "/table.md):\n\n";
-  md += compare_tables_markdown(s.outcome.results) + "\n";
+  md += compare_tables_markdown(s.outcome) + "\n";
   return md;
 }
 
@@ -175,25 +181,25 @@ std::string sweep_section(const StudyReport& s) {
       rows.push_back(row);
       continue;
     }
-    std::string within = "-";
-    if (m.predefined_time)
-      within = m.convergence_time_overall && *m.convergence_time_overall <= *m.predefined_time ? "yes" : "no";
-    row.insert(row.end(), {fixed(m.predefined_time, 1), fixed(m.convergence_time[0]), fixed(m.convergence_time[1]),
-                           fixed(m.convergence_time[2]),
-                           m.convergence_time_overall ? fixed(m.convergence_time_overall) : "not converged", within,
+    row.insert(row.end(), {fixed(m.predefined_time, 1), settling_cell(m, 0), settling_cell(m, 1), settling_cell(m, 2),
+                           overall_settling_cell(m), within_T_cell(m),
                            fixed(m.iae[0]) + ", " + fixed(m.iae[1]) + ", " + fixed(m.iae[2]), "yes"});
     rows.push_back(row);
   }
   std::vector<std::string> header{"Case"};
   for (const auto& a : s.axes) header.push_back(a.key);
-  header.insert(header.end(), {"T (s)", "t_x (s)", "t_y (s)", "t_psi (s)", "overall (s)", "ours within T", "IAE x, y, psi",
-                               "paper: within T"});
-  double tolerance = 0.0;
+  header.insert(header.end(), {"T (s)", "t_x (s)", "t_y (s)", "t_psi (s)", "overall (s)", "ours within T",
+                               "IAE x, y, psi (m s, m s, rad s)", "paper: within T"});
+  double tolerance = 0.0, hold = 0.0;
   for (const auto& r : s.outcome.results)
-    if (r.status == "completed") tolerance = r.metrics.tolerance;
-  return "Convergence time: the time after which |eta_e,i| stays below " + format_real(tolerance) +
-         " (m, m, rad), located by rootfinding on every crossing; the paper states that every case converges "
-         "within its T.\n\n" +
+    if (r.status == "completed") {
+      tolerance = r.metrics.tolerance;
+      hold = r.metrics.settling_hold;
+    }
+  return "Settling time: the last entry of |eta_e,i| into the band " + format_real(tolerance) +
+         " (m, m, rad), located by rootfinding on every crossing, when the error stays inside to the end and the run "
+         "goes on for at least " + format_real(hold) +
+         " s after it; the paper states that every case converges within its T.\n\n" +
          markdown_table(header, rows) + "\n";
 }
 

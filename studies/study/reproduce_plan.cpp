@@ -6,6 +6,7 @@
 #include "core/errors.hpp"
 #include "core/parameters.hpp"
 #include "studies/ini.hpp"
+#include "studies/study/controller_variant.hpp"
 
 namespace usv {
 
@@ -65,7 +66,7 @@ ReproducePlan read_reproduce_plan(const std::string& path) {
       if (field == "title") study.title = value;
       else if (field == "kind") study.kind = value;
       else if (field == "config") study.config_name = value;
-      else if (field == "controllers" || field == "controller") study.controllers = split_list(value);
+      else if (field == "controllers" || field == "controller") study.controllers = split_controller_list(value);
       else if (field == "grid") study.grid = value;
       else if (field == "cases") study.cases = split_list(value);
       else if (field == "table.iae") study.iae_table = value;

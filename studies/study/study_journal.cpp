@@ -14,13 +14,14 @@
 #include <sstream>
 
 #include "core/errors.hpp"
+#include "studies/result_fields.hpp"
 
 namespace usv {
 
 namespace {
 
 constexpr const char* magic = "usvtrack-journal";
-constexpr const char* version = "1";
+constexpr const char* version = "2";  // 2: the fields of studies/result_fields.hpp
 
 constexpr std::uint64_t fnv1a_basis = 14695981039346656037ull;
 
@@ -81,10 +82,7 @@ class RecordWriter {
     line_ += escape(s);
     return *this;
   }
-  RecordWriter& real(double v) { return text(format_real(v)); }  // also nan/inf: to_chars writes them
-  RecordWriter& optional(const std::optional<double>& v) { return text(v ? format_real(*v) : std::string()); }
   RecordWriter& integer(long v) { return text(std::to_string(v)); }
-  RecordWriter& vec(const Vec3& v) { return real(v[0]).real(v[1]).real(v[2]); }
   std::string finish() const { return line_ + "\t" + hex16(fnv1a(line_)) + "\n"; }
 
  private:
@@ -103,30 +101,11 @@ class RecordReader {
     if (next_ >= fields_.size()) throw BadRecord{"too few fields"};
     return fields_[next_++];
   }
-  double real() {
-    const std::string& s = text();
-    double v = 0.0;
-    const auto r = std::from_chars(s.data(), s.data() + s.size(), v);
-    if (s.empty() || r.ec != std::errc() || r.ptr != s.data() + s.size()) throw BadRecord{"'" + s + "' is no number"};
-    return v;
-  }
-  std::optional<double> optional() {
-    if (next_ < fields_.size() && fields_[next_].empty()) {
-      ++next_;
-      return std::nullopt;
-    }
-    return real();
-  }
   long integer() {
     const std::string& s = text();
     long v = 0;
     const auto r = std::from_chars(s.data(), s.data() + s.size(), v);
     if (s.empty() || r.ec != std::errc() || r.ptr != s.data() + s.size()) throw BadRecord{"'" + s + "' is no integer"};
-    return v;
-  }
-  Vec3 vec() {
-    Vec3 v;
-    for (int i = 0; i < 3; ++i) v[i] = real();
     return v;
   }
   void expect_end() const {
@@ -176,27 +155,12 @@ std::size_t run_from(RecordReader& r, std::string& label, StudyRunResult& out) {
   const long index = r.integer();
   if (index < 0) throw BadRecord{"a negative run index"};
   label = r.text();
-  out.status = r.text();
-  out.reason = r.text();
-  out.controller = r.text();
-  auto& m = out.metrics;
-  m.iae = r.vec();
-  m.itae = r.vec();
-  m.control_energy = r.vec();
-  for (auto& t : m.convergence_time) t = r.optional();
-  m.convergence_time_overall = r.optional();
-  for (auto& c : m.tolerance_crossings) c = static_cast<int>(r.integer());
-  m.duration = r.real();
-  m.tolerance = r.real();
-  m.predefined_time = r.optional();
-  m.peak_tau = r.vec();
-  m.tau_total_variation = r.vec();
-  m.chattering_index = r.vec();
-  m.samples = static_cast<std::size_t>(r.integer());
-  out.t_final = r.real();
-  out.steps = r.integer();
-  out.rhs_evals = r.integer();
-  out.wall_s = r.real();
+  visit_study_run_result(out, [&](const FieldInfo& field, auto& value) {
+    for_each_column(field, value, [&](const Column& column, auto& scalar) {
+      const std::string& text = r.text();
+      if (!read_scalar_text(text, scalar)) throw BadRecord{"'" + text + "' is no value of " + column.name()};
+    });
+  });
   r.expect_end();
   return static_cast<std::size_t>(index);
 }
@@ -247,16 +211,10 @@ std::string journal_header_line(const JournalHeader& header) {
 
 std::string journal_run_line(std::size_t index, const std::string& label, const StudyRunResult& r) {
   RecordWriter w;
-  const auto& m = r.metrics;
-  w.text("run").integer(static_cast<long>(index)).text(label).text(r.status).text(r.reason).text(r.controller);
-  w.vec(m.iae).vec(m.itae).vec(m.control_energy);
-  for (const auto& t : m.convergence_time) w.optional(t);
-  w.optional(m.convergence_time_overall);
-  for (int c : m.tolerance_crossings) w.integer(c);
-  w.real(m.duration).real(m.tolerance).optional(m.predefined_time);
-  w.vec(m.peak_tau).vec(m.tau_total_variation).vec(m.chattering_index);
-  w.integer(static_cast<long>(m.samples));
-  w.real(r.t_final).integer(r.steps).integer(r.rhs_evals).real(r.wall_s);
+  w.text("run").integer(static_cast<long>(index)).text(label);
+  visit_study_run_result(r, [&](const FieldInfo& field, const auto& value) {
+    for_each_column(field, value, [&](const Column&, const auto& scalar) { w.text(scalar_text(scalar)); });
+  });
   return w.finish();
 }
 

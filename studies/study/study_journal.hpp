@@ -9,9 +9,9 @@
 // lacks its newline or its hash is torn (the process died while writing it); the last line
 // may be torn and is then dropped, any other damaged line is an error.
 //   usvtrack-journal  1  KIND  RUNS  FINGERPRINT  HASH
-//   run  INDEX  LABEL  STATUS  REASON  CONTROLLER  <every number of StudyRunResult>  HASH
+//   run  INDEX  LABEL  <every field of studies/result_fields.hpp, in its order>  HASH
 // Numbers are written in their shortest exact form (format_real), so they read back to the
-// same doubles; an undefined optional value is an empty field.
+// same doubles; an undefined optional value is an empty field, a bool 1 or 0.
 #include <chrono>
 #include <cstddef>
 #include <cstdint>

@@ -6,32 +6,11 @@
 #include <optional>
 #include <stdexcept>
 
+#include "studies/result_fields.hpp"
+
 namespace usv {
 
 namespace {
-
-// Tripwires: a field added to either struct changes its size, and this file must then
-// carry the new field too (the mirrors list the members in order).
-struct RunMetricsMirror {
-  Vec3 iae, itae, control_energy;
-  std::array<std::optional<double>, 3> convergence_time;
-  std::optional<double> convergence_time_overall;
-  std::array<int, 3> tolerance_crossings;
-  double duration, tolerance;
-  std::optional<double> predefined_time;
-  Vec3 peak_tau, tau_total_variation, chattering_index;
-  std::size_t samples;
-};
-struct StudyRunResultMirror {
-  std::string status, reason, controller;
-  RunMetrics metrics;
-  double t_final;
-  long steps, rhs_evals;
-  double wall_s;
-};
-static_assert(sizeof(RunMetricsMirror) == sizeof(RunMetrics), "RunMetrics changed: encode the new field here");
-static_assert(sizeof(StudyRunResultMirror) == sizeof(StudyRunResult),
-              "StudyRunResult changed: encode the new field here");
 
 template <typename T>
 void append_raw(std::string& bytes, const T& value) {
@@ -50,27 +29,46 @@ T read_raw(std::string_view bytes, std::size_t& offset) {
   return value;
 }
 
-void append_vec3(std::string& bytes, const Vec3& v) {
-  for (int i = 0; i < 3; ++i) append_raw(bytes, v[i]);
+// The scalars of a result (studies/result_fields.hpp) as bytes.
+void append_scalar(std::string& bytes, double v) { append_raw(bytes, v); }
+void append_scalar(std::string& bytes, const std::optional<double>& v) {
+  append_raw<std::uint8_t>(bytes, v.has_value() ? 1 : 0);
+  append_raw(bytes, v.value_or(0.0));
 }
-
-Vec3 read_vec3(std::string_view bytes, std::size_t& offset) {
-  Vec3 v;
-  for (int i = 0; i < 3; ++i) v[i] = read_raw<double>(bytes, offset);
-  return v;
+void append_scalar(std::string& bytes, bool v) { append_raw<std::uint8_t>(bytes, v ? 1 : 0); }
+void append_scalar(std::string& bytes, const std::optional<bool>& v) {
+  append_raw<std::uint8_t>(bytes, v ? (*v ? 2 : 1) : 0);
 }
+void append_scalar(std::string& bytes, int v) { append_raw<std::int32_t>(bytes, v); }
+void append_scalar(std::string& bytes, long v) { append_raw<std::int64_t>(bytes, v); }
+void append_scalar(std::string& bytes, std::size_t v) { append_raw<std::uint64_t>(bytes, v); }
+void append_scalar(std::string& bytes, const std::string& v);
 
-void append_optional(std::string& bytes, const std::optional<double>& value) {
-  append_raw<std::uint8_t>(bytes, value.has_value() ? 1 : 0);
-  append_raw(bytes, value.value_or(0.0));
-}
-
-std::optional<double> read_optional(std::string_view bytes, std::size_t& offset) {
+void read_scalar(std::string_view bytes, std::size_t& offset, double& v) { v = read_raw<double>(bytes, offset); }
+void read_scalar(std::string_view bytes, std::size_t& offset, std::optional<double>& v) {
   const auto present = read_raw<std::uint8_t>(bytes, offset);
   const auto value = read_raw<double>(bytes, offset);
   if (present > 1) throw std::runtime_error("study message: a malformed optional value");
-  return present ? std::optional<double>(value) : std::nullopt;
+  v = present ? std::optional<double>(value) : std::nullopt;
 }
+void read_scalar(std::string_view bytes, std::size_t& offset, bool& v) {
+  const auto b = read_raw<std::uint8_t>(bytes, offset);
+  if (b > 1) throw std::runtime_error("study message: a malformed bool");
+  v = b == 1;
+}
+void read_scalar(std::string_view bytes, std::size_t& offset, std::optional<bool>& v) {
+  const auto b = read_raw<std::uint8_t>(bytes, offset);
+  if (b > 2) throw std::runtime_error("study message: a malformed optional bool");
+  v = b == 0 ? std::nullopt : std::optional<bool>(b == 2);
+}
+void read_scalar(std::string_view bytes, std::size_t& offset, int& v) { v = read_raw<std::int32_t>(bytes, offset); }
+void read_scalar(std::string_view bytes, std::size_t& offset, long& v) {
+  v = static_cast<long>(read_raw<std::int64_t>(bytes, offset));
+}
+void read_scalar(std::string_view bytes, std::size_t& offset, std::size_t& v) {
+  v = static_cast<std::size_t>(read_raw<std::uint64_t>(bytes, offset));
+}
+void read_scalar(std::string_view bytes, std::size_t& offset, std::string& v);
 
 void append_text(std::string& bytes, std::string_view text) {
   append_raw<std::uint64_t>(bytes, text.size());
@@ -85,6 +83,9 @@ std::string read_text(std::string_view bytes, std::size_t& offset) {
   offset += size;
   return text;
 }
+
+void append_scalar(std::string& bytes, const std::string& v) { append_text(bytes, v); }
+void read_scalar(std::string_view bytes, std::size_t& offset, std::string& v) { v = read_text(bytes, offset); }
 
 void append_texts(std::string& bytes, const std::vector<std::string>& texts) {
   append_raw<std::uint64_t>(bytes, texts.size());
@@ -109,52 +110,16 @@ unsigned long long read_u64(std::string_view bytes, std::size_t& offset) {
 
 
 void append_run_result(std::string& bytes, const StudyRunResult& r) {
-  append_text(bytes, r.status);
-  append_text(bytes, r.reason);
-  append_text(bytes, r.controller);
-  const RunMetrics& m = r.metrics;
-  append_vec3(bytes, m.iae);
-  append_vec3(bytes, m.itae);
-  append_vec3(bytes, m.control_energy);
-  for (const auto& t : m.convergence_time) append_optional(bytes, t);
-  append_optional(bytes, m.convergence_time_overall);
-  for (int c : m.tolerance_crossings) append_raw<std::int32_t>(bytes, c);
-  append_raw(bytes, m.duration);
-  append_raw(bytes, m.tolerance);
-  append_optional(bytes, m.predefined_time);
-  append_vec3(bytes, m.peak_tau);
-  append_vec3(bytes, m.tau_total_variation);
-  append_vec3(bytes, m.chattering_index);
-  append_u64(bytes, m.samples);
-  append_raw(bytes, r.t_final);
-  append_raw<std::int64_t>(bytes, r.steps);
-  append_raw<std::int64_t>(bytes, r.rhs_evals);
-  append_raw(bytes, r.wall_s);
+  visit_study_run_result(r, [&](const FieldInfo& field, const auto& value) {
+    for_each_column(field, value, [&](const Column&, const auto& scalar) { append_scalar(bytes, scalar); });
+  });
 }
 
 StudyRunResult read_run_result(std::string_view bytes, std::size_t& offset) {
   StudyRunResult r;
-  r.status = read_text(bytes, offset);
-  r.reason = read_text(bytes, offset);
-  r.controller = read_text(bytes, offset);
-  RunMetrics& m = r.metrics;
-  m.iae = read_vec3(bytes, offset);
-  m.itae = read_vec3(bytes, offset);
-  m.control_energy = read_vec3(bytes, offset);
-  for (auto& t : m.convergence_time) t = read_optional(bytes, offset);
-  m.convergence_time_overall = read_optional(bytes, offset);
-  for (int& c : m.tolerance_crossings) c = read_raw<std::int32_t>(bytes, offset);
-  m.duration = read_raw<double>(bytes, offset);
-  m.tolerance = read_raw<double>(bytes, offset);
-  m.predefined_time = read_optional(bytes, offset);
-  m.peak_tau = read_vec3(bytes, offset);
-  m.tau_total_variation = read_vec3(bytes, offset);
-  m.chattering_index = read_vec3(bytes, offset);
-  m.samples = static_cast<std::size_t>(read_u64(bytes, offset));
-  r.t_final = read_raw<double>(bytes, offset);
-  r.steps = static_cast<long>(read_raw<std::int64_t>(bytes, offset));
-  r.rhs_evals = static_cast<long>(read_raw<std::int64_t>(bytes, offset));
-  r.wall_s = read_raw<double>(bytes, offset);
+  visit_study_run_result(r, [&](const FieldInfo& field, auto& value) {
+    for_each_column(field, value, [&](const Column&, auto& scalar) { read_scalar(bytes, offset, scalar); });
+  });
   return r;
 }
 

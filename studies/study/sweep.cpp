@@ -4,6 +4,7 @@
 #include "core/errors.hpp"
 #include "studies/atomic_file.hpp"
 #include "studies/run.hpp"
+#include "studies/scenario.hpp"
 #include "studies/study/metrics_table.hpp"
 #include "studies/study/study_manifest.hpp"
 
@@ -11,18 +12,19 @@ namespace usv {
 
 namespace {
 
-std::string runs_header(const std::vector<GridAxis>& axes) {
+std::string runs_header(const std::vector<GridAxis>& axes, const ParameterSchema& schema) {
   std::vector<std::string> header{"index"};
-  for (const auto& a : axes) header.push_back(a.key);
-  header.push_back("controller");
+  for (const auto& a : axes)
+    for (auto& column : parameter_columns(a.key, schema)) header.push_back(std::move(column));
   for (const auto& c : metric_columns()) header.push_back(c);
   return csv_line(header);
 }
 
-std::string runs_row(std::size_t index, const StudyRunSpec& spec, const StudyRunResult& result) {
+std::string runs_row(std::size_t index, const StudyRunSpec& spec, const StudyRunResult& result,
+                     const ParameterSchema& schema) {
   std::vector<std::string> row{std::to_string(index)};
-  for (const auto& [key, value] : spec.parameters) row.push_back(value);
-  row.push_back(result.controller);
+  for (const auto& [key, value] : spec.parameters)
+    for (auto& cell : parameter_cells(key, value, schema)) row.push_back(std::move(cell));
   for (const auto& c : metric_cells(result)) row.push_back(c);
   return csv_line(row);
 }
@@ -45,12 +47,13 @@ StudyTally run_sweep(const SweepRequest& request, const StudyRowSink& rows) {
   for (const auto& a : request.axes) keys.push_back(a.key);
   AtomicFile runs_csv(dir + "runs.csv"), timings_csv(dir + "timings.csv");
   StudyManifestWriter manifest(dir + "study.json", {request.kind, request.config, overrides, keys});
-  runs_csv.write(runs_header(request.axes));
+  const ParameterSchema schema = scenario_schema();
+  runs_csv.write(runs_header(request.axes, schema));
   timings_csv.write(timings_header());
   const StudyTally tally = execute_study(
       request.config, overrides, runs, request.out_dir, options,
       [&](std::size_t i, const StudyRunSpec& spec, const StudyRunResult& result) {
-        runs_csv.write(runs_row(i, spec, result));
+        runs_csv.write(runs_row(i, spec, result, schema));
         timings_csv.write(timings_row(i, spec, result));
         manifest.add_run(i, spec, result);
         if (rows) rows(i, spec, result);

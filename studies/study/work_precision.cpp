@@ -189,7 +189,7 @@ std::string work_precision_csv(const WorkPrecisionOutcome& outcome) {
   auto row = [&](const WorkPrecisionPoint& p) {
     const bool measured = p.status == "completed";
     o << p.method << ',' << setting_field(p.rtol) << ',' << setting_field(p.atol) << ',' << setting_field(p.step)
-      << ',' << p.status << ',' << csv_field(p.reason) << ',' << (measured ? format_real(p.max_eta_error) : "") << ','
+      << ',' << p.status << ',' << csv_text(p.reason) << ',' << (measured ? format_real(p.max_eta_error) : "") << ','
       << (measured ? format_real(p.iae_relative_error) : "");
     for (int i = 0; i < 3; ++i) o << ',' << (measured ? format_real(p.iae[i]) : "");
     o << ',' << p.steps << ',' << p.rhs_evals << ',' << format_real(p.wall_s) << '\n';

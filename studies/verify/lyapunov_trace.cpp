@@ -9,13 +9,13 @@
 namespace usv {
 
 namespace {
-ConvergenceTracker make_tracker(const Scenario& scenario) {
+SettlingTracker make_tracker(const Scenario& scenario) {
   const auto& loop = scenario.loop();
   const std::vector<double> y0 = scenario.initial_state();
   std::vector<double> g(3);
   loop.witness_values(scenario.span().t0, y0.data(), g.data());
-  return ConvergenceTracker({"converged.x", "converged.y", "converged.psi"}, {g[0] < 0.0, g[1] < 0.0, g[2] < 0.0},
-                            scenario.span().t0);
+  return SettlingTracker({"converged.x", "converged.y", "converged.psi"}, {g[0] < 0.0, g[1] < 0.0, g[2] < 0.0},
+                         scenario.settling_options());
 }
 }  // namespace
 
@@ -35,6 +35,8 @@ void LyapunovRecorder::on_sample(double t, const double* y) {
   loop.evaluate(t, y, ydot_.data(), s, signals_.empty() ? nullptr : signals_.data(), nullptr);
   r.t = t;
   r.eta_e = s.eta_e;
+  tracker_.on_sample(t, s.eta_e);
+  t_last_ = t;
 
   const Mat3 rot = rotation(s.eta[2]);
   // eta_dot = R nu  =>  eta_ddot = R (nu_dot + S(r) nu), since dR/dt = R S(r)
@@ -79,8 +81,9 @@ void LyapunovRecorder::on_sample(double t, const double* y) {
 void LyapunovRecorder::on_event(const EventRecord& event, const double*) { tracker_.on_event(event); }
 
 LyapunovTrace LyapunovRecorder::take() {
-  trace_.eta_e_convergence = tracker_.convergence_times();
-  trace_.eta_e_convergence_overall = tracker_.overall();
+  const SettlingReport settled = tracker_.finish(t_last_);
+  for (int i = 0; i < 3; ++i) trace_.eta_e_convergence[i] = settled.dof[i].settling_time;
+  trace_.eta_e_convergence_overall = settled.overall;
   return std::move(trace_);
 }
 

@@ -12,7 +12,7 @@
 
 #include "controllers/predefined_time_manifold.hpp"
 #include "core/closed_loop.hpp"
-#include "core/convergence.hpp"
+#include "core/settling.hpp"
 #include "integrators/simulator.hpp"
 
 namespace usv {
@@ -50,7 +50,7 @@ struct LyapunovTrace {
   std::vector<LyapunovSample> samples;
   std::vector<std::string> controller_signal_names;
   std::vector<std::vector<double>> controller_signals;  // per sample
-  std::array<std::optional<double>, 3> eta_e_convergence;  // from the witness crossings (core/convergence)
+  std::array<std::optional<double>, 3> eta_e_convergence;  // settling times from the witness crossings (core/settling)
   std::optional<double> eta_e_convergence_overall;
   bool adaptive() const { return !samples.empty() && !std::isnan(samples.front().l_hat); }
 };
@@ -73,7 +73,8 @@ class LyapunovRecorder final : public SimulationObserver {
   const PredefinedTimeManifold& manifold_;
   std::optional<std::size_t> l_hat_index_;
   std::vector<double> ydot_, signals_;
-  ConvergenceTracker tracker_;
+  SettlingTracker tracker_;
+  double t_last_ = 0.0;
   LyapunovTrace trace_;
 };
 

@@ -230,7 +230,8 @@ std::vector<BadValue> bad_values(const ParameterSpec& s) {
       break;
     case ValueKind::vec3: {
       // One bad element among valid ones (the default's).
-      auto parts = split_commas(s.default_value);
+      // An optional vector (empty by default) takes its bad element among ones.
+      auto parts = s.default_value.empty() ? std::vector<std::string>{"1", "1", "1"} : split_commas(s.default_value);
       REQUIRE(parts.size() == 3);
       auto with_last = [&](const std::string& x) { return parts[0] + "," + parts[1] + "," + x; };
       for (const auto& x : out_of_range(s)) v.push_back({"out of range", with_last(x)});

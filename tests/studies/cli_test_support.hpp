@@ -6,8 +6,11 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <stdexcept>
+#include <algorithm>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace usv::testing {
 
@@ -34,6 +37,38 @@ inline std::string read_text(const std::filesystem::path& p) {
   std::ostringstream s;
   s << in.rdbuf();
   return s.str();
+}
+
+// The cells of a line of a usvtrack CSV table (which never quotes: docs/OUTPUTS.md).
+inline std::vector<std::string> split_cells(const std::string& line) {
+  std::vector<std::string> cells(1);
+  for (char c : line) {
+    if (c == ',') cells.emplace_back();
+    else if (c != '\r') cells.back() += c;
+  }
+  return cells;
+}
+
+// A CSV table read by column name.
+struct CsvTable {
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> rows;
+  std::size_t column(const std::string& name) const {
+    const auto it = std::find(header.begin(), header.end(), name);
+    if (it == header.end()) throw std::runtime_error("no column " + name);
+    return static_cast<std::size_t>(it - header.begin());
+  }
+  const std::string& cell(std::size_t row, const std::string& name) const { return rows.at(row).at(column(name)); }
+  double number(std::size_t row, const std::string& name) const { return std::stod(cell(row, name)); }
+};
+
+inline CsvTable read_csv_table(const std::filesystem::path& p) {
+  CsvTable t;
+  std::istringstream in(read_text(p));
+  std::string line;
+  if (std::getline(in, line)) t.header = split_cells(line);
+  while (std::getline(in, line)) t.rows.push_back(split_cells(line));
+  return t;
 }
 
 // A fresh, unique scratch path (not created).

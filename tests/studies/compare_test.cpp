@@ -65,7 +65,7 @@ TEST_CASE("compare reproduces Table 2's PT-NTSMC IAE and matches a standalone ru
   CHECK(t.get(0, "iae_x") == Approx(0.4090).epsilon(0.02));
   CHECK(t.get(0, "iae_y") == Approx(0.6701).epsilon(0.02));
   CHECK(t.get(0, "iae_psi") == Approx(0.2006).epsilon(0.02));
-  CHECK(t.get(0, "convergence_time") < t.get(0, "predefined_time"));
+  CHECK(t.get(0, "convergence_time_overall") < t.get(0, "predefined_time"));
 
   // The same scenario as `usvtrack run` with that controller: identical numbers.
   const auto single = scratch_path("compare-5.1-single");
@@ -77,7 +77,7 @@ TEST_CASE("compare reproduces Table 2's PT-NTSMC IAE and matches a standalone ru
 
   const std::string table = read_text(out / "table.md");
   CHECK_THAT(table, Catch::Contains("| PT-NTSMC | 0.408") && Catch::Contains("| AI-FTSMC |") &&
-                        Catch::Contains("IAE_psi (rad)") && Catch::Contains("within T"));
+                        Catch::Contains("IAE_psi (rad s)") && Catch::Contains("within T"));
 }
 
 TEST_CASE("peak |tau| and the chattering index are those of the applied tau on the output grid") {
@@ -97,7 +97,7 @@ TEST_CASE("peak |tau| and the chattering index are those of the applied tau on t
       if (k > 0) variation += std::abs(tau - series.get(k - 1, column));
     }
     CHECK(metrics.get(0, std::string("peak_tau_") + axis) == Approx(peak).epsilon(1e-12));
-    CHECK(metrics.get(0, std::string("chattering_") + axis) == Approx(variation / 3.0).epsilon(1e-9));
+    CHECK(metrics.get(0, std::string("chattering_index_") + axis) == Approx(variation / 3.0).epsilon(1e-9));
   }
 }
 

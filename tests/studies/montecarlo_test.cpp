@@ -60,11 +60,11 @@ TEST_CASE("montecarlo runs one realization per seed and summarizes every metric 
                          out.string());
   REQUIRE(r.status == 0);
   const std::string runs = read_text(out / "runs.csv");
-  CHECK_THAT(runs, Catch::StartsWith("index,waves.seed,controller,status"));
+  CHECK_THAT(runs, Catch::StartsWith("index,waves.seed,controller,status,reason,"));
   CHECK_THAT(runs, Catch::Contains("\n0,11,") && Catch::Contains("\n3,14,"));
   const std::string stats = read_text(out / "statistics.csv");
   CHECK_THAT(stats, Catch::StartsWith("metric,count,mean,std,min,q05,q25,median,q75,q95,max\n"));
-  CHECK_THAT(stats, Catch::Contains("\niae_x,4,") && Catch::Contains("\nchattering_N,4,"));
+  CHECK_THAT(stats, Catch::Contains("\niae_x,4,") && Catch::Contains("\nchattering_index_N,4,"));
   // Different realizations give different loads: the spread of IAE is not zero.
   const auto line = stats.substr(stats.find("\niae_x,4,") + 9);
   const double mean = std::stod(line), std_dev = std::stod(line.substr(line.find(',') + 1));

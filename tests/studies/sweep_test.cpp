@@ -41,11 +41,13 @@ TEST_CASE("a sweep of 100 runs writes the same runs.csv with two workers as with
   CHECK(csv == read_text(parallel / "runs.csv"));
   const auto lines = lines_of(csv);
   REQUIRE(lines.size() == 101);  // header and one row per run
-  CHECK_THAT(lines[0], Catch::StartsWith("index,pt-ntsmc.predefined_time,initial.eta,controller,status,reason"));
+  // A 3-vector is three columns of numbers ("-pi/6" evaluated), so that the table loads anywhere.
+  CHECK_THAT(lines[0], Catch::StartsWith("index,pt-ntsmc.predefined_time,initial.eta.x,initial.eta.y,initial.eta.psi,"
+                                         "controller,status,reason"));
   // Rows are in run order, the last grid varying fastest.
-  CHECK_THAT(lines[1], Catch::StartsWith("0,1,\"-1,-2,-pi/6\",pt-ntsmc,completed"));
-  CHECK_THAT(lines[2], Catch::StartsWith("1,1,\"-0.5,-6,pi/6\","));
-  CHECK_THAT(lines[11], Catch::StartsWith("10,1.2,\"-1,-2,-pi/6\","));
+  CHECK_THAT(lines[1], Catch::StartsWith("0,1,-1,-2,-0.5235987755982988,pt-ntsmc,completed"));
+  CHECK_THAT(lines[2], Catch::StartsWith("1,1,-0.5,-6,0.5235987755982988,"));
+  CHECK_THAT(lines[11], Catch::StartsWith("10,1.2,-1,-2,-0.5235987755982988,"));
   // Timings live apart: one row per run in timings.csv, no wall time in runs.csv.
   CHECK(lines_of(read_text(parallel / "timings.csv")).size() == 101);
   CHECK_THAT(lines[0], !Catch::Contains("wall"));
@@ -66,9 +68,21 @@ TEST_CASE("a run that fails inside a sweep is recorded with its reason and the o
   REQUIRE(lines.size() == 5);
   CHECK_THAT(lines[1], Catch::StartsWith("0,0.05,1,pt-ntsmc,failed,") && Catch::Contains("eq. (41)"));
   CHECK_THAT(lines[2], Catch::StartsWith("1,0.05,100000,pt-ntsmc,failed,") && Catch::Contains("eq. (41)"));
-  CHECK_THAT(lines[3], Catch::StartsWith("2,1,1,pt-ntsmc,failed,\"CV_TOO_MUCH_WORK"));
-  // 0.3 s is shorter than T = 1 s: completed, flagged as not converged.
-  CHECK_THAT(lines[4], Catch::StartsWith("3,1,100000,pt-ntsmc,completed,,false,false,"));
+  CHECK_THAT(lines[3], Catch::StartsWith("2,1,1,pt-ntsmc,failed,CV_TOO_MUCH_WORK"));
+  // 0.3 s is shorter than T = 1 s: completed, not converged, and whether it converges within T
+  // cannot be told from it (an empty cell).
+  CHECK_THAT(lines[4], Catch::StartsWith("3,1,100000,pt-ntsmc,completed,,"));
+  const auto header = split_cells(lines[0]), row = split_cells(lines[4]);
+  REQUIRE(header.size() == row.size());
+  auto cell = [&](const std::string& column) {
+    const auto it = std::find(header.begin(), header.end(), column);
+    REQUIRE(it != header.end());
+    return row[static_cast<std::size_t>(it - header.begin())];
+  };
+  CHECK(cell("converged") == "0");
+  CHECK(cell("converged_within_T") == "");
+  CHECK(cell("censored_x") == "1");
+  CHECK(cell("convergence_time_x") == "");
 }
 
 TEST_CASE("a sweep refuses a bad grid before it writes anything") {

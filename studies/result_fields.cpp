@@ -1,0 +1,94 @@
+#include "studies/result_fields.hpp"
+
+#include <charconv>
+
+#include "core/parameters.hpp"
+
+namespace usv {
+
+const char* component_name(FieldAxes axes, int component) {
+  static const char* const dof[3] = {"x", "y", "psi"};
+  static const char* const body[3] = {"X", "Y", "N"};
+  if (component < 0 || component > 2 || axes == FieldAxes::none) return "";
+  return axes == FieldAxes::dof ? dof[component] : body[component];
+}
+
+std::string Column::name() const {
+  if (component < 0) return field.name;
+  return std::string(field.name) + "_" + component_name(field.axes, component);
+}
+
+std::string Column::unit() const {
+  const std::string all = field.unit;
+  if (component < 0 || all.find('|') == std::string::npos) return all;
+  std::size_t start = 0;
+  for (int k = 0; k < component; ++k) start = all.find('|', start) + 1;
+  const std::size_t end = all.find('|', start);
+  return all.substr(start, end == std::string::npos ? std::string::npos : end - start);
+}
+
+std::string scalar_text(double v) { return format_real(v); }
+std::string scalar_text(const std::optional<double>& v) { return v ? format_real(*v) : std::string(); }
+std::string scalar_text(bool v) { return v ? "1" : "0"; }
+std::string scalar_text(const std::optional<bool>& v) { return v ? scalar_text(*v) : std::string(); }
+std::string scalar_text(int v) { return std::to_string(v); }
+std::string scalar_text(long v) { return std::to_string(v); }
+std::string scalar_text(std::size_t v) { return std::to_string(v); }
+std::string scalar_text(const std::string& v) { return v; }
+
+namespace {
+template <class T>
+bool parse_whole(const std::string& text, T& v) {
+  T parsed{};
+  const auto r = std::from_chars(text.data(), text.data() + text.size(), parsed);
+  if (text.empty() || r.ec != std::errc() || r.ptr != text.data() + text.size()) return false;
+  v = parsed;
+  return true;
+}
+}  // namespace
+
+bool read_scalar_text(const std::string& text, double& v) { return parse_whole(text, v); }
+bool read_scalar_text(const std::string& text, std::optional<double>& v) {
+  if (text.empty()) {
+    v.reset();
+    return true;
+  }
+  double x = 0.0;
+  if (!parse_whole(text, x)) return false;
+  v = x;
+  return true;
+}
+bool read_scalar_text(const std::string& text, bool& v) {
+  if (text != "0" && text != "1") return false;
+  v = text == "1";
+  return true;
+}
+bool read_scalar_text(const std::string& text, std::optional<bool>& v) {
+  if (text.empty()) {
+    v.reset();
+    return true;
+  }
+  bool b = false;
+  if (!read_scalar_text(text, b)) return false;
+  v = b;
+  return true;
+}
+bool read_scalar_text(const std::string& text, int& v) { return parse_whole(text, v); }
+bool read_scalar_text(const std::string& text, long& v) { return parse_whole(text, v); }
+bool read_scalar_text(const std::string& text, std::size_t& v) { return parse_whole(text, v); }
+bool read_scalar_text(const std::string& text, std::string& v) {
+  v = text;
+  return true;
+}
+
+std::vector<Column> result_columns() {
+  std::vector<Column> columns;
+  StudyRunResult r;
+  visit_study_run_result(r, [&](const FieldInfo& field, auto& value) {
+    if (!field.tabulated) return;
+    for_each_column(field, value, [&](const Column& c, auto&) { columns.push_back(c); });
+  });
+  return columns;
+}
+
+}  // namespace usv
