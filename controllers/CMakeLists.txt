@@ -7,5 +7,6 @@ add_library(usvtrack_controllers OBJECT
   adaptive_pt_ntsmc.cpp
   sliding_integral_manifold.cpp
   ftsmc.cpp
-  ai_ftsmc.cpp)
+  ai_ftsmc.cpp
+  anti_windup.cpp)
 target_link_libraries(usvtrack_controllers PRIVATE usvtrack_headers usvtrack_warnings)

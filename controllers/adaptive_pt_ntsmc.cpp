@@ -8,9 +8,10 @@
 namespace usv {
 
 AdaptivePtNtsmc::AdaptivePtNtsmc(const ControllerSetup& setup, const ManifoldParameters& manifold,
-                                 const AdaptationParameters& adaptation, const SwitchingParameters& switching)
+                                 const AdaptationParameters& adaptation, const SwitchingParameters& switching,
+                                 const AntiWindupParameters& anti_windup)
     : nominal_(setup.nominal), manifold_(manifold_from_setup(setup, manifold)), adaptation_(adaptation),
-      switching_(switching) {}
+      switching_(switching), anti_windup_(anti_windup) {}
 
 void AdaptivePtNtsmc::compute(const ControlInput& in, ControlOutput& out) const {
   const double l_hat = in.state[0];
@@ -29,7 +30,7 @@ void AdaptivePtNtsmc::compute(const ControlInput& in, ControlOutput& out) const 
   // every term is non-negative, so l_hat never decreases.
   double weighted_s = 0.0;
   for (int i = 0; i < 3; ++i) weighted_s += std::abs(m.s[i]) * m.Xdot_pow_alpha_minus_1[i];
-  out.state_derivative[0] = adaptation_.varsigma * inv_norm * weighted_s * H;  // eq. (43)
+  const double l_hat_rate = adaptation_.varsigma * inv_norm * weighted_s * H;  // eq. (43)
 
   const Vec3 desired_accel = m.Xddot_equivalent + m.gamma.acceleration + in.ref.acceleration;
   const Vec3 sw = switching(m.s, switching_.kind, switching_.boundary_layer);  // eq. (53) or sign
@@ -37,6 +38,10 @@ void AdaptivePtNtsmc::compute(const ControlInput& in, ControlOutput& out) const 
   const Vec3 tau_sw = -n.inertia * (rot_t * (adaptation_.L0 * m.s + (D1_hat + switching_.rho) * sw));  // eq. (44)
   out.tau = tau_eq + tau_sw;
   out.sliding = m.s;
+  const double depth = anti_windup_.estimate == EstimateUnderSaturation::freeze
+                           ? saturation_depth(anti_windup_, actuator_of(in), out.tau).maxCoeff()
+                           : 0.0;
+  out.state_derivative[0] = estimate_rate(anti_windup_, l_hat_rate, depth);
   if (out.signals) write_manifold_signals(m, D1_hat, out.signals);
 }
 
@@ -52,6 +57,7 @@ ParameterReport AdaptivePtNtsmc::parameters() const {
   r.push_back({"L0", {adaptation_.L0}, "", "L_0 of eq. (44)"});
   r.push_back({"varsigma", {adaptation_.varsigma}, "", "adaptation gain of eq. (43)"});
   for (auto& entry : switching_report(switching_)) r.push_back(std::move(entry));
+  for (auto& entry : anti_windup_report(anti_windup_, false, true)) r.push_back(std::move(entry));
   return r;
 }
 
@@ -71,12 +77,14 @@ ControllerFactory adaptive_pt_ntsmc_factory() {
   f.parameters.push_back(above(L0, 0.0, false));
   f.parameters.push_back(above(varsigma, 0.0, false));
   for (auto& s : switching_parameter_specs()) f.parameters.push_back(s);
+  for (auto& s : anti_windup_parameter_specs(false, true)) f.parameters.push_back(s);
   f.create = [](const ControllerSetup& setup, const ParameterView& p) -> std::unique_ptr<Controller> {
     AdaptationParameters a;
     a.l_hat0 = p.real("l_hat0");
     a.L0 = p.real("L0");
     a.varsigma = p.real("varsigma");
-    return std::make_unique<AdaptivePtNtsmc>(setup, read_manifold_parameters(p), a, read_switching_parameters(p));
+    return std::make_unique<AdaptivePtNtsmc>(setup, read_manifold_parameters(p), a, read_switching_parameters(p),
+                                             read_anti_windup_parameters(p, false, true));
   };
   return f;
 }

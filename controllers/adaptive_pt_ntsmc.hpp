@@ -5,7 +5,9 @@
 //   l_hat_dot = varsigma ||M_n^{-1}|| sum_i |s_i| |X_dot_i|^(alpha-1) H              (43), NOTES item 4
 //   tau = tau_eq - R^T M_n [ L_0 s + (D1_hat + rho) sw(s) ]                           (44)
 // with tau_eq of eq. (31), H of eq. (11) and sw = sat of eq. (53) (or sign).
-// l_hat is the controller's one state, integrated with the loop.
+// l_hat is the controller's one state, integrated with the loop; under input saturation it can be
+// kept from growing while an axis is saturated (adaptation_when_saturated, controllers/anti_windup.hpp).
+#include "controllers/anti_windup.hpp"
 #include "controllers/manifold_provider.hpp"
 #include "controllers/predefined_time_manifold.hpp"
 #include "controllers/pt_ntsmc.hpp"
@@ -22,7 +24,8 @@ struct AdaptationParameters {
 class AdaptivePtNtsmc final : public Controller, public ManifoldProvider {
  public:
   AdaptivePtNtsmc(const ControllerSetup& setup, const ManifoldParameters& manifold,
-                  const AdaptationParameters& adaptation, const SwitchingParameters& switching);
+                  const AdaptationParameters& adaptation, const SwitchingParameters& switching,
+                  const AntiWindupParameters& anti_windup = {});
 
   std::size_t state_size() const override { return 1; }
   std::vector<std::string> state_names() const override { return {"l_hat"}; }
@@ -40,6 +43,7 @@ class AdaptivePtNtsmc final : public Controller, public ManifoldProvider {
   PredefinedTimeManifold manifold_;
   AdaptationParameters adaptation_;
   SwitchingParameters switching_;
+  AntiWindupParameters anti_windup_;
   InverseInertiaNorm inverse_inertia_norm_;
 };
 

@@ -13,8 +13,9 @@ double adaptive_gain_growth(const Vec3& eta_dot, double alpha2) {
 }
 
 AiFtsmc::AiFtsmc(const ControllerSetup& setup, const IntegralManifoldParameters& manifold,
-                 const FastTerminalGains& gains, const AdaptiveGainParameters& adaptive)
-    : nominal_(setup.nominal), manifold_(manifold), gains_(gains), adaptive_(adaptive) {}
+                 const FastTerminalGains& gains, const AdaptiveGainParameters& adaptive,
+                 const AntiWindupParameters& anti_windup)
+    : nominal_(setup.nominal), manifold_(manifold), gains_(gains), adaptive_(adaptive), anti_windup_(anti_windup) {}
 
 void AiFtsmc::initial_state(double* state) const {
   for (int i = 0; i < 3; ++i) state[i] = 0.0;  // the integral of eq. (57) starts at 0
@@ -24,7 +25,8 @@ void AiFtsmc::initial_state(double* state) const {
 void AiFtsmc::compute(const ControlInput& in, ControlOutput& out) const {
   const Vec3 eta_e = in.eta - in.ref.position;
   const Vec3 omega_e = in.eta_dot - in.ref.velocity;
-  const Vec3 integral(in.state[0], in.state[1], in.state[2]);
+  const Vec3 state(in.state[0], in.state[1], in.state[2]);
+  const Vec3 integral = effective_integral(anti_windup_, state);
   const double b_hat = in.state[3];
   const Vec3 s = manifold_.s(omega_e, integral);               // eq. (57)
   const Vec3 integrand = manifold_.integrand(eta_e, omega_e);  // eq. (57)
@@ -32,8 +34,7 @@ void AiFtsmc::compute(const ControlInput& in, ControlOutput& out) const {
   const double G = adaptive_gain_growth(in.eta_dot, manifold_.parameters().alpha2());
   const double gamma = adaptive_.phi / (1.0 + G);  // eq. (59)
   const double s_norm = s.norm();
-  for (int i = 0; i < 3; ++i) out.state_derivative[i] = integrand[i];
-  out.state_derivative[3] = -adaptive_.zeta1 * b_hat + adaptive_.zeta2 * s_norm * s_norm * G / (s_norm + gamma);  // eq. (59)
+  const double b_hat_rate = -adaptive_.zeta1 * b_hat + adaptive_.zeta2 * s_norm * s_norm * G / (s_norm + gamma);  // eq. (59)
 
   const Vec3 sw = adaptive_.kind == AdaptiveSwitching::smooth ? Vec3(s / (s_norm + gamma))  // eq. (59)
                   : adaptive_.kind == AdaptiveSwitching::sign ? sign(s)
@@ -43,6 +44,13 @@ void AiFtsmc::compute(const ControlInput& in, ControlOutput& out) const {
   nominal_.evaluate(in.t, in.nu, n);
   out.tau = baseline_output(gains_.form, n.inertia, in.eta[2], bracket);  // eq. (59)
   out.sliding = s;
+  const Vec3 rate =
+      baseline_integral_rate(anti_windup_, in, gains_.form, n.inertia, gains_.K1, state, integrand, out.tau);
+  for (int i = 0; i < 3; ++i) out.state_derivative[i] = rate[i];
+  const double depth = anti_windup_.estimate == EstimateUnderSaturation::freeze
+                           ? saturation_depth(anti_windup_, actuator_of(in), out.tau).maxCoeff()
+                           : 0.0;
+  out.state_derivative[3] = estimate_rate(anti_windup_, b_hat_rate, depth);
   if (out.signals) {
     out.signals[0] = G;
     out.signals[1] = gamma;
@@ -57,7 +65,7 @@ const char* switching_name(AdaptiveSwitching k) {
 
 ParameterReport AiFtsmc::parameters() const {
   const auto& m = manifold_.parameters();
-  return {
+  ParameterReport r{
       {"xi1", {m.xi1}, "", ""},
       {"xi2", {m.xi2}, "", ""},
       {"alpha1", {m.alpha1}, "", ""},
@@ -73,6 +81,8 @@ ParameterReport AiFtsmc::parameters() const {
       {"boundary_layer", {adaptive_.boundary_layer}, "", "h of eq. (53), used with switching = sat"},
       {"form", {}, form_name(gains_.form), "NOTES item 5"},
   };
+  for (auto& entry : anti_windup_report(anti_windup_, true, true)) r.push_back(std::move(entry));
+  return r;
 }
 
 namespace {
@@ -96,6 +106,7 @@ ControllerFactory ai_ftsmc_factory() {
   f.parameters.push_back(above(b_hat0, 0.0, false));
   f.parameters.push_back(kind);
   f.parameters.push_back(above(h, 0.0));
+  for (auto& s : anti_windup_parameter_specs(true, true)) f.parameters.push_back(s);
   f.create = [](const ControllerSetup& setup, const ParameterView& p) -> std::unique_ptr<Controller> {
     AdaptiveGainParameters a;
     a.zeta1 = p.real("zeta1");
@@ -105,7 +116,8 @@ ControllerFactory ai_ftsmc_factory() {
     const std::string& k = p.text("switching");
     a.kind = k == "sign" ? AdaptiveSwitching::sign : k == "sat" ? AdaptiveSwitching::sat : AdaptiveSwitching::smooth;
     a.boundary_layer = p.real("boundary_layer");
-    return std::make_unique<AiFtsmc>(setup, read_integral_manifold_parameters(p), read_fast_terminal_gains(p), a);
+    return std::make_unique<AiFtsmc>(setup, read_integral_manifold_parameters(p), read_fast_terminal_gains(p), a,
+                                     read_anti_windup_parameters(p, true, true));
   };
   return f;
 }

@@ -6,7 +6,8 @@
 // (G read with norms, NOTES item 5; the "g" of eq. (59) is this G). The literal form drops M_n.
 // The vector s / (||s|| + gamma) is the law's own smooth switching; it can be replaced by
 // sw(s) = sign(s) or sat(s) of eq. (53) to compare switching functions.
-// States: the integral of eq. (57) (three entries) and b_hat.
+// States: the integral of eq. (57) (three entries) and b_hat; under input saturation the integral
+// can be integrated with an anti-windup scheme and b_hat frozen (controllers/anti_windup.hpp).
 #include <string>
 #include <vector>
 
@@ -33,7 +34,7 @@ double adaptive_gain_growth(const Vec3& eta_dot, double alpha2);
 class AiFtsmc final : public Controller {
  public:
   AiFtsmc(const ControllerSetup& setup, const IntegralManifoldParameters& manifold, const FastTerminalGains& gains,
-          const AdaptiveGainParameters& adaptive);
+          const AdaptiveGainParameters& adaptive, const AntiWindupParameters& anti_windup = {});
 
   std::size_t state_size() const override { return 4; }
   std::vector<std::string> state_names() const override {
@@ -52,6 +53,7 @@ class AiFtsmc final : public Controller {
   SlidingIntegralManifold manifold_;
   FastTerminalGains gains_;
   AdaptiveGainParameters adaptive_;
+  AntiWindupParameters anti_windup_;
 };
 
 }  // namespace usv

@@ -33,10 +33,31 @@ Vec3 baseline_output(BaselineForm form, const Mat3& nominal_inertia, double psi,
 
 const char* form_name(BaselineForm form) { return form == BaselineForm::literal ? "literal" : "mass_scaled"; }
 
+Vec3 baseline_integral_correction(BaselineForm form, const Mat3& nominal_inertia, double psi, const Vec3& K1,
+                                  const Vec3& deficit) {
+  const Vec3 body = form == BaselineForm::literal ? deficit : Vec3(nominal_inertia.partialPivLu().solve(deficit));
+  const Vec3 bracket = rotation(psi) * body;  // the bracket of eqs. (58)-(59) that the deficit amounts to
+  return -bracket.cwiseQuotient(K1);
+}
+
+Vec3 baseline_integral_rate(const AntiWindupParameters& anti_windup, const ControlInput& in, BaselineForm form,
+                            const Mat3& nominal_inertia, const Vec3& K1, const Vec3& state, const Vec3& integrand,
+                            const Vec3& tau) {
+  if (anti_windup.scheme == AntiWindupScheme::none) return integrand;
+  const ActuatorView& actuator = actuator_of(in);
+  const Vec3 deficit = actuator.applied(tau) - tau;
+  const Vec3 depth = saturation_depth(anti_windup, actuator, tau);
+  const double psi = in.eta[2];
+  const Vec3 correction = baseline_integral_correction(form, nominal_inertia, psi, K1, deficit);
+  const Vec3 saturated_correction =
+      baseline_integral_correction(form, nominal_inertia, psi, K1, depth.cwiseProduct(deficit));
+  return integral_rate(anti_windup, state, integrand, correction, saturated_correction, depth.maxCoeff());
+}
+
 Ftsmc::Ftsmc(const ControllerSetup& setup, const IntegralManifoldParameters& manifold, const FastTerminalGains& gains,
-             double beta, Switching kind, double boundary_layer)
+             double beta, Switching kind, double boundary_layer, const AntiWindupParameters& anti_windup)
     : nominal_(setup.nominal), manifold_(manifold), gains_(gains), beta_(beta), kind_(kind),
-      boundary_layer_(boundary_layer) {}
+      boundary_layer_(boundary_layer), anti_windup_(anti_windup) {}
 
 void Ftsmc::initial_state(double* state) const {
   for (int i = 0; i < 3; ++i) state[i] = 0.0;
@@ -45,21 +66,24 @@ void Ftsmc::initial_state(double* state) const {
 void Ftsmc::compute(const ControlInput& in, ControlOutput& out) const {
   const Vec3 eta_e = in.eta - in.ref.position;
   const Vec3 omega_e = in.eta_dot - in.ref.velocity;
-  const Vec3 integral(in.state[0], in.state[1], in.state[2]);
+  const Vec3 state(in.state[0], in.state[1], in.state[2]);
+  const Vec3 integral = effective_integral(anti_windup_, state);
   const Vec3 s = manifold_.s(omega_e, integral);                   // eq. (57)
   const Vec3 integrand = manifold_.integrand(eta_e, omega_e);      // eq. (57)
-  for (int i = 0; i < 3; ++i) out.state_derivative[i] = integrand[i];
 
   const Vec3 bracket = fast_terminal_reaching(gains_, s) - beta_ * switching(s, kind_, boundary_layer_);  // eq. (58)
   RigidBodyTerms n;
   nominal_.evaluate(in.t, in.nu, n);
   out.tau = baseline_output(gains_.form, n.inertia, in.eta[2], bracket);  // eq. (58)
   out.sliding = s;
+  const Vec3 rate =
+      baseline_integral_rate(anti_windup_, in, gains_.form, n.inertia, gains_.K1, state, integrand, out.tau);
+  for (int i = 0; i < 3; ++i) out.state_derivative[i] = rate[i];
 }
 
 ParameterReport Ftsmc::parameters() const {
   const auto& m = manifold_.parameters();
-  return {
+  ParameterReport r{
       {"xi1", {m.xi1}, "", ""},
       {"xi2", {m.xi2}, "", ""},
       {"alpha1", {m.alpha1}, "", ""},
@@ -72,6 +96,8 @@ ParameterReport Ftsmc::parameters() const {
       {"boundary_layer", {boundary_layer_}, "", "h of eq. (53)"},
       {"form", {}, form_name(gains_.form), "NOTES item 5"},
   };
+  for (auto& entry : anti_windup_report(anti_windup_, true, false)) r.push_back(std::move(entry));
+  return r;
 }
 
 namespace {
@@ -91,10 +117,11 @@ ControllerFactory ftsmc_factory() {
   f.parameters.push_back(above(beta, 0.0, false));
   f.parameters.push_back(above(h, 0.0));
   f.parameters.push_back(kind);
+  for (auto& s : anti_windup_parameter_specs(true, false)) f.parameters.push_back(s);
   f.create = [](const ControllerSetup& setup, const ParameterView& p) -> std::unique_ptr<Controller> {
     return std::make_unique<Ftsmc>(setup, read_integral_manifold_parameters(p), read_fast_terminal_gains(p),
                                    p.real("beta"), p.text("switching") == "sat" ? Switching::sat : Switching::sign,
-                                   p.real("boundary_layer"));
+                                   p.real("boundary_layer"), read_anti_windup_parameters(p, true, false));
   };
   return f;
 }

@@ -5,10 +5,12 @@
 // with J(eta) = R(psi) and sw = sat of eq. (53) (default) or sign (as printed). Read literally on
 // Cybership II the loop's linearisation is unstable; with the bracket scaled by the nominal
 // inertia it is an acceleration command (NOTES item 5).
-// The integral of eq. (57) is the controller's state (three entries).
+// The integral of eq. (57) is the controller's state (three entries); under input saturation it
+// can be integrated with an anti-windup scheme (controllers/anti_windup.hpp), none by default.
 #include <string>
 #include <vector>
 
+#include "controllers/anti_windup.hpp"
 #include "controllers/sliding_integral_manifold.hpp"
 #include "core/controller.hpp"
 #include "core/notation.hpp"
@@ -32,11 +34,20 @@ Vec3 fast_terminal_reaching(const FastTerminalGains& g, const Vec3& s);
 // The output map of eqs. (58)-(59): J^T(eta) bracket, times M_n in the mass-scaled form.
 Vec3 baseline_output(BaselineForm form, const Mat3& nominal_inertia, double psi, const Vec3& bracket);
 const char* form_name(BaselineForm form);
+// The change of the integral of eq. (57) that would, to first order, change the command by the
+// body-frame deficit tau_applied - tau_cmd: the output map inverted (b = R M_n^-1 tau, or R tau in
+// the literal form) and ds = -db / K1, the linear part of the reaching law; ds = d(integral).
+Vec3 baseline_integral_correction(BaselineForm form, const Mat3& nominal_inertia, double psi, const Vec3& K1,
+                                  const Vec3& deficit);
+// The rate of the integral of eq. (57) under the anti-windup scheme, for the command tau.
+Vec3 baseline_integral_rate(const AntiWindupParameters& anti_windup, const ControlInput& in, BaselineForm form,
+                            const Mat3& nominal_inertia, const Vec3& K1, const Vec3& state, const Vec3& integrand,
+                            const Vec3& tau);
 
 class Ftsmc final : public Controller {
  public:
   Ftsmc(const ControllerSetup& setup, const IntegralManifoldParameters& manifold, const FastTerminalGains& gains,
-        double beta, Switching kind, double boundary_layer);
+        double beta, Switching kind, double boundary_layer, const AntiWindupParameters& anti_windup = {});
 
   std::size_t state_size() const override { return 3; }
   std::vector<std::string> state_names() const override { return {"integral_x", "integral_y", "integral_psi"}; }
@@ -54,6 +65,7 @@ class Ftsmc final : public Controller {
   double beta_;
   Switching kind_;
   double boundary_layer_;
+  AntiWindupParameters anti_windup_;
 };
 
 }  // namespace usv

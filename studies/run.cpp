@@ -127,9 +127,7 @@ void json_scalar(JsonWriter& j, const std::optional<double>& v) { v ? j.value(*v
 void json_scalar(JsonWriter& j, bool v) { j.value(v); }
 void json_scalar(JsonWriter& j, const std::optional<bool>& v) { v ? j.value(*v) : j.null(); }
 void json_scalar(JsonWriter& j, int v) { j.value(v); }
-void json_scalar(JsonWriter& j, long v) { j.value(v); }
 void json_scalar(JsonWriter& j, std::size_t v) { j.value(static_cast<long>(v)); }
-void json_scalar(JsonWriter& j, const std::string& v) { j.value(v); }
 
 // summary.json's "metrics": every field of studies/result_fields.hpp, a 3-component field as an array.
 void write_metrics_json(JsonWriter& j, const RunMetrics& m) {

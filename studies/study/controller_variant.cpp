@@ -16,14 +16,14 @@ std::string trimmed(const std::string& s) {
   return s.substr(b, s.find_last_not_of(" \t") - b + 1);
 }
 
-// Splits on commas outside brackets.
+// Splits on commas outside brackets and parentheses.
 std::vector<std::string> split_outside_brackets(const std::string& text) {
   std::vector<std::string> parts;
   std::string current;
   int depth = 0;
   for (char c : text) {
-    if (c == '[') ++depth;
-    if (c == ']') --depth;
+    if (c == '[' || c == '(') ++depth;
+    if (c == ']' || c == ')') --depth;
     if (c == ',' && depth == 0) {
       parts.push_back(current);
       current.clear();
@@ -78,7 +78,10 @@ ControllerVariant parse_controller_variant(const std::string& text) {
     const auto eq = kv.find('=');
     if (eq == std::string::npos || eq == 0)
       throw ConfigError("--controllers: '" + printable(kv) + "' in '" + printable(v.label) + "' is not key=value" + syntax);
-    const std::string key = trimmed(kv.substr(0, eq)), value = trimmed(kv.substr(eq + 1));
+    const std::string key = trimmed(kv.substr(0, eq));
+    std::string value = trimmed(kv.substr(eq + 1));
+    // A vector is written in parentheses, its commas being the list's: integral_limit=(3,3,1).
+    if (value.size() >= 2 && value.front() == '(' && value.back() == ')') value = trimmed(value.substr(1, value.size() - 2));
     if (key.find('.') != std::string::npos)
       throw ConfigError("--controllers: key '" + printable(key) + "' in '" + printable(v.label) +
                         "' is not one of " + v.controller + "'s own keys (write it without a section: the variant "

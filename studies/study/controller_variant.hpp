@@ -1,8 +1,9 @@
 #pragma once
 // A controller of a comparison, with some of its own keys set: "ai-ftsmc" as configured, or
 // "ai-ftsmc[anti_windup=back_calculation,anti_windup_gain=2]", the same controller with those
-// keys of its section ([ai-ftsmc] of the config) set for this run only. A comparison can so hold
-// the as-written law beside its variants (section 5.2 of reproduce).
+// keys of its section ([ai-ftsmc] of the config) set for this run only; a vector value goes in
+// parentheses: ftsmc[anti_windup=clamp,integral_limit=(3,3,1)]. A comparison can so hold the
+// as-written law beside its variants (section 5.2 of reproduce).
 #include <string>
 #include <vector>
 

@@ -58,3 +58,26 @@ if problems:
     print("\n".join(problems)); sys.exit(1)
 print("pd plugin: completed, converged at t = %.3f s, IAE = %s" % (m["convergence_time_overall"], m["iae"]))
 PY
+
+# The actuators the framework gives every ControlInput (plugin ABI 2) reach the plugin: under a
+# 5 N / 5 N / 2 N m saturation the force the plugin is told the actuators deliver is the applied
+# force of the time series, and with integral action and back-calculation the run still tracks.
+step saturated "$prefix/bin/usvtrack" run --plugin "$plugin" --controller pd --config "$source/configs/paper-5.1.ini" \
+  --set simulation.duration=20 --set saturation.enabled=true --set saturation.limits=5,5,2 \
+  --set pd.ki=2,2,2 --set pd.anti_windup=back_calculation --out "$work/saturated"
+python3 - "$work/saturated" <<'PY'
+import csv, json, sys
+folder = sys.argv[1]
+s = json.load(open(folder + "/summary.json"))
+rows = list(csv.DictReader(open(folder + "/timeseries.csv")))
+problems = []
+if s["status"] != "completed": problems.append("saturated run: status %r" % s["status"])
+worst = max(abs(float(r["ctrl_applied_" + a]) - float(r["tau_" + a])) for r in rows for a in "XYN")
+if worst > 1e-9: problems.append("the plugin saw another applied force than the loop's (off by %g N)" % worst)
+if max(abs(float(r["tau_X"])) for r in rows) > 5.0: problems.append("the applied surge force exceeds 5 N")
+if max(abs(float(r["tau_cmd_X"])) for r in rows) <= 5.0: problems.append("the command never saturated")
+if s["controller_parameters"].get("anti_windup") != "back_calculation": problems.append("anti_windup not reported")
+if problems:
+    print("\n".join(problems)); sys.exit(1)
+print("pd plugin under saturation: the ActuatorView matches the applied force; IAE = %s" % s["metrics"]["iae"])
+PY

@@ -59,12 +59,12 @@ TEST_CASE("loading the same plugin twice registers its controllers once") {
   CHECK(std::count(names.begin(), names.end(), "pd") == 1);
 }
 
-TEST_CASE("the example PD law gives the nominal error dynamics eta_e'' + Kd omega_e + Kp eta_e = 0") {
+TEST_CASE("the example PID law gives the nominal error dynamics eta_e'' + Kd omega_e + Kp eta_e + Ki z = 0") {
   load_plugins({USVTRACK_TEST_PD_PLUGIN});
   const CybershipII nominal;
   const EpicycleReference reference;
-  const Vec3 kp(4, 9, 16), kd(3, 5, 7);
-  const ParameterValues values = load_scenario_values("", {"pd.kp=4,9,16", "pd.kd=3,5,7"});
+  const Vec3 kp(4, 9, 16), kd(3, 5, 7), ki(1, 2, 3), z(0.1, -0.2, 0.3);
+  const ParameterValues values = load_scenario_values("", {"pd.kp=4,9,16", "pd.kd=3,5,7", "pd.ki=1,2,3"});
   const ControllerSetup setup{nominal, reference, 0.0, Vec3(-1, -2, -pi / 6), Vec3::Zero()};
   const auto controller = make_controller("pd", setup, values);
 
@@ -75,10 +75,10 @@ TEST_CASE("the example PD law gives the nominal error dynamics eta_e'' + Kd omeg
     in.nu = Vec3(0.4, -0.1, 0.05 * t);
     in.eta_dot = rotation(in.eta[2]) * in.nu;
     in.ref = reference.at(t);
-    in.state = nullptr;
+    in.state = z.data();
     ControlOutput out;
-    std::vector<double> no_state(1);
-    out.state_derivative = no_state.data();
+    std::vector<double> z_dot(3);
+    out.state_derivative = z_dot.data();
     controller->compute(in, out);
 
     // Nominal plant, eq. (1) without disturbance: M nu_dot = tau - C nu - D nu; eta_ddot = R (nu_dot + S(r) nu).
@@ -87,8 +87,10 @@ TEST_CASE("the example PD law gives the nominal error dynamics eta_e'' + Kd omeg
     const Vec3 eta_ddot = rotation(in.eta[2]) * (nu_dot + skew_yaw(in.nu[2]) * in.nu);
     const Vec3 eta_e = in.eta - in.ref.position;
     const Vec3 omega_e = in.eta_dot - in.ref.velocity;
-    const Vec3 residual = (eta_ddot - in.ref.acceleration) + kd.cwiseProduct(omega_e) + kp.cwiseProduct(eta_e);
+    const Vec3 residual = (eta_ddot - in.ref.acceleration) + kd.cwiseProduct(omega_e) + kp.cwiseProduct(eta_e) +
+                          ki.cwiseProduct(z);
     CHECK(residual.norm() < 1e-9 * (1.0 + kp.cwiseProduct(eta_e).norm()));
+    for (int i = 0; i < 3; ++i) CHECK(z_dot[i] == eta_e[i]);  // z_dot = eta_e without anti-windup
   }
 }
 

@@ -1,0 +1,75 @@
+#pragma once
+// Anti-windup for the states of a law that integrate while the actuators cannot deliver what is
+// commanded: the integral of a manifold (the baselines' eq. 57) and adaptive estimates (b_hat of
+// eq. 59, l_hat of eq. 43). Any controller, in-tree or a plugin, can use it: it needs the command,
+// what the actuators deliver for it and their limits (ActuatorView, core/actuator.hpp), and the
+// law's own map from a force deficit to its integral's coordinates.
+//
+// Schemes for an integral state x with the as-written rate f (eq. 57: x_dot = f):
+//   none              x_dot = f                                          (as written, the default)
+//   conditional       x_dot_j = (1 - sigma kappa_j) f_j while f_j drives x_j further from the value
+//                     consistent with what the saturated axes deliver (f_j dx_j < 0, dx for the
+//                     saturated axes' deficit); else f_j. kappa_j = |dx_j| / max_k |dx_k|: the entry
+//                     the saturated axes act on most is frozen outright (sigma = 1), the others in
+//                     proportion, so a weak coupling freezes little and the rate stays continuous
+//   back_calculation  x_dot = f + k_b dx, dx the change of x that would, to first order, make the
+//                     command equal the delivered force (k_b in 1/s; k_b = 0 is none)
+//   clamp             x kept in [-x_lim, x_lim]: x_dot_j = 0 at the limit when f_j points outward,
+//                     and the law reads x clamped to it
+// An axis i is saturated when |tau_cmd,i| > c tau_lim,i (c = saturation_threshold, 1 by default:
+// with the smooth eq. 60 the delivered force is then 0.76 tau_lim or less). Its depth of saturation
+// sigma_i rises from 0 at c tau_lim,i to 1 at (c + w) tau_lim,i (w = saturation_band, 0.1 by
+// default; w = 0 is a step), sigma = max_i sigma_i: a freeze that switched at once would make the
+// right-hand side discontinuous at |tau_cmd,i| = c tau_lim,i, where the loop can slide along the
+// switch and stall a variable-step solver.
+//
+// Adaptive estimates: `continue` (as written) or `freeze`: the estimate does not grow while an axis
+// is saturated (a positive rate is scaled by 1 - sigma), since what the actuators withhold then
+// enters the lumped disturbance the estimate is driven by, and a larger estimate only commands more.
+#include <string>
+#include <vector>
+
+#include "core/actuator.hpp"
+#include "core/parameters.hpp"
+#include "core/types.hpp"
+
+namespace usv {
+
+enum class AntiWindupScheme { none, conditional, back_calculation, clamp };
+enum class EstimateUnderSaturation { keep_adapting, freeze };
+
+struct AntiWindupParameters {
+  AntiWindupScheme scheme = AntiWindupScheme::none;
+  double gain = 5.0;                 // k_b of back_calculation, 1/s
+  double saturation_threshold = 1.0;  // c: axis i saturated when |tau_cmd,i| > c tau_lim,i
+  double saturation_band = 0.1;       // w: depth 1 from |tau_cmd,i| = (c + w) tau_lim,i on
+  Vec3 integral_limit = Vec3::Constant(std::numeric_limits<double>::infinity());  // x_lim of clamp
+  EstimateUnderSaturation estimate = EstimateUnderSaturation::keep_adapting;
+};
+
+const char* scheme_name(AntiWindupScheme scheme);
+
+// The keys of a controller's section: anti_windup, anti_windup_gain, integral_limit (a law with
+// an integral state), adaptation_when_saturated (a law with an adaptive estimate) and
+// saturation_threshold (either).
+std::vector<ParameterSpec> anti_windup_parameter_specs(bool integral, bool estimate);
+// Throws ConfigError for clamp without integral_limit.
+AntiWindupParameters read_anti_windup_parameters(const ParameterView& p, bool integral, bool estimate);
+ParameterReport anti_windup_report(const AntiWindupParameters& p, bool integral, bool estimate);
+
+// sigma_i of each axis for this command (0 without a limit).
+Vec3 saturation_depth(const AntiWindupParameters& p, const ActuatorView& actuator, const Vec3& tau_commanded);
+
+// The integral the law reads: clamped to the limit with clamp, else the state itself.
+Vec3 effective_integral(const AntiWindupParameters& p, const Vec3& state);
+
+// x_dot under the scheme. rate: f as written; correction: dx for the whole deficit
+// tau_applied - tau_cmd; saturated_correction: dx for the deficit weighted by the depth of
+// saturation of each axis (depth o deficit); depth: max_i sigma_i.
+Vec3 integral_rate(const AntiWindupParameters& p, const Vec3& state, const Vec3& rate, const Vec3& correction,
+                   const Vec3& saturated_correction, double depth);
+
+// The rate of an adaptive estimate under the policy, at depth max_i sigma_i.
+double estimate_rate(const AntiWindupParameters& p, double rate, double depth);
+
+}  // namespace usv
