@@ -105,7 +105,7 @@ ControllerFactory ai_ftsmc_factory() {
   f.parameters.push_back(above(phi, 0.0));
   f.parameters.push_back(above(b_hat0, 0.0, false));
   f.parameters.push_back(kind);
-  f.parameters.push_back(above(h, 0.0));
+  f.parameters.push_back(used_when(above(h, 0.0), "switching", {"sat"}));
   for (auto& s : anti_windup_parameter_specs(true, true)) f.parameters.push_back(s);
   f.create = [](const ControllerSetup& setup, const ParameterView& p) -> std::unique_ptr<Controller> {
     AdaptiveGainParameters a;

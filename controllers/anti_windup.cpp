@@ -27,11 +27,11 @@ std::vector<ParameterSpec> anti_windup_parameter_specs(bool integral, bool estim
                            "k_b of back-calculation: the integral is driven back at rate k_b toward the value "
                            "consistent with the delivered force (0: none)",
                            "1/s");
-    specs.push_back(above(gain, 0.0, false));
+    specs.push_back(used_when(above(gain, 0.0, false), "anti_windup", {"back_calculation"}));
     auto limit = vec3_param("integral_limit", "", "|integral_i| <= integral_limit_i with anti_windup = clamp",
                             "m/s, m/s, rad/s");
     limit.optional = true;
-    specs.push_back(above(limit, 0.0));
+    specs.push_back(used_when(above(limit, 0.0), "anti_windup", {"clamp"}));
   }
   if (estimate)
     specs.push_back(choice_param("adaptation_when_saturated", "continue", {"continue", "freeze"},

@@ -115,7 +115,7 @@ ControllerFactory ftsmc_factory() {
   // stalls a variable-step solver within the first second.
   auto kind = choice_param("switching", "sat", {"sat", "sign"}, "switching function: sat of eq. (53), or sign as printed in eq. (58)");
   f.parameters.push_back(above(beta, 0.0, false));
-  f.parameters.push_back(above(h, 0.0));
+  f.parameters.push_back(used_when(above(h, 0.0), "switching", {"sat"}));
   f.parameters.push_back(kind);
   for (auto& s : anti_windup_parameter_specs(true, false)) f.parameters.push_back(s);
   f.create = [](const ControllerSetup& setup, const ParameterView& p) -> std::unique_ptr<Controller> {

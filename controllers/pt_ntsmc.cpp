@@ -38,7 +38,7 @@ std::vector<ParameterSpec> switching_parameter_specs() {
   auto rho = real_param("rho", "0.01", "rho of eq. (32): margin over the disturbance bound");
   auto h = real_param("boundary_layer", "0.01", "h of the sat function, eq. (53)");
   auto kind = choice_param("switching", "sat", {"sat", "sign"}, "switching function: sat of eq. (53) or sign");
-  return {above(rho, 0.0), above(h, 0.0), kind};
+  return {above(rho, 0.0), used_when(above(h, 0.0), "switching", {"sat"}), kind};
 }
 
 SwitchingParameters read_switching_parameters(const ParameterView& p) {

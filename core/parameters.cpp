@@ -285,6 +285,12 @@ ParameterSpec& below(ParameterSpec& spec, double upper, bool open) {
   return spec;
 }
 
+ParameterSpec& used_when(ParameterSpec& spec, std::string key, std::vector<std::string> values) {
+  spec.used_when = std::move(key);
+  spec.used_when_values = std::move(values);
+  return spec;
+}
+
 std::optional<double> parse_real(const std::string& text) {
   const std::string t = trim(text);
   if (t.empty() || t.size() > 256) return std::nullopt;

@@ -29,6 +29,12 @@ struct ParameterSpec {
   bool optional = false;
   // For ValueKind::vec3: what the components are, for table columns (initial.eta.x, ...).
   std::vector<std::string> components{"x", "y", "psi"};
+  // A key that has an effect only while another key of its section takes one of some values
+  // (pt-ntsmc.boundary_layer only with pt-ntsmc.switching = sat; "" stands for unset): that key,
+  // without its section, and the values. Empty: always in effect. A value given on the command
+  // line for a key without effect is refused (scenario.hpp, why_unused).
+  std::string used_when;
+  std::vector<std::string> used_when_values;
 
   std::string allowed() const;  // "1 < value < 2", "one of: sign, sat", ...
 };
@@ -45,6 +51,7 @@ ParameterSpec int_param(std::string key, std::string default_value, std::string 
 ParameterSpec text_param(std::string key, std::string default_value, std::string description);
 ParameterSpec& above(ParameterSpec& spec, double lower, bool open = true);
 ParameterSpec& below(ParameterSpec& spec, double upper, bool open = true);
+ParameterSpec& used_when(ParameterSpec& spec, std::string key, std::vector<std::string> values);
 
 // Strict numeric parsing: decimal numbers, pi, + - * / and parentheses ("-pi/6", "27/19").
 // NaN and infinities are never accepted. Returns nullopt on any malformed text.

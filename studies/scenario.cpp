@@ -62,7 +62,7 @@ std::vector<ParameterSpec> base_specs() {
   auto ref_w2 = real_param("reference.w2", "30/50", "epicycle: second rate (30/50 in eq. 55)", "rad/s");
   auto radius = real_param("reference.radius", "5", "circle: radius", "m");
   auto speed = real_param("reference.speed", "0.5", "line: speed", "m/s");
-  return {
+  std::vector<ParameterSpec> specs{
       above(duration, 0.0),
       above(interval, 0.0, false),
       above(tol, 0.0),
@@ -109,6 +109,26 @@ std::vector<ParameterSpec> base_specs() {
       choice_param("controller.name", "pt-ntsmc", controllers, "control law"),
       bool_param("output.timeseries", "true", "write timeseries.csv"),
   };
+  // Keys that have an effect only with some value of another key of their section.
+  const std::vector<std::string> cvode{"bdf", "adams"};
+  const std::vector<std::pair<std::vector<std::string>, std::pair<std::string, std::vector<std::string>>>> conditions{
+      {{"reference.scale", "reference.a1", "reference.a2", "reference.w1", "reference.w2"}, {"type", {"epicycle"}}},
+      {{"reference.center_x", "reference.center_y", "reference.radius", "reference.omega", "reference.phase"},
+       {"type", {"circle"}}},
+      {{"reference.x0", "reference.y0", "reference.heading", "reference.speed"}, {"type", {"line"}}},
+      {{"saturation.limits", "saturation.model"}, {"enabled", {"true"}}},
+      {{"vessel.uncertainty_scale"}, {"uncertainty", {"eq56"}}},
+      {{"solver.step"}, {"method", {"rk4"}}},
+      {{"solver.rtol", "solver.atol", "solver.max_step", "solver.max_steps", "solver.max_order",
+        "solver.max_nonlinear_iterations", "solver.max_convergence_failures", "solver.max_error_test_failures",
+        "solver.quadrature_error_control"},
+       {"method", cvode}},
+  };
+  for (auto& spec : specs)
+    for (const auto& [keys, condition] : conditions)
+      if (std::find(keys.begin(), keys.end(), spec.key) != keys.end())
+        used_when(spec, condition.first, condition.second);
+  return specs;
 }
 
 std::unique_ptr<Reference> make_reference(const ParameterValues& v) {
@@ -165,6 +185,70 @@ const std::string* find_override(const std::vector<std::string>& overrides, cons
   for (const auto& item : overrides)
     if (override_key(item) == key) return &item;
   return nullptr;
+}
+
+std::optional<std::string> why_unused(const ParameterSchema& schema, const ParameterValues& values,
+                                      const std::string& key) {
+  const auto dot = key.find('.');
+  if (dot == std::string::npos) return std::nullopt;
+  const std::string section = key.substr(0, dot);
+  const std::string& controller = values.text("controller.name");
+  const std::string& disturbance = values.text("disturbance.type");
+  if (ControllerRegistry::instance().find(section) && section != controller)
+    return "it belongs to section [" + section + "], the controller " + section + ", and this run uses controller " +
+           controller;
+  if (DisturbanceRegistry::instance().find(section) && section != disturbance)
+    return "it belongs to section [" + section + "], the disturbance " + section +
+           ", and this run uses disturbance.type = " + disturbance;
+  const ParameterSpec* spec = schema.find(key);
+  if (!spec || spec->used_when.empty()) return std::nullopt;
+  const std::string condition = section + "." + spec->used_when;
+  const ParameterSpec* on = schema.find(condition);
+  const std::string& now = values.text(condition);
+  for (const auto& allowed : spec->used_when_values) {
+    if (on && on->kind == ValueKind::boolean) {
+      const auto a = parse_bool(now), b = parse_bool(allowed);
+      if (a && b && *a == *b) return std::nullopt;
+    } else if (now == allowed) {
+      return std::nullopt;
+    }
+  }
+  std::string wanted;
+  for (const auto& allowed : spec->used_when_values)
+    wanted += (wanted.empty() ? "" : " or ") + (allowed.empty() ? std::string("unset") : allowed);
+  return "it acts only with " + condition + " = " + wanted + ", and this run has " + condition + " = " +
+         (now.empty() ? std::string("(unset)") : "'" + printable(now) + "'");
+}
+
+void OverrideUse::add(const std::string& item, const std::string& origin) {
+  const std::string key = override_key(item);
+  for (const auto& e : entries_)
+    if (e.key == key) return;
+  entries_.push_back({key, item, origin, "", false});
+}
+
+void OverrideUse::record(const ParameterSchema& schema, const ParameterValues& values) {
+  for (auto& e : entries_) {
+    if (e.used) continue;
+    if (auto reason = why_unused(schema, values, e.key)) e.reason = *reason;
+    else e.used = true;
+  }
+}
+
+void OverrideUse::refuse_unused() const {
+  for (const auto& e : entries_)
+    if (!e.used)
+      throw ConfigError(e.origin + " '" + printable(e.item) + "': key '" + printable(e.key) + "' has no effect: " +
+                        e.reason + "; allowed: keys that act on the run (a config file may keep the others, an "
+                        "explicit value may not)");
+}
+
+void refuse_unused_overrides(const ParameterSchema& schema, const ParameterValues& values,
+                             const std::vector<std::string>& overrides, const std::string& origin) {
+  OverrideUse use;
+  for (const auto& item : overrides) use.add(item, origin);
+  use.record(schema, values);
+  use.refuse_unused();
 }
 
 ParameterValues load_scenario_values(const std::string& config_path, const std::vector<std::string>& overrides) {

@@ -45,24 +45,34 @@ std::vector<ParameterSpec> wave_parameter_specs() {
   auto skip = real_param("skip_tolerance", "0",
                          "leave out the weakest first-order components while their summed bound stays within this "
                          "fraction of the largest possible load, per DOF (0: keep all)");
+  auto spectrum = choice_param("spectrum", "ittc", {"ittc", "jonswap", "pierson-moskowitz"}, "wave spectrum (eq. 13: ittc)");
+  auto frequency_selection = choice_param("frequency_selection", "random-in-band",
+                                          {"random-in-band", "band-edge", "band-centre"},
+                                          "representative frequency of each band (Remark 1: random-in-band)");
+  auto direction_selection = choice_param("direction_selection", "band-centre",
+                                          {"random-in-band", "band-edge", "band-centre"},
+                                          "representative direction of each band");
+  auto crest = choice_param("crest", "short", {"short", "long"},
+                            "short-crested (eq. 14) or long-crested (main direction only)");
+  // A realization read from a wave file takes none of the keys that generate one.
+  const std::vector<std::string> generated{""};
   return {
-      choice_param("spectrum", "ittc", {"ittc", "jonswap", "pierson-moskowitz"}, "wave spectrum (eq. 13: ittc)"),
-      above(height, 0.0),
-      above(period, 0.0),
-      above(gamma, 1.0, false),
-      below(above(main, 0.0, false), 360.0),
-      below(above(dmin, 0.0, false), 360.0),
-      below(above(dmax, 0.0, false), 360.0),
-      below(above(bands, 1.0, false), 100000.0, false),  // bounded: a realization holds bands x directions
-      below(above(dirs, 1.0, false), 100000.0, false),   // components, counted in int
-      above(wmax, 0.0),
-      below(above(seed, 0.0, false), 9007199254740992.0, false),
+      used_when(spectrum, "file", generated),
+      used_when(above(height, 0.0), "file", generated),
+      used_when(above(period, 0.0), "file", generated),
+      used_when(above(gamma, 1.0, false), "spectrum", {"jonswap"}),
+      used_when(below(above(main, 0.0, false), 360.0), "file", generated),
+      used_when(below(above(dmin, 0.0, false), 360.0), "file", generated),
+      used_when(below(above(dmax, 0.0, false), 360.0), "file", generated),
+      // bounded: a realization holds bands x directions components, counted in int
+      used_when(below(above(bands, 1.0, false), 100000.0, false), "file", generated),
+      used_when(below(above(dirs, 1.0, false), 100000.0, false), "file", generated),
+      used_when(above(wmax, 0.0), "file", generated),
+      used_when(below(above(seed, 0.0, false), 9007199254740992.0, false), "file", generated),
       file,
-      choice_param("frequency_selection", "random-in-band", {"random-in-band", "band-edge", "band-centre"},
-                   "representative frequency of each band (Remark 1: random-in-band)"),
-      choice_param("direction_selection", "band-centre", {"random-in-band", "band-edge", "band-centre"},
-                   "representative direction of each band"),
-      choice_param("crest", "short", {"short", "long"}, "short-crested (eq. 14) or long-crested (main direction only)"),
+      used_when(frequency_selection, "file", generated),
+      used_when(direction_selection, "file", generated),
+      used_when(crest, "file", generated),
       choice_param("loads", "both", {"both", "first-order", "drift"},
                    "which loads act: eqs. (15)-(17), (18)-(20) or both"),
       choice_param("phase", "encounter", {"encounter", "spatial"},

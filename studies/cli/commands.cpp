@@ -144,6 +144,7 @@ int command_run(int argc, char** argv) {
   // Everything is checked and built before the output directory is touched.
   const ParameterValues values =
       vm.count("from") ? values_from_summary(vm["from"].as<std::string>()) : load_scenario_values(config, overrides);
+  if (!vm.count("from")) refuse_unused_overrides(scenario_schema(), values, overrides, "--set");
   const Scenario scenario(values);
   const std::string out = vm["out"].as<std::string>();
   prepare_output_dir(out, vm.count("force") > 0);

@@ -75,7 +75,9 @@ int command_verify(int argc, char** argv) {
   if (vm.count("plot-script")) options.plot_script = vm["plot-script"].as<std::string>();
 
   // Everything is checked and built before the output directory is touched.
-  const Scenario scenario(load_scenario_values(options.config_path, overrides));
+  const ParameterValues values = load_scenario_values(options.config_path, overrides);
+  refuse_unused_overrides(scenario_schema(), values, overrides, "--set");
+  const Scenario scenario(values);
   (void)claim_context(scenario, options);  // refuses a controller without the manifold
   const std::string out = vm["out"].as<std::string>();
   prepare_output_dir(out, vm.count("force") > 0);

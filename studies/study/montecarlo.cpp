@@ -100,6 +100,7 @@ StudyTally run_montecarlo(const MonteCarloRequest& request) {
   sweep.out_dir = request.out_dir;
   sweep.kind = "montecarlo";
   sweep.options = request.options;
+  sweep.options.axis_origin = "--seeds (the seed key)";
   // One range of seeds: the axis holds its two ends, not a text per realization.
   if (request.first_seed > std::numeric_limits<long>::max() - (request.seeds - 1))
     throw ConfigError("--first-seed: " + std::to_string(request.first_seed) + " + " + std::to_string(request.seeds) +

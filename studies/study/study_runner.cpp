@@ -118,11 +118,25 @@ StudyTally execute_study(const std::string& config_path, const std::vector<std::
   // Other ranks of an MPI job leave this to rank 0.
   const auto fingerprint_runs = [&] {
     StudyFingerprint fingerprint(kind);
+    // --set and the grid's keys must act on some run of the study; a listed run's own keys on it.
+    OverrideUse study_keys;
+    for (const auto& item : base_overrides)
+      if (override_key(item) != "controller.name") study_keys.add(item, "--set");
     for (std::size_t i = 0; i < runs.size(); ++i) {
       const StudyRunSpec spec = runs.at(i);
       const ParameterValues values = resolve_run(spec);
       fingerprint.add_run(spec, &values);
+      if (runs.is_grid()) {
+        for (const auto& item : spec.overrides) study_keys.add(item, options.axis_origin);
+      } else {
+        OverrideUse own;
+        for (const auto& item : spec.overrides) own.add(item, "run '" + spec.label + "', override");
+        own.record(source.schema(), values);
+        own.refuse_unused();
+      }
+      study_keys.record(source.schema(), values);
     }
+    study_keys.refuse_unused();
     return fingerprint.finish();
   };
   std::optional<JournalWriter> journal =

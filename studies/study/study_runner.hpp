@@ -33,6 +33,7 @@ struct StudyOptions {
   std::string label = "study";  // names the progress line
   std::string kind;             // names the study in its journal (empty: the label)
   bool resume = false;          // --resume: keep the runs out_dir/journal records, run the others
+  std::string axis_origin = "--grid";  // what a grid study's axes are called in messages
 };
 
 // Receives the result of every run of a study in run order (0, 1, 2, ...), whatever order
@@ -45,7 +46,8 @@ struct StudyTally {
 };
 
 // Resolves every run's values first (config file, base overrides, the run's overrides); a
-// bad value throws ConfigError before anything runs. Run folders are created under out_dir.
+// bad value, or an explicit override with no effect on any run (why_unused, studies/scenario.hpp),
+// throws ConfigError before anything runs. Run folders are created under out_dir.
 // Each finished run is appended to out_dir/journal (studies/study/study_journal.hpp) as it
 // finishes, then handed to `rows` in run order: a run that finishes before an earlier one
 // waits (only such runs are held, not the study's results). With options.resume, the runs
