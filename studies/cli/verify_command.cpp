@@ -19,6 +19,16 @@ namespace usv::cli {
 
 namespace {
 
+// verify --strict: exit status 3 when a claim is violated (and the run did not fail).
+int strict_status(bool strict, const std::vector<ClaimResult>& claims) {
+  if (!strict) return exit_ok;
+  std::size_t violated = 0;
+  for (const auto& c : claims) violated += c.verdict == Verdict::violated;
+  if (violated == 0) return exit_ok;
+  std::cerr << "usvtrack: --strict: " << violated << " of " << claims.size() << " claims are violated\n";
+  return exit_claim_violated;
+}
+
 void print_claims(const std::vector<ClaimResult>& claims) {
   for (const auto& c : claims) {
     std::cout << "  " << c.name << ": " << verdict_name(c.verdict);
@@ -36,6 +46,7 @@ int command_verify(int argc, char** argv) {
       "sweep", po::value<std::string>(), "a folder of run sub-folders (each with summary.json): cross-run claims")(
       "force", "write into an existing, non-empty output directory")(
       "no-figures", "do not draw the figures (scripts/plot_claims.py)")(
+      "strict", "exit with status 3 when any claim is violated (the report is written all the same)")(
       "s-tolerance", po::value<double>()->default_value(1e-6),
       "|s_i| that reads as 0 when the law switches with sign (sat uses its boundary layer h)")(
       "plot-script", po::value<std::string>(), "plotting script (default: scripts/plot_claims.py of the source tree)");
@@ -43,7 +54,12 @@ int command_verify(int argc, char** argv) {
   po::variables_map vm;
   if (!parse_options(argc, argv, desc, vm,
                      "usage: usvtrack verify --config FILE [--controller NAME] [--set key=value ...] --out DIR\n"
-                     "       usvtrack verify --sweep DIR [--out DIR]"))
+                     "       usvtrack verify --sweep DIR [--out DIR]\n"
+                     "Checks the claims of section 4 on a run (or the predefined-time claim across the runs of a\n"
+                     "sweep) and writes DIR/claims.json and DIR/claims.md; each claim holds, holds within\n"
+                     "tolerance, holds vacuously, is not exercised, violated, not reached or not applicable.\n"
+                     "Exit status: 0 (also with violated claims, unless --strict), 1 when the run failed, 2 on bad\n"
+                     "input, 3 with --strict when any claim is violated."))
     return exit_ok;
   load_plugin_options(vm);
 
@@ -59,7 +75,7 @@ int command_verify(int argc, char** argv) {
     const ClaimResult claim = verify_sweep(sweep, out);
     std::cout << "cross-run claims of " << sweep << " (written to " << out << "/claims.md):\n";
     print_claims({claim});
-    return exit_ok;
+    return strict_status(vm.count("strict") > 0, {claim});
   }
 
   if (!vm.count("out")) throw ConfigError("--out: an output directory is required");
@@ -92,7 +108,7 @@ int command_verify(int argc, char** argv) {
               << " (claims cover the run up to there)\n";
     return exit_run_failed;
   }
-  return exit_ok;
+  return strict_status(vm.count("strict") > 0, result.claims);
 }
 
 }  // namespace

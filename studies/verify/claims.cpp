@@ -58,11 +58,18 @@ const char* verdict_name(Verdict v) {
   switch (v) {
     case Verdict::holds: return "holds";
     case Verdict::holds_within_tolerance: return "holds within tolerance";
+    case Verdict::holds_vacuously: return "holds vacuously";
+    case Verdict::not_exercised: return "not exercised";
     case Verdict::violated: return "violated";
+    case Verdict::inconclusive: return "inconclusive";
     case Verdict::not_reached: return "not reached";
     case Verdict::not_applicable: return "not applicable";
   }
   return "?";
+}
+
+bool verdict_holds(Verdict v) {
+  return v == Verdict::holds || v == Verdict::holds_within_tolerance || v == Verdict::holds_vacuously;
 }
 
 std::optional<double> settling_time_in_band(const std::vector<double>& t, const std::vector<double>& value,
@@ -146,6 +153,7 @@ std::vector<ClaimResult> evaluate_theorem1(const LyapunovTrace& trace, const Cla
     if (n_inf <= layer) inside += w;
   }
   ClaimResult c = claim("theorem1.sliding_mode", "s(t) = 0 for all t (global sliding mode)", "(25), (28), (33)-(36)");
+  c.inequality = "max over t and i of |s_i(t)| <= " + std::string(ctx.switching == Switching::sat ? "h" : "eps_s");
   c.measured = {{"sup_norm_s", sup2}, {"sup_abs_s_i", supinf}, {"fraction_of_time_inside_layer", total > 0 ? inside / total : 1.0}};
   c.bound = {{"abs_s_i", layer}};
   c.time = t_sup;
@@ -157,6 +165,7 @@ std::vector<ClaimResult> evaluate_theorem1(const LyapunovTrace& trace, const Cla
 
   ClaimResult c0 = claim("theorem1.initial_sliding", "s(0) = 0: the manifold passes through the initial state",
                          "(28), (41)");
+  c0.inequality = "max_i |s_i(0)| <= " + text(VerifyTolerances::s_initial);
   const double s0 = trace.samples.empty() ? 0.0 : trace.samples.front().s.cwiseAbs().maxCoeff();
   c0.measured = {{"abs_s_i_at_0", s0}};
   c0.bound = {{"abs_s_i", VerifyTolerances::s_initial}};
@@ -202,6 +211,7 @@ std::vector<ClaimResult> evaluate_v1(const LyapunovTrace& trace, const ClaimCont
 
   ClaimResult c = claim("lyapunov.V1_nonincreasing", "dV1/dt = s^T s_dot <= 0 along the run, V1 = s^T s / 2",
                         "(33)-(36)");
+  c.inequality = "s(t)^T s_dot(t) <= 0 at every sample";
   c.measured = {{"max_dV1_dt", max_dV1}, {"time_with_dV1_dt_positive", time_rising},
                 {"integral_of_positive_dV1_dt", ascent}, {"sup_V1", supV1}};
   c.bound = {{"dV1_dt", 0.0}};
@@ -220,11 +230,13 @@ std::vector<ClaimResult> evaluate_v1(const LyapunovTrace& trace, const ClaimCont
   ClaimResult o = claim("lyapunov.V1_outside_layer",
                         "d(s_i^2/2)/dt <= 0 whenever |s_i| is outside the layer (what eq. 36 gives with sat)",
                         "(35), (36), (53)");
+  o.inequality = "s_i(t) s_dot_i(t) <= 0 at every sample with |s_i(t)| > " +
+                 std::string(ctx.switching == Switching::sat ? "h" : "eps_s");
   o.measured = {{"max_s_i_sdot_i_outside", max_out == -inf ? 0.0 : max_out}, {"time_outside_layer", time_outside}};
   o.bound = {{"s_i_sdot_i", 0.0}};
   o.tolerance = layer_text(ctx);
   if (max_out == -inf) {
-    o.verdict = Verdict::holds;
+    o.verdict = Verdict::not_exercised;
     o.note = "s never left the layer, so the condition was never tested";
   } else {
     o.time = t_out;
@@ -255,6 +267,7 @@ std::vector<ClaimResult> evaluate_disturbance_bound(const LyapunovTrace& trace, 
   ClaimResult c = claim("assumption2.disturbance_bound",
                         "||dbar_l|| <= D_l = l H along the run (dbar_l of eq. 7 from plant and nominal model)",
                         "(7), (11), (35)");
+  c.inequality = "||dbar_l(t)|| <= l H(t) at every sample, i.e. l_required = max_t ||dbar_l|| / H <= l";
   c.measured = {{"l_required", l_req},
                 {"l_required_without_saturation_deficit", estimated_disturbance_bound_without_saturation(trace)},
                 {"max_saturation_deficit_norm", deficit}};
@@ -277,6 +290,7 @@ std::vector<ClaimResult> evaluate_disturbance_bound(const LyapunovTrace& trace, 
                         "disturbance it must reject",
                         ctx.configured_l ? "(32), (35)" : "(42), (44), (46)");
   if (!ctx.configured_l) d.note = "D_1 with the adaptive estimate l_hat(t) of eq. (42) in place of l";
+  d.inequality = "max_t (||Mbar_n^{-1} dbar_l|| - D_1) < rho";
   d.measured = {{"max_norm_Minv_d_l_minus_D1", dominance}};
   d.bound = {{"rho", ctx.rho}};
   d.margin = ctx.rho - dominance;
@@ -306,6 +320,8 @@ std::vector<ClaimResult> evaluate_theorem2(const LyapunovTrace& trace, const Cla
     ClaimResult c = claim(std::string("theorem2.X_settling.") + dof_names[i],
                           std::string("X_") + dof_names[i] + " reaches 0 at T_0i = alpha (e^{(b/alpha)|X_i(0)|^gamma} - 1) / (b gamma a_i^{1/alpha})",
                           "(37)-(40)");
+    c.inequality = "the time |X_i| enters the band for good <= T_0i minus the time eq. (37) needs from the band's "
+                   "edge to 0, plus one output interval";
     c.measured = {{"time_into_band", measured ? *measured : std::numeric_limits<double>::quiet_NaN()},
                   {"abs_X_at_end", X.empty() ? 0.0 : std::abs(X.back())}};
     c.bound = {{"T0i", T0i}, {"predicted_time_into_band", T_eps}};
@@ -338,6 +354,7 @@ std::vector<ClaimResult> evaluate_theorem2(const LyapunovTrace& trace, const Cla
     ClaimResult c = claim(std::string("theorem2.eta_e_settling.") + dof_names[i],
                           std::string("eta_e,") + dof_names[i] + " reaches 0 by T_c = max(T_0, T) and stays there",
                           "(27), (37)-(40)");
+    c.inequality = "t_s <= T_c and |eta_e,i(t)| < band for every sample t >= T_c";
     double sup_after = 0.0;
     bool any_after = false;
     for (const auto& s : trace.samples)
@@ -400,6 +417,8 @@ std::vector<ClaimResult> evaluate_lemma2(const LyapunovTrace& trace, const Claim
                           std::string("dV_2i/dt <= -c V_2i^eps for V_2i = X_") + dof_names[i] +
                               "^2 / 2, so X_i settles by V_2i(0)^{1-eps} / (c (1 - eps))",
                           "(12), (38)-(40)");
+    c.inequality = "(dV_2i/dt + c V_2i^eps) / (c V_2i^eps) <= 1e-9 at every sample with |X_i| >= band before X_i "
+                   "settles, and X_i settles by V_2i(0)^{1-eps} / (c (1 - eps))";
     c.measured = {{"max_relative_excess", worst == -inf ? 0.0 : worst},
                   {"time_checked", checked},
                   {"time_above_tolerance", failing},
@@ -430,6 +449,9 @@ std::vector<ClaimResult> evaluate_lemma2(const LyapunovTrace& trace, const Claim
       c.verdict = Verdict::violated;
       c.note = "eq. (12) fails on " + text(failing) + " s of the " + text(checked) +
                " s checked (eq. 40 assumes s = 0 exactly)";
+    } else if (worst == -inf && verdict_holds(c.verdict)) {
+      c.verdict = Verdict::not_exercised;
+      c.note = "|X_i| was inside the band from the start: there was no decay for eq. (12) to bound";
     }
     out.push_back(c);
   }
@@ -452,6 +474,7 @@ std::vector<ClaimResult> evaluate_theorem3(const LyapunovTrace& trace, const Cla
   const AdaptiveSeries a = adaptive_series(trace, ctx, l);
 
   ClaimResult premise = claim("theorem3.premise", "0 < varsigma l < 1, needed from eq. (48) to (49)", "(48), (49)");
+  premise.inequality = "0 < varsigma l < 1";
   premise.measured = {{"varsigma_l", ctx.varsigma * l}, {"l_estimated", l}};
   premise.bound = {{"varsigma_l", 1.0}};
   premise.margin = 1.0 - ctx.varsigma * l;
@@ -459,10 +482,11 @@ std::vector<ClaimResult> evaluate_theorem3(const LyapunovTrace& trace, const Cla
   premise.note = l_note;
   out.push_back(premise);
 
-  double worst = -inf, t_worst = ctx.t0, failing = 0.0, max_dV3 = -inf, t_max = ctx.t0, ups_min = inf;
+  double worst = -inf, t_worst = ctx.t0, failing = 0.0, max_dV3 = -inf, t_max = ctx.t0, ups_min = inf, rising = 0.0;
   for (std::size_t k = 0; k < a.V3.size(); ++k) {
     const double excess = a.dV3[k] + a.Upsilon[k] * std::sqrt(a.V3[k]);  // eq. (52): must be <= 0
     if (excess > 0.0) failing += sample_weight(t, k);
+    if (a.dV3[k] > 0.0) rising += sample_weight(t, k);
     if (excess > worst) {
       worst = excess;
       t_worst = t[k];
@@ -480,6 +504,7 @@ std::vector<ClaimResult> evaluate_theorem3(const LyapunovTrace& trace, const Cla
     if (a.Upsilon[k] == ups_min) t_min = t[k];
   }
   ClaimResult pos = claim("theorem3.Upsilon_nonnegative", "Theta >= 0 and Lambda >= 0, so Upsilon >= 0", "(50)-(52)");
+  pos.inequality = "min_t Upsilon(t) >= 0";
   pos.measured = {{"min_Upsilon", ups_min}, {"time_with_Upsilon_negative", negative_time}};
   pos.bound = {{"Upsilon", 0.0}};
   pos.margin = ups_min;
@@ -493,13 +518,22 @@ std::vector<ClaimResult> evaluate_theorem3(const LyapunovTrace& trace, const Cla
   out.push_back(pos);
 
   ClaimResult ineq = claim("theorem3.V3_inequality", "dV3/dt <= -Upsilon V3^{1/2} along the run", "(45)-(52)");
+  ineq.inequality = "dV3/dt + Upsilon V3^{1/2} <= 0 at every sample";
   ineq.measured = {{"max_dV3_dt_plus_Upsilon_sqrtV3", worst}, {"time_failing", failing}, {"max_dV3_dt", max_dV3},
-                   {"time_of_max_dV3_dt", t_max}, {"min_Upsilon", ups_min}};
+                   {"time_of_max_dV3_dt", t_max}, {"min_Upsilon", ups_min}, {"time_with_dV3_dt_positive", rising}};
   ineq.bound = {{"dV3_dt_plus_Upsilon_sqrtV3", 0.0}};
   ineq.margin = -worst;
   ineq.time = t_worst;
   ineq.verdict = worst <= 0.0 ? Verdict::holds : Verdict::violated;
   ineq.note = l_note + "; Upsilon is evaluated per sample from eq. (50)";
+  if (ineq.verdict == Verdict::holds && negative_time > 0.0) {
+    // Where Upsilon < 0 the inequality is weaker than dV3/dt <= 0 and says nothing of the rate
+    // Theorem 3 draws its settling time from: it held there only because Upsilon < 0.
+    ineq.verdict = Verdict::holds_vacuously;
+    ineq.note += "; Upsilon < 0 on " + text(negative_time) + " s of the " + text(ctx.t_end - ctx.t0) +
+                 " s run, where the inequality is weaker than dV3/dt <= 0 and shows no convergence rate" +
+                 (rising > 0.0 ? " (V3 grows on " + text(rising) + " s)" : std::string());
+  }
   out.push_back(ineq);
 
   const double V3_0 = a.V3.empty() ? 0.0 : a.V3.front();
@@ -507,12 +541,17 @@ std::vector<ClaimResult> evaluate_theorem3(const LyapunovTrace& trace, const Cla
   const double T1_bound = ups0 > 0.0 ? 2.0 * std::sqrt(V3_0) / ups0 : inf;  // Lemma 2 with eps = 1/2
   const auto settled = settling_time_in_band(t, a.V3, VerifyTolerances::V3_relative * V3_0);
   ClaimResult st = claim("theorem3.settling", "V3 reaches 0 by T_1 <= 2 V3^{1/2}(0) / Upsilon", "(12), (52)");
+  st.inequality = "the time V3 falls below 1e-6 V3(0) for good <= 2 V3^{1/2}(0) / Upsilon(0)";
   st.measured = {{"time_V3_settles", settled ? *settled : std::numeric_limits<double>::quiet_NaN()},
                  {"V3_0", V3_0}, {"V3_end", a.V3.empty() ? 0.0 : a.V3.back()}, {"Upsilon_0", ups0}};
   st.bound = {{"T1", T1_bound}};
   st.tolerance = "V3 < " + text(VerifyTolerances::V3_relative) + " V3(0) reads as 0";
   st.margin_unit = std::string("s");
-  if (settled) {
+  if (!std::isfinite(T1_bound)) {
+    // An infinite bound holds whatever V3 does: the claim said nothing on this run.
+    st.verdict = Verdict::holds_vacuously;
+    if (settled) st.time = *settled;
+  } else if (settled) {
     st.time = *settled;
     st.margin = T1_bound - *settled;
     st.verdict = *settled <= T1_bound ? Verdict::holds_within_tolerance : Verdict::violated;
@@ -522,10 +561,12 @@ std::vector<ClaimResult> evaluate_theorem3(const LyapunovTrace& trace, const Cla
   st.note = l_note;
   if (!(ups0 > 0.0))
     st.note += "; Upsilon(0) = " + text(ups0) +
-               ": Lambda of eq. (50) is proportional to |s| and s(0) = 0 (eq. 28), so the bound is infinite at t = 0";
+               ": Lambda of eq. (50) is proportional to |s| and s(0) = 0 (eq. 28), so the bound is infinite at t = 0 "
+               "and no settling time can violate it";
   out.push_back(st);
 
   ClaimResult est = claim("theorem3.estimate_converges", "Delta l = l_hat - l converges to 0", "(43), (45), (52)");
+  est.inequality = "|l_hat(t_end) - l| <= 0.01 l";
   const double lh_end = trace.samples.back().l_hat;
   est.measured = {{"l_hat_end", lh_end}, {"l_estimated", l}, {"relative_Delta_l_end", (lh_end - l) / l}};
   est.bound = {{"relative_Delta_l", 0.01}};
@@ -546,7 +587,7 @@ std::vector<ClaimResult> evaluate_run_claims(const LyapunovTrace& trace, const C
     // A claim about the whole run cannot hold on a run the solver did not finish; what was
     // violated before the failure stays violated.
     for (auto& c : all) {
-      if (c.verdict != Verdict::holds && c.verdict != Verdict::holds_within_tolerance) continue;
+      if (!verdict_holds(c.verdict)) continue;
       c.verdict = Verdict::not_reached;
       c.note += std::string(c.note.empty() ? "" : "; ") + "the solver stopped at t = " + text(ctx.t_end) +
                 " s: checked only up to there";

@@ -19,12 +19,31 @@
 
 namespace usv {
 
-enum class Verdict { holds, holds_within_tolerance, violated, not_reached, not_applicable };
+// holds: at every sample; holds within tolerance: up to the stated numerical tolerance; holds
+// vacuously: it held, but the run never put it to the test in the way it speaks of (the bound it
+// checks was weaker than trivial, or infinite); not exercised: the condition it speaks of never
+// arose (s never left the layer), so it was not tested at all; violated: at the stated time and
+// margin; inconclusive: a statistical claim whose confidence interval straddles its bound; not
+// reached: the run ended before the claim could be decided; not applicable: the law has no such part.
+enum class Verdict {
+  holds,
+  holds_within_tolerance,
+  holds_vacuously,
+  not_exercised,
+  violated,
+  inconclusive,
+  not_reached,
+  not_applicable
+};
+inline constexpr int verdict_count = 8;
 const char* verdict_name(Verdict v);  // "holds", "holds within tolerance", ...
+// Whether the verdict says the claim held (holds, within tolerance, vacuously).
+bool verdict_holds(Verdict v);
 
 struct ClaimResult {
   std::string name;        // e.g. "theorem1.sliding_mode"
   std::string statement;   // what is claimed, in words
+  std::string inequality;  // what was checked, as an inequality over the run
   std::string equations;   // "(28), (33)-(36)"
   std::vector<std::pair<std::string, double>> measured;
   std::vector<std::pair<std::string, double>> bound;

@@ -25,6 +25,8 @@ RunSummary read_run_summary(const std::string& path, const std::string& folder) 
   if (!m || !m->is_object()) throw ConfigError(path + ": no 'metrics' object (is this a run's summary.json?)");
   r.duration = m->optional_number("duration").value_or(0.0);
   r.convergence_time_overall = m->optional_number("convergence_time_overall");
+  if (const JsonValue* w = m->find("converged_within_T"); w && w->kind() == JsonValue::Kind::boolean)
+    r.converged_within_T = w->boolean();
   r.predefined_time = m->optional_number("predefined_time");
   if (const JsonValue* p = doc.find("controller_parameters")) {
     r.settling_time = p->optional_number("settling_time");
@@ -58,6 +60,8 @@ ClaimResult evaluate_predefined_time_property(const std::vector<RunSummary>& run
   c.name = "sweep.predefined_time";
   c.statement = "every run's tracking errors settle before its predefined time T, whatever the initial state";
   c.equations = "Theorem 2, (27), (41)";
+  c.inequality = "t_s <= T in every run that has a predefined time T (t_s: the settling time, censored when the "
+                 "error does not stay in its band for the hold time)";
   c.margin_unit = std::string("s");
   double worst_margin = std::numeric_limits<double>::infinity(), latest = 0.0;
   int with_T = 0, converged = 0, violated = 0, unreached = 0;
@@ -68,7 +72,9 @@ ClaimResult evaluate_predefined_time_property(const std::vector<RunSummary>& run
     ++with_T;
     const double T = *r.predefined_time;
     if (!r.convergence_time_overall) {
-      if (r.duration < T) {
+      // Censored: a run that was inside its bands from T on but too short for the hold time cannot
+      // tell (converged_within_T empty), one that was outside after T did not settle within T.
+      if (!r.converged_within_T) {
         ++unreached;
       } else {
         ++violated;
@@ -104,7 +110,8 @@ ClaimResult evaluate_predefined_time_property(const std::vector<RunSummary>& run
     c.note = "failing: " + failing;
   } else if (unreached > 0) {
     c.verdict = Verdict::not_reached;
-    c.note = std::to_string(unreached) + " run(s) ended before T without converging";
+    c.note = std::to_string(unreached) + " run(s) cannot tell: they ended before T, or inside their bands from T on "
+             "for less than the settling hold";
   } else {
     c.verdict = Verdict::holds_within_tolerance;
     c.note = "tightest run: " + worst_run;

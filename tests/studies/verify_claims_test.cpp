@@ -20,9 +20,9 @@ const ClaimResult& find_claim(const std::vector<ClaimResult>& claims, const std:
 
 // A synthetic adaptive trace: s_x and Delta l fall linearly to 0 at t_settle, with
 // ||dbar_l|| = l H so that the run's estimate of l is exactly l.
-LyapunovTrace synthetic_adaptive_trace(double l, double t_settle, double t_end) {
+LyapunovTrace synthetic_adaptive_trace(double l, double t_settle, double t_end, double s0 = 0.5) {
   LyapunovTrace tr;
-  const double dt = 0.01, s0 = 0.5, dl0 = 1.0;
+  const double dt = 0.01, dl0 = 1.0;
   for (int k = 0; k * dt <= t_end + 1e-12; ++k) {
     LyapunovSample s;
     s.t = k * dt;
@@ -120,12 +120,14 @@ TEST_CASE("Theorem 3 does not apply to a law without the adaptive estimate") {
 }
 
 TEST_CASE("the predefined-time property across runs fails for a run slower than its T and is not reached for a short one") {
-  auto run = [](std::string folder, std::optional<double> conv, double T, double duration) {
+  auto run = [](std::string folder, std::optional<double> conv, double T, double duration,
+                std::optional<bool> within = std::nullopt) {
     RunSummary r;
     r.folder = std::move(folder);
     r.convergence_time_overall = conv;
     r.predefined_time = T;
     r.duration = duration;
+    r.converged_within_T = conv ? std::optional<bool>(*conv <= T) : within;
     return r;
   };
   const std::vector<RunSummary> good{run("a", 0.9, 1.0, 5.0), run("b", 2.5, 3.0, 5.0)};
@@ -141,10 +143,34 @@ TEST_CASE("the predefined-time property across runs fails for a run slower than 
   CHECK(b.note.find("c (") != std::string::npos);
 
   auto unconverged = good;
-  unconverged.push_back(run("d", std::nullopt, 1.0, 10.0));
+  unconverged.push_back(run("d", std::nullopt, 1.0, 10.0, false));  // outside its band after T
   CHECK(evaluate_predefined_time_property(unconverged).verdict == Verdict::violated);
 
   auto short_run = good;
   short_run.push_back(run("e", std::nullopt, 1.0, 0.5));
   CHECK(evaluate_predefined_time_property(short_run).verdict == Verdict::not_reached);
+
+  // Inside its bands from before T on, but the run ends before the hold time has passed: censored,
+  // and whether it settled within T cannot be told.
+  auto censored = good;
+  censored.push_back(run("f", std::nullopt, 1.0, 1.5));
+  CHECK(evaluate_predefined_time_property(censored).verdict == Verdict::not_reached);
+}
+
+TEST_CASE("the V3 inequality holds vacuously where Upsilon < 0, and an infinite settling bound holds vacuously") {
+  // varsigma l = 1.5 > 1 makes Lambda, hence Upsilon, negative while s != 0; V3 still falls, so
+  // dV3/dt + Upsilon V3^{1/2} <= 0 holds, but only in a form weaker than dV3/dt <= 0.
+  const auto weak = evaluate_theorem3(synthetic_adaptive_trace(1.5, 2.0, 5.0), adaptive_context(1.0, 5.0));
+  const auto& w = find_claim(weak, "theorem3.V3_inequality");
+  CHECK(w.verdict == Verdict::holds_vacuously);
+  CHECK_THAT(w.note, Catch::Contains("Upsilon < 0"));
+  const auto strong = evaluate_theorem3(synthetic_adaptive_trace(1.5, 2.0, 5.0), adaptive_context(0.5, 5.0));
+  CHECK(find_claim(strong, "theorem3.V3_inequality").verdict == Verdict::holds);
+  // s(0) = 0: Lambda(0) = 0, Upsilon(0) = 0 and the bound 2 V3^{1/2}(0) / Upsilon(0) is infinite.
+  const auto from_zero = evaluate_theorem3(synthetic_adaptive_trace(1.5, 2.0, 5.0, 0.0), adaptive_context(0.5, 5.0));
+  const auto& st = find_claim(from_zero, "theorem3.settling");
+  CHECK(st.verdict == Verdict::holds_vacuously);
+  CHECK(std::isinf(st.bound[0].second));
+  CHECK(verdict_holds(st.verdict));
+  CHECK_FALSE(verdict_holds(Verdict::not_exercised));
 }

@@ -243,3 +243,62 @@ TEST_CASE("verify draws the figures of V1, dV1/dt and |s| against h, and says so
     CHECK_FALSE(fs::exists(out / "claims_V1.png"));
   }
 }
+
+namespace {
+std::size_t violated_in(const fs::path& claims_json) {
+  const JsonValue doc = read_json_file(claims_json.string());
+  std::size_t n = 0;
+  for (const auto& c : doc.find("claims")->items()) n += c.find("verdict")->string() == "violated";
+  return n;
+}
+}  // namespace
+
+TEST_CASE("verify --strict exits with status 3 exactly when claims.json holds a violated verdict") {
+  const fs::path clean = usv::testing::scratch_path("verify-strict-clean"), faulty = usv::testing::scratch_path("verify-strict-faulty");
+  // The nominal plant without disturbance: nothing for a claim to fail on.
+  const auto ok = usv::testing::run_cli("verify --config " + paper51 +
+                                        " --controller pt-ntsmc --set disturbance.type=none --set vessel.uncertainty=none"
+                                        " --set simulation.duration=3 --no-figures --strict --out " + clean.string());
+  INFO(ok.output);
+  CHECK(ok.status == 0);
+  CHECK(violated_in(clean / "claims.json") == 0);
+  // Section 5.1 as published: V1 rises inside the boundary layer (docs/REPRODUCTION.md).
+  const auto strict = usv::testing::run_cli("verify --config " + paper51 +
+                                            " --controller pt-ntsmc --set simulation.duration=1.5 --no-figures --strict --out " +
+                                            faulty.string());
+  INFO(strict.output);
+  CHECK(strict.status == 3);
+  CHECK(violated_in(faulty / "claims.json") > 0);
+  CHECK_THAT(strict.output, Catch::Contains("--strict") && Catch::Contains("violated"));
+  // Without --strict the same run exits 0, as before.
+  const auto lenient = usv::testing::run_cli("verify --config " + paper51 +
+                                             " --controller pt-ntsmc --set simulation.duration=1.5 --no-figures --force --out " +
+                                             faulty.string());
+  CHECK(lenient.status == 0);
+}
+
+TEST_CASE("a claim whose condition never arose is not exercised, and claims.md states each claim and its inequality") {
+  const fs::path out = usv::testing::scratch_path("verify-not-exercised");
+  const auto r = usv::testing::run_cli("verify --config " + paper51 +
+                                       " --controller pt-ntsmc --set disturbance.type=none --set vessel.uncertainty=none"
+                                       " --set simulation.duration=2 --no-figures --out " + out.string());
+  REQUIRE(r.status == 0);
+  const JsonValue doc = read_json_file((out / "claims.json").string());
+  bool found = false;
+  for (const auto& c : doc.find("claims")->items()) {
+    if (c.find("verdict")->string() != "not applicable") CHECK_FALSE(c.find("inequality")->string().empty());
+    if (c.find("name")->string() != "lyapunov.V1_outside_layer") continue;
+    found = true;
+    CHECK(c.find("verdict")->string() == "not exercised");  // s stayed inside the layer all along
+    CHECK_THAT(c.find("note")->string(), Catch::Contains("never left the layer"));
+  }
+  CHECK(found);
+  const std::string md = usv::testing::read_text(out / "claims.md");
+  CHECK_THAT(md, Catch::Contains("- Claim: s(t) = 0 for all t") && Catch::Contains("- Checked: max over t and i of |s_i(t)| <= h") &&
+                     Catch::Contains("bound minus what was measured"));
+  // Numbers are rounded for reading: no 16-digit mantissas on the page (claims.json keeps them).
+  for (std::size_t i = 0, run = 0; i < md.size(); ++i) {
+    run = std::isdigit(static_cast<unsigned char>(md[i])) ? run + 1 : 0;
+    if (run > 8) FAIL("an unrounded number in claims.md near: " << md.substr(i > 30 ? i - 30 : 0, 60));
+  }
+}
