@@ -5,36 +5,11 @@
 #include <string>
 
 #include "studies/study/progress.hpp"
-#include "studies/study/statistics.hpp"
 #include "tests/studies/cli_test_support.hpp"
 
 using namespace usv;
 using namespace usv::testing;
 namespace fs = std::filesystem;
-
-TEST_CASE("quantiles interpolate linearly between order statistics") {
-  const std::vector<double> sorted{1, 2, 3, 4, 5};
-  CHECK(quantile(sorted, 0.0) == 1.0);
-  CHECK(quantile(sorted, 1.0) == 5.0);
-  CHECK(quantile(sorted, 0.5) == 3.0);
-  CHECK(quantile(sorted, 0.25) == 2.0);
-  CHECK(quantile(sorted, 0.1) == Approx(1.4));  // position 0.4 between 1 and 2
-  CHECK(quantile({7.0}, 0.95) == 7.0);
-}
-
-TEST_CASE("the sample statistics are the mean, the n - 1 standard deviation and the order statistics") {
-  const SampleStatistics s = describe({4, 2, 8, 6});
-  CHECK(s.count == 4);
-  CHECK(s.mean == Approx(5.0));
-  CHECK(s.standard_deviation == Approx(std::sqrt(20.0 / 3.0)));  // squares 1+9+9+1 over n - 1
-  CHECK(s.min == 2.0);
-  CHECK(s.max == 8.0);
-  CHECK(s.median == Approx(5.0));
-  CHECK(describe({}).count == 0);
-  CHECK(describe({3.0}).standard_deviation == 0.0);
-  // A large common offset does not destroy the spread.
-  CHECK(describe({1e9 + 1, 1e9 + 3}).standard_deviation == Approx(std::sqrt(2.0)));
-}
 
 TEST_CASE("the progress line shows done/total, failures, elapsed and the remaining time at the mean rate") {
   const std::string line = ProgressLine::format("sweep", 25, 100, 2, 10.0);
@@ -52,7 +27,7 @@ TEST_CASE("montecarlo on a disturbance without a seed names the option that fixe
   CHECK_FALSE(fs::exists(out));
 }
 
-TEST_CASE("montecarlo runs one realization per seed and summarizes every metric over them") {
+TEST_CASE("montecarlo runs one realization per seed and summarizes every metric with its 95% interval") {
   const auto out = scratch_path("montecarlo-waves");
   const auto r = run_cli(std::string("montecarlo --config ") + USVTRACK_SOURCE_DIR +
                          "/configs/paper-5.2.ini --controller adaptive-pt-ntsmc --seeds 4 --first-seed 11"
@@ -62,14 +37,55 @@ TEST_CASE("montecarlo runs one realization per seed and summarizes every metric 
   const std::string runs = read_text(out / "runs.csv");
   CHECK_THAT(runs, Catch::StartsWith("index,waves.seed,controller,status,reason,"));
   CHECK_THAT(runs, Catch::Contains("\n0,11,") && Catch::Contains("\n3,14,"));
-  const std::string stats = read_text(out / "statistics.csv");
-  CHECK_THAT(stats, Catch::StartsWith("metric,count,mean,std,min,q05,q25,median,q75,q95,max\n"));
-  CHECK_THAT(stats, Catch::Contains("\niae_x,4,") && Catch::Contains("\nchattering_index_N,4,"));
-  // Different realizations give different loads: the spread of IAE is not zero.
-  const auto line = stats.substr(stats.find("\niae_x,4,") + 9);
-  const double mean = std::stod(line), std_dev = std::stod(line.substr(line.find(',') + 1));
-  CHECK(mean > 0.0);
-  CHECK(std_dev > 0.0);
+  const CsvTable stats = read_csv_table(out / "statistics.csv");
+  REQUIRE(stats.header.size() == 19);
+  CHECK(stats.header[0] == "metric");
+  auto row_of = [&](const std::string& metric) {
+    for (std::size_t i = 0; i < stats.rows.size(); ++i)
+      if (stats.rows[i][0] == metric) return i;
+    FAIL("no row " << metric);
+    return std::size_t{0};
+  };
+  // Different realizations give different loads: the spread of IAE is not zero, and the interval
+  // of the mean holds the mean.
+  const std::size_t iae = row_of("iae_x");
+  CHECK(stats.cell(iae, "kind") == "value");
+  CHECK(stats.number(iae, "n") == 4);
+  CHECK(stats.number(iae, "std") > 0.0);
+  CHECK(stats.number(iae, "mean_low") < stats.number(iae, "mean"));
+  CHECK(stats.number(iae, "mean") < stats.number(iae, "mean_high"));
+  // 1 s is shorter than T = 3 s: no DOF settles, and the settled fraction says so with its interval.
+  const std::size_t x = row_of("settling_time_x");
+  CHECK(stats.cell(x, "kind") == "settling_time");
+  CHECK(stats.number(x, "runs") == 4);
+  CHECK(stats.number(x, "n") == 0);
+  CHECK(stats.number(x, "fraction") == 0.0);
+  CHECK(stats.number(x, "fraction_high") == Approx(3.8415 / (4 + 3.8415)).epsilon(1e-3));
+  CHECK(stats.cell(x, "mean").empty());
+  // Columns that are the same in every run are listed in statistics.md, not as rows.
+  for (const auto& row : stats.rows) CHECK(row[0] != "duration");
+  CHECK_THAT(read_text(out / "statistics.md"), Catch::Contains("The same in every completed run: duration = 1"));
+}
+
+TEST_CASE("a Monte Carlo study of 10 s paper-5.2 runs reports the heading as not settled, never a time at the run's end") {
+  // Under waves the heading error rides at the band's edge; as written before the settling hold,
+  // 10 s runs reported it settled about 0.2 s before their end.
+  const auto out = scratch_path("montecarlo-censored");
+  const auto r = run_cli(std::string("montecarlo --config ") + USVTRACK_SOURCE_DIR +
+                         "/configs/paper-5.2.ini --seeds 4 --set simulation.duration=10 --quiet --out " + out.string());
+  REQUIRE(r.status == 0);
+  const CsvTable runs = read_csv_table(out / "runs.csv");
+  REQUIRE(runs.rows.size() == 4);
+  for (std::size_t i = 0; i < runs.rows.size(); ++i) {
+    CHECK(runs.cell(i, "censored_psi") == "1");
+    CHECK(runs.cell(i, "convergence_time_psi").empty());
+    CHECK(runs.number(i, "tolerance_crossings_psi") > 10);
+    CHECK(runs.number(i, "sup_abs_error_after_T_psi") > 1e-3);  // the honest figure: above the band
+    CHECK(runs.cell(i, "converged_within_T") == "0");
+    CHECK(runs.number(i, "convergence_time_x") < 3.0);  // x settles before T and stays
+  }
+  const std::string md = read_text(out / "statistics.md");
+  CHECK_THAT(md, Catch::Contains("| psi | 0 of 4 (0.0%) |") && Catch::Contains("| x | 4 of 4 (100.0%) |"));
 }
 
 TEST_CASE("montecarlo writes the realizations' time series only when asked for them") {
