@@ -22,6 +22,7 @@ add_library(usvtrack_studies OBJECT
   study/statistics.cpp
   study/controller_variant.cpp
   study/compare.cpp
+  study/comparative_claims.cpp
   study/sweep.cpp
   study/montecarlo.cpp
   study/reproduce_plan.cpp

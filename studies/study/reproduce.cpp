@@ -16,6 +16,7 @@
 #include "studies/study/study_journal.hpp"
 #include "studies/study/study_manifest.hpp"
 #include "studies/study/sweep.hpp"
+#include "studies/verify/claims_report.hpp"
 #include "usvtrack/build_info.hpp"
 
 namespace usv {
@@ -37,6 +38,56 @@ const std::map<std::string, std::string>& figure_captions() {
       {"adaptive", "adaptive estimate"},
   };
   return captions;
+}
+
+// The comparison of a compare study repeated on `seeds` seas (seed_key = 1 .. seeds) in dir/seas,
+// one realization per seed, each run labelled "seed K: LABEL"; dir/seas/runs.csv lists them.
+std::vector<ComparisonRuns> run_seas(const PlannedStudy& plan, const std::vector<std::string>& variants,
+                                     const std::string& dir, const StudyOptions& base, StudyReport& report) {
+  std::string key = plan.claims.seed_key;
+  if (key.empty()) {
+    std::vector<std::string> overrides = plan.overrides;
+    overrides.push_back("controller.name=" + variant_controller(variants.front()));
+    key = load_scenario_values(plan.config, overrides).text("disturbance.type") + ".seed";
+  }
+  std::vector<StudyRunSpec> specs;
+  std::vector<ControllerVariant> parsed;
+  for (const auto& v : variants) parsed.push_back(parse_controller_variant(v));
+  for (long seed = 1; seed <= plan.claims.seeds; ++seed)
+    for (const auto& v : parsed) {
+      StudyRunSpec spec;
+      spec.label = "seed " + std::to_string(seed) + ": " + v.label;
+      spec.parameters = {{key, std::to_string(seed)}, {"controller.name", v.controller}};
+      spec.overrides = {"controller.name=" + v.controller, key + "=" + std::to_string(seed)};
+      spec.overrides.insert(spec.overrides.end(), v.overrides.begin(), v.overrides.end());
+      spec.subdir = std::to_string(seed) + "/" + v.folder;
+      specs.push_back(spec);
+    }
+  const std::string seas_dir = (fs::path(dir) / "seas").string();
+  fs::create_directories(seas_dir);
+  StudyOptions options = base;
+  options.label = base.label + " seas";
+  options.kind = "compare-seas";
+  const StudyOutcome outcome = collect_study(plan.config, plan.overrides, std::move(specs), seas_dir, options);
+  std::string csv;
+  {
+    std::vector<std::string> header{"seed", "run"};
+    for (const auto& c : metric_columns()) header.push_back(c);
+    csv = csv_line(header);
+  }
+  for (std::size_t i = 0; i < outcome.results.size(); ++i) {
+    std::vector<std::string> row{std::to_string(i / variants.size() + 1), variants[i % variants.size()]};
+    for (const auto& c : metric_cells(outcome.results[i])) row.push_back(c);
+    csv += csv_line(row);
+  }
+  write_file_atomically(seas_dir + "/runs.csv", csv);
+  std::vector<ComparisonRuns> seas(static_cast<std::size_t>(plan.claims.seeds));
+  for (std::size_t i = 0; i < outcome.results.size(); ++i) {
+    seas[i / variants.size()].emplace_back(variants[i % variants.size()], outcome.results[i]);
+    ++report.seas_runs;
+    report.seas_failed += outcome.results[i].status != "completed";
+  }
+  return seas;
 }
 
 void run_study(const PlannedStudy& plan, const ReproduceRequest& request, StudyReport& report) {
@@ -69,6 +120,23 @@ void run_study(const PlannedStudy& plan, const ReproduceRequest& request, StudyR
     if (plan.kind == "compare") {
       CompareRequest compare{plan.config, plan.overrides, available, dir, options};
       report.outcome = run_compare(compare);
+      if (!plan.claims.empty()) {
+        ComparisonRuns sea;
+        for (std::size_t i = 0; i < report.outcome.runs.size(); ++i)
+          sea.emplace_back(report.outcome.runs[i].label, report.outcome.results[i]);
+        const std::vector<ComparisonRuns> seas =
+            plan.claims.seeds > 0 ? run_seas(plan, available, dir, options, report) : std::vector<ComparisonRuns>{};
+        report.reduction_claims = evaluate_reduction_claims(plan.claims, sea, seas);
+        ClaimsHeader header;
+        header.facts = {{"study", plan.name}, {"proposed", plan.claims.proposed}, {"config", plan.config_name}};
+        header.numbers = {{"seas", static_cast<double>(plan.claims.seeds)}};
+        const auto records = reduction_claim_records(report.reduction_claims);
+        std::ostringstream json, md;
+        write_claims_json(json, header, records);
+        write_claims_markdown(md, "Comparative claims: " + plan.title, header, records);
+        write_file_atomically(dir + "/reduction_claims.json", json.str());
+        write_file_atomically(dir + "/reduction_claims.md", md.str());
+      }
     } else {
       SweepRequest sweep;
       sweep.config = plan.config;
@@ -161,6 +229,16 @@ std::string compare_section(const StudyReport& s) {
           ": ITAE of each DOF (ours over " + fixed(duration, 1) +
           " s; the paper does not state its simulation length, and ITAE depends on it)\n\n";
     md += paper_comparison_table(s, plan.paper_itae, true) + "\n";
+  }
+  if (!s.reduction_claims.empty()) {
+    md += "The paper's comparative claims (the text under Tables 4 and 5): the reduction of each metric by the proposed "
+          "law against each baseline, 100 (1 - proposed / baseline), on this sea and over " +
+          std::to_string(plan.claims.seeds) + " seas (waves.seed = 1.." + std::to_string(plan.claims.seeds) +
+          ", the same controllers; " + std::to_string(s.seas_failed) + " of " + std::to_string(s.seas_runs) +
+          " runs failed). A claim holds when the reduction reaches the claimed one: on one sea, the value itself; "
+          "over the seas, the lower end of the 95% Student-t interval of the mean; it is violated when the whole "
+          "interval lies below, inconclusive otherwise (" + plan.name + "/reduction_claims.md).\n\n";
+    md += reduction_claims_markdown(s.reduction_claims, plan.claims.seeds) + "\n";
   }
   md += "All metrics of this study (" + plan.name + "/metrics.csv, " + plan.name + "/table.md):\n\n";
   md += compare_tables_markdown(s.outcome) + "\n";

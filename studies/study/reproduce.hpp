@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "studies/study/comparative_claims.hpp"
 #include "studies/study/compare.hpp"
 #include "studies/study/grid.hpp"
 #include "studies/study/reproduce_plan.hpp"
@@ -30,6 +31,10 @@ struct StudyReport {
   std::vector<GridAxis> axes;  // sweep
   bool figures_drawn = false;
   std::string figures_note;
+  // compare with claims.*: the paper's comparative claims on its sea and over the Monte Carlo of
+  // seas run in <study>/seas/.
+  std::vector<ReductionClaim> reduction_claims;
+  std::size_t seas_runs = 0, seas_failed = 0;
 };
 
 struct ReproduceOutcome {

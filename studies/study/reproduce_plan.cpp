@@ -1,5 +1,7 @@
 #include "studies/study/reproduce_plan.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <set>
 
@@ -74,6 +76,16 @@ ReproducePlan read_reproduce_plan(const std::string& path) {
       else if (field.rfind("set.", 0) == 0) study.overrides.push_back(field.substr(4) + "=" + value);
       else if (field.rfind("paper.iae.", 0) == 0) study.paper_iae[field.substr(10)] = vector_of(value);
       else if (field.rfind("paper.itae.", 0) == 0) study.paper_itae[field.substr(11)] = vector_of(value);
+      else if (field == "claims.proposed") study.claims.proposed = value;
+      else if (field.rfind("claims.iae.", 0) == 0) study.claims.iae_reduction[field.substr(11)] = vector_of(value);
+      else if (field.rfind("claims.itae.", 0) == 0) study.claims.itae_reduction[field.substr(12)] = vector_of(value);
+      else if (field == "claims.seed_key") study.claims.seed_key = value;
+      else if (field == "claims.seeds") {
+        const auto n = parse_real(value);
+        if (!n || *n < 0 || *n != std::floor(*n) || *n > 100000)
+          throw ConfigError(where(key) + ": '" + key + "' = '" + value + "'; allowed: a whole number from 0 to 100000");
+        study.claims.seeds = static_cast<long>(*n);
+      }
       else if (field == "figures") {
         for (const auto& item : split_list(value)) {
           const auto colon = item.find(':');
@@ -84,7 +96,8 @@ ReproducePlan read_reproduce_plan(const std::string& path) {
       } else {
         throw ConfigError(where(key) + ": unknown key '" + field + "' in study [" + name +
                           "]; allowed: title, kind, config, controllers, controller, grid, cases, set.KEY, "
-                          "table.iae, table.itae, paper.iae.NAME, paper.itae.NAME, figures");
+                          "table.iae, table.itae, paper.iae.NAME, paper.itae.NAME, figures, claims.proposed, "
+                          "claims.iae.NAME, claims.itae.NAME, claims.seeds, claims.seed_key");
       }
     }
     if (study.kind != "compare" && study.kind != "sweep")
@@ -94,6 +107,10 @@ ReproducePlan read_reproduce_plan(const std::string& path) {
     if (study.kind == "sweep" && study.controllers.size() != 1)
       throw ConfigError(path + ": sweep [" + name + "] takes one controller");
     if (study.kind == "sweep" && study.grid.empty()) throw ConfigError(path + ": sweep [" + name + "] has no grid");
+    if (!study.claims.proposed.empty() &&
+        std::find(study.controllers.begin(), study.controllers.end(), study.claims.proposed) == study.controllers.end())
+      throw ConfigError(path + ": study [" + name + "]: claims.proposed = '" + study.claims.proposed +
+                        "' is not one of its controllers");
     study.config = (folder / study.config_name).string();
     if (study.title.empty()) study.title = name;
     plan.studies.push_back(std::move(study));

@@ -17,12 +17,17 @@
 //   paper.iae.CONTROLLER = x, y, psi        (compare: published numbers)
 //   paper.itae.CONTROLLER = x, y, psi
 //   figures = 4:trajectory, 5:errors, ...   (the paper's figure number : scripts/plot.py's name)
+//   claims.proposed = NAME                  (compare: the paper's comparative claims,
+//   claims.iae.BASELINE = x, y, psi          studies/study/comparative_claims.hpp: the proposed law's
+//   claims.itae.BASELINE = x, y, psi         run, the claimed reductions in percent against each
+//   claims.seeds = N                         baseline controller, and the seas of a Monte Carlo of them)
 #include <map>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "core/types.hpp"
+#include "studies/study/comparative_claims.hpp"
 
 namespace usv {
 
@@ -36,6 +41,7 @@ struct PlannedStudy {
   std::string iae_table, itae_table;
   std::map<std::string, Vec3> paper_iae, paper_itae;
   std::vector<std::pair<std::string, std::string>> figures;  // (number, plot name)
+  ComparativeClaimPlan claims;
 };
 
 struct ReproducePlan {
