@@ -1,15 +1,23 @@
 #!/usr/bin/python3
-"""Figures of a usvtrack run or study folder (the figures of the paper's section 5).
+"""Figures of a usvtrack run or study folder.
 
 usage: scripts/plot.py FOLDER [--out DIR] [--formats png,svg] [--zoom SECONDS]
 
 FOLDER is a run folder (timeseries.csv, summary.json, as `usvtrack run` writes it) or a study
-folder (study.json from compare, sweep, montecarlo). Every run of a study is drawn on the same
-axes: trajectories in the plane with the reference, errors (with the predefined time T marked),
-sliding variables, control inputs, disturbance loads, velocities and, when a controller has one,
-its adaptive estimate. Figures go to FOLDER/figures/NAME.{png,svg} (or --out); the names are
-trajectory, errors, sliding, inputs, wave_loads, velocity, adaptive. Needs python3-matplotlib and
-python3-numpy (Debian packages).
+folder (study.json, from compare, sweep or montecarlo). Figures go to FOLDER/figures/NAME.{png,svg}
+(or --out):
+
+- a run, a comparison or a sweep, from each run's timeseries.csv, every run on the same axes:
+  trajectory, errors, sliding, inputs, velocity; wave_loads when the runs are under waves;
+  adaptive when a controller has an adaptive estimate. With more than 10 runs the lines are
+  coloured by the first grid key (a colour bar) instead of a legend.
+- a sweep, from runs.csv: metrics_vs_KEY for each grid key: the settling times (censored runs
+  marked as not settled) and the IAE against the key's values.
+- a Monte Carlo study, from runs.csv and envelope.csv: iae_histogram, settling_ecdf (the fraction
+  of the runs settled by t, per DOF) and error_envelope (the mean, one standard deviation and the
+  extremes of each error over the realizations).
+
+Needs python3-matplotlib and python3-numpy (Debian packages).
 """
 import argparse
 import csv
@@ -21,8 +29,30 @@ import sys
 import matplotlib
 
 matplotlib.use("Agg")
+matplotlib.rcParams["svg.fonttype"] = "none"  # text stays text in the SVG: smaller, searchable
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
+
+DOFS = ["x", "y", "psi"]
+MANY = 10  # above this many runs, lines are coloured by a grid key instead of labelled
+
+
+def read_table(path):
+    """A usvtrack CSV table (no quoting) as {column: list of texts}."""
+    with open(path, newline="") as f:
+        rows = list(csv.reader(f))
+    header = rows[0]
+    return {name: [r[i] if i < len(r) else "" for r in rows[1:]] for i, name in enumerate(header)}
+
+
+def numbers(texts):
+    out = []
+    for t in texts:
+        try:
+            out.append(float(t))
+        except ValueError:
+            out.append(math.nan)
+    return np.array(out)
 
 
 def read_timeseries(path):
@@ -32,41 +62,59 @@ def read_timeseries(path):
     return {name: data[:, i] for i, name in enumerate(header)}
 
 
-def display_name(controller):
-    if controller.startswith("adaptive-"):
-        return "Adaptive " + controller[len("adaptive-"):].upper()
-    return controller.upper()
+def display_name(label):
+    """'adaptive-pt-ntsmc' -> 'Adaptive PT-NTSMC'; 'ftsmc[anti_windup=clamp]' -> 'FTSMC [anti_windup=clamp]'."""
+    variant = ""
+    if "[" in label:
+        label, variant = label.split("[", 1)
+        variant = " [" + variant
+    if label.startswith("adaptive-"):
+        return "Adaptive " + label[len("adaptive-"):].upper() + variant
+    return label.upper() + variant
+
+
+def short_key(key):
+    return key.split(".")[-1]
 
 
 def run_label(kind, run):
-    params = run.get("parameters", {})
     if kind == "compare":
-        return display_name(run.get("controller", run.get("label", "")))
+        return display_name(run.get("label", run.get("controller", "")))
     parts = []
-    for key, value in params.items():
+    for key, value in run.get("parameters", {}).items():
         if key.endswith(".predefined_time"):
             parts.append("T = %s s" % value)
         elif key == "initial.eta":
             parts.append("eta0 = [%s]" % value.replace(" ", ""))
         else:
-            parts.append("%s = %s" % (key.split(".")[-1], value))
+            parts.append("%s = %s" % (short_key(key), value))
     return ", ".join(parts) if parts else run.get("label", "")
 
 
+class Run:
+    def __init__(self, label, ts, T, parameters):
+        self.label, self.ts, self.T, self.parameters = label, ts, T, parameters
+
+
+def load_study(folder):
+    with open(os.path.join(folder, "study.json")) as f:
+        return json.load(f)
+
+
 def load_runs(folder):
-    """[(label, timeseries, predefined_time or None)], kind."""
+    """The runs with a time series, and the kind of folder."""
     manifest = os.path.join(folder, "study.json")
-    runs = []
     if os.path.exists(manifest):
-        with open(manifest) as f:
-            study = json.load(f)
+        study = load_study(folder)
         kind = study.get("kind", "sweep")
+        runs = []
         for run in study["runs"]:
             ts = os.path.join(folder, run["dir"], "timeseries.csv")
             if run.get("status") != "completed" or not os.path.exists(ts):
                 continue
-            runs.append((run_label(kind, run), read_timeseries(ts), run.get("predefined_time")))
-        return runs, kind
+            runs.append(Run(run_label(kind, run), read_timeseries(ts), run.get("predefined_time"),
+                            run.get("parameters", {})))
+        return runs, kind, study
     ts = os.path.join(folder, "timeseries.csv")
     if not os.path.exists(ts):
         raise SystemExit("plot.py: %s holds neither study.json nor timeseries.csv" % folder)
@@ -77,77 +125,292 @@ def load_runs(folder):
             s = json.load(f)
         label = display_name(s.get("controller", "run"))
         T = s.get("metrics", {}).get("predefined_time")
-    return [(label, read_timeseries(ts), T)], "run"
+    return [Run(label, read_timeseries(ts), T, {})], "run", None
+
+
+def colouring(runs, study):
+    """(colours, colour bar or None): labelled lines for few runs, a colour map over the first grid key else."""
+    if len(runs) <= MANY:
+        return [None] * len(runs), None
+    keys = (study or {}).get("grid_keys", [])
+    values = None
+    if keys:
+        try:
+            values = np.array([float(r.parameters.get(keys[0], "nan")) for r in runs])
+        except ValueError:
+            values = None
+    name = short_key(keys[0]) if keys and values is not None else "run"
+    if values is None or not np.all(np.isfinite(values)):
+        values = np.arange(len(runs), dtype=float)
+    lo, hi = float(np.min(values)), float(np.max(values))
+    norm = matplotlib.colors.Normalize(vmin=lo, vmax=hi if hi > lo else lo + 1.0)
+    cmap = plt.get_cmap("viridis")
+    return [cmap(norm(v)) for v in values], (matplotlib.cm.ScalarMappable(norm=norm, cmap=cmap), name)
+
+
+def finish_legend(fig, axes, runs, bar):
+    if bar is not None:
+        mappable, name = bar
+        fig.colorbar(mappable, ax=axes, label=name, fraction=0.04, pad=0.02)
+        axes_list = axes if isinstance(axes, (list, np.ndarray)) else [axes]
+        axes_list[0].text(0.01, 0.97, "%d runs" % len(runs), transform=axes_list[0].transAxes, fontsize=7,
+                          va="top")
+    else:
+        first = axes[0] if isinstance(axes, (list, np.ndarray)) else axes
+        first.legend(fontsize=7, loc="best")
 
 
 def mark_predefined_times(ax, runs, labelled=True):
     """Dotted vertical lines at each predefined time T, labelled above the axes."""
-    for T in sorted({r[2] for r in runs if r[2] is not None}):
+    Ts = sorted({r.T for r in runs if r.T is not None})
+    if len(Ts) > 6:
+        labelled = False  # many T: the lines say enough
+    for T in Ts:
         ax.axvline(T, color="0.4", linestyle=":", linewidth=1.0)
         if labelled:
             ax.annotate("T=%g" % T, xy=(T, 1.0), xycoords=("data", "axes fraction"), xytext=(0, 2),
                         textcoords="offset points", fontsize=6, color="0.3", ha="center", va="bottom")
 
 
-def three_panels(runs, columns, ylabels, title, zoom=None, mark_T=False):
+def span_text(shown, t_end):
+    return "first %g s of %g s" % (shown, t_end) if shown < t_end else "whole run, %g s" % t_end
+
+
+def three_panels(runs, colours, bar, columns, ylabels, title, zoom=None, mark_T=False):
     fig, axes = plt.subplots(3, 1, figsize=(7.5, 7.0), sharex=True)
     for index, (ax, column, ylabel) in enumerate(zip(axes, columns, ylabels)):
-        for label, ts, _ in runs:
-            if column in ts:
-                ax.plot(ts["t"], ts[column], label=label, linewidth=1.1)
+        for run, colour in zip(runs, colours):
+            if column in run.ts:
+                ax.plot(run.ts["t"], run.ts[column], label=run.label, linewidth=1.1 if bar is None else 0.7,
+                        color=colour)
         ax.set_ylabel(ylabel)
         ax.grid(True, alpha=0.3)
         if mark_T:
             mark_predefined_times(ax, runs, labelled=index == 0)
-    t_end = max(float(ts["t"][-1]) for _, ts, _ in runs)
-    axes[-1].set_xlim(0.0, min(t_end, zoom) if zoom else t_end)
+    t_end = max(float(r.ts["t"][-1]) for r in runs)
+    shown = min(t_end, zoom) if zoom else t_end
+    axes[-1].set_xlim(0.0, shown)
     axes[-1].set_xlabel("t (s)")
-    axes[0].set_title(title, pad=14 if mark_T else 6)
-    axes[0].legend(fontsize=7, loc="best")
-    fig.tight_layout()
+    axes[0].set_title("%s (%s)" % (title, span_text(shown, t_end)), pad=14 if mark_T else 6)
+    finish_legend(fig, axes, runs, bar)
+    if bar is None:
+        fig.tight_layout()
     return fig
 
 
-def trajectory_figure(runs):
+def trajectory_figure(runs, colours, bar):
     fig, ax = plt.subplots(figsize=(7.0, 6.5))
-    ts0 = runs[0][1]
+    ts0 = runs[0].ts
     ax.plot(ts0["y_d"], ts0["x_d"], "k--", linewidth=1.0, zorder=5, label="reference eta_d")
-    for label, ts, _ in runs:
-        line, = ax.plot(ts["y"], ts["x"], linewidth=1.1, label=label)
-        ax.plot(ts["y"][0], ts["x"][0], "o", color=line.get_color(), markersize=4)
+    for run, colour in zip(runs, colours):
+        line, = ax.plot(run.ts["y"], run.ts["x"], linewidth=1.1 if bar is None else 0.7, label=run.label,
+                        color=colour)
+        ax.plot(run.ts["y"][0], run.ts["x"][0], "o", color=line.get_color(), markersize=4)
     ax.set_xlabel("y (m, east)")
     ax.set_ylabel("x (m, north)")
-    ax.set_title("Trajectories in the plane (start marked)")
+    t_end = max(float(r.ts["t"][-1]) for r in runs)
+    ax.set_title("Trajectories in the plane over %g s (start marked)" % t_end)
     ax.set_aspect("equal", adjustable="datalim")
     ax.grid(True, alpha=0.3)
-    ax.legend(fontsize=7, loc="best")
-    fig.tight_layout()
+    finish_legend(fig, ax, runs, bar)
+    if bar is None:
+        fig.tight_layout()
     return fig
 
 
 def adaptive_columns(runs):
     names = []
-    for _, ts, _ in runs:
-        for name in ts:
+    for run in runs:
+        for name in run.ts:
             if name.startswith("state_") and "hat" in name and name not in names:
                 names.append(name)
     return names
 
 
-def adaptive_figure(runs, names):
+def adaptive_figure(runs, colours, bar, names):
     fig, ax = plt.subplots(figsize=(7.5, 4.0))
-    for label, ts, _ in runs:
+    for run, colour in zip(runs, colours):
         for name in names:
-            if name in ts:
-                ax.plot(ts["t"], ts[name], linewidth=1.1, label="%s: %s" % (label, name[len("state_"):]))
+            if name in run.ts:
+                ax.plot(run.ts["t"], run.ts[name], linewidth=1.1, color=colour,
+                        label="%s: %s" % (run.label, name[len("state_"):]))
     mark_predefined_times(ax, runs)
     ax.set_xlabel("t (s)")
-    ax.set_ylabel("estimate (N)")
-    ax.set_title("Adaptive estimate of the disturbance bound")
+    ax.set_ylabel("estimate")
+    ax.set_title("Adaptive estimates of the controllers")
     ax.grid(True, alpha=0.3)
-    ax.legend(fontsize=7, loc="best")
-    fig.tight_layout()
+    finish_legend(fig, ax, runs, bar)
+    if bar is None:
+        fig.tight_layout()
     return fig
+
+
+def time_series_figures(runs, study, zoom):
+    colours, bar = colouring(runs, study)
+    Ts = [r.T for r in runs if r.T is not None]
+    zoom = zoom if zoom else max(10.0, 2.5 * max(Ts)) if Ts else 10.0
+    figures = {
+        "trajectory": trajectory_figure(runs, colours, bar),
+        "errors": three_panels(runs, colours, bar, ["e_x", "e_y", "e_psi"], ["e_x (m)", "e_y (m)", "e_psi (rad)"],
+                               "Tracking errors eta - eta_d", zoom=zoom, mark_T=True),
+        "sliding": three_panels(runs, colours, bar, ["s_x", "s_y", "s_psi"],
+                                ["s_x (m/s)", "s_y (m/s)", "s_psi (rad/s)"], "Sliding variables", zoom=zoom,
+                                mark_T=True),
+        "inputs": three_panels(runs, colours, bar, ["tau_X", "tau_Y", "tau_N"],
+                               ["tau_X (N)", "tau_Y (N)", "tau_N (N m)"], "Control inputs (applied)", mark_T=True),
+        "velocity": three_panels(runs, colours, bar, ["u", "v", "r"], ["u (m/s)", "v (m/s)", "r (rad/s)"],
+                                 "Velocities"),
+    }
+    # Wave loads only for runs under waves (their time series carry the first-order and drift parts).
+    if any("dist_first_order_X" in r.ts for r in runs):
+        figures["wave_loads"] = three_panels(runs, colours, bar, ["d_X", "d_Y", "d_N"],
+                                             ["d_X (N)", "d_Y (N)", "d_N (N m)"],
+                                             "Wave loads, first-order and drift (body frame)")
+    names = adaptive_columns(runs)
+    if names:
+        figures["adaptive"] = adaptive_figure(runs, colours, bar, names)
+    return figures
+
+
+def axis_values(texts):
+    """Numbers for a numeric key, else positions with the texts as tick labels."""
+    values = numbers(texts)
+    if np.all(np.isfinite(values)):
+        return values, None
+    return np.arange(len(texts), dtype=float), texts
+
+
+def sweep_figures(folder, study):
+    """metrics_vs_KEY: settling times and IAE of the sweep's runs against each grid key."""
+    path = os.path.join(folder, "runs.csv")
+    if not os.path.exists(path):
+        return {}
+    table = read_table(path)
+    figures = {}
+    for key in study.get("grid_keys", []):
+        texts = [r.get("parameters", {}).get(key, "") for r in study["runs"]]
+        x, ticks = axis_values(texts)
+        fig, (top, bottom) = plt.subplots(2, 1, figsize=(7.5, 6.5), sharex=True)
+        marker_of = {"x": "o", "y": "s", "psi": "^", "overall": "D"}
+        for dof in DOFS + ["overall"]:
+            column = "convergence_time_" + dof if dof != "overall" else "convergence_time_overall"
+            t = numbers(table.get(column, []))
+            settled = np.isfinite(t)
+            top.plot(x[settled], t[settled], marker_of[dof], linestyle="-" if dof == "overall" else "none",
+                     label="t_s " + dof, markersize=5, fillstyle="none" if dof != "overall" else "full")
+            if np.any(~settled):
+                top.plot(x[~settled], np.full(np.sum(~settled), 1.0), marker_of[dof], color="tab:red",
+                         transform=top.get_xaxis_transform(), clip_on=False, markersize=6, linestyle="none",
+                         label="not settled (%s)" % dof)
+        T = numbers(table.get("predefined_time", []))
+        if np.any(np.isfinite(T)):
+            top.plot(x, T, "k:", linewidth=1.0, label="T")
+        top.set_ylabel("settling time (s)")
+        top.set_title("Settling time and IAE against %s (%d runs)" % (key, len(texts)))
+        top.grid(True, alpha=0.3)
+        top.legend(fontsize=7, loc="best", ncol=2)
+        for dof, unit in zip(DOFS, ["m s", "m s", "rad s"]):
+            bottom.plot(x, numbers(table.get("iae_" + dof, [])), marker_of[dof], linestyle="-",
+                        label="IAE_%s (%s)" % (dof, unit), markersize=4)
+        bottom.set_ylabel("IAE")
+        bottom.set_xlabel(key)
+        bottom.grid(True, alpha=0.3)
+        bottom.legend(fontsize=7, loc="best")
+        if ticks is not None:
+            bottom.set_xticks(x)
+            bottom.set_xticklabels([t if len(t) < 18 else t[:16] + "..." for t in ticks], rotation=30, ha="right",
+                                   fontsize=7)
+        fig.tight_layout()
+        figures["metrics_vs_" + short_key(key)] = fig
+    return figures
+
+
+def montecarlo_figures(folder):
+    figures = {}
+    path = os.path.join(folder, "runs.csv")
+    if os.path.exists(path):
+        table = read_table(path)
+        completed = np.array([s == "completed" for s in table.get("status", [])])
+        n = int(np.sum(completed))
+        fig, axes = plt.subplots(1, 3, figsize=(10.0, 3.6))
+        for ax, dof, unit in zip(axes, DOFS, ["m s", "m s", "rad s"]):
+            v = numbers(table.get("iae_" + dof, []))[completed]
+            v = v[np.isfinite(v)]
+            if len(v):
+                ax.hist(v, bins=max(5, min(40, int(math.sqrt(len(v))) + 1)), color="tab:blue", alpha=0.8)
+                ax.axvline(np.mean(v), color="k", linestyle="--", linewidth=1.0, label="mean %.4g" % np.mean(v))
+                ax.legend(fontsize=7)
+            ax.set_xlabel("IAE_%s (%s)" % (dof, unit))
+            ax.grid(True, alpha=0.3)
+        axes[0].set_ylabel("runs")
+        fig.suptitle("IAE over %d realizations" % n)
+        fig.tight_layout()
+        figures["iae_histogram"] = fig
+
+        fig, ax = plt.subplots(figsize=(7.5, 4.2))
+        t_end = np.nanmax(numbers(table.get("t_final", [])))
+        for dof in DOFS + ["overall"]:
+            column = "convergence_time_" + dof if dof != "overall" else "convergence_time_overall"
+            t = numbers(table.get(column, []))[completed]
+            settled = np.sort(t[np.isfinite(t)])
+            if n == 0:
+                continue
+            xs = np.concatenate([[0.0], np.repeat(settled, 2), [t_end]])
+            ys = np.concatenate([[0.0, 0.0], np.repeat(np.arange(1, len(settled) + 1) / n, 2)])
+            ax.plot(xs, ys, linewidth=1.4 if dof == "overall" else 1.0,
+                    label="%s: %d of %d settled" % (dof, len(settled), n))
+        T = numbers(table.get("predefined_time", []))
+        if np.any(np.isfinite(T)):
+            ax.axvline(np.nanmax(T), color="0.4", linestyle=":", label="T")
+        ax.set_ylim(-0.02, 1.02)
+        ax.set_xlim(0.0, t_end)
+        ax.set_xlabel("t (s)")
+        ax.set_ylabel("fraction of the runs settled by t")
+        ax.set_title("Settling times over %d realizations (a censored run never counts as settled)" % n)
+        ax.grid(True, alpha=0.3)
+        ax.legend(fontsize=7, loc="best")
+        fig.tight_layout()
+        figures["settling_ecdf"] = fig
+
+    path = os.path.join(folder, "envelope.csv")
+    if os.path.exists(path):
+        e = read_table(path)
+        t = numbers(e["t"])
+        runs = int(np.nanmax(numbers(e["runs"]))) if len(t) else 0
+        band, T = math.nan, math.nan
+        if os.path.exists(os.path.join(folder, "runs.csv")):
+            table = read_table(os.path.join(folder, "runs.csv"))
+            band = np.nanmax(numbers(table.get("convergence_tolerance", ["nan"])))
+            T = np.nanmax(numbers(table.get("steady_state_start", ["nan"])))
+        after = t >= (T if np.isfinite(T) else 0.0)
+        fig, axes = plt.subplots(3, 2, figsize=(11.0, 7.0), sharex="col")
+        for row, dof, unit in zip(range(3), DOFS, ["m", "m", "rad"]):
+            ax = axes[row][0]
+            mean, std = numbers(e["e_%s_mean" % dof]), numbers(e["e_%s_std" % dof])
+            lo, hi = numbers(e["e_%s_min" % dof]), numbers(e["e_%s_max" % dof])
+            ax.fill_between(t, lo, hi, color="tab:blue", alpha=0.2, linewidth=0, label="min to max")
+            ax.fill_between(t, mean - std, mean + std, color="tab:blue", alpha=0.4, linewidth=0, label="mean -+ 1 std")
+            ax.plot(t, mean, color="tab:blue", linewidth=1.0, label="mean")
+            ax.set_ylabel("e_%s (%s)" % (dof, unit))
+            ax.grid(True, alpha=0.3)
+            right = axes[row][1]
+            worst = numbers(e["abs_e_%s_max" % dof])
+            right.semilogy(t[after], np.maximum(worst[after], 1e-12), color="tab:red", linewidth=0.8,
+                           label="largest |e_%s| over the runs" % dof)
+            if np.isfinite(band):
+                right.axhline(band, color="k", linestyle="--", linewidth=0.8, label="band %g" % band)
+            right.set_ylabel("|e_%s| (%s)" % (dof, unit))
+            right.grid(True, alpha=0.3, which="both")
+        axes[0][0].legend(fontsize=7, loc="best")
+        axes[0][1].legend(fontsize=7, loc="best")
+        axes[-1][0].set_xlabel("t (s)")
+        axes[-1][1].set_xlabel("t (s)")
+        axes[0][0].set_title("Tracking errors over %d realizations (whole run, %g s)" % (runs, t[-1] if len(t) else 0))
+        axes[0][1].set_title("The largest error from %s on (log scale)" %
+                             ("T = %g s" % T if np.isfinite(T) else "the start"))
+        fig.tight_layout()
+        figures["error_envelope"] = fig
+    return figures
 
 
 def main(argv):
@@ -159,31 +422,19 @@ def main(argv):
                         help="time span of the error and sliding figures (default: 10 s or 2.5 T, whichever is larger)")
     args = parser.parse_args(argv)
 
-    runs, kind = load_runs(args.folder)
-    if not runs:
-        raise SystemExit("plot.py: no completed run with a timeseries.csv in %s" % args.folder)
+    runs, kind, study = load_runs(args.folder)
+    figures = {}
+    if kind == "montecarlo":
+        figures.update(montecarlo_figures(args.folder))
+    elif runs:
+        figures.update(time_series_figures(runs, study, args.zoom))
+    if kind == "sweep":
+        figures.update(sweep_figures(args.folder, study))
+    if not figures:
+        raise SystemExit("plot.py: nothing to draw in %s (no completed run with a timeseries.csv)" % args.folder)
     out = args.out or os.path.join(args.folder, "figures")
     os.makedirs(out, exist_ok=True)
     formats = [f.strip() for f in args.formats.split(",") if f.strip()]
-
-    Ts = [r[2] for r in runs if r[2] is not None]
-    zoom = args.zoom if args.zoom else max(10.0, 2.5 * max(Ts)) if Ts else 10.0
-    figures = {
-        "trajectory": trajectory_figure(runs),
-        "errors": three_panels(runs, ["e_x", "e_y", "e_psi"], ["e_x (m)", "e_y (m)", "e_psi (rad)"],
-                               "Tracking errors eta - eta_d (first %g s)" % zoom, zoom=zoom, mark_T=True),
-        "sliding": three_panels(runs, ["s_x", "s_y", "s_psi"], ["s_x (m/s)", "s_y (m/s)", "s_psi (rad/s)"],
-                                "Sliding variables (first %g s)" % zoom, zoom=zoom, mark_T=True),
-        "inputs": three_panels(runs, ["tau_X", "tau_Y", "tau_N"], ["tau_X (N)", "tau_Y (N)", "tau_N (N m)"],
-                               "Control inputs (applied)", mark_T=True),
-        "wave_loads": three_panels(runs, ["d_X", "d_Y", "d_N"], ["d_X (N)", "d_Y (N)", "d_N (N m)"],
-                                   "Disturbance loads (body frame)"),
-        "velocity": three_panels(runs, ["u", "v", "r"], ["u (m/s)", "v (m/s)", "r (rad/s)"], "Velocities"),
-    }
-    names = adaptive_columns(runs)
-    if names:
-        figures["adaptive"] = adaptive_figure(runs, names)
-
     for name, fig in figures.items():
         for fmt in formats:
             path = os.path.join(out, "%s.%s" % (name, fmt))

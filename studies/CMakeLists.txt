@@ -25,6 +25,7 @@ add_library(usvtrack_studies OBJECT
   study/comparative_claims.cpp
   study/sweep.cpp
   study/montecarlo.cpp
+  study/error_envelope.cpp
   study/reproduce_plan.cpp
   study/reproduce.cpp
   study/plotting.cpp

@@ -2,6 +2,7 @@
 
 #include <sundials/sundials_config.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <optional>
@@ -27,11 +28,17 @@ const std::array<std::string, 3> dof_names{"x", "y", "psi"};
 // so that every recorded quantity is exactly what the right-hand side saw.
 class TimeSeriesWriter final : public SimulationObserver {
  public:
-  TimeSeriesWriter(const Scenario& scenario, std::ostream* csv, SettlingTracker& tracker)
-      : scenario_(scenario), csv_(csv), tracker_(tracker), ydot_(scenario.loop().size()),
+  TimeSeriesWriter(const Scenario& scenario, std::ostream* csv, std::ostream* errors, SettlingTracker& tracker)
+      : scenario_(scenario), csv_(csv), errors_(errors), tracker_(tracker), ydot_(scenario.loop().size()),
         controller_signals_(scenario.controller().signal_names().size()),
         disturbance_signals_(scenario.disturbance().signal_names().size()) {
     if (csv_) write_header();
+    if (errors_) {
+      *errors_ << "t,e_x,e_y,e_psi\n";
+      const double interval = scenario.span().output_interval;
+      const double wanted = scenario.values().real("output.errors_interval");
+      if (interval > 0.0) errors_stride_ = static_cast<std::size_t>(std::max<long>(1, std::lround(wanted / interval)));
+    }
   }
 
   void on_sample(double t, const double* y) override {
@@ -100,6 +107,9 @@ class TimeSeriesWriter final : public SimulationObserver {
 
   void accumulate(const LoopSample& s) {
     tracker_.on_sample(s.t, s.eta_e);
+    if (errors_ && samples_ % errors_stride_ == 0)
+      *errors_ << format_real(s.t) << ',' << format_real(s.eta_e[0]) << ',' << format_real(s.eta_e[1]) << ','
+               << format_real(s.eta_e[2]) << '\n';
     const Vec3& tau = s.tau_applied;
     peak_tau_ = peak_tau_.cwiseMax(tau.cwiseAbs());
     peak_commanded_ = peak_commanded_.cwiseMax(s.tau_commanded.cwiseAbs());
@@ -112,6 +122,8 @@ class TimeSeriesWriter final : public SimulationObserver {
 
   const Scenario& scenario_;
   std::ostream* csv_;
+  std::ostream* errors_;
+  std::size_t errors_stride_ = 1;
   Vec3 peak_tau_ = Vec3::Zero(), peak_commanded_ = Vec3::Zero(), tau_variation_ = Vec3::Zero(),
        previous_tau_ = Vec3::Zero();
   std::array<std::size_t, 3> saturated_{0, 0, 0};
@@ -175,9 +187,10 @@ RunRecord execute_run(const Scenario& scenario, const std::string& out_dir) {
   SettlingTracker tracker({"converged.x", "converged.y", "converged.psi"}, initially_below, settling);
 
   const bool want_csv = !out_dir.empty() && scenario.values().boolean("output.timeseries");
-  std::optional<AtomicFile> csv;  // an exception never leaves its temporary file behind
+  std::optional<AtomicFile> csv, errors;  // an exception never leaves a temporary file behind
   if (want_csv) csv.emplace(out_dir + "/timeseries.csv");
-  TimeSeriesWriter writer(scenario, csv ? &csv->stream() : nullptr, tracker);
+  if (!out_dir.empty() && scenario.values().boolean("output.errors")) errors.emplace(out_dir + "/errors.csv");
+  TimeSeriesWriter writer(scenario, csv ? &csv->stream() : nullptr, errors ? &errors->stream() : nullptr, tracker);
 
   RunRecord record;
   try {
@@ -235,6 +248,7 @@ RunRecord execute_run(const Scenario& scenario, const std::string& out_dir) {
 
   if (!out_dir.empty()) {
     if (csv) csv->commit();
+    if (errors) errors->commit();
     std::ostringstream summary;
     write_summary_json(summary, scenario, record);
     write_file_atomically(out_dir + "/summary.json", summary.str());

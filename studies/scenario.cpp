@@ -22,6 +22,8 @@ std::vector<ParameterSpec> base_specs() {
   auto interval = real_param("simulation.output_interval", "0.01", "time-series sampling interval (0: ends only)", "s");
   auto tol = real_param("simulation.convergence_tolerance", "1e-3",
                         "|eta_e,i| below this counts as converged (m, m, rad)");
+  auto errors_interval = real_param("output.errors_interval", "0.1",
+                                    "spacing of the rows of errors.csv (a multiple of simulation.output_interval)", "s");
   auto hold = real_param("simulation.settling_hold", "",
                          "a DOF has settled at t_s only if it stays in the band to the end and the run goes on for "
                          "this long after t_s; empty: 5 s, or a fifth of the run when that is shorter",
@@ -108,6 +110,10 @@ std::vector<ParameterSpec> base_specs() {
       above(rate, 0.0),
       choice_param("controller.name", "pt-ntsmc", controllers, "control law"),
       bool_param("output.timeseries", "true", "write timeseries.csv"),
+      bool_param("output.errors", "false",
+                 "write errors.csv (t and the tracking errors, every output.errors_interval): the error envelope of "
+                 "a Monte Carlo study is drawn from them (montecarlo turns it on)"),
+      used_when(above(errors_interval, 0.0), "errors", {"true"}),
   };
   // Keys that have an effect only with some value of another key of their section.
   const std::vector<std::string> cvode{"bdf", "adams"};

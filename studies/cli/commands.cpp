@@ -214,6 +214,11 @@ void load_plugin_options(const po::variables_map& vm) {
   if (vm.count("plugin")) load_plugins(vm["plugin"].as<std::vector<std::string>>());
 }
 
+std::string source_file(const std::string& relative) {
+  if (std::filesystem::exists(relative)) return relative;
+  return std::string(USVTRACK_SOURCE_TREE) + "/" + relative;
+}
+
 namespace {
 
 // A key given twice (--set k=1 --set k=2, or --controller with --set controller.name) is

@@ -27,6 +27,7 @@ int command_compare(int argc, char** argv) {
       "set", po::value<std::vector<std::string>>()->composing(), "override a config key for every run: --set key=value")(
       "out,o", po::value<std::string>()->required(), "output directory");
   add_study_options(desc);
+  add_figure_options(desc);
   add_plugin_option(desc);
   po::variables_map vm;
   if (!parse_options(argc, argv, desc, vm,
@@ -37,8 +38,12 @@ int command_compare(int argc, char** argv) {
                      "its anti-windup variant.\n"
                      "Writes DIR/metrics.csv (one row per controller), DIR/table.md (the layout of the paper's Tables\n"
                      "2-5), DIR/timings.csv, DIR/study.json and one run folder DIR/<controller>/ each. Exit status 1\n"
-                     "when a run failed (its row says why; the other runs still run). An interrupted study\n"
-                     "(SIGINT/SIGTERM: exit status 130/143, or a kill) goes on with the same command and --resume."))
+                     "when a run failed (its row says why; the other runs still run) or the figures could not be\n"
+                     "drawn. An interrupted study (SIGINT/SIGTERM: exit status 130/143, or a kill) goes on with the\n"
+                     "same command and --resume.\n"
+                     "Figures (DIR/figures/, PNG and SVG, with scripts/plot.py unless --no-figures), every run on the\n"
+                     "same axes: trajectory, errors, sliding, inputs, velocity; wave_loads under waves; adaptive for\n"
+                     "a controller with an adaptive estimate."))
     return exit_ok;
   load_plugin_options(vm);
 
@@ -73,7 +78,9 @@ int command_compare(int argc, char** argv) {
     std::cout << "\n";
   }
   std::cout << "wrote " << request.out_dir << "/metrics.csv and table.md\n";
-  return report_failed_runs(count_failed(outcome.results), outcome.results.size(), "metrics.csv");
+  const bool figures = draw_study_figures(vm, request.out_dir, "compare");
+  const int status = report_failed_runs(count_failed(outcome.results), outcome.results.size(), "metrics.csv");
+  return status != exit_ok ? status : figures ? exit_ok : exit_run_failed;
 }
 
 }  // namespace

@@ -29,16 +29,22 @@ int command_montecarlo(int argc, char** argv) {
       "set", po::value<std::vector<std::string>>()->composing(), "override a config key for every run: --set key=value")(
       "out,o", po::value<std::string>()->required(), "output directory");
   add_study_options(desc);
+  add_figure_options(desc);
   add_plugin_option(desc);
   po::variables_map vm;
   if (!parse_options(argc, argv, desc, vm,
                      "usage: usvtrack montecarlo --config FILE --controller NAME --seeds N --out DIR\n"
                      "Runs N realizations of the disturbance. Writes what a sweep over the seed writes (runs.csv,\n"
-                     "timings.csv, study.json, runs/NNN/) and DIR/statistics.csv, DIR/statistics.md: count, mean,\n"
-                     "standard deviation (n - 1), min, 5/25/50/75/95% quantiles (linear interpolation) and max of\n"
-                     "every metric over the completed runs. The runs write no timeseries.csv unless the config or\n"
-                     "--set output.timeseries=true asks for it. An interrupted study (SIGINT/SIGTERM: exit status\n"
-                     "130/143, or a kill) goes on with the same command and --resume."))
+                     "timings.csv, study.json, runs/NNN/ with summary.json and errors.csv), DIR/statistics.csv and\n"
+                     "DIR/statistics.md: per DOF the settled fraction with its 95% Wilson interval, the settling\n"
+                     "times of the settled runs and the Kaplan-Meier median over all runs; for every other metric\n"
+                     "n, mean with its 95% Student-t interval, standard deviation (n - 1), min, 5/25/50/75/95%\n"
+                     "quantiles and max over the completed runs; and DIR/envelope.csv, the mean, standard deviation\n"
+                     "and extremes of each tracking error over the realizations. The runs write no timeseries.csv\n"
+                     "unless the config or --set output.timeseries=true asks for it. An interrupted study\n"
+                     "(SIGINT/SIGTERM: exit status 130/143, or a kill) goes on with the same command and --resume.\n"
+                     "Figures (DIR/figures/, PNG and SVG, with scripts/plot.py unless --no-figures): iae_histogram,\n"
+                     "settling_ecdf (the fraction of the runs settled by t, per DOF) and error_envelope."))
     return exit_ok;
   load_plugin_options(vm);
 
@@ -65,7 +71,9 @@ int command_montecarlo(int argc, char** argv) {
   }
   std::cout << "montecarlo: " << tally.runs << " realizations, " << tally.failed << " failed; wrote "
             << request.out_dir << "/statistics.csv\n";
-  return report_failed_runs(tally.failed, tally.runs, "runs.csv");
+  const bool figures = draw_study_figures(vm, request.out_dir, "montecarlo");
+  const int status = report_failed_runs(tally.failed, tally.runs, "runs.csv");
+  return status != exit_ok ? status : figures ? exit_ok : exit_run_failed;
 }
 
 }  // namespace

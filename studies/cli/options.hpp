@@ -1,5 +1,7 @@
 #pragma once
 // Helpers shared by the CLI commands.
+#include <string>
+
 #include <boost/program_options.hpp>
 
 namespace usv::cli {
@@ -13,5 +15,9 @@ bool parse_options(int argc, char** argv, const boost::program_options::options_
 // right after parsing, before the scenario schema is built (see studies/plugin_loader.hpp).
 void add_plugin_option(boost::program_options::options_description& desc);
 void load_plugin_options(const boost::program_options::variables_map& vm);
+
+// A file of the distribution (configs/..., scripts/...): relative to the working directory when
+// it is there, else in the source tree the binary was built from.
+std::string source_file(const std::string& relative);
 
 }  // namespace usv::cli

@@ -20,11 +20,6 @@ namespace {
 
 // A file of the source tree: relative to the working directory when it is there (a checkout),
 // else in the tree this binary was built from.
-std::string source_file(const std::string& relative) {
-  if (std::filesystem::exists(relative)) return relative;
-  return std::string(USVTRACK_SOURCE_TREE) + "/" + relative;
-}
-
 int command_reproduce(int argc, char** argv) {
   po::options_description desc("options");
   desc.add_options()("help,h", "show this help")("out,o", po::value<std::string>()->required(), "output directory")(

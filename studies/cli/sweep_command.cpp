@@ -27,6 +27,7 @@ int command_sweep(int argc, char** argv) {
       "set", po::value<std::vector<std::string>>()->composing(), "override a config key for every run: --set key=value")(
       "out,o", po::value<std::string>()->required(), "output directory");
   add_study_options(desc);
+  add_figure_options(desc);
   add_plugin_option(desc);
   po::variables_map vm;
   const std::string usage =
@@ -36,7 +37,11 @@ int command_sweep(int argc, char** argv) {
                   "of each run), DIR/study.json and DIR/runs/NNN/ (as usvtrack run writes). Exit status 1 when a\n"
                   "run failed (its row says why; the other runs still run). DIR/journal records each finished run:\n"
                   "after SIGINT/SIGTERM (exit status 130/143) or a kill, the same command with --resume runs only\n"
-                  "the others.\n\n") +
+                  "the others.\n"
+                  "Figures (DIR/figures/, PNG and SVG, with scripts/plot.py unless --no-figures): metrics_vs_KEY for\n"
+                  "each grid key (the settling times, censored runs marked, and the IAE against the key's values);\n"
+                  "from the runs' time series trajectory, errors, sliding, inputs, velocity, wave_loads (under\n"
+                  "waves) and adaptive (an adaptive estimate), lines coloured by the first key beyond 10 runs.\n\n") +
       grid_syntax_help();
   if (!parse_options(argc, argv, desc, vm, usage.c_str())) return exit_ok;
   load_plugin_options(vm);
@@ -66,7 +71,9 @@ int command_sweep(int argc, char** argv) {
   }
   std::cout << "sweep: " << tally.runs << " runs, " << tally.failed << " failed; wrote " << request.out_dir
             << "/runs.csv\n";
-  return report_failed_runs(tally.failed, tally.runs, "runs.csv");
+  const bool figures = draw_study_figures(vm, request.out_dir, "sweep");
+  const int status = report_failed_runs(tally.failed, tally.runs, "runs.csv");
+  return status != exit_ok ? status : figures ? exit_ok : exit_run_failed;
 }
 
 }  // namespace

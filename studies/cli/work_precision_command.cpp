@@ -44,11 +44,6 @@ std::vector<double> parse_real_list(const std::string& option, const std::string
   return values;
 }
 
-std::string source_file(const std::string& relative) {
-  if (std::filesystem::exists(relative)) return relative;
-  return std::string(USVTRACK_SOURCE_TREE) + "/" + relative;
-}
-
 int command_work_precision(int argc, char** argv) {
   WorkPrecisionRequest request;
   po::options_description desc("options");

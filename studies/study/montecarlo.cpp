@@ -1,6 +1,7 @@
 #include "studies/study/montecarlo.hpp"
 
 #include <algorithm>
+#include <filesystem>
 #include <cstdio>
 #include <limits>
 #include <type_traits>
@@ -8,6 +9,7 @@
 #include "core/errors.hpp"
 #include "studies/ini.hpp"
 #include "studies/result_fields.hpp"
+#include "studies/study/error_envelope.hpp"
 #include "studies/run.hpp"
 #include "studies/scenario.hpp"
 #include "studies/study/metrics_table.hpp"
@@ -246,6 +248,10 @@ StudyTally run_montecarlo(const MonteCarloRequest& request) {
   if (!find_override(request.overrides, "output.timeseries") &&
       (request.config.empty() || !read_ini_file(request.config).values.count("output.timeseries")))
     sweep.overrides.insert(sweep.overrides.begin(), "output.timeseries=false");
+  // The error envelope over the realizations is drawn from each run's errors.csv.
+  if (!find_override(request.overrides, "output.errors") &&
+      (request.config.empty() || !read_ini_file(request.config).values.count("output.errors")))
+    sweep.overrides.insert(sweep.overrides.begin(), "output.errors=true");
   sweep.controller = request.controller;
   sweep.out_dir = request.out_dir;
   sweep.kind = "montecarlo";
@@ -264,6 +270,13 @@ StudyTally run_montecarlo(const MonteCarloRequest& request) {
       run_sweep(sweep, [&](std::size_t, const StudyRunSpec&, const StudyRunResult& result) { samples.add(result); });
   const std::string dir = request.out_dir + "/";
   write_file_atomically(dir + "statistics.csv", statistics_csv(samples));
+  // The envelope of the errors, one run's errors.csv at a time (a failed run's file covers the
+  // time up to its failure; a run without one adds nothing).
+  ErrorEnvelope envelope;
+  const StudyRuns runs = StudyRuns::grid(sweep.axes);
+  for (std::size_t i = 0; i < runs.size(); ++i)
+    envelope.add_file((std::filesystem::path(request.out_dir) / runs.at(i).subdir / "errors.csv").string());
+  if (envelope.runs() > 0) write_file_atomically(dir + "envelope.csv", envelope.csv());
   std::string md = "# Monte Carlo study\n\nScenario: `" + request.config + "`, " + std::to_string(request.seeds) +
                    " realizations of " + seed_key + " from " + std::to_string(request.first_seed) + ", controller " +
                    (request.controller.empty() ? std::string("of the config") : request.controller) + ".\n\n";

@@ -3,7 +3,9 @@
 // for one controller. Writes what a sweep over the seed writes, plus statistics.csv and
 // statistics.md: per DOF the settled fraction with its 95% interval, the settling times of the
 // settled runs and the Kaplan-Meier median over all runs; then the mean with its 95% interval,
-// standard deviation, quantiles and extremes of every other metric over the completed runs.
+// standard deviation, quantiles and extremes of every other metric over the completed runs; and
+// envelope.csv, the error envelope over the realizations (studies/study/error_envelope.hpp), from
+// each run's errors.csv (output.errors, on unless the config or a --set turns it off).
 #include <array>
 #include <optional>
 #include <string>

@@ -6,6 +6,8 @@
 
 #include "core/errors.hpp"
 #include "studies/cli/command_registry.hpp"
+#include "studies/cli/options.hpp"
+#include "studies/study/plotting.hpp"
 #include "studies/output_dir.hpp"
 #include "studies/study/study_journal.hpp"
 
@@ -109,6 +111,28 @@ int report_interruption(const StudyInterrupted& interruption, int argc, char** a
             << "usvtrack: to run the other " << interruption.total - interruption.done << " runs, resume with:\n  "
             << command << "\n";
   return interrupt_exit_status(interruption.signal == 0 ? SIGINT : interruption.signal);
+}
+
+void add_figure_options(po::options_description& desc) {
+  desc.add_options()("no-figures", po::bool_switch(), "do not draw the figures (DIR/figures/, scripts/plot.py)")(
+      "plot-script", po::value<std::string>(), "the plotting script (default scripts/plot.py)");
+}
+
+bool draw_study_figures(const po::variables_map& vm, const std::string& out_dir, const std::string& command) {
+  if (switched(vm, "no-figures")) return true;
+  const std::string script =
+      vm.count("plot-script") ? vm["plot-script"].as<std::string>() : cli::source_file("scripts/plot.py");
+  const PlottingTool tool = find_plotting_tool(script);
+  if (!tool.available) {
+    std::cerr << "usvtrack " << command << ": figures not drawn: " << tool.reason << "\n";
+    return true;
+  }
+  const PlotResult plotted = plot_folder(tool, out_dir);
+  if (!plotted.ok) {
+    std::cerr << "usvtrack " << command << ": figures: " << plotted.message << "\n";
+    return false;
+  }
+  return true;
 }
 
 int report_failed_runs(std::size_t failed, std::size_t runs, const std::string& listing) {

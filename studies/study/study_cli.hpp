@@ -28,6 +28,14 @@ void prepare_study_output(const boost::program_options::variables_map& vm, const
 // of the command, argv[0] being its name); returns the exit status (130 SIGINT, 143 SIGTERM).
 int report_interruption(const StudyInterrupted& interruption, int argc, char** argv);
 
+// --no-figures and --plot-script of compare, sweep and montecarlo.
+void add_figure_options(boost::program_options::options_description& desc);
+// Draws the figures of the study in out_dir with scripts/plot.py unless --no-figures. Says on
+// stderr where they are or why they were not drawn; returns false when the plotting script ran
+// and failed (a missing Python or matplotlib is said, not a failure).
+bool draw_study_figures(const boost::program_options::variables_map& vm, const std::string& out_dir,
+                        const std::string& command);
+
 // Tells the user how many runs failed, pointing to the file that lists them (runs.csv,
 // metrics.csv); returns the exit status: 0 when every run completed, 1 otherwise.
 int report_failed_runs(std::size_t failed, std::size_t runs, const std::string& listing);

@@ -11,7 +11,7 @@ work=$(mktemp -d "${TMPDIR:-/tmp}/usvtrack-mpi-bad.XXXXXX")
 trap 'rm -rf "$work"' EXIT
 . "$(dirname "$0")/launch.sh"
 
-"${launch[@]}" "$cli" sweep --config "$source/configs/paper-5.1.ini" --controller pt-ntsmc \
+"${launch[@]}" "$cli" sweep --no-figures --config "$source/configs/paper-5.1.ini" --controller pt-ntsmc \
   --grid pt-ntsmc.predefined_time=1,2 --set simulation.duration=-1 --out "$work/out" > "$work/log" 2>&1
 status=$?
 [ "$status" -eq 2 ] || { echo "exit status $status, expected 2:"; cat "$work/log"; exit 1; }

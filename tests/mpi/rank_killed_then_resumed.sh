@@ -12,7 +12,7 @@ work=$(mktemp -d "${TMPDIR:-/tmp}/usvtrack-mpi-kill.XXXXXX")
 trap 'rm -rf "$work"' EXIT
 . "$(dirname "$0")/launch.sh"
 
-study=(sweep --config "$source/configs/paper-5.1.ini" --controller pt-ntsmc --grid pt-ntsmc.predefined_time=1,2
+study=(sweep --no-figures --config "$source/configs/paper-5.1.ini" --controller pt-ntsmc --grid pt-ntsmc.predefined_time=1,2
        --grid solver.max_steps=100000..100029 --set simulation.duration=20 --set output.timeseries=false --jobs 1)
 "$cli" "${study[@]}" --out "$work/threads" > "$work/threads.log" 2>&1 || { cat "$work/threads.log"; exit 1; }
 

@@ -17,16 +17,16 @@ trap 'rm -rf "$work"' EXIT
 
 case $kind in
   sweep)  # 24 runs of unequal cost: the predefined time changes how hard the controller works
-    study=(sweep --config "$source/configs/paper-5.1.ini" --controller pt-ntsmc
+    study=(sweep --no-figures --config "$source/configs/paper-5.1.ini" --controller pt-ntsmc
            --grid pt-ntsmc.predefined_time=1,1.4,1.8,2.2,2.6,3
            --grid "initial.eta=-1,-2,-pi/6;-0.5,-6,pi/6;1,-2.5,-2*pi/3;2,-4,-0.3"
            --set simulation.duration=3 --set output.timeseries=false)
     outputs=(runs.csv study.json)
     runs=24 ;;
   montecarlo)  # 12 realizations of the short-crested sea
-    study=(montecarlo --config "$source/configs/paper-5.2.ini" --controller pt-ntsmc --seeds 12 --first-seed 5
+    study=(montecarlo --no-figures --config "$source/configs/paper-5.2.ini" --controller pt-ntsmc --seeds 12 --first-seed 5
            --set simulation.duration=0.5 --set output.timeseries=false)
-    outputs=(runs.csv study.json statistics.csv)
+    outputs=(runs.csv study.json statistics.csv envelope.csv)
     runs=12 ;;
   *) echo "unknown study kind '$kind'"; exit 2 ;;
 esac

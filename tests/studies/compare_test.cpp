@@ -54,7 +54,7 @@ Table read_csv(const fs::path& path) {
 
 TEST_CASE("compare reproduces Table 2's PT-NTSMC IAE and matches a standalone run of each controller") {
   const auto out = scratch_path("compare-5.1");
-  const auto r = run_cli("compare --config " + config_path + " --controllers pt-ntsmc,ai-ftsmc --quiet --out " +
+  const auto r = run_cli("compare --no-figures --config " + config_path + " --controllers pt-ntsmc,ai-ftsmc --quiet --out " +
                          out.string());
   REQUIRE(r.status == 0);
   const Table t = read_csv(out / "metrics.csv");
@@ -82,7 +82,7 @@ TEST_CASE("compare reproduces Table 2's PT-NTSMC IAE and matches a standalone ru
 
 TEST_CASE("peak |tau| and the chattering index are those of the applied tau on the output grid") {
   const auto out = scratch_path("compare-effort");
-  REQUIRE(run_cli("compare --config " + config_path +
+  REQUIRE(run_cli("compare --no-figures --config " + config_path +
                   " --controllers pt-ntsmc --set simulation.duration=3 --quiet --out " + out.string())
               .status == 0);
   const Table series = read_csv(out / "pt-ntsmc" / "timeseries.csv");
@@ -103,11 +103,11 @@ TEST_CASE("peak |tau| and the chattering index are those of the applied tau on t
 
 TEST_CASE("compare refuses an unknown or repeated controller before it writes anything") {
   const auto out = scratch_path("compare-bad");
-  const auto r = run_cli("compare --config " + config_path + " --controllers pt-ntsmc,no-such --out " + out.string());
+  const auto r = run_cli("compare --no-figures --config " + config_path + " --controllers pt-ntsmc,no-such --out " + out.string());
   CHECK(r.status == 2);
   CHECK_THAT(r.output, Catch::Contains("no-such") && Catch::Contains("pt-ntsmc"));
   CHECK_FALSE(fs::exists(out / "metrics.csv"));
-  const auto twice = run_cli("compare --config " + config_path + " --controllers pt-ntsmc,pt-ntsmc --out " +
+  const auto twice = run_cli("compare --no-figures --config " + config_path + " --controllers pt-ntsmc,pt-ntsmc --out " +
                              out.string());
   CHECK(twice.status == 2);
   CHECK_THAT(twice.output, Catch::Contains("twice"));

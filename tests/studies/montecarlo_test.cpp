@@ -20,7 +20,7 @@ TEST_CASE("the progress line shows done/total, failures, elapsed and the remaini
 
 TEST_CASE("montecarlo on a disturbance without a seed names the option that fixes it") {
   const auto out = scratch_path("montecarlo-no-seed");
-  const auto r = run_cli(std::string("montecarlo --config ") + USVTRACK_SOURCE_DIR +
+  const auto r = run_cli(std::string("montecarlo --no-figures --config ") + USVTRACK_SOURCE_DIR +
                          "/configs/paper-5.1.ini --controller pt-ntsmc --seeds 3 --out " + out.string());
   CHECK(r.status == 2);
   CHECK_THAT(r.output, Catch::Contains("sinusoid.seed") && Catch::Contains("--seed-key"));
@@ -29,7 +29,7 @@ TEST_CASE("montecarlo on a disturbance without a seed names the option that fixe
 
 TEST_CASE("montecarlo runs one realization per seed and summarizes every metric with its 95% interval") {
   const auto out = scratch_path("montecarlo-waves");
-  const auto r = run_cli(std::string("montecarlo --config ") + USVTRACK_SOURCE_DIR +
+  const auto r = run_cli(std::string("montecarlo --no-figures --config ") + USVTRACK_SOURCE_DIR +
                          "/configs/paper-5.2.ini --controller adaptive-pt-ntsmc --seeds 4 --first-seed 11"
                          " --set simulation.duration=1 --set output.timeseries=false --quiet --out " +
                          out.string());
@@ -71,7 +71,7 @@ TEST_CASE("a Monte Carlo study of 10 s paper-5.2 runs reports the heading as not
   // Under waves the heading error rides at the band's edge; as written before the settling hold,
   // 10 s runs reported it settled about 0.2 s before their end.
   const auto out = scratch_path("montecarlo-censored");
-  const auto r = run_cli(std::string("montecarlo --config ") + USVTRACK_SOURCE_DIR +
+  const auto r = run_cli(std::string("montecarlo --no-figures --config ") + USVTRACK_SOURCE_DIR +
                          "/configs/paper-5.2.ini --seeds 4 --set simulation.duration=10 --quiet --out " + out.string());
   REQUIRE(r.status == 0);
   const CsvTable runs = read_csv_table(out / "runs.csv");
@@ -89,7 +89,7 @@ TEST_CASE("a Monte Carlo study of 10 s paper-5.2 runs reports the heading as not
 }
 
 TEST_CASE("montecarlo writes the realizations' time series only when asked for them") {
-  const std::string base = std::string("montecarlo --config ") + USVTRACK_SOURCE_DIR +
+  const std::string base = std::string("montecarlo --no-figures --config ") + USVTRACK_SOURCE_DIR +
                            "/configs/paper-5.2.ini --seeds 2 --set simulation.duration=0.2 --quiet --out ";
   const auto summaries_only = scratch_path("montecarlo-no-series");
   REQUIRE(run_cli(base + summaries_only.string()).status == 0);

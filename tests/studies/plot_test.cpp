@@ -29,30 +29,58 @@ void require_figures(const fs::path& folder, std::initializer_list<const char*> 
 
 }  // namespace
 
-TEST_CASE("plot.py draws every figure of a comparison, including the adaptive estimate, as PNG and SVG") {
+TEST_CASE("compare draws every figure of a comparison under waves, including the wave loads and the adaptive estimate") {
   const auto out = scratch_path("plot-compare");
-  REQUIRE(run_cli("compare --config " + std::string(USVTRACK_SOURCE_DIR) +
-                  "/configs/paper-5.2.ini --controllers adaptive-pt-ntsmc,ftsmc --set simulation.duration=4"
-                  " --quiet --out " + out.string())
-              .status == 0);
-  REQUIRE(run_plot(out) == 0);
+  const auto r = run_cli("compare --config " + std::string(USVTRACK_SOURCE_DIR) +
+                         "/configs/paper-5.2.ini --controllers adaptive-pt-ntsmc,ftsmc --set simulation.duration=4"
+                         " --quiet --out " + out.string());
+  INFO(r.output);
+  REQUIRE(r.status == 0);
   require_figures(out, {"trajectory", "errors", "sliding", "inputs", "wave_loads", "velocity", "adaptive"});
+  // The title says what the figure shows: the whole of a 4 s run, not "the first 10 s".
+  const std::string errors = read_text(out / "figures" / "errors.svg");
+  CHECK_THAT(errors, Catch::Contains("whole run, 4 s") && !Catch::Contains("first 10"));
 }
 
-TEST_CASE("plot.py draws the figures of a sweep and of a single run folder") {
+TEST_CASE("a sweep draws its metrics against each grid key, no wave loads without waves, and a colour bar beyond 10 runs") {
   const auto sweep = scratch_path("plot-sweep");
-  REQUIRE(run_cli("sweep --config " + std::string(USVTRACK_SOURCE_DIR) +
-                  "/configs/paper-5.1.ini --grid pt-ntsmc.predefined_time=1,2 --set simulation.duration=3 --quiet"
-                  " --out " + sweep.string())
-              .status == 0);
-  REQUIRE(run_plot(sweep) == 0);
-  require_figures(sweep, {"trajectory", "errors", "sliding", "inputs", "wave_loads", "velocity"});
-  // No controller state with an estimate: no adaptive figure.
-  CHECK_FALSE(fs::exists(sweep / "figures" / "adaptive.png"));
+  const auto r = run_cli("sweep --config " + std::string(USVTRACK_SOURCE_DIR) +
+                         "/configs/paper-5.1.ini --grid pt-ntsmc.predefined_time=0.6,0.8,1,1.2,1.4,1.6,1.8,2,2.2,2.4,2.6,"
+                         "2.8 --set simulation.duration=3 --jobs 2 --quiet --out " + sweep.string());
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  require_figures(sweep, {"trajectory", "errors", "sliding", "inputs", "velocity", "metrics_vs_predefined_time"});
+  CHECK_FALSE(fs::exists(sweep / "figures" / "wave_loads.png"));  // the sinusoid of eq. (54), no waves
+  CHECK_FALSE(fs::exists(sweep / "figures" / "adaptive.png"));    // no adaptive estimate
+  // 12 runs: coloured by T with a colour bar, not 12 legend entries.
+  const std::string errors = read_text(sweep / "figures" / "errors.svg");
+  CHECK_THAT(errors, Catch::Contains("12 runs") && Catch::Contains("predefined_time") && !Catch::Contains("T = 2.8 s"));
+  // The 3 s runs with T = 2.6 s and 2.8 s end before the hold time: marked as not settled.
+  CHECK_THAT(read_text(sweep / "figures" / "metrics_vs_predefined_time.svg"), Catch::Contains("not settled"));
 
-  const fs::path run = sweep / "runs" / "1";
+  const fs::path run = sweep / "runs" / "01";
   REQUIRE(run_plot(run) == 0);
   require_figures(run, {"trajectory", "errors", "inputs"});
+}
+
+TEST_CASE("montecarlo draws the histograms of IAE, the settling ECDF and the error envelope, and --no-figures none") {
+  const auto mc = scratch_path("plot-montecarlo");
+  const auto r = run_cli("montecarlo --config " + std::string(USVTRACK_SOURCE_DIR) +
+                         "/configs/paper-5.2.ini --seeds 3 --set simulation.duration=4 --quiet --out " + mc.string());
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  require_figures(mc, {"iae_histogram", "settling_ecdf", "error_envelope"});
+  CHECK_THAT(read_text(mc / "figures" / "settling_ecdf.svg"), Catch::Contains("psi: 0 of 3 settled"));
+  CHECK(fs::exists(mc / "envelope.csv"));
+  const auto none = scratch_path("plot-montecarlo-none");
+  REQUIRE(run_cli("montecarlo --no-figures --config " + std::string(USVTRACK_SOURCE_DIR) +
+                  "/configs/paper-5.2.ini --seeds 2 --set simulation.duration=1 --quiet --out " + none.string())
+              .status == 0);
+  CHECK_FALSE(fs::exists(none / "figures"));
+  const auto help = run_cli("montecarlo --help");
+  CHECK_THAT(help.output, Catch::Contains("iae_histogram") && Catch::Contains("--no-figures"));
+  CHECK_THAT(run_cli("sweep --help").output, Catch::Contains("metrics_vs_KEY"));
+  CHECK_THAT(run_cli("compare --help").output, Catch::Contains("wave_loads under waves"));
 }
 
 TEST_CASE("reproduce draws the figures its plan names and links them from REPORT.md") {

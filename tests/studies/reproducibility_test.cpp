@@ -53,7 +53,7 @@ void run_twice_and_compare(const std::string& name, const std::string& scenario)
 void sweep_with_one_and_two_workers(const std::string& name, const std::string& scenario, const std::string& grid,
                                     int runs) {
   const fs::path serial = scratch_path(name + "-j1"), parallel = scratch_path(name + "-j2");
-  const std::string common = "sweep " + scenario + " " + grid + " --set output.timeseries=false --quiet --out ";
+  const std::string common = "sweep --no-figures " + scenario + " " + grid + " --set output.timeseries=false --quiet --out ";
   const auto a = run_cli(common + serial.string() + " --jobs 1");
   const auto b = run_cli(common + parallel.string() + " --jobs 2");
   INFO(a.output << b.output);

@@ -215,7 +215,7 @@ TEST_CASE("SIGTERM stops a sweep after its runs in flight with exit status 143, 
 TEST_CASE("a second SIGINT ends a Monte Carlo study at once with status 130, and --resume still completes it") {
   // A small sea and 10 s runs (about 0.1 s each): the second signal finds runs in flight.
   const auto montecarlo = [](const fs::path& out) -> Args {
-    return {"montecarlo", "--config", paper_52, "--controller", "adaptive-pt-ntsmc", "--seeds", "16",
+    return {"montecarlo", "--no-figures", "--config", paper_52, "--controller", "adaptive-pt-ntsmc", "--seeds", "16",
             "--set", "simulation.duration=10", "--set", "output.timeseries=false", "--set", "waves.frequency_bands=8",
             "--set", "waves.directions=4", "--jobs", "2", "--out", out.string()};
   };
@@ -258,7 +258,7 @@ TEST_CASE("a second SIGINT ends a Monte Carlo study at once with status 130, and
 }
 
 TEST_CASE("a compare resumed from a journal cut after its first run writes the tables of an uninterrupted one") {
-  const Args compare{"compare", "--config", paper_51, "--controllers", "pt-ntsmc,ftsmc,ai-ftsmc", "--set",
+  const Args compare{"compare", "--no-figures", "--config", paper_51, "--controllers", "pt-ntsmc,ftsmc,ai-ftsmc", "--set",
                      "simulation.duration=2", "--set", "output.timeseries=false", "--jobs", "1", "--out"};
   const auto reference = scratch_path("resume-compare-reference"), out = scratch_path("resume-compare");
   const auto log = scratch_path("resume-compare.log");
@@ -287,7 +287,7 @@ TEST_CASE("a compare resumed from a journal cut after its first run writes the t
 TEST_CASE("a resume is refused for another study, a folder without a journal and with --force, naming what is wrong") {
   const auto out = scratch_path("resume-refused"), empty = scratch_path("resume-no-journal");
   const auto log = scratch_path("resume-refused.log");
-  const Args sweep{"sweep", "--config", paper_51, "--grid", "pt-ntsmc.predefined_time=1,2", "--set",
+  const Args sweep{"sweep", "--no-figures", "--config", paper_51, "--grid", "pt-ntsmc.predefined_time=1,2", "--set",
                    "simulation.duration=0.5", "--set", "output.timeseries=false", "--out", out.string()};
   REQUIRE(run_to_end(sweep, log).status == 0);
   const std::string journal = read_bytes(out / "journal");
@@ -295,18 +295,18 @@ TEST_CASE("a resume is refused for another study, a folder without a journal and
 
   // Other grid values: the same kind and number of runs, other resolved values.
   Args other = sweep;
-  other[4] = "pt-ntsmc.predefined_time=1,3";
+  other[5] = "pt-ntsmc.predefined_time=1,3";
   const Ended a = run_to_end(with(other, {"--resume"}), log);
   CHECK(a.status == 2);
   CHECK_THAT(a.output, Catch::Contains("different study") && Catch::Contains((out / "journal").string()));
   // Another number of runs.
-  other[4] = "pt-ntsmc.predefined_time=1,2,3";
+  other[5] = "pt-ntsmc.predefined_time=1,2,3";
   const Ended b = run_to_end(with(other, {"--resume"}), log);
   CHECK(b.status == 2);
   CHECK_THAT(b.output, Catch::Contains("a sweep of 2 runs, this is a sweep of 3 runs"));
   // A changed --set is another study too.
   Args longer = sweep;
-  longer[6] = "simulation.duration=0.6";
+  longer[7] = "simulation.duration=0.6";
   CHECK(run_to_end(with(longer, {"--resume"}), log).status == 2);
   // Nothing was touched by the refused attempts.
   CHECK(read_bytes(out / "journal") == journal);

@@ -50,7 +50,7 @@ TEST_CASE("a key that acts only with another value of a key of its section has n
 
 TEST_CASE("run, sweep and montecarlo refuse an explicit key without effect with exit status 2 and write nothing") {
   const auto out = scratch_path("unused-keys");
-  const auto sweep = run_cli("sweep --config " + paper51 +
+  const auto sweep = run_cli("sweep --no-figures --config " + paper51 +
                              " --controller pt-ntsmc --grid adaptive-pt-ntsmc.predefined_time=1,2 --out " + out.string());
   CHECK(sweep.status == 2);
   CHECK_THAT(sweep.output, Catch::Contains("--grid") && Catch::Contains("adaptive-pt-ntsmc.predefined_time") &&
@@ -60,11 +60,11 @@ TEST_CASE("run, sweep and montecarlo refuse an explicit key without effect with 
   CHECK(run.status == 2);
   CHECK_THAT(run.output, Catch::Contains("--set 'pt-ntsmc.rho=0.1'") && Catch::Contains("has no effect"));
   CHECK_FALSE(fs::exists(out));
-  const auto mc = run_cli("montecarlo --config " + paper52 + " --seeds 2 --set waves.file=/dev/null --out " + out.string());
+  const auto mc = run_cli("montecarlo --no-figures --config " + paper52 + " --seeds 2 --set waves.file=/dev/null --out " + out.string());
   CHECK(mc.status == 2);
   CHECK_THAT(mc.output, Catch::Contains("waves.seed") && Catch::Contains("waves.file"));
   CHECK_FALSE(fs::exists(out));
-  const auto variant = run_cli("compare --config " + paper52 + " --controllers 'ftsmc[anti_windup_gain=2]' --out " +
+  const auto variant = run_cli("compare --no-figures --config " + paper52 + " --controllers 'ftsmc[anti_windup_gain=2]' --out " +
                                out.string());
   CHECK(variant.status == 2);
   CHECK_THAT(variant.output, Catch::Contains("ftsmc.anti_windup = back_calculation"));
@@ -78,7 +78,7 @@ TEST_CASE("a config file may keep sections the run does not use, and a key actin
                             "--out " + (out / "run").string());
   CHECK(file.status == 0);
   // ftsmc.beta acts on the FTSMC run of the comparison only: it does something in the study.
-  const auto compare = run_cli("compare --config " + paper52 + " --controllers ftsmc,ai-ftsmc --set ftsmc.beta=2 "
+  const auto compare = run_cli("compare --no-figures --config " + paper52 + " --controllers ftsmc,ai-ftsmc --set ftsmc.beta=2 "
                                "--set simulation.duration=0.1 --quiet --out " + (out / "compare").string());
   CHECK(compare.status == 0);
 }

@@ -31,10 +31,10 @@ TEST_CASE("a sweep of 100 runs writes the same runs.csv with two workers as with
       " --grid pt-ntsmc.predefined_time=1,1.2,1.4,1.6,1.8,2,2.2,2.4,2.6,2.8"
       " --grid 'initial.eta=-1,-2,-pi/6;-0.5,-6,pi/6;1,-2.5,-2*pi/3;-1.5,-5,pi/3;1.5,-5.5,pi/4;"
       "0,-3,0;-2,-2,0.3;2,-4,-0.3;0.5,-5,1;-0.5,-2.5,-1'";
-  const auto a = run_cli("sweep " + config + " --controller pt-ntsmc" + grids + cheap + " --jobs 1 --out " +
+  const auto a = run_cli("sweep --no-figures " + config + " --controller pt-ntsmc" + grids + cheap + " --jobs 1 --out " +
                          serial.string());
   REQUIRE(a.status == 0);
-  const auto b = run_cli("sweep " + config + " --controller pt-ntsmc" + grids + cheap + " --jobs 2 --out " +
+  const auto b = run_cli("sweep --no-figures " + config + " --controller pt-ntsmc" + grids + cheap + " --jobs 2 --out " +
                          parallel.string());
   REQUIRE(b.status == 0);
   const std::string csv = read_text(serial / "runs.csv");
@@ -59,7 +59,7 @@ TEST_CASE("a run that fails inside a sweep is recorded with its reason and the o
   const auto out = scratch_path("sweep-failure");
   // T = 0.05 s has no solution of eq. (41) (the scenario cannot be built); one solver step per
   // output interval makes CVODE give up (a solver failure).
-  const auto r = run_cli("sweep " + config +
+  const auto r = run_cli("sweep --no-figures " + config +
                          " --controller pt-ntsmc --grid pt-ntsmc.predefined_time=0.05,1 --grid solver.max_steps=1,100000" +
                          cheap + " --jobs 2 --out " + out.string());
   CHECK(r.status == 1);
@@ -87,7 +87,7 @@ TEST_CASE("a run that fails inside a sweep is recorded with its reason and the o
 
 TEST_CASE("a sweep refuses a bad grid before it writes anything") {
   const auto out = scratch_path("sweep-bad-grid");
-  const auto r = run_cli("sweep " + config + " --grid pt-ntsmc.alpha=1.2,3 --out " + out.string());
+  const auto r = run_cli("sweep --no-figures " + config + " --grid pt-ntsmc.alpha=1.2,3 --out " + out.string());
   CHECK(r.status == 2);
   CHECK_THAT(r.output, Catch::Contains("pt-ntsmc.alpha") && Catch::Contains("1 < value < 2"));
   CHECK_FALSE(fs::exists(out));
@@ -98,7 +98,7 @@ TEST_CASE("a sweep refuses a bad grid before it writes anything") {
 
 TEST_CASE("the progress line goes to stderr only when asked for outside a terminal") {
   const auto quiet = scratch_path("sweep-progress-quiet"), loud = scratch_path("sweep-progress-forced");
-  const std::string base = "sweep " + config +
+  const std::string base = "sweep --no-figures " + config +
                            " --grid pt-ntsmc.predefined_time=1,2,3 --set simulation.duration=0.3"
                            " --set output.timeseries=false --jobs 2 --out ";
   // Not a terminal here (a pipe): silent by default.
