@@ -26,7 +26,7 @@ void AdaptivePtNtsmc::compute(const ControlInput& in, ControlOutput& out) const 
   const double inv_norm = inverse_inertia_norm_(n.inertia);
   const double D1_hat = inv_norm * l_hat * H;                    // eq. (42)
 
-  // eq. (43) with ||s^T|| |X_dot|^(alpha-1) read as sum_i |s_i| |X_dot_i|^(alpha-1) (NOTES item 4);
+  // eq. (43) with ||s^T|| |X_dot|^(alpha-1) read as sum_i |s_i| |X_dot_i|^(alpha-1) (PAPER-NOTES note 4);
   // every term is non-negative, so l_hat never decreases.
   double weighted_s = 0.0;
   for (int i = 0; i < 3; ++i) weighted_s += std::abs(m.s[i]) * m.Xdot_pow_alpha_minus_1[i];

@@ -2,7 +2,7 @@
 // Adaptive PT-NTSMC, section 4.2: the manifold (25), (27), (41) of PT-NTSMC with the
 // disturbance bound estimated online:
 //   D1_hat = ||M_n^{-1}|| l_hat H                                                    (42)
-//   l_hat_dot = varsigma ||M_n^{-1}|| sum_i |s_i| |X_dot_i|^(alpha-1) H              (43), NOTES item 4
+//   l_hat_dot = varsigma ||M_n^{-1}|| sum_i |s_i| |X_dot_i|^(alpha-1) H              (43), PAPER-NOTES note 4
 //   tau = tau_eq - R^T M_n [ L_0 s + (D1_hat + rho) sw(s) ]                           (44)
 // with tau_eq of eq. (31), H of eq. (11) and sw = sat of eq. (53) (or sign).
 // l_hat is the controller's one state, integrated with the loop; under input saturation it can be

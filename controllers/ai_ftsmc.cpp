@@ -9,7 +9,7 @@ namespace usv {
 
 double adaptive_gain_growth(const Vec3& eta_dot, double alpha2) {
   const double v = eta_dot.norm();
-  return 1.0 + v + v * v + v * v * v + std::pow(v, alpha2);  // G under eq. (59), NOTES item 5
+  return 1.0 + v + v * v + v * v * v + std::pow(v, alpha2);  // G under eq. (59), PAPER-NOTES note 5
 }
 
 AiFtsmc::AiFtsmc(const ControllerSetup& setup, const IntegralManifoldParameters& manifold,
@@ -79,7 +79,7 @@ ParameterReport AiFtsmc::parameters() const {
       {"b_hat0", {adaptive_.b_hat0}, "", "b_hat(0)"},
       {"switching", {}, switching_name(adaptive_.kind), "smooth: s / (||s|| + gamma) of eq. (59)"},
       {"boundary_layer", {adaptive_.boundary_layer}, "", "h of eq. (53), used with switching = sat"},
-      {"form", {}, form_name(gains_.form), "NOTES item 5"},
+      {"form", {}, form_name(gains_.form), "PAPER-NOTES note 5"},
   };
   for (auto& entry : anti_windup_report(anti_windup_, true, true)) r.push_back(std::move(entry));
   return r;

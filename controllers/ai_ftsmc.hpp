@@ -3,7 +3,7 @@
 //   tau = M_n J^T(eta) ( -K1 s - K2 sig^mu(s) - b_hat G s / (||s|| + gamma) )   (59), mass-scaled (default)
 //   b_hat_dot = -zeta1 b_hat + zeta2 ||s||^2 G / (||s|| + gamma)                (59)
 //   gamma = phi / (1 + G),  G = 1 + ||eta_dot|| + ||eta_dot||^2 + ||eta_dot||^3 + ||eta_dot||^alpha2
-// (G read with norms, NOTES item 5; the "g" of eq. (59) is this G). The literal form drops M_n.
+// (G read with norms, PAPER-NOTES note 5; the "g" of eq. (59) is this G). The literal form drops M_n.
 // The vector s / (||s|| + gamma) is the law's own smooth switching; it can be replaced by
 // sw(s) = sign(s) or sat(s) of eq. (53) to compare switching functions.
 // States: the integral of eq. (57) (three entries) and b_hat; under input saturation the integral

@@ -9,7 +9,7 @@ std::vector<ParameterSpec> fast_terminal_gain_specs() {
   auto K2 = vec3_param("K2", "10, 10, 10", "diagonal of K2 in eqs. (58)-(59), section 5.1");
   auto mu = real_param("mu", "0.9", "mu of eqs. (58)-(59), section 5.1");
   auto form = choice_param("form", "mass_scaled", {"mass_scaled", "literal"},
-                           "output map of eqs. (58)-(59): M_n J^T (bracket) or J^T (bracket) as printed (NOTES item 5)");
+                           "output map of eqs. (58)-(59): M_n J^T (bracket) or J^T (bracket) as printed (PAPER-NOTES note 5)");
   return {above(K1, 0.0), above(K2, 0.0), below(above(mu, 0.0), 1.0), form};
 }
 
@@ -28,7 +28,7 @@ Vec3 fast_terminal_reaching(const FastTerminalGains& g, const Vec3& s) {
 
 Vec3 baseline_output(BaselineForm form, const Mat3& nominal_inertia, double psi, const Vec3& bracket) {
   const Vec3 literal = rotation(psi).transpose() * bracket;  // J^T(eta) = R^T(psi)
-  return form == BaselineForm::literal ? literal : Vec3(nominal_inertia * literal);  // NOTES item 5
+  return form == BaselineForm::literal ? literal : Vec3(nominal_inertia * literal);  // PAPER-NOTES note 5
 }
 
 const char* form_name(BaselineForm form) { return form == BaselineForm::literal ? "literal" : "mass_scaled"; }
@@ -94,7 +94,7 @@ ParameterReport Ftsmc::parameters() const {
       {"beta", {beta_}, "", "beta of eq. (58)"},
       {"switching", {}, kind_ == Switching::sat ? "sat" : "sign", ""},
       {"boundary_layer", {boundary_layer_}, "", "h of eq. (53)"},
-      {"form", {}, form_name(gains_.form), "NOTES item 5"},
+      {"form", {}, form_name(gains_.form), "PAPER-NOTES note 5"},
   };
   for (auto& entry : anti_windup_report(anti_windup_, true, false)) r.push_back(std::move(entry));
   return r;

@@ -4,7 +4,7 @@
 //   tau =     J^T(eta) ( -K1 s - K2 sig^mu(s) - beta sw(s) )     (58), literal
 // with J(eta) = R(psi) and sw = sat of eq. (53) (default) or sign (as printed). Read literally on
 // Cybership II the loop's linearisation is unstable; with the bracket scaled by the nominal
-// inertia it is an acceleration command (NOTES item 5).
+// inertia it is an acceleration command (PAPER-NOTES note 5).
 // The integral of eq. (57) is the controller's state (three entries); under input saturation it
 // can be integrated with an anti-windup scheme (controllers/anti_windup.hpp), none by default.
 #include <string>

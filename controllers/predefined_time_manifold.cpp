@@ -136,7 +136,7 @@ ManifoldSample PredefinedTimeManifold::evaluate(double t, const Vec3& eta_e, con
     m.Xdot_pow_alpha_minus_1[i] = pow_2_minus_alpha > 0.0 ? abs_rate / pow_2_minus_alpha : 0.0;
     const double direction = sign(m.Xdot[i]);
     m.s[i] = m.gain[i] * m.X[i] + direction * pow_alpha;  // eq. (25)
-    // s_dot = 0 solved for X_ddot (eq. 31's bracket, with NOTES item 1's factor)
+    // s_dot = 0 solved for X_ddot (eq. 31's bracket, with PAPER-NOTES note 1's factor)
     m.Xddot_equivalent[i] =
         -(m.gain[i] / p_.alpha) * (1.0 - p_.b * gamma_exp * absXg) * direction * pow_2_minus_alpha;
   }

@@ -39,7 +39,7 @@ struct ManifoldSample {
   Vec3 X, Xdot;          // X and X_dot
   Vec3 gain;             // a e^{-b|X|^gamma}
   Vec3 s;                // eq. (25)
-  Vec3 Xddot_equivalent; // X_ddot that keeps s_dot = 0 (NOTES item 1: factor 1 - b gamma |X|^gamma)
+  Vec3 Xddot_equivalent; // X_ddot that keeps s_dot = 0 (PAPER-NOTES note 1: factor 1 - b gamma |X|^gamma)
   Vec3 Xdot_pow_alpha_minus_1;  // |X_dot|^(alpha - 1), the weight of eqs. (29) and (43)
   GammaSample gamma;
 };

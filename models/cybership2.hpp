@@ -1,6 +1,6 @@
 #pragma once
 // Cybership II, eqs. (1)-(5), with the parameter set of Skjetne, Fossen and Kokotovic
-// (see shared NOTES.md) and, switchable, the time-varying parameter variations of eq. (56).
+// (docs/PAPER-NOTES.md) and, switchable, the time-varying parameter variations of eq. (56).
 #include "core/vessel.hpp"
 
 namespace usv {

@@ -17,7 +17,7 @@ built=$(date +%s)
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:detect_stack_use_after_return=1:check_initialization_order=1:strict_init_order=1:detect_invalid_pointer_pairs=1"
 export LSAN_OPTIONS="suppressions=$PWD/scripts/lsan_suppressions.txt:print_suppressions=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
-ctest --test-dir build-asan --output-on-failure -j2 --timeout 900 -LE mpi "$@"
+ctest --test-dir build-asan --output-on-failure -j2 --timeout 900 -LE "mpi|docs" "$@"
 # Under mpirun, Open MPI unloads its components (dlopen'ed plugins) before the process exits, so
 # LeakSanitizer reports what they kept with no module left to name or suppress. The MPI tests
 # run with ASan and UBSan but without the leak check.

@@ -1,5 +1,6 @@
 #include "studies/result_fields.hpp"
 
+#include <algorithm>
 #include <charconv>
 
 #include "core/parameters.hpp"
@@ -89,6 +90,57 @@ std::vector<Column> result_columns() {
     for_each_column(field, value, [&](const Column& c, auto&) { columns.push_back(c); });
   });
   return columns;
+}
+
+}  // namespace usv
+
+namespace usv {
+
+namespace {
+
+std::string summary_path(const std::string& name, bool metric) {
+  if (metric) return "metrics." + name;
+  if (name == "status" || name == "controller") return name;
+  if (name == "reason") return "failure_reason";
+  if (name == "t_final") return "final_state.t";
+  if (name == "wall_s") return "timing.wall_s";
+  return "solver." + name;
+}
+
+std::string cell_text(std::string s) {
+  for (std::size_t p = 0; (p = s.find('|', p)) != std::string::npos; p += 2) s.replace(p, 1, "\\|");
+  return s;
+}
+
+}  // namespace
+
+std::string result_fields_markdown() {
+  std::string md = "| column in runs.csv, metrics.csv | unit | summary.json | meaning |\n|---|---|---|---|\n";
+  StudyRunResult r;
+  auto row = [&](bool metric) {
+    return [&md, metric](const FieldInfo& field, const auto& value) {
+      std::string columns;
+      std::vector<std::string> unit_of;
+      for_each_column(field, value, [&](const Column& c, const auto&) {
+        columns += (columns.empty() ? "" : ", ") + ("`" + c.name() + "`");
+        unit_of.push_back(c.unit());
+      });
+      std::string units = unit_of.front();
+      if (std::any_of(unit_of.begin(), unit_of.end(), [&](const std::string& u) { return u != unit_of.front(); })) {
+        units.clear();
+        for (const auto& u : unit_of) units += (units.empty() ? "" : " / ") + u;
+      }
+      if (!field.tabulated) columns = "(timings.csv: `" + std::string(field.name) + "`)";
+      std::string where = "`" + summary_path(field.name, metric) + "`";
+      if (field.axes != FieldAxes::none) where += " (3 values)";
+      md += "| " + columns + " | " + cell_text(units.empty() ? "-" : units) + " | " + where + " | " +
+            cell_text(field.description) + " |\n";
+    };
+  };
+  visit_run_identity(r, row(false));
+  visit_run_metrics(r.metrics, row(true));
+  visit_run_cost(r, row(false));
+  return md;
 }
 
 }  // namespace usv

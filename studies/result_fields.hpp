@@ -196,6 +196,10 @@ bool read_scalar_text(const std::string& text, long& v);
 bool read_scalar_text(const std::string& text, std::size_t& v);
 bool read_scalar_text(const std::string& text, std::string& v);
 
+// The Markdown table of every field (`usvtrack fields`, docs/OUTPUTS.md): its columns in runs.csv
+// and metrics.csv, its unit, where summary.json holds it and what it is.
+std::string result_fields_markdown();
+
 // Every tabulated column of a study's result, in order (runs.csv and metrics.csv after their own
 // leading columns).
 std::vector<Column> result_columns();

@@ -15,3 +15,19 @@ add_subdirectory(plugins)
 if(USVTRACK_MPI)
   add_subdirectory(mpi)
 endif()
+
+# docs/REPRODUCTION.md and docs/OUTPUTS.md quote what the tool computes: their generated blocks
+# must be what this build computes, and every output column must be documented (scripts/docs.py).
+# Label docs: the sanitizer suite leaves it out (it checks numbers, not memory; docs/RELIABILITY.md).
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME "the numbers in docs/REPRODUCTION.md and the columns in docs/OUTPUTS.md are what this build writes"
+           COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/docs.py --check --build ${PROJECT_BINARY_DIR})
+  set_tests_properties("the numbers in docs/REPRODUCTION.md and the columns in docs/OUTPUTS.md are what this build writes"
+                       PROPERTIES LABELS docs TIMEOUT 900)
+endif()
+
+# Every CSV table loads with numpy and pandas as it is (Debian's python3-numpy and python3-pandas).
+add_test(NAME "every CSV table of a study loads with numpy.genfromtxt and pandas.read_csv as it is"
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/studies/load_tables.py $<TARGET_FILE:usvtrack_cli>
+                 ${PROJECT_SOURCE_DIR})

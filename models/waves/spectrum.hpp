@@ -36,7 +36,7 @@ class WaveSpectrum {
   double jonswap_norm_ = 1.0;
 };
 
-// The spreading function of eq. (14), centred on the main direction (NOTES item 6):
+// The spreading function of eq. (14), centred on the main direction (PAPER-NOTES note 6):
 // (2/pi) cos^2(theta - theta_main) for |theta - theta_main| <= pi/2, else 0. Radians.
 double spreading(double theta, double theta_main);
 

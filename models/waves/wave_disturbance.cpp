@@ -77,7 +77,7 @@ std::vector<ParameterSpec> wave_parameter_specs() {
                    "which loads act: eqs. (15)-(17), (18)-(20) or both"),
       choice_param("phase", "encounter", {"encounter", "spatial"},
                    "phase of eqs. (15)-(17): the paper's omega_e t - eps, or omega t - k (x cos theta + y sin theta) "
-                   "- eps (NOTES item 7)"),
+                   "- eps (PAPER-NOTES note 7)"),
       above(length, 0.0),
       above(breadth, 0.0),
       above(draft, 0.0),

@@ -73,7 +73,7 @@ double phase_argument(WavePhase phase, double omega, double theta, double eps, d
                       const Vec3& nu, double gravity) {
   const double k = omega * omega / gravity;
   if (phase == WavePhase::spatial)
-    return omega * t - k * (eta.x() * std::cos(theta) + eta.y() * std::sin(theta)) - eps;  // NOTES item 7
+    return omega * t - k * (eta.x() * std::cos(theta) + eta.y() * std::sin(theta)) - eps;  // PAPER-NOTES note 7
   const double speed = std::hypot(nu.x(), nu.y());  // V: speed over ground in the body frame
   const double chi = eta.z() - theta;
   const double omega_e = omega - omega * omega * speed * std::cos(chi) / gravity;  // encounter frequency

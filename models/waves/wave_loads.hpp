@@ -18,7 +18,7 @@ void check_dimensions(const VesselDimensions& dims);  // throws ConfigError on n
 
 // encounter: the paper's phase omega_e t - eps with omega_e = omega - omega^2 V cos(chi) / g.
 // spatial: omega t - k (x cos theta + y sin theta) - eps, whose rate is the encounter
-// frequency (NOTES item 7).
+// frequency (PAPER-NOTES note 7).
 enum class WavePhase { encounter, spatial };
 enum class WaveLoadParts { both, first_order, drift };
 

@@ -20,6 +20,7 @@
 #include "studies/file_checksum.hpp"
 #include "studies/output_dir.hpp"
 #include "studies/plugin_loader.hpp"
+#include "studies/result_fields.hpp"
 #include "studies/run.hpp"
 #include "studies/scenario.hpp"
 #include "studies/verify/json_reader.hpp"
@@ -186,6 +187,18 @@ int command_keys(int argc, char** argv) {
   return exit_ok;
 }
 
+int command_fields(int argc, char** argv) {
+  po::options_description desc("options");
+  desc.add_options()("help,h", "show this help");
+  po::variables_map vm;
+  if (!parse(argc, argv, desc, vm,
+             "usage: usvtrack fields\nThe fields of a run's result: their columns in runs.csv and metrics.csv, units,\n"
+             "where summary.json holds them and what they are (a Markdown table, as in docs/OUTPUTS.md)."))
+    return exit_ok;
+  std::cout << result_fields_markdown();
+  return exit_ok;
+}
+
 int command_list(int argc, char** argv) {
   po::options_description desc("options");
   desc.add_options()("help,h", "show this help");
@@ -275,6 +288,7 @@ USVTRACK_REGISTER_COMMAND(run, "one closed-loop simulation: --config FILE [--plu
                           command_run)
 USVTRACK_REGISTER_COMMAND(keys, "every config key with its default and allowed values", command_keys)
 USVTRACK_REGISTER_COMMAND(list, "the registered controllers and disturbances", command_list)
+USVTRACK_REGISTER_COMMAND(fields, "every field of a run's result: columns, units, summary.json paths", command_fields)
 
 int main(int argc, char** argv) {
   const auto& commands = command_registry();

@@ -46,7 +46,7 @@ void LyapunovRecorder::on_sample(double t, const double* y) {
   r.Xdot = m.Xdot;
   r.Xddot = eta_ddot - s.eta_d_ddot - m.gamma.acceleration;  // X = eta_e - Gamma, eq. (25)
   r.s = m.s;
-  r.s_dot = manifold_.s_dot(m, r.Xddot);  // eq. (29), corrected factor (NOTES item 1)
+  r.s_dot = manifold_.s_dot(m, r.Xddot);  // eq. (29), corrected factor (PAPER-NOTES note 1)
   r.Xddot_equivalent = m.Xddot_equivalent;
   r.V1 = 0.5 * r.s.squaredNorm();  // eq. (33)
   r.dV1 = r.s.dot(r.s_dot);         // eq. (34)

@@ -206,7 +206,7 @@ VerifyRunResult verify_run(const Scenario& scenario, const std::string& out_dir,
   header.notes = {
       "l_estimated_from_run: l is not known in closed form; it is estimated as the largest ||dbar_l|| / H seen in this "
       "run, dbar_l of eq. (7) computed from the plant and the nominal model (including what the actuator withholds)",
-      "dV1/dt = s^T s_dot with s_dot from eq. (29) (factor 1 - b gamma |X|^gamma, NOTES item 1) at the plant's actual "
+      "dV1/dt = s^T s_dot with s_dot from eq. (29) (factor 1 - b gamma |X|^gamma, PAPER-NOTES note 1) at the plant's actual "
       "acceleration, not by finite differences",
       "times 'into band' are when |X_i| or |eta_e,i| enters the band " + format_real(result.context.convergence_tolerance) +
           " for good; the predicted time into the band is T_0i minus the time eq. (37) needs from the band's edge to 0"};

@@ -162,5 +162,5 @@ TEST_CASE("mass-scaled FTSMC brings the section 5.1 errors below 1e-2 within 5 s
     return Vec3((eta - sc.reference().at(5.0).position).cwiseAbs());
   };
   CHECK(final_errors("mass_scaled").maxCoeff() < 1e-2);
-  CHECK(final_errors("literal").maxCoeff() > 5e-2);  // NOTES item 5: the literal loop oscillates
+  CHECK(final_errors("literal").maxCoeff() > 5e-2);  // PAPER-NOTES note 5: the literal loop oscillates
 }
