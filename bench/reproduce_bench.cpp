@@ -27,7 +27,7 @@ void BM_reproduce_without_figures(benchmark::State& state) {
     const usv::ReproduceOutcome outcome = usv::run_reproduce(request);
     failed = outcome.failed_runs;
     runs = 0;
-    for (const auto& study : outcome.studies) runs += study.outcome.results.size();
+    for (const auto& study : outcome.studies) runs += study.outcome.results.size() + study.seas_runs;
   }
   fs::remove_all(out);
   state.counters["runs"] = static_cast<double>(runs);
