@@ -1,9 +1,21 @@
 #include <catch2/catch.hpp>
 
-#include <cmath>
-#include <limits>
+#include <unistd.h>
 
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <limits>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "core/errors.hpp"
 #include "models/thruster_dynamics.hpp"
+#include "studies/run.hpp"
+#include "studies/scenario.hpp"
 
 using namespace usv;
 
@@ -62,4 +74,63 @@ TEST_CASE("thruster dynamics refuse a time constant or a rate limit that is not 
   p.time_constant = 0.1;
   p.rate_limit = Vec3(1, 0, 1);
   CHECK_THROWS_AS(ThrusterDynamics(p), std::invalid_argument);
+}
+
+TEST_CASE("in a closed loop the thrusters' force follows the command within its rate limit and is reported") {
+  namespace fs = std::filesystem;
+  const std::string config = std::string(USVTRACK_SOURCE_DIR) + "/configs/paper-5.2.ini";
+  const fs::path out = fs::temp_directory_path() / ("usvtrack-thrusters-" + std::to_string(::getpid()));
+  fs::remove_all(out);
+  fs::create_directories(out);
+  const Scenario scenario(load_scenario_values(
+      config, {"simulation.duration=3", "actuator.time_constant=0.2", "actuator.rate_limit=100,100,60",
+               "saturation.model=clip"}));
+  const RunRecord r = execute_run(scenario, out.string());
+  REQUIRE(r.status == "completed");
+  // The applied force is a state starting at 0; between samples it moves by at most r dt.
+  std::ifstream csv(out / "timeseries.csv");
+  std::string line;
+  std::getline(csv, line);
+  std::vector<std::string> header;
+  {
+    std::stringstream h(line);
+    for (std::string cell; std::getline(h, cell, ',');) header.push_back(cell);
+  }
+  const auto column = [&](const std::string& name) {
+    return static_cast<std::size_t>(std::find(header.begin(), header.end(), name) - header.begin());
+  };
+  const std::size_t t_col = column("t"), x_col = column("tau_X"), n_col = column("tau_N"), cmd_col = column("tau_cmd_X");
+  double t_prev = 0.0, x_prev = 0.0, n_prev = 0.0, worst_x = 0.0, worst_n = 0.0, peak_cmd = 0.0, peak_x = 0.0;
+  bool first = true;
+  while (std::getline(csv, line)) {
+    std::vector<double> v;
+    std::stringstream row(line);
+    for (std::string cell; std::getline(row, cell, ',');) v.push_back(std::stod(cell));
+    if (first) {
+      CHECK(v[x_col] == 0.0);  // idle at t = 0
+      first = false;
+    } else {
+      const double dt = v[t_col] - t_prev;
+      worst_x = std::max(worst_x, std::abs(v[x_col] - x_prev) / dt);
+      worst_n = std::max(worst_n, std::abs(v[n_col] - n_prev) / dt);
+    }
+    peak_cmd = std::max(peak_cmd, std::abs(v[cmd_col]));
+    peak_x = std::max(peak_x, std::abs(v[x_col]));
+    t_prev = v[t_col];
+    x_prev = v[x_col];
+    n_prev = v[n_col];
+  }
+  // The samples are CVODE's interpolant, not the states themselves: the rate between them can pass
+  // the limit by the interpolation error, well under 1% here.
+  CHECK(worst_x <= 100.0 * 1.01);
+  CHECK(worst_n <= 60.0 * 1.01);
+  CHECK(peak_cmd > 50.0);        // the command saturates
+  CHECK(peak_x <= 50.0 + 1e-9);  // the clip holds the delivered force at the limit
+  std::ifstream summary(out / "summary.json");
+  const std::string text((std::istreambuf_iterator<char>(summary)), std::istreambuf_iterator<char>());
+  CHECK(text.find("\"model\": \"thruster_dynamics\"") != std::string::npos);
+  CHECK(text.find("\"actuator_state\"") != std::string::npos);
+  fs::remove_all(out);
+  // A rate limit acts on the lag: without one it is refused.
+  CHECK_THROWS_AS(Scenario(load_scenario_values(config, {"actuator.rate_limit=100,100,60"})), ConfigError);
 }
