@@ -123,12 +123,7 @@ class ExpressionParser {
   int depth_ = 0;
 };
 
-std::string trim(const std::string& s) {
-  const auto b = s.find_first_not_of(" \t\r\n");
-  if (b == std::string::npos) return "";
-  const auto e = s.find_last_not_of(" \t\r\n");
-  return s.substr(b, e - b + 1);
-}
+
 
 std::size_t edit_distance(const std::string& a, const std::string& b) {
   std::vector<std::size_t> prev(b.size() + 1), cur(b.size() + 1);
@@ -333,6 +328,13 @@ std::string printable(const std::string& text, std::size_t max_length) {
     }
   }
   return out;
+}
+
+std::string trim(const std::string& text) {
+  constexpr const char* blanks = " \t\r\n\f\v";
+  const auto b = text.find_first_not_of(blanks);
+  if (b == std::string::npos) return "";
+  return text.substr(b, text.find_last_not_of(blanks) - b + 1);
 }
 
 std::string format_real(double value) {

@@ -59,6 +59,9 @@ std::optional<double> parse_real(const std::string& text);
 std::optional<Vec3> parse_vec3(const std::string& text);
 std::optional<bool> parse_bool(const std::string& text);
 std::string format_real(double value);  // shortest text that reads back to the same double
+// The text without leading and trailing blanks (space, tab, carriage return, line feed, form feed,
+// vertical tab): the one definition every reader of user text uses.
+std::string trim(const std::string& text);
 // Text from a config file or command line as it may be quoted in an error message: control and
 // non-ASCII bytes as \xNN, cut to max_length characters ("...") so that a message stays one
 // readable line whatever the input holds.

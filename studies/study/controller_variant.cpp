@@ -10,12 +10,6 @@ namespace usv {
 
 namespace {
 
-std::string trimmed(const std::string& s) {
-  const auto b = s.find_first_not_of(" \t");
-  if (b == std::string::npos) return "";
-  return s.substr(b, s.find_last_not_of(" \t") - b + 1);
-}
-
 // Splits on commas outside brackets and parentheses.
 std::vector<std::string> split_outside_brackets(const std::string& text) {
   std::vector<std::string> parts;
@@ -49,7 +43,7 @@ std::string folder_of(const std::string& controller, const std::vector<std::pair
 std::vector<std::string> split_controller_list(const std::string& text) {
   std::vector<std::string> names;
   for (const auto& part : split_outside_brackets(text)) {
-    const std::string name = trimmed(part);
+    const std::string name = trim(part);
     if (!name.empty()) names.push_back(name);
   }
   return names;
@@ -57,7 +51,7 @@ std::vector<std::string> split_controller_list(const std::string& text) {
 
 ControllerVariant parse_controller_variant(const std::string& text) {
   ControllerVariant v;
-  v.label = trimmed(text);
+  v.label = trim(text);
   const auto open = v.label.find('[');
   const std::string syntax = "; allowed: NAME or NAME[key=value,...] with keys of the controller's own section, "
                              "for example ai-ftsmc[anti_windup=conditional]";
@@ -70,18 +64,18 @@ ControllerVariant parse_controller_variant(const std::string& text) {
   if (v.label.back() != ']' || v.label.find('[', open + 1) != std::string::npos ||
       v.label.find(']') != v.label.size() - 1)
     throw ConfigError("--controllers: '" + printable(v.label) + "' is not NAME[key=value,...]" + syntax);
-  v.controller = trimmed(v.label.substr(0, open));
+  v.controller = trim(v.label.substr(0, open));
   if (v.controller.empty()) throw ConfigError("--controllers: '" + printable(v.label) + "' names no controller" + syntax);
   std::vector<std::pair<std::string, std::string>> keys;
   for (const auto& item : split_outside_brackets(v.label.substr(open + 1, v.label.size() - open - 2))) {
-    const std::string kv = trimmed(item);
+    const std::string kv = trim(item);
     const auto eq = kv.find('=');
     if (eq == std::string::npos || eq == 0)
       throw ConfigError("--controllers: '" + printable(kv) + "' in '" + printable(v.label) + "' is not key=value" + syntax);
-    const std::string key = trimmed(kv.substr(0, eq));
-    std::string value = trimmed(kv.substr(eq + 1));
+    const std::string key = trim(kv.substr(0, eq));
+    std::string value = trim(kv.substr(eq + 1));
     // A vector is written in parentheses, its commas being the list's: integral_limit=(3,3,1).
-    if (value.size() >= 2 && value.front() == '(' && value.back() == ')') value = trimmed(value.substr(1, value.size() - 2));
+    if (value.size() >= 2 && value.front() == '(' && value.back() == ')') value = trim(value.substr(1, value.size() - 2));
     if (key.find('.') != std::string::npos)
       throw ConfigError("--controllers: key '" + printable(key) + "' in '" + printable(v.label) +
                         "' is not one of " + v.controller + "'s own keys (write it without a section: the variant "
@@ -96,7 +90,7 @@ ControllerVariant parse_controller_variant(const std::string& text) {
 
 std::string variant_controller(const std::string& label) {
   const auto open = label.find('[');
-  return trimmed(open == std::string::npos ? label : label.substr(0, open));
+  return trim(open == std::string::npos ? label : label.substr(0, open));
 }
 
 std::string variant_display_name(const std::string& label) {

@@ -11,12 +11,6 @@ namespace usv {
 
 namespace {
 
-std::string trim(const std::string& s) {
-  const auto b = s.find_first_not_of(" \t\r\n");
-  if (b == std::string::npos) return "";
-  return s.substr(b, s.find_last_not_of(" \t\r\n") - b + 1);
-}
-
 std::vector<std::string> split(const std::string& text, const std::string& separators) {
   std::vector<std::string> parts;
   std::string current;

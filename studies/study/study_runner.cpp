@@ -139,9 +139,12 @@ StudyTally execute_study(const std::string& config_path, const std::vector<std::
     study_keys.refuse_unused();
     return fingerprint.finish();
   };
+  // The fingerprint (which throws on a bad run) is made before the header: GCC 12 destroys the
+  // members of a braced temporary twice when a later initializer throws (ASan: stack-use-after-scope).
+  const std::string fingerprint = root ? fingerprint_runs() : std::string();
+  const JournalHeader header{kind, runs.size(), fingerprint};
   std::optional<JournalWriter> journal =
-      root ? open_journal(out_dir, {kind, runs.size(), fingerprint_runs()}, options.resume, runs, waiting)
-           : std::nullopt;
+      root ? open_journal(out_dir, header, options.resume, runs, waiting) : std::nullopt;
 
   PendingRuns pending = PendingRuns::all(runs.size());
   if (options.resume && root) {
