@@ -12,5 +12,6 @@ add_library(usvtrack_core OBJECT
   disturbance_registry.cpp
   closed_loop.cpp
   settling.cpp
+  text.cpp
   actuator.cpp)
 target_link_libraries(usvtrack_core PRIVATE usvtrack_headers usvtrack_warnings)

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "core/errors.hpp"
+#include "core/text.hpp"
 
 namespace usv {
 
@@ -49,7 +50,7 @@ std::unique_ptr<Controller> make_controller(const std::string& name, const Contr
   if (!factory) {
     std::string known;
     for (const auto& n : ControllerRegistry::instance().names()) known += (known.empty() ? "" : ", ") + n;
-    throw ConfigError("unknown controller '" + name + "'; registered controllers: " + known);
+    throw ConfigError("unknown controller '" + printable(name) + "'; registered controllers: " + known);
   }
   return factory->create(setup, ParameterView(values, name + "."));
 }

@@ -315,28 +315,6 @@ std::optional<bool> parse_bool(const std::string& text) {
   return std::nullopt;
 }
 
-std::string printable(const std::string& text, std::size_t max_length) {
-  std::string out;
-  for (unsigned char c : text) {
-    if (out.size() >= max_length) return out + "...";
-    if (c >= 0x20 && c < 0x7f) {
-      out.push_back(static_cast<char>(c));
-    } else {
-      char hex[8];
-      std::snprintf(hex, sizeof hex, "\\x%02x", c);
-      out += hex;
-    }
-  }
-  return out;
-}
-
-std::string trim(const std::string& text) {
-  constexpr const char* blanks = " \t\r\n\f\v";
-  const auto b = text.find_first_not_of(blanks);
-  if (b == std::string::npos) return "";
-  return text.substr(b, text.find_last_not_of(blanks) - b + 1);
-}
-
 std::string format_real(double value) {
   char buf[64];
   const auto result = std::to_chars(buf, buf + sizeof buf, value);  // shortest text that reads back exactly

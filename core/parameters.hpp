@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "core/text.hpp"  // trim, printable
 #include "core/types.hpp"
 
 namespace usv {
@@ -59,13 +60,7 @@ std::optional<double> parse_real(const std::string& text);
 std::optional<Vec3> parse_vec3(const std::string& text);
 std::optional<bool> parse_bool(const std::string& text);
 std::string format_real(double value);  // shortest text that reads back to the same double
-// The text without leading and trailing blanks (space, tab, carriage return, line feed, form feed,
-// vertical tab): the one definition every reader of user text uses.
-std::string trim(const std::string& text);
-// Text from a config file or command line as it may be quoted in an error message: control and
-// non-ASCII bytes as \xNN, cut to max_length characters ("...") so that a message stays one
-// readable line whatever the input holds.
-std::string printable(const std::string& text, std::size_t max_length = 120);
+
 
 class ParameterSchema {
  public:
@@ -79,6 +74,14 @@ class ParameterSchema {
  private:
   std::vector<ParameterSpec> specs_;
   std::map<std::string, std::size_t> index_;
+};
+
+// Where the values came from, for the summary and for a note when a scenario comes from no file.
+struct ValuesProvenance {
+  std::string config_file;               // empty: no config file
+  std::size_t keys_from_file = 0;        // keys the file set
+  std::size_t keys_from_command_line = 0;  // keys --set, --controller or a grid point set
+  std::string summary_file;              // run --from: the summary the values were read from
 };
 
 // Checked values for every key of a schema (defaults filled in). Only resolve() makes one,
@@ -101,8 +104,12 @@ class ParameterValues {
   const std::map<std::string, std::string>& all() const { return text_; }
   ParameterValues with(const std::string& key, const std::string& value, const ParameterSchema& schema) const;
 
+  const ValuesProvenance& provenance() const { return provenance_; }
+  void set_provenance(ValuesProvenance provenance) { provenance_ = std::move(provenance); }
+
  private:
   std::map<std::string, std::string> text_;
+  ValuesProvenance provenance_;
 };
 
 // A view of the keys under one section prefix: view.real("alpha") reads "pt-ntsmc.alpha".

@@ -58,7 +58,7 @@ class Rk4Run {
     next_sample_ = sample_time(sample_index_);
     if (evaluate_rhs(t, y_.data(), f_.data(), t, y_.data()) && evaluate_witnesses(t, y_.data(), g_.data(), t)) {
       for (std::size_t i = 0; i < witness_count_; ++i) last_sign_[i] = sign_of(g_[i]);
-      for (std::size_t e = 0; e <= pending.size() && !result_.failure; ++e) {
+      for (std::size_t e = 0; e <= pending.size() && !result_.failure && !result_.interrupted; ++e) {
         const bool at_event = e < pending.size();
         const double stop = at_event ? pending[e].time : span_.t_final;
         if (!integrate_segment(t, stop, step, at_event)) break;
@@ -72,7 +72,7 @@ class Rk4Run {
         if (!evaluate_rhs(t, y_.data(), f_.data(), t, y_.data())) break;
       }
     }
-    result_.completed = !result_.failure;
+    result_.completed = !result_.failure && !result_.interrupted;
     result_.t_final = t;
     result_.y_final = y_;
     return std::move(result_);
@@ -98,6 +98,10 @@ class Rk4Run {
       // interpolant) just before the event, in the right-hand side that holds before the switch,
       // as CVODE does with its stop time.
       const double t_end_eval = k == count && at_event ? std::nextafter(stop, t_start) : t_next;
+      if (observer_ && observer_->stop_requested()) {
+        result_.interrupted = true;
+        return false;
+      }
       if (!take_step(t, t_next, t_end_eval)) return false;
       if (!report_step(t, t_next)) return false;
       t = t_next;

@@ -40,6 +40,10 @@ SimulationResult simulate(const OdeSystem& system, const std::vector<double>& y0
   bool first_step = true;
   std::vector<double> interpolated(solver.size());
   while (true) {
+    if (observer && observer->stop_requested()) {
+      result.interrupted = true;
+      break;
+    }
     const double tout = std::min(next_sample, stop);
     // A sample that falls within rounding of where the solver stands (a grid time next to an event
     // time, 1.4 against 140 * 0.01) is taken here: CVODE refuses a tout that close (CV_TOO_CLOSE).
@@ -107,7 +111,7 @@ SimulationResult simulate(const OdeSystem& system, const std::vector<double>& y0
       solver.set_stop_time(stop);
     }
   }
-  result.completed = !result.failure;
+  result.completed = !result.failure && !result.interrupted;
   result.t_final = t;
   result.y_final.assign(solver.y(), solver.y() + solver.size());
   result.stats = solver.stats();

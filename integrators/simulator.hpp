@@ -17,6 +17,8 @@ class SimulationObserver {
   virtual ~SimulationObserver() = default;
   virtual void on_sample(double /*t*/, const double* /*y*/) {}
   virtual void on_event(const EventRecord& /*event*/, const double* /*y*/) {}
+  // Asked between the integrator's steps: true ends the simulation there (SimulationResult::interrupted).
+  virtual bool stop_requested() const { return false; }
 };
 
 struct SimulationFailure {
@@ -29,6 +31,7 @@ struct SimulationFailure {
 
 struct SimulationResult {
   bool completed = false;
+  bool interrupted = false;  // the observer asked to stop (a signal): neither completed nor failed
   double t_final = 0.0;
   std::vector<double> y_final;
   std::vector<EventRecord> events;

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets of tests/fuzz with clang in build-fuzz/ (ASan + UBSan) and runs
+# them (the config reader, wave files, JSON of run --from, the study journal, the MPI messages)
 # each for FUZZ_SECONDS (default 30) from its seed corpus. New inputs go to build-fuzz/corpus/;
 # a crash, sanitizer report or unexpected exception leaves its input in build-fuzz/findings/
 # and fails the script. docs/RELIABILITY.md ("Fuzzing") has the longer runs.
@@ -9,9 +10,9 @@ seconds="${FUZZ_SECONDS:-30}"
 build=build-fuzz
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++-14 \
   -DUSVTRACK_FUZZ=ON -DUSVTRACK_BUILD_TESTS=OFF -DUSVTRACK_BUILD_BENCH=OFF -DUSVTRACK_MPI=OFF >/dev/null
-cmake --build "$build" -j2 --target config_reader_fuzz wave_file_fuzz
+cmake --build "$build" -j2 --target config_reader_fuzz wave_file_fuzz json_reader_fuzz journal_fuzz study_message_fuzz
 mkdir -p "$build/findings"
-for target in config_reader wave_file; do
+for target in config_reader wave_file json_reader journal study_message; do
   mkdir -p "$build/corpus/$target"
   echo "fuzz: $target for ${seconds} s"
   # The first corpus folder receives new inputs; the seeds in tests/fuzz/corpus stay as they are.

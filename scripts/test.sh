@@ -5,5 +5,5 @@ cd "$(dirname "$0")/.."
 scripts/setup.sh
 scripts/build.sh
 ctest --test-dir build --output-on-failure -j2
-scripts/fuzz.sh      # libFuzzer on the config and wave-file readers, 30 s each (build-fuzz/, clang)
+scripts/fuzz.sh      # libFuzzer on the readers of outside bytes (config, wave file, JSON, journal, MPI messages), 30 s each
 scripts/sanitize.sh  # the whole suite again under AddressSanitizer + UndefinedBehaviorSanitizer (build-asan/)

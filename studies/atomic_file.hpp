@@ -2,7 +2,8 @@
 // A file written through path + ".tmp" and renamed into place by commit(), so that readers
 // never see half a file. Destroyed without commit() (an exception, an interrupted study) it
 // removes the temporary file and leaves what was at path untouched. Large tables are streamed
-// through it row by row instead of being built in memory first.
+// through it row by row instead of being built in memory first. A process ended at once by a
+// signal removes the temporary files open at that moment (remove_open_temporary_files).
 #include <fstream>
 #include <string>
 #include <string_view>
@@ -27,6 +28,12 @@ class AtomicFile {
   std::string path_, tmp_;
   std::ofstream out_;
   bool committed_ = false;
+  int slot_ = -1;  // where the temporary path is listed for remove_open_temporary_files, or -1
 };
+
+// Removes every AtomicFile's temporary file that is open now. Async-signal-safe (unlink(2) over
+// a fixed table), for a signal handler that ends the process at once; the files themselves are
+// left to the kernel to close.
+void remove_open_temporary_files() noexcept;
 
 }  // namespace usv

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "core/errors.hpp"
+#include "core/text.hpp"
 
 namespace usv {
 
@@ -70,10 +71,10 @@ std::string sha256_hex(const std::string& bytes) {
 
 FileChecksum file_checksum(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw ConfigError("cannot read '" + path + "' to checksum it");
+  if (!in) throw ConfigError("cannot read '" + printable(path, 400) + "' to checksum it");
   std::ostringstream content;
   content << in.rdbuf();
-  if (in.bad()) throw ConfigError("reading '" + path + "' failed");
+  if (in.bad()) throw ConfigError("reading '" + printable(path, 400) + "' failed");
   const std::string bytes = content.str();
   return {sha256_hex(bytes), static_cast<std::uintmax_t>(bytes.size())};
 }

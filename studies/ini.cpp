@@ -28,10 +28,10 @@ bool valid_name(const std::string& s) {
 
 IniContents parse_ini(const std::string& text, const std::string& source) {
   IniContents out;
-  std::istringstream in(text);
-  std::string raw, section;
+  std::string section;
   int line_no = 0;
-  while (std::getline(in, raw)) {
+  // Lines end in LF, CR LF or a lone CR, whichever editor wrote the file; a byte-order mark is skipped.
+  for (const std::string& raw : split_lines(text)) {
     ++line_no;
     const std::string where = source + ":" + std::to_string(line_no);
     if (raw.find('\0') != std::string::npos) throw ConfigError(where + ": the file contains a NUL byte (not a text file)");
@@ -53,7 +53,7 @@ IniContents parse_ini(const std::string& text, const std::string& source) {
       throw ConfigError(where + ": invalid key '" + printable(name) + "'; allowed: letters, digits, _ - .");
     const std::string key = section.empty() ? name : section + "." + name;
     if (out.values.count(key))
-      throw ConfigError(where + ": key '" + key + "' is given twice (first at " + out.origins[key] + ")");
+      throw ConfigError(where + ": key '" + printable(key) + "' is given twice (first at " + out.origins[key] + ")");
     out.values[key] = value;
     out.origins[key] = where;
   }
@@ -65,12 +65,12 @@ IniContents read_ini_file(const std::string& path) {
   std::error_code ec;
   // A directory opens as a stream on Linux and reads as empty: it would pass for an empty config.
   if (std::filesystem::is_directory(path, ec))
-    throw ConfigError("config file '" + path + "' is a directory; allowed: an INI file");
+    throw ConfigError("config file '" + printable(path, 400) + "' is a directory; allowed: an INI file");
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw ConfigError("cannot read config file '" + path + "': it is missing or unreadable");
+  if (!in) throw ConfigError("cannot read config file '" + printable(path, 400) + "': it is missing or unreadable");
   std::ostringstream buffer;
   buffer << in.rdbuf();
-  if (in.bad()) throw ConfigError("cannot read config file '" + path + "'");
+  if (in.bad()) throw ConfigError("cannot read config file '" + printable(path, 400) + "'");
   return parse_ini(buffer.str(), path);
 }
 

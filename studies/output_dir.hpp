@@ -1,14 +1,30 @@
 #pragma once
+// The output folder of a command: made ready, locked against a second writer, and with --force its
+// previous contents replaced as a whole.
 #include <string>
 
 namespace usv {
 
-// Creates the output directory of a run or study. An existing non-empty directory is
-// refused unless force is set. Throws ConfigError naming the path and the reason.
-void prepare_output_dir(const std::string& path, bool force);
+// fresh: a new or empty folder; replace (--force): what a usvtrack command wrote there before is
+// moved aside into DIR/.replaced-PID while this command writes, and removed when it ends; resume
+// (--resume): the folder is kept as it is.
+enum class OutputMode { fresh, replace, resume };
 
-// Removes the directories prepare_output_dir created in this process while they hold no file:
-// bad input found after the output directory was made leaves nothing behind.
+// Creates (or checks) the output folder and locks it for the life of the process: DIR/.usvtrack
+// is flock'ed and holds the writer's pid, so a second usvtrack writing the same folder is refused
+// naming it. A folder that is not empty is refused unless replaced or resumed; --force replaces only
+// a folder a usvtrack command wrote (one with a .usvtrack, or its summary.json, study.json, journal
+// or REPORT.md), never others. Throws ConfigError naming the path and the reason.
+void prepare_output_dir(const std::string& path, OutputMode mode);
+inline void prepare_output_dir(const std::string& path, bool force) {
+  prepare_output_dir(path, force ? OutputMode::replace : OutputMode::fresh);
+}
+
+// Bad input found after the output folder was prepared: removes the folders this process created
+// while they hold no file, and puts back what --force had moved aside, so that nothing is lost.
 void discard_created_output_dirs();
+
+// The file that marks and locks an output folder.
+inline constexpr const char* output_lock_name = ".usvtrack";
 
 }  // namespace usv

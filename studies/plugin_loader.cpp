@@ -30,7 +30,7 @@ std::vector<std::string>& loaded_paths() {
 class PluginError {
  public:
   explicit PluginError(std::string path) : path_(std::move(path)) {}
-  [[noreturn]] void fail(const std::string& what) const { throw ConfigError("plugin '" + path_ + "': " + what); }
+  [[noreturn]] void fail(const std::string& what) const { throw ConfigError("plugin '" + printable(path_, 400) + "': " + what); }
 
  private:
   std::string path_;

@@ -16,6 +16,7 @@
 #include "studies/json_writer.hpp"
 #include "studies/result_fields.hpp"
 #include "studies/plugin_loader.hpp"
+#include "studies/study/interrupt.hpp"
 #include "usvtrack/build_info.hpp"
 
 namespace usv {
@@ -28,8 +29,10 @@ const std::array<std::string, 3> dof_names{"x", "y", "psi"};
 // so that every recorded quantity is exactly what the right-hand side saw.
 class TimeSeriesWriter final : public SimulationObserver {
  public:
-  TimeSeriesWriter(const Scenario& scenario, std::ostream* csv, std::ostream* errors, SettlingTracker& tracker)
-      : scenario_(scenario), csv_(csv), errors_(errors), tracker_(tracker), ydot_(scenario.loop().size()),
+  TimeSeriesWriter(const Scenario& scenario, std::ostream* csv, std::ostream* errors, SettlingTracker& tracker,
+                   bool stop_on_interrupt)
+      : scenario_(scenario), csv_(csv), errors_(errors), stop_on_interrupt_(stop_on_interrupt), tracker_(tracker),
+        ydot_(scenario.loop().size()),
         controller_signals_(scenario.controller().signal_names().size()),
         disturbance_signals_(scenario.disturbance().signal_names().size()) {
     if (csv_) write_header();
@@ -73,6 +76,7 @@ class TimeSeriesWriter final : public SimulationObserver {
   }
 
   void on_event(const EventRecord& event, const double*) override { tracker_.on_event(event); }
+  bool stop_requested() const override { return stop_on_interrupt_ && interrupt_requested(); }
 
   // Over the output samples: peak |tau_i| applied and commanded, total variation of tau_i, and
   // how many samples had |tau_cmd,i| above the actuator's limit.
@@ -123,6 +127,7 @@ class TimeSeriesWriter final : public SimulationObserver {
   const Scenario& scenario_;
   std::ostream* csv_;
   std::ostream* errors_;
+  bool stop_on_interrupt_;
   std::size_t errors_stride_ = 1;
   Vec3 peak_tau_ = Vec3::Zero(), peak_commanded_ = Vec3::Zero(), tau_variation_ = Vec3::Zero(),
        previous_tau_ = Vec3::Zero();
@@ -166,13 +171,69 @@ std::vector<std::string> input_file_keys(const ParameterValues& values) {
 
 }  // namespace
 
+void OutputEstimate::add(const OutputEstimate& other, double times) {
+  summaries += other.summaries * times;
+  timeseries += other.timeseries * times;
+  errors += other.errors * times;
+  tables += other.tables * times;
+}
+
+OutputEstimate estimated_run_output(const ParameterValues& values) {
+  constexpr double bytes_per_number = 20.0;  // a shortest-form double and its comma
+  constexpr double series_columns = 48.0;    // the fixed columns and room for states and signals
+  constexpr double error_columns = 4.0;      // t and the three errors
+  const double duration = values.real("simulation.duration");
+  const double interval = values.real("simulation.output_interval");
+  const double rows = interval > 0.0 ? std::floor(duration / interval) + 2.0 : 2.0;
+  OutputEstimate e;
+  e.summaries = 8e3;
+  if (values.boolean("output.timeseries")) e.timeseries = rows * series_columns * bytes_per_number;
+  if (values.boolean("output.errors")) {
+    const double stride = interval > 0.0 ? std::max(1.0, std::round(values.real("output.errors_interval") / interval)) : 1.0;
+    e.errors = rows / stride * error_columns * bytes_per_number;
+  }
+  return e;
+}
+
+namespace {
+
+std::string gigabytes(double bytes) {
+  char text[64];
+  std::snprintf(text, sizeof text, "%.3g GB", bytes / 1e9);
+  return text;
+}
+
+}  // namespace
+
+void check_output_size(const ParameterValues& values, const OutputEstimate& e, const std::string& what) {
+  const double limit = values.real("output.max_bytes");
+  if (e.total() <= limit) return;
+  std::string parts, allowed;
+  const auto part = [&](double bytes, const std::string& name, const std::string& remedy) {
+    if (bytes < 0.01 * e.total()) return;  // too small to be worth naming
+    parts += (parts.empty() ? "" : ", ") + name + " " + gigabytes(bytes);
+    if (!remedy.empty()) allowed += remedy + "; ";
+  };
+  part(e.timeseries, "timeseries.csv",
+       "output.timeseries = false or a longer simulation.output_interval (now " + values.text("simulation.output_interval") + " s)");
+  part(e.errors, "errors.csv",
+       "output.errors = false or a longer output.errors_interval (now " + values.text("output.errors_interval") + " s)");
+  part(e.summaries, "summary.json", "");
+  part(e.tables, "the study's tables and journal", "");
+  if (e.timeseries + e.errors >= 0.01 * e.total())
+    allowed += "a shorter simulation.duration (now " + values.text("simulation.duration") + " s); ";
+  if (e.summaries + e.tables >= 0.01 * e.total() && what.rfind("the study", 0) == 0) allowed += "fewer runs; ";
+  throw ConfigError(what + " would write about " + gigabytes(e.total()) + " (" + parts + "), more than output.max_bytes = " +
+                    gigabytes(limit) + "; allowed: " + allowed + "or a larger output.max_bytes");
+}
+
 void write_file_atomically(const std::string& path, const std::string& text) {
   AtomicFile file(path);
   file.write(text);
   file.commit();
 }
 
-RunRecord execute_run(const Scenario& scenario, const std::string& out_dir) {
+RunRecord execute_run(const Scenario& scenario, const std::string& out_dir, const RunOptions& run_options) {
   const auto& loop = scenario.loop();
   const std::vector<double> y0 = scenario.initial_state();
   const Vec3 tol = loop.options().convergence_tolerance;
@@ -190,7 +251,8 @@ RunRecord execute_run(const Scenario& scenario, const std::string& out_dir) {
   std::optional<AtomicFile> csv, errors;  // an exception never leaves a temporary file behind
   if (want_csv) csv.emplace(out_dir + "/timeseries.csv");
   if (!out_dir.empty() && scenario.values().boolean("output.errors")) errors.emplace(out_dir + "/errors.csv");
-  TimeSeriesWriter writer(scenario, csv ? &csv->stream() : nullptr, errors ? &errors->stream() : nullptr, tracker);
+  TimeSeriesWriter writer(scenario, csv ? &csv->stream() : nullptr, errors ? &errors->stream() : nullptr, tracker,
+                          run_options.stop_on_interrupt);
 
   RunRecord record;
   try {
@@ -203,7 +265,8 @@ RunRecord execute_run(const Scenario& scenario, const std::string& out_dir) {
     record.simulation.y_final = y0;
     record.failure_reason = std::string("exception while simulating: ") + e.what();
   }
-  record.status = record.simulation.completed ? "completed" : "failed";
+  record.status = record.simulation.completed ? "completed" : record.simulation.interrupted ? "interrupted" : "failed";
+  if (record.simulation.interrupted) return record;  // nothing is written; the temporary files go with csv, errors
   if (record.simulation.failure) {
     const auto& f = *record.simulation.failure;
     record.failure_reason = f.flag_name + " at t = " + format_real(f.time) + ": " + f.message;
@@ -278,6 +341,19 @@ void write_summary_json(std::ostream& out, const Scenario& scenario, const RunRe
     j.key("message").value(sim.failure->message);
     j.key("time").value(sim.failure->time);
     j.key("state").array(sim.failure->state);
+    j.end_object();
+  }
+  // Where the values came from: a config file (and how many keys it set), the command line, a summary.
+  {
+    const ValuesProvenance& p = scenario.values().provenance();
+    j.key("config").begin_object();
+    if (!p.summary_file.empty()) j.key("from_summary").value(p.summary_file);
+    j.key("file");
+    p.config_file.empty() ? j.null() : j.value(p.config_file);
+    j.key("keys_from_file").value(static_cast<long>(p.keys_from_file));
+    j.key("keys_from_command_line").value(static_cast<long>(p.keys_from_command_line));
+    const std::string note = config_source_note(p);
+    if (!note.empty()) j.key("note").value(note);
     j.end_object();
   }
   // Every resolved key (defaults included): `usvtrack run --from summary.json` reruns from it.
@@ -379,7 +455,7 @@ void write_summary_json(std::ostream& out, const Scenario& scenario, const RunRe
   // The machine's part: the wave kernel's clone (AVX-512 fuses multiply-adds) can move the last
   // bits of the wave loads, so summaries from machines of different instruction sets may differ.
   j.key("host").begin_object();
-  j.key("wave_kernel_instruction_set").value(waves::WaveKernel::instruction_set());
+  j.key("wave_kernel_instruction_set").value(waves::WaveKernel::variant_in_use());
   j.end_object();
   j.end_object();
 }

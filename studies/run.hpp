@@ -43,7 +43,7 @@ struct RunMetrics {
 };
 
 struct RunRecord {
-  std::string status;  // "completed" or "failed"
+  std::string status;  // "completed", "failed", or "interrupted" (stopped by a signal: nothing written)
   std::string failure_reason;  // empty when completed: the solver's flag and message
   SimulationResult simulation;
   RunMetrics metrics;
@@ -52,7 +52,29 @@ struct RunRecord {
 // Runs the scenario. With a non-empty out_dir (which must exist), writes timeseries.csv
 // (when output.timeseries is on) and summary.json there, each through a temporary file
 // renamed into place.
-RunRecord execute_run(const Scenario& scenario, const std::string& out_dir = "");
+struct RunOptions {
+  // Stop at the next step after SIGINT or SIGTERM (studies/study/interrupt.hpp): the run is
+  // "interrupted" and writes nothing, its temporary files removed. A study's runs do not: the
+  // runs in flight finish and are journaled.
+  bool stop_on_interrupt = false;
+};
+
+RunRecord execute_run(const Scenario& scenario, const std::string& out_dir = "", const RunOptions& options = {});
+
+// An estimate of what a run or a study writes, by file, from the values alone (output rows times
+// columns at about 20 bytes a number), so that output.max_bytes is checked before anything is written.
+struct OutputEstimate {
+  double summaries = 0.0;   // summary.json of each run
+  double timeseries = 0.0;  // timeseries.csv
+  double errors = 0.0;      // errors.csv
+  double tables = 0.0;      // a study's rows of runs.csv, timings.csv, study.json and the journal
+  double total() const { return summaries + timeseries + errors + tables; }
+  void add(const OutputEstimate& other, double times = 1.0);
+};
+OutputEstimate estimated_run_output(const ParameterValues& values);
+// Throws ConfigError when the estimate exceeds output.max_bytes, saying the size by file and how to
+// proceed. `what` names the run or the study ("the run", "the study of 12 runs").
+void check_output_size(const ParameterValues& values, const OutputEstimate& estimate, const std::string& what);
 
 void write_summary_json(std::ostream& out, const Scenario& scenario, const RunRecord& record);
 

@@ -6,6 +6,7 @@
 #include "core/controller_registry.hpp"
 #include "core/disturbance_registry.hpp"
 #include "core/errors.hpp"
+#include "core/text.hpp"
 #include "models/input_saturation.hpp"
 #include "models/thruster_dynamics.hpp"
 #include "models/references.hpp"
@@ -22,6 +23,10 @@ std::vector<ParameterSpec> base_specs() {
   auto interval = real_param("simulation.output_interval", "0.01", "time-series sampling interval (0: ends only)", "s");
   auto tol = real_param("simulation.convergence_tolerance", "1e-3",
                         "|eta_e,i| below this counts as converged (m, m, rad)");
+  auto max_bytes = real_param("output.max_bytes", "4e9",
+                              "the most a run or a study may write (estimated before anything runs): above it the "
+                              "command is refused, saying the size",
+                              "bytes");
   auto errors_interval = real_param("output.errors_interval", "0.1",
                                     "spacing of the rows of errors.csv (a multiple of simulation.output_interval)", "s");
   auto hold = real_param("simulation.settling_hold", "",
@@ -110,6 +115,7 @@ std::vector<ParameterSpec> base_specs() {
       above(rate, 0.0),
       choice_param("controller.name", "pt-ntsmc", controllers, "control law"),
       bool_param("output.timeseries", "true", "write timeseries.csv"),
+      above(max_bytes, 0.0),
       bool_param("output.errors", "false",
                  "write errors.csv (t and the tracking errors, every output.errors_interval): the error envelope of "
                  "a Monte Carlo study is drawn from them (montecarlo turns it on)"),
@@ -261,7 +267,7 @@ ParameterValues load_scenario_values(const std::string& config_path, const std::
   return ScenarioSource(config_path).resolve(overrides);
 }
 
-ScenarioSource::ScenarioSource(const std::string& config_path) : schema_(scenario_schema()) {
+ScenarioSource::ScenarioSource(const std::string& config_path) : config_path_(config_path), schema_(scenario_schema()) {
   if (!config_path.empty()) ini_ = read_ini_file(config_path);
 }
 
@@ -270,12 +276,31 @@ ParameterValues ScenarioSource::resolve(const std::vector<std::string>& override
   for (const auto& item : overrides) {
     const auto eq = item.find('=');
     if (eq == std::string::npos || eq == 0)
-      throw ConfigError("--set '" + item + "': expected key=value, for example --set pt-ntsmc.predefined_time=2");
+      throw ConfigError("--set '" + printable(item) + "': expected key=value, for example --set pt-ntsmc.predefined_time=2");
     const std::string key = item.substr(0, eq);
     ini.values[key] = item.substr(eq + 1);
-    ini.origins[key] = "--set " + key;
+    ini.origins[key] = "--set " + printable(key);
   }
-  return ParameterValues::resolve(schema_, ini.values, ini.origins);
+  ParameterValues values = ParameterValues::resolve(schema_, ini.values, ini.origins);
+  ValuesProvenance provenance;
+  provenance.config_file = config_path_;
+  provenance.keys_from_file = ini_.values.size();
+  provenance.keys_from_command_line = overrides.size();
+  values.set_provenance(provenance);
+  return values;
+}
+
+std::string config_source_note(const ParameterValues& values) {
+  return values.provenance().summary_file.empty() ? config_source_note(values.provenance()) : std::string();
+}
+
+std::string config_source_note(const ValuesProvenance& p) {
+  if (p.config_file.empty())
+    return "no config file (--config): every key takes its default (usvtrack keys lists them) unless given with --set";
+  if (p.keys_from_file == 0)
+    return "the config file '" + printable(p.config_file, 400) +
+           "' sets no key: every key takes its default (usvtrack keys lists them) unless given with --set";
+  return "";
 }
 
 Scenario::Scenario(const ParameterValues& values) : values_(values) {

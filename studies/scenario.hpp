@@ -27,6 +27,12 @@ ParameterSchema scenario_schema();
 // Config file (optional: empty path) plus "key=value" overrides, resolved and checked.
 // Throws ConfigError naming the key or file, the value and what is allowed.
 ParameterValues load_scenario_values(const std::string& config_path, const std::vector<std::string>& overrides);
+// A note for the user when the values come from no config file, or from one that sets no key: the
+// run then takes every default without a word otherwise. Empty when there is nothing to say, and
+// for values rerun from a summary (its note, if any, is the original's: config_source_note(provenance)).
+std::string config_source_note(const ParameterValues& values);
+std::string config_source_note(const ValuesProvenance& provenance);
+
 // The key of a --set item "key=value" (the whole item when it has no '=').
 std::string override_key(const std::string& item);
 // The first item of overrides that sets key, or nullptr.
@@ -71,6 +77,7 @@ class ScenarioSource {
   const ParameterSchema& schema() const { return schema_; }
 
  private:
+  std::string config_path_;
   IniContents ini_;
   ParameterSchema schema_;
 };

@@ -10,7 +10,10 @@ target_compile_definitions(usvtrack_tests PRIVATE
   USVTRACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   USVTRACK_CLI="$<TARGET_FILE:usvtrack_cli>")
 add_dependencies(usvtrack_tests usvtrack_cli)
-catch_discover_tests(usvtrack_tests)
+# --warn NoTests: an entry whose name matches no test case fails instead of passing empty.
+catch_discover_tests(usvtrack_tests EXTRA_ARGS --warn NoTests PROPERTIES LABELS catch)
+add_test(NAME "every Catch2 test case is one CTest entry that runs it"
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/catch_count.sh $<TARGET_FILE:usvtrack_tests> ${PROJECT_BINARY_DIR})
 add_subdirectory(plugins)
 if(USVTRACK_MPI)
   add_subdirectory(mpi)
@@ -31,3 +34,7 @@ endif()
 add_test(NAME "every CSV table of a study loads with numpy.genfromtxt and pandas.read_csv as it is"
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/studies/load_tables.py $<TARGET_FILE:usvtrack_cli>
                  ${PROJECT_SOURCE_DIR})
+
+# Regression answers change only with a recorded reason (scripts/update_regression_answers.sh).
+add_test(NAME "an update of the regression answers prints each moved number and records its reason and digest"
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/regression/regression_answers_test.py ${PROJECT_SOURCE_DIR})

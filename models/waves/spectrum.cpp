@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/errors.hpp"
+#include "core/text.hpp"
 #include "core/types.hpp"
 
 namespace usv::waves {
@@ -11,7 +12,7 @@ SpectrumKind spectrum_kind_from_name(const std::string& name) {
   if (name == "ittc") return SpectrumKind::ittc;
   if (name == "jonswap") return SpectrumKind::jonswap;
   if (name == "pierson-moskowitz") return SpectrumKind::pierson_moskowitz;
-  throw ConfigError("unknown wave spectrum '" + name + "'; allowed: ittc, jonswap, pierson-moskowitz");
+  throw ConfigError("unknown wave spectrum '" + printable(name) + "'; allowed: ittc, jonswap, pierson-moskowitz");
 }
 
 std::string spectrum_kind_name(SpectrumKind kind) {

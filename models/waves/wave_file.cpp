@@ -47,17 +47,17 @@ void write_wave_file(const std::string& path, const WaveRealization& r, const st
   const std::string tmp = path + ".tmp";
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw ConfigError("wave file '" + path + "': cannot be written");
+    if (!out) throw ConfigError("wave file '" + printable(path, 400) + "': cannot be written");
     out << o.str();
     out.close();
     if (!out) {
       std::remove(tmp.c_str());
-      throw ConfigError("wave file '" + path + "': writing failed");
+      throw ConfigError("wave file '" + printable(path, 400) + "': writing failed");
     }
   }
   if (std::rename(tmp.c_str(), path.c_str()) != 0) {
     std::remove(tmp.c_str());
-    throw ConfigError("wave file '" + path + "': cannot be moved into place");
+    throw ConfigError("wave file '" + printable(path, 400) + "': cannot be moved into place");
   }
 }
 
@@ -65,17 +65,16 @@ WaveRealization read_wave_file(const std::string& path) {
   std::error_code ec;
   // A directory opens as a stream on Linux and reads as empty.
   if (std::filesystem::is_directory(path, ec))
-    throw ConfigError("wave file '" + path + "': is a directory; allowed: a CSV file (" + header + ")");
+    throw ConfigError("wave file '" + printable(path, 400) + "': is a directory; allowed: a CSV file (" + header + ")");
   std::ifstream file(path, std::ios::binary);
-  if (!file) throw ConfigError("wave file '" + path + "': cannot be opened (missing or unreadable)");
+  if (!file) throw ConfigError("wave file '" + printable(path, 400) + "': cannot be opened (missing or unreadable)");
   std::ostringstream buffer;
   buffer << file.rdbuf();
-  if (file.bad()) throw ConfigError("wave file '" + path + "': reading failed");
+  if (file.bad()) throw ConfigError("wave file '" + printable(path, 400) + "': reading failed");
   return parse_wave_file(buffer.str(), path);
 }
 
 WaveRealization parse_wave_file(const std::string& text, const std::string& path) {
-  std::istringstream in(text);
   auto fail = [&](long line, int column, const std::string& what) -> ConfigError {
     std::string where = "wave file '" + path + "', line " + std::to_string(line);
     if (column > 0) where += ", column " + std::to_string(column) + " (" + column_names[column - 1] + ")";
@@ -86,9 +85,8 @@ WaveRealization parse_wave_file(const std::string& text, const std::string& path
   bool have_header = false;
   long number = 0;
   long declared = -1;  // from a "# components: N" line, when present: detects truncation
-  for (std::string line; std::getline(in, line);) {
+  for (const std::string& line : split_lines(text)) {  // LF, CR LF or CR; a byte-order mark skipped
     ++number;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
     const std::string t = trim(line);
     if (t.rfind("# components:", 0) == 0) {
       const std::string n = trim(t.substr(13));
@@ -120,8 +118,8 @@ WaveRealization parse_wave_file(const std::string& text, const std::string& path
     }
     for (int k = 0; k < 2; ++k)
       if (v[k] < 0.0 || v[k] != std::floor(v[k]) || v[k] > 1e9)
-        throw fail(number, k + 1, "an index must be a whole number >= 0, got '" + trim(cells[k]) + "'");
-    auto got = [&](int k) { return ", got '" + trim(cells[k]) + "'"; };
+        throw fail(number, k + 1, "an index must be a whole number >= 0, got '" + printable(trim(cells[k])) + "'");
+    auto got = [&](int k) { return ", got '" + printable(trim(cells[k])) + "'"; };
     if (v[2] < 0.0) throw fail(number, 3, "omega must be >= 0 rad/s" + got(2));
     if (!(v[3] >= 0.0 && v[3] < 2.0 * pi)) throw fail(number, 4, "theta must lie in [0, 2 pi) rad" + got(3));
     if (v[4] < 0.0) throw fail(number, 5, "the amplitude must be >= 0 m" + got(4));

@@ -3,10 +3,14 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdlib>
+#include <string>
+#include <vector>
 #include <limits>
 #include <numeric>
 
 #include "core/errors.hpp"
+#include "core/text.hpp"
 
 namespace usv::waves {
 
@@ -94,6 +98,10 @@ inline __attribute__((always_inline)) v8d load(const double* p) {
   return v;
 }
 
+}  // namespace
+
+// The inputs of one evaluation of eqs. (15)-(17) (declared in the header for the kernel's pointer
+// to its variant).
 struct KernelInput {
   const double *k_cos_theta, *k_sin_theta, *omega, *eps, *a_x, *a_y, *a_n;
   std::size_t padded;
@@ -102,10 +110,12 @@ struct KernelInput {
   double e_c, e_s, f_c, f_s, t, q_cos, q_sin;
 };
 
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(USVTRACK_NO_CLONES)
-#define USVTRACK_WAVE_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
+namespace {
+
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(USVTRACK_NO_CLONES)
+#define USVTRACK_WAVE_VARIANTS 1
 #else
-#define USVTRACK_WAVE_CLONES
+#define USVTRACK_WAVE_VARIANTS 0
 #endif
 
 struct Sums {
@@ -146,7 +156,7 @@ inline __attribute__((always_inline)) void add_block(const KernelInput& in, std:
 // k V t cos(chi) for the encounter phase, k (x cos(theta) + y sin(theta)) for the spatial one.
 // Two blocks per step, each with its own sums (measured 2% faster than one), and a last single
 // block when the number of blocks is odd.
-USVTRACK_WAVE_CLONES void first_order_sums(const KernelInput& in, double* out) {
+inline __attribute__((always_inline)) void first_order_sums_body(const KernelInput& in, double* out) {
   Sums a = {}, b = {};
   std::size_t c = 0;
   for (; c + 2 * lanes <= in.padded; c += 2 * lanes) {
@@ -162,6 +172,19 @@ USVTRACK_WAVE_CLONES void first_order_sums(const KernelInput& in, double* out) {
     out[2] += n[l];
   }
 }
+
+// The same sums compiled for each instruction set (the vector type is 8 doubles wide in each: one
+// AVX-512 register, two AVX2 ones, four SSE2 ones). The kernel picks one when it is built
+// (WaveKernel::variant_in_use): the best the machine has, or the one USVTRACK_WAVE_KERNEL names.
+#if USVTRACK_WAVE_VARIANTS
+__attribute__((target("avx512f"))) void first_order_sums_avx512f(const KernelInput& in, double* out) {
+  first_order_sums_body(in, out);
+}
+__attribute__((target("avx2"))) void first_order_sums_avx2(const KernelInput& in, double* out) {
+  first_order_sums_body(in, out);
+}
+#endif
+void first_order_sums_x86_64(const KernelInput& in, double* out) { first_order_sums_body(in, out); }
 
 // The most |sinc(F) (sin E / E - cos E) / E| reaches over all chi, with E = a cos(chi) and
 // F = b sin(chi) (a = k L / 2, b = k B / 2). On each of 512 pieces of [0, pi/2] (the other
@@ -207,6 +230,12 @@ double yaw_product_bound(double a, double b) {
 
 WaveKernel::WaveKernel(const WaveRealization& r, const VesselDimensions& d, double skip_tolerance) {
   check_dimensions(d);
+  variant_ = variant_in_use();
+#if USVTRACK_WAVE_VARIANTS
+  sums_ = variant_ == "avx512f" ? first_order_sums_avx512f : variant_ == "avx2" ? first_order_sums_avx2 : first_order_sums_x86_64;
+#else
+  sums_ = first_order_sums_x86_64;
+#endif
   if (!(skip_tolerance >= 0.0 && skip_tolerance < 1.0))
     throw ConfigError("waves: skip_tolerance must lie in [0, 1), got " + std::to_string(skip_tolerance));
   components_ = r.size();
@@ -314,7 +343,7 @@ WaveLoads WaveKernel::evaluate(WavePhase phase, double t, const Vec3& eta, const
     in.q_sin = vt * sin_psi;
   }
   double sums[3];
-  first_order_sums(in, sums);
+  sums_(in, sums);
   WaveLoads loads;
   loads.first_order = {sums[0], sums[1], sums[2]};
   loads.drift = {cos_psi * dx_c_ + sin_psi * dx_s_,   // eq. (18)
@@ -324,14 +353,45 @@ WaveLoads WaveKernel::evaluate(WavePhase phase, double t, const Vec3& eta, const
 }
 
 const char* WaveKernel::instruction_set() {
-#if defined(__x86_64__) && defined(__GNUC__)
+#if USVTRACK_WAVE_VARIANTS
   __builtin_cpu_init();
   if (__builtin_cpu_supports("avx512f")) return "avx512f";
   if (__builtin_cpu_supports("avx2")) return "avx2";
-  return "x86-64";
-#else
-  return "generic";
 #endif
+  return "x86-64";
+}
+
+std::vector<std::string> WaveKernel::variants() {
+#if USVTRACK_WAVE_VARIANTS
+  return {"avx512f", "avx2", "x86-64"};
+#else
+  return {"x86-64"};
+#endif
+}
+
+bool WaveKernel::variant_supported(const std::string& name) {
+  const std::vector<std::string> all = variants();
+  if (std::find(all.begin(), all.end(), name) == all.end()) return false;
+#if USVTRACK_WAVE_VARIANTS
+  __builtin_cpu_init();
+  if (name == "avx512f") return __builtin_cpu_supports("avx512f");
+  if (name == "avx2") return __builtin_cpu_supports("avx2");
+#endif
+  return true;
+}
+
+std::string WaveKernel::variant_in_use() {
+  const char* forced = std::getenv("USVTRACK_WAVE_KERNEL");
+  if (!forced || !*forced || std::string(forced) == "auto") return instruction_set();
+  const std::string name = forced;
+  if (!variant_supported(name)) {
+    std::string allowed = "auto";
+    for (const auto& v : variants())
+      if (variant_supported(v)) allowed += ", " + v;
+    throw ConfigError("the environment variable USVTRACK_WAVE_KERNEL = '" + printable(name) +
+                      "' is not a wave kernel this machine runs; allowed: " + allowed);
+  }
+  return name;
 }
 
 }  // namespace usv::waves

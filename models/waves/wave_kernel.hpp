@@ -12,11 +12,14 @@
 // and optionally skips the components whose largest possible contribution is negligible
 // (skip_tolerance, below).
 #include <cstddef>
+#include <string>
 #include <vector>
 
 #include "models/waves/wave_loads.hpp"
 
 namespace usv::waves {
+
+struct KernelInput;  // the inputs of one evaluation (wave_kernel.cpp)
 
 class WaveKernel {
  public:
@@ -35,7 +38,16 @@ class WaveKernel {
   std::size_t active_components() const { return active_; }
   Vec3 skip_bound() const { return skip_bound_; }    // absolute, N, N, N m
   Vec3 largest_load() const { return bound_total_; }  // sum of the bounds: the most the first-order loads can reach
-  static const char* instruction_set();              // the clone runtime dispatch picks on this machine
+  // The variants of the kernel ("avx512f", "avx2", "x86-64": one compilation of it per instruction
+  // set), whether this machine runs one, the best it runs, and the one a kernel built now uses:
+  // the best, or the one the environment variable USVTRACK_WAVE_KERNEL names ("auto": the best;
+  // for the tests, which check each against the reference loads). Throws ConfigError for a name
+  // this machine does not run.
+  static std::vector<std::string> variants();
+  static bool variant_supported(const std::string& name);
+  static const char* instruction_set();
+  static std::string variant_in_use();
+  const std::string& variant() const { return variant_; }
 
  private:
   std::size_t components_ = 0, active_ = 0, padded_ = 0;
@@ -45,6 +57,8 @@ class WaveKernel {
   // X_D = cos(psi) dx_c + sin(psi) dx_s, Y_D = sin(psi) dy_c - cos(psi) dy_s, N_D likewise.
   double dx_c_ = 0.0, dx_s_ = 0.0, dy_c_ = 0.0, dy_s_ = 0.0, dn_c_ = 0.0, dn_s_ = 0.0;
   Vec3 skip_bound_ = Vec3::Zero(), bound_total_ = Vec3::Zero();
+  std::string variant_;
+  void (*sums_)(const KernelInput&, double*) = nullptr;  // the variant in use
 };
 
 }  // namespace usv::waves

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "core/errors.hpp"
+#include "core/text.hpp"
 #include "core/types.hpp"
 
 namespace usv::waves {
@@ -12,7 +13,7 @@ BandSelection band_selection_from_name(const std::string& name) {
   if (name == "random-in-band") return BandSelection::random_in_band;
   if (name == "band-edge") return BandSelection::band_edge;
   if (name == "band-centre") return BandSelection::band_centre;
-  throw ConfigError("unknown band selection '" + name + "'; allowed: random-in-band, band-edge, band-centre");
+  throw ConfigError("unknown band selection '" + printable(name) + "'; allowed: random-in-band, band-edge, band-centre");
 }
 
 void WaveRealization::reserve(std::size_t n) {

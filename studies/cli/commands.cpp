@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <functional>
 #include <cmath>
+#include <csignal>
 #include <iostream>
 #include <map>
 #include <string>
@@ -17,10 +18,12 @@
 #include "core/controller_registry.hpp"
 #include "core/disturbance_registry.hpp"
 #include "core/errors.hpp"
+#include "core/text.hpp"
 #include "studies/file_checksum.hpp"
 #include "studies/output_dir.hpp"
 #include "studies/plugin_loader.hpp"
 #include "studies/result_fields.hpp"
+#include "studies/study/interrupt.hpp"
 #include "studies/run.hpp"
 #include "studies/scenario.hpp"
 #include "studies/verify/json_reader.hpp"
@@ -59,7 +62,7 @@ bool parse(int argc, char** argv, const po::options_description& desc, po::varia
 const std::string& summary_text(const JsonValue& summary, const std::string& key, const std::string& path) {
   const JsonValue* v = summary.find(key);
   if (!v || v->kind() != JsonValue::Kind::string)
-    throw ConfigError("'" + path + "' has no \"" + key + "\" entry; allowed: a summary.json written by usvtrack run");
+    throw ConfigError("'" + printable(path, 400) + "' has no \"" + key + "\" entry; allowed: a summary.json written by usvtrack run");
   return v->string();
 }
 
@@ -70,13 +73,13 @@ ParameterValues values_from_summary(const std::string& path) {
   const JsonValue summary = read_json_file(path);
   const JsonValue* scenario = summary.find("scenario");
   if (!scenario || !scenario->is_object())
-    throw ConfigError("'" + path + "' has no \"scenario\" object; allowed: a summary.json written by usvtrack run");
+    throw ConfigError("'" + printable(path, 400) + "' has no \"scenario\" object; allowed: a summary.json written by usvtrack run");
   for (const char* key : {"usvtrack_version", "git_revision"}) {
     const std::string& recorded = summary_text(summary, key, path);
     const std::string current = std::string(key) == "usvtrack_version" ? build::version : build::git_revision;
     if (recorded != current)
-      std::cerr << "usvtrack: warning: '" << path << "' was written by " << key << " " << recorded << ", this is "
-                << current << "; the results may differ\n";
+      std::cerr << "usvtrack: warning: '" << printable(path, 400) << "' was written by " << key << " "
+                << printable(recorded) << ", this is " << current << "; the results may differ\n";
   }
   const ParameterSchema schema = scenario_schema();
   std::map<std::string, std::string> given, origins;
@@ -86,28 +89,42 @@ ParameterValues values_from_summary(const std::string& path) {
       std::string plugins;
       if (const JsonValue* list = summary.find("plugins"); list && list->is_array())
         for (const auto& p : list->items()) plugins += " --plugin " + p.string();
-      throw ConfigError("'" + path + "': scenario key '" + key + "' is not a key of this usvtrack" +
+      throw ConfigError("'" + printable(path, 400) + "': scenario key '" + printable(key) + "' is not a key of this usvtrack" +
                         (plugins.empty() ? std::string(" (see usvtrack keys)")
                                          : "; the run used plugins, load them with" + plugins));
     }
     if (v.kind() != JsonValue::Kind::string)
-      throw ConfigError("'" + path + "': scenario key '" + key + "' is not a string");
+      throw ConfigError("'" + printable(path, 400) + "': scenario key '" + printable(key) + "' is not a string");
     if (v.string().empty() && spec->optional) continue;  // recorded as unset
     given[key] = v.string();
-    origins[key] = "'" + path + "' (scenario." + key + ")";
+    origins[key] = "'" + printable(path, 400) + "' (scenario." + printable(key) + ")";
   }
   ParameterValues values = ParameterValues::resolve(schema, given, origins);
+  // The rerun keeps the original's account of where its values came from, and adds the summary.
+  ValuesProvenance provenance;
+  provenance.summary_file = path;
+  if (const JsonValue* config = summary.find("config"); config && config->is_object()) {
+    if (const JsonValue* file = config->find("file"); file && file->kind() == JsonValue::Kind::string)
+      provenance.config_file = file->string();
+    const auto count = [&](const char* key) -> std::size_t {
+      const JsonValue* n = config->find(key);
+      return n && n->is_number() && n->number() >= 0 ? static_cast<std::size_t>(n->number()) : 0;
+    };
+    provenance.keys_from_file = count("keys_from_file");
+    provenance.keys_from_command_line = count("keys_from_command_line");
+  }
+  values.set_provenance(provenance);
   if (const JsonValue* files = summary.find("input_files"); files && files->is_object()) {
     for (const auto& spec : schema.specs()) {
       const JsonValue* entry = files->find(spec.key);
       if (!entry) continue;
       const JsonValue* sha = entry->find("sha256");
       if (!sha || sha->kind() != JsonValue::Kind::string)
-        throw ConfigError("'" + path + "': input_files." + spec.key + " has no sha256");
+        throw ConfigError("'" + printable(path, 400) + "': input_files." + spec.key + " has no sha256");
       const std::string& file = values.text(spec.key);
       const FileChecksum now = file_checksum(file);
       if (now.sha256 != sha->string())
-        throw ConfigError(spec.key + " = '" + file + "' has changed since '" + path + "' was written: sha256 " +
+        throw ConfigError(spec.key + " = '" + printable(file, 400) + "' has changed since '" + printable(path, 400) + "' was written: sha256 " +
                           now.sha256 + ", recorded " + sha->string() + "; allowed: the same file");
     }
   }
@@ -146,11 +163,24 @@ int command_run(int argc, char** argv) {
   const ParameterValues values =
       vm.count("from") ? values_from_summary(vm["from"].as<std::string>()) : load_scenario_values(config, overrides);
   if (!vm.count("from")) refuse_unused_overrides(scenario_schema(), values, overrides, "--set");
+  note_config_source(values, "run");
   const Scenario scenario(values);
+  check_output_size(values, estimated_run_output(values), "the run");
   const std::string out = vm["out"].as<std::string>();
   prepare_output_dir(out, vm.count("force") > 0);
 
-  const RunRecord record = execute_run(scenario, out);
+  // SIGINT or SIGTERM stops the run at its next step; it writes nothing and its temporary files go.
+  install_interrupt_handlers(InterruptScope::run);
+  RunOptions run_options;
+  run_options.stop_on_interrupt = true;
+  const RunRecord record = execute_run(scenario, out, run_options);
+  if (record.status == "interrupted") {
+    discard_created_output_dirs();
+    const int signal = interrupt_signal();
+    std::cerr << "usvtrack: " << (signal == SIGTERM ? "SIGTERM" : "SIGINT") << ": the run stopped at t = "
+              << record.simulation.t_final << " s; nothing was written (no summary.json, no timeseries.csv)\n";
+    return interrupt_exit_status(signal == 0 ? SIGINT : signal);
+  }
   const auto& m = record.metrics;
   std::cout << scenario.controller_name() << ": " << record.status << " at t = " << record.simulation.t_final
             << " s; IAE = [" << m.iae.transpose() << "]; ITAE = [" << m.itae.transpose() << "]; "
@@ -227,6 +257,11 @@ void load_plugin_options(const po::variables_map& vm) {
   if (vm.count("plugin")) load_plugins(vm["plugin"].as<std::vector<std::string>>());
 }
 
+void note_config_source(const ParameterValues& values, const std::string& command) {
+  const std::string note = config_source_note(values);
+  if (!note.empty()) std::cerr << "usvtrack " << command << ": note: " << note << "\n";
+}
+
 std::string source_file(const std::string& relative) {
   if (std::filesystem::exists(relative)) return relative;
   return std::string(USVTRACK_SOURCE_TREE) + "/" + relative;
@@ -249,6 +284,22 @@ void check_repeated_keys(const po::variables_map& vm) {
   }
 }
 
+// A Boost.Program_options message quotes the user's words ('--jobs', the value given): each quoted
+// span is cut to a readable length, so that the option's name survives a long value.
+std::string with_quotes_cut(const std::string& message) {
+  std::string out;
+  std::size_t at = 0;
+  while (at < message.size()) {
+    const std::size_t open = message.find('\'', at);
+    if (open == std::string::npos) break;
+    const std::size_t close = message.find('\'', open + 1);
+    if (close == std::string::npos) break;
+    out += message.substr(at, open + 1 - at) + printable(message.substr(open + 1, close - open - 1)) + "'";
+    at = close + 1;
+  }
+  return printable(out + message.substr(std::min(at, message.size())), 600);
+}
+
 }  // namespace
 
 bool parse_options(int argc, char** argv, const po::options_description& desc, po::variables_map& vm,
@@ -261,7 +312,8 @@ bool parse_options(int argc, char** argv, const po::options_description& desc, p
     stray.add("stray-argument", -1);
     po::store(po::command_line_parser(argc, argv).options(all).positional(stray).run(), vm);
     if (vm.count("stray-argument"))
-      throw ConfigError("command line: unexpected argument '" + vm["stray-argument"].as<std::vector<std::string>>()[0] +
+      throw ConfigError("command line: unexpected argument '" +
+                        printable(vm["stray-argument"].as<std::vector<std::string>>()[0]) +
                         "'; allowed: options only (see --help)");
     if (vm.count("help")) {
       std::cout << usage << "\n" << desc << "\n";
@@ -269,7 +321,7 @@ bool parse_options(int argc, char** argv, const po::options_description& desc, p
     }
     po::notify(vm);
   } catch (const po::error& e) {
-    throw ConfigError(std::string("command line: ") + e.what());
+    throw ConfigError("command line: " + with_quotes_cut(e.what()));
   }
   // An empty path or name would read as "not given" (--config "" as no config file).
   for (const auto& [name, value] : vm) {
@@ -307,7 +359,10 @@ int main(int argc, char** argv) {
   }
   auto it = commands.find(first);
   if (it == commands.end()) {
-    std::cerr << "usvtrack: unknown command '" << first << "'\n" << usage_text();
+    std::string names;
+    for (const auto& [name, command] : commands) names += (names.empty() ? "" : ", ") + name;
+    std::cerr << "usvtrack: unknown command '" << printable(first) << "'; allowed: " << names
+              << " (usvtrack --help says what each does)\n";
     return exit_bad_input;
   }
   try {

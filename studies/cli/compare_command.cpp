@@ -58,7 +58,7 @@ int command_compare(int argc, char** argv) {
   request.options = study_options_from(vm, "compare");
   // The config is checked before the output directory is touched.
   check_controller_list(request.controllers);
-  load_scenario_values(request.config, request.overrides);
+  note_config_source(load_scenario_values(request.config, request.overrides), "compare");
   prepare_study_output(vm, request.out_dir);
 
   install_interrupt_handlers();
@@ -66,7 +66,7 @@ int command_compare(int argc, char** argv) {
   try {
     outcome = run_compare(request);
   } catch (const StudyInterrupted& e) {
-    return report_interruption(e, argc, argv);
+    return report_interruption(e, request.out_dir, false, argc, argv);
   }
   for (std::size_t i = 0; i < outcome.runs.size(); ++i) {
     const auto& r = outcome.results[i];

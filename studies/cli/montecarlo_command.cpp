@@ -58,7 +58,7 @@ int command_montecarlo(int argc, char** argv) {
   request.out_dir = vm["out"].as<std::string>();
   request.options = study_options_from(vm, "montecarlo");
   if (request.seeds < 1) throw ConfigError("--seeds: the number of realizations must be at least 1");
-  load_scenario_values(request.config, request.overrides);
+  note_config_source(load_scenario_values(request.config, request.overrides), "montecarlo");
   resolve_seed_key(request);
   prepare_study_output(vm, request.out_dir);
 
@@ -67,7 +67,7 @@ int command_montecarlo(int argc, char** argv) {
   try {
     tally = run_montecarlo(request);
   } catch (const StudyInterrupted& e) {
-    return report_interruption(e, argc, argv);
+    return report_interruption(e, request.out_dir, false, argc, argv);
   }
   std::cout << "montecarlo: " << tally.runs << " realizations, " << tally.failed << " failed; wrote "
             << request.out_dir << "/statistics.csv\n";

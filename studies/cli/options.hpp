@@ -4,6 +4,8 @@
 
 #include <boost/program_options.hpp>
 
+#include "core/parameters.hpp"
+
 namespace usv::cli {
 
 // Parses argv with desc into vm; prints the usage and returns false when --help was given.
@@ -15,6 +17,9 @@ bool parse_options(int argc, char** argv, const boost::program_options::options_
 // right after parsing, before the scenario schema is built (see studies/plugin_loader.hpp).
 void add_plugin_option(boost::program_options::options_description& desc);
 void load_plugin_options(const boost::program_options::variables_map& vm);
+
+// Says on stderr when the scenario comes from no config file, or from one that sets no key.
+void note_config_source(const ParameterValues& values, const std::string& command);
 
 // A file of the distribution (configs/..., scripts/...): relative to the working directory when
 // it is there, else in the source tree the binary was built from.

@@ -52,7 +52,7 @@ int command_reproduce(int argc, char** argv) {
   try {
     outcome = run_reproduce(request);
   } catch (const StudyInterrupted& e) {
-    return report_interruption(e, argc, argv);
+    return report_interruption(e, request.out_dir, true, argc, argv);
   }
   std::cout << "reproduce: " << outcome.studies.size() - outcome.not_run << " of " << outcome.studies.size()
             << " studies ran, " << outcome.failed_runs << " runs failed; wrote " << request.out_dir << "/REPORT.md\n";

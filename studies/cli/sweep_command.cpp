@@ -59,7 +59,7 @@ int command_sweep(int argc, char** argv) {
                         "'; allowed: one of them");
   request.out_dir = vm["out"].as<std::string>();
   request.options = study_options_from(vm, "sweep");
-  load_scenario_values(request.config, request.overrides);
+  note_config_source(load_scenario_values(request.config, request.overrides), "sweep");
   prepare_study_output(vm, request.out_dir);
 
   install_interrupt_handlers();
@@ -67,7 +67,7 @@ int command_sweep(int argc, char** argv) {
   try {
     tally = run_sweep(request);
   } catch (const StudyInterrupted& e) {
-    return report_interruption(e, argc, argv);
+    return report_interruption(e, request.out_dir, false, argc, argv);
   }
   std::cout << "sweep: " << tally.runs << " runs, " << tally.failed << " failed; wrote " << request.out_dir
             << "/runs.csv\n";

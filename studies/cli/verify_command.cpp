@@ -93,6 +93,7 @@ int command_verify(int argc, char** argv) {
   // Everything is checked and built before the output directory is touched.
   const ParameterValues values = load_scenario_values(options.config_path, overrides);
   refuse_unused_overrides(scenario_schema(), values, overrides, "--set");
+  note_config_source(values, "verify");
   const Scenario scenario(values);
   (void)claim_context(scenario, options);  // refuses a controller without the manifold
   const std::string out = vm["out"].as<std::string>();

@@ -5,6 +5,7 @@
 
 #include "core/controller_registry.hpp"
 #include "core/errors.hpp"
+#include "core/text.hpp"
 #include "studies/run.hpp"
 #include "studies/study/metrics_table.hpp"
 #include "studies/study/study_manifest.hpp"

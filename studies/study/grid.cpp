@@ -6,6 +6,7 @@
 #include <set>
 
 #include "core/errors.hpp"
+#include "core/text.hpp"
 
 namespace usv {
 
@@ -65,12 +66,12 @@ const char* grid_syntax_help() {
 GridAxis parse_grid(const std::string& argument, const ParameterSchema& schema) {
   const auto eq = argument.find('=');
   if (eq == std::string::npos || eq == 0)
-    throw ConfigError("--grid '" + argument + "': expected KEY=VALUES, for example --grid pt-ntsmc.predefined_time=1,2,3");
+    throw ConfigError("--grid '" + printable(argument) + "': expected KEY=VALUES, for example --grid pt-ntsmc.predefined_time=1,2,3");
   GridAxis axis;
   axis.key = trim(argument.substr(0, eq));
   const ParameterSpec* spec = schema.find(axis.key);
   if (!spec) {
-    std::string message = "--grid: unknown key '" + axis.key + "'";
+    std::string message = "--grid: unknown key '" + printable(axis.key) + "'";
     if (auto near = schema.nearest(axis.key)) message += "; did you mean '" + *near + "'?";
     throw ConfigError(message + " (usvtrack keys lists every key)");
   }

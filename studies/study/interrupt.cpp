@@ -6,6 +6,8 @@
 #include <csignal>
 #include <cstring>
 
+#include "studies/atomic_file.hpp"
+
 namespace usv {
 
 namespace {
@@ -19,20 +21,31 @@ void say(const char* text) {
   [[maybe_unused]] const ssize_t n = ::write(STDERR_FILENO, text, std::strlen(text));
 }
 
+std::atomic<int> scope_of_handlers{static_cast<int>(InterruptScope::study)};
+std::atomic<bool> ending{false};
+static_assert(std::atomic<bool>::is_always_lock_free);
+static_assert(std::atomic<int>::is_always_lock_free);
+
 extern "C" void on_interrupt(int signal) {
+  const bool run = scope_of_handlers.load() == static_cast<int>(InterruptScope::run);
   int none = 0;
   if (first_signal.compare_exchange_strong(none, signal)) {
-    say("\nusvtrack: stopping: no new runs; the runs in flight finish first (signal again to discard them)\n");
+    say(run ? "\nusvtrack: stopping the run at its next step; it writes nothing (signal again to end at once)\n"
+            : "\nusvtrack: stopping: no new runs; the runs in flight finish first (signal again to discard them)\n");
     return;
   }
-  say("\nusvtrack: stopped at once; the runs in flight are discarded. Run the same command with --resume "
-      "to continue the study.\n");
+  ending.store(true);  // before the files go: a run that then fails for want of them is not journaled
+  remove_open_temporary_files();
+  say(run ? "\nusvtrack: stopped at once; nothing was written.\n"
+          : "\nusvtrack: stopped at once; the runs in flight are discarded. Run the same command with --resume "
+            "to continue the study.\n");
   ::_exit(128 + signal);
 }
 
 }  // namespace
 
-void install_interrupt_handlers() {
+void install_interrupt_handlers(InterruptScope scope) {
+  scope_of_handlers.store(static_cast<int>(scope));
   struct sigaction action {};
   action.sa_handler = on_interrupt;
   sigemptyset(&action.sa_mask);
@@ -42,6 +55,8 @@ void install_interrupt_handlers() {
 }
 
 bool interrupt_requested() { return first_signal.load() != 0; }
+
+bool ending_at_once() { return ending.load(); }
 
 int interrupt_signal() { return first_signal.load(); }
 

@@ -9,11 +9,22 @@
 
 namespace usv {
 
-// Installs the handlers for SIGINT and SIGTERM (the study commands do, before any run).
-void install_interrupt_handlers();
+// What the first signal stops: a study (no new run; the runs in flight finish and are journaled)
+// or a single run (it stops at its next step and writes nothing). The messages say which.
+enum class InterruptScope { study, run };
+
+// Installs the handlers for SIGINT and SIGTERM (the study commands and run do, before any run).
+// A second signal ends the process at once, removing the temporary files open then
+// (remove_open_temporary_files, studies/atomic_file.hpp).
+void install_interrupt_handlers(InterruptScope scope = InterruptScope::study);
 
 bool interrupt_requested();
 int interrupt_signal();  // the first signal received; 0 when none
+
+// True once a second signal is ending the process: its temporary files are being removed, so a
+// run in flight may fail for want of them; the journal records nothing from then on (the runs in
+// flight are discarded, as the second signal says).
+bool ending_at_once();
 
 // The shell's convention for a process ended by a signal: 128 + signal number (130 for
 // SIGINT, 143 for SIGTERM).

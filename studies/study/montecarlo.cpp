@@ -223,7 +223,7 @@ std::string resolve_seed_key(const MonteCarloRequest& request) {
   const ParameterSchema schema = scenario_schema();
   if (!request.seed_key.empty()) {
     if (!schema.find(request.seed_key))
-      throw ConfigError("--seed-key: unknown key '" + request.seed_key + "' (usvtrack keys lists every key)");
+      throw ConfigError("--seed-key: unknown key '" + printable(request.seed_key) + "' (usvtrack keys lists every key)");
     return refuse_set_seed(request, request.seed_key);
   }
   std::vector<std::string> overrides = request.overrides;

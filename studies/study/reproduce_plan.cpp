@@ -45,7 +45,7 @@ ReproducePlan read_reproduce_plan(const std::string& path) {
 
   std::set<std::string> listed;
   for (const auto& name : split_list(order->second)) {
-    if (!listed.insert(name).second) throw ConfigError(where("reproduce.studies") + ": study '" + name + "' listed twice");
+    if (!listed.insert(name).second) throw ConfigError(where("reproduce.studies") + ": study '" + printable(name) + "' listed twice");
     PlannedStudy study;
     study.name = name;
     const std::string prefix = name + ".";
@@ -56,7 +56,7 @@ ReproducePlan read_reproduce_plan(const std::string& path) {
       const std::string field = key.substr(prefix.size());
       auto vector_of = [&](const std::string& text) {
         auto v = parse_vec3(text);
-        if (!v) throw ConfigError(where(key) + ": '" + key + "' = '" + text + "' is not three numbers x, y, psi");
+        if (!v) throw ConfigError(where(key) + ": '" + printable(key) + "' = '" + printable(text) + "' is not three numbers x, y, psi");
         return *v;
       };
       if (field == "title") study.title = value;
@@ -77,18 +77,18 @@ ReproducePlan read_reproduce_plan(const std::string& path) {
       else if (field == "claims.seeds") {
         const auto n = parse_real(value);
         if (!n || *n < 0 || *n != std::floor(*n) || *n > 100000)
-          throw ConfigError(where(key) + ": '" + key + "' = '" + value + "'; allowed: a whole number from 0 to 100000");
+          throw ConfigError(where(key) + ": '" + printable(key) + "' = '" + printable(value) + "'; allowed: a whole number from 0 to 100000");
         study.claims.seeds = static_cast<long>(*n);
       }
       else if (field == "figures") {
         for (const auto& item : split_list(value)) {
           const auto colon = item.find(':');
           if (colon == std::string::npos)
-            throw ConfigError(where(key) + ": figure '" + item + "' should read NUMBER:NAME, e.g. 4:trajectory");
+            throw ConfigError(where(key) + ": figure '" + printable(item) + "' should read NUMBER:NAME, e.g. 4:trajectory");
           study.figures.emplace_back(trim(item.substr(0, colon)), trim(item.substr(colon + 1)));
         }
       } else {
-        throw ConfigError(where(key) + ": unknown key '" + field + "' in study [" + name +
+        throw ConfigError(where(key) + ": unknown key '" + printable(field) + "' in study [" + name +
                           "]; allowed: title, kind, config, controllers, controller, grid, cases, set.KEY, "
                           "table.iae, table.itae, paper.iae.NAME, paper.itae.NAME, figures, claims.proposed, "
                           "claims.iae.NAME, claims.itae.NAME, claims.seeds, claims.seed_key");

@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "core/errors.hpp"
+#include "core/text.hpp"
 #include "studies/cli/command_registry.hpp"
 #include "studies/cli/options.hpp"
 #include "studies/study/plotting.hpp"
@@ -77,7 +78,7 @@ void prepare_study_output(const po::variables_map& vm, const std::string& out_di
   if (!resuming(vm)) {
     std::error_code ec;
     if (!force && holds_journal(out_dir, nested_studies) && !fs::is_empty(out_dir, ec))
-      throw ConfigError("--out '" + out_dir +
+      throw ConfigError("--out '" + printable(out_dir, 400) +
                         "' holds a study (its journal is there): continue it with --resume, or start afresh with "
                         "--force");
     prepare_output_dir(out_dir, force);
@@ -87,13 +88,23 @@ void prepare_study_output(const po::variables_map& vm, const std::string& out_di
     throw ConfigError("--resume and --force exclude each other: --resume continues the study in --out, --force "
                       "starts it afresh");
   if (!holds_journal(out_dir, nested_studies))
-    throw ConfigError("--resume: '" + out_dir + "' holds no study journal (" +
-                      (nested_studies ? out_dir + "/*/journal" : journal_path(out_dir)) +
+    throw ConfigError("--resume: '" + printable(out_dir, 400) + "' holds no study journal (" +
+                      printable(nested_studies ? out_dir + "/*/journal" : journal_path(out_dir), 400) +
                       "), so there is nothing to resume; run without --resume to start the study");
-  prepare_output_dir(out_dir, true);  // checks that it is still a writable folder
+  prepare_output_dir(out_dir, OutputMode::resume);  // checks that it is still a writable folder, and locks it
 }
 
-int report_interruption(const StudyInterrupted& interruption, int argc, char** argv) {
+int report_interruption(const StudyInterrupted& interruption, const std::string& out_dir, bool nested_studies, int argc,
+                        char** argv) {
+  const char* name = interruption.signal == SIGTERM ? "SIGTERM" : interruption.signal == SIGINT ? "SIGINT" : "a signal";
+  const int status = interrupt_exit_status(interruption.signal == 0 ? SIGINT : interruption.signal);
+  if (!holds_journal(out_dir, nested_studies)) {
+    discard_created_output_dirs();
+    // Stopped while it was being prepared: no journal, so --resume would have nothing to go on.
+    std::cerr << "usvtrack: " << name << ": the study stopped before its first run; nothing was run or kept, so "
+              << "there is nothing to resume: run the same command again to start it.\n";
+    return status;
+  }
   std::string command = "usvtrack";
   bool has_resume = false;
   for (int i = 0; i < argc; ++i) {
@@ -104,13 +115,12 @@ int report_interruption(const StudyInterrupted& interruption, int argc, char** a
     command += shell_word(word);
   }
   if (!has_resume) command += " --resume";
-  const char* name = interruption.signal == SIGTERM ? "SIGTERM" : interruption.signal == SIGINT ? "SIGINT" : "a signal";
   std::cerr << "usvtrack: " << name << ": the study stopped after " << interruption.done << " of "
             << interruption.total << " runs; the finished runs are kept in " << journal_path(interruption.out_dir)
             << " (no runs.csv, study.json or tables are written for an unfinished study).\n"
             << "usvtrack: to run the other " << interruption.total - interruption.done << " runs, resume with:\n  "
             << command << "\n";
-  return interrupt_exit_status(interruption.signal == 0 ? SIGINT : interruption.signal);
+  return status;
 }
 
 void add_figure_options(po::options_description& desc) {

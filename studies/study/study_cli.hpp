@@ -26,7 +26,11 @@ void prepare_study_output(const boost::program_options::variables_map& vm, const
 
 // Tells the user that the study stopped, what is kept and the command that resumes it (argv
 // of the command, argv[0] being its name); returns the exit status (130 SIGINT, 143 SIGTERM).
-int report_interruption(const StudyInterrupted& interruption, int argc, char** argv);
+// out_dir is the command's --out (nested_studies as for prepare_study_output). Stopped before any
+// journal was written, there is nothing to resume: the folders it made are removed, what --force
+// had moved aside is put back, and no resume command is offered.
+int report_interruption(const StudyInterrupted& interruption, const std::string& out_dir, bool nested_studies, int argc,
+                        char** argv);
 
 // --no-figures and --plot-script of compare, sweep and montecarlo.
 void add_figure_options(boost::program_options::options_description& desc);

@@ -14,7 +14,9 @@
 #include <sstream>
 
 #include "core/errors.hpp"
+#include "core/text.hpp"
 #include "studies/result_fields.hpp"
+#include "studies/study/interrupt.hpp"
 
 namespace usv {
 
@@ -166,7 +168,7 @@ std::size_t run_from(RecordReader& r, std::string& label, StudyRunResult& out) {
 }
 
 [[noreturn]] void io_error(const std::string& what, const std::string& path) {
-  throw ConfigError(what + " '" + path + "': " + std::strerror(errno));
+  throw ConfigError(what + " '" + printable(path, 400) + "': " + std::strerror(errno));
 }
 
 void sync_directory_of(const std::string& path) {
@@ -188,6 +190,17 @@ void StudyFingerprint::add_run(const StudyRunSpec& run, const ParameterValues* v
   hash_ = fnv1a_update(hash_, "run\t" + escape(run.label) + "\t" + escape(run.subdir) + "\n");
   if (!values) return;
   for (const auto& [key, value] : values->all()) hash_ = fnv1a_update(hash_, escape(key) + "=" + escape(value) + "\n");
+}
+
+void StudyFingerprint::add_grid(const ParameterValues& base, const std::vector<GridAxis>& axes) {
+  hash_ = fnv1a_update(hash_, "grid\n");
+  for (const auto& [key, value] : base.all()) hash_ = fnv1a_update(hash_, escape(key) + "=" + escape(value) + "\n");
+  for (const auto& axis : axes) {
+    hash_ = fnv1a_update(hash_, "axis\t" + escape(axis.key) + "\n");
+    for (const auto& piece : axis.pieces())
+      hash_ = fnv1a_update(hash_, piece.range ? "range\t" + std::to_string(piece.first) + "\t" + std::to_string(piece.last) + "\n"
+                                              : "value\t" + escape(piece.text) + "\n");
+  }
 }
 
 std::string StudyFingerprint::finish() const { return hex16(hash_); }
@@ -266,10 +279,10 @@ JournalContents parse_journal(const std::string& text, const std::string& name) 
 
 JournalContents read_journal(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw ConfigError("cannot read the journal '" + path + "'");
+  if (!in) throw ConfigError("cannot read the journal '" + printable(path, 400) + "'");
   std::ostringstream text;
   text << in.rdbuf();
-  if (in.bad()) throw ConfigError("cannot read the journal '" + path + "'");
+  if (in.bad()) throw ConfigError("cannot read the journal '" + printable(path, 400) + "'");
   return parse_journal(text.str(), path);
 }
 
@@ -312,6 +325,7 @@ void JournalWriter::append_run(std::size_t index, const std::string& label, cons
 }
 
 void JournalWriter::append_line(const std::string& line) {
+  if (ending_at_once()) return;  // a second signal: this run is discarded, not recorded
   // One write per record: a kill leaves at most the last record torn, never two interleaved.
   std::size_t written = 0;
   while (written < line.size()) {

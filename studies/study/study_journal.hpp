@@ -60,6 +60,9 @@ class StudyFingerprint {
  public:
   explicit StudyFingerprint(const std::string& kind);
   void add_run(const StudyRunSpec& run, const ParameterValues* values);
+  // A grid study by its definition: the values every run starts from and the axes (their keys and
+  // pieces), which fix every run's values, in a time that does not grow with the number of runs.
+  void add_grid(const ParameterValues& base, const std::vector<GridAxis>& axes);
   std::string finish() const;
 
  private:

@@ -1,6 +1,8 @@
 #include "studies/study/study_runner.hpp"
 
+#include <algorithm>
 #include <atomic>
+#include <charconv>
 #include <chrono>
 #include <filesystem>
 #include <iostream>
@@ -9,6 +11,7 @@
 #include <optional>
 
 #include "core/errors.hpp"
+#include "core/text.hpp"
 #include "studies/scenario.hpp"
 #include "studies/study/interrupt.hpp"
 #include "studies/study/mpi_dispatch.hpp"
@@ -31,7 +34,7 @@ void run_one(const ParameterValues& values, const StudyRunSpec& spec, const std:
       dir = (std::filesystem::path(out_dir) / spec.subdir).string();
       std::error_code ec;
       std::filesystem::create_directories(dir, ec);
-      if (ec) throw ConfigError("cannot create '" + dir + "': " + ec.message());
+      if (ec) throw ConfigError("cannot create '" + printable(dir, 400) + "': " + ec.message());
     }
     const RunRecord record = execute_run(scenario, dir);
     result.status = record.status;
@@ -74,7 +77,7 @@ std::optional<JournalWriter> open_journal(const std::string& out_dir, const Jour
         const std::string label = runs.at(i).label;
         if (journal.labels[i] != label)
           throw JournalMismatch("--resume: " + path + " records run " + std::to_string(i) + " as '" +
-                                journal.labels[i] + "', this study calls it '" + label + "'");
+                                journal.labels[i] + "', this study calls it '" + printable(label) + "'");
         journaled.emplace(i, std::move(result));
       }
       return JournalWriter::resume(path, journal.valid_bytes);
@@ -104,7 +107,7 @@ StudyTally execute_study(const std::string& config_path, const std::vector<std::
     try {
       return source.resolve(run_overrides(spec));
     } catch (const ConfigError& e) {
-      throw ConfigError("run '" + spec.label + "': " + e.what());
+      throw ConfigError("run '" + printable(spec.label) + "': " + e.what());
     }
   };
   const std::string kind = options.kind.empty() ? options.label : options.kind;
@@ -113,35 +116,68 @@ StudyTally execute_study(const std::string& config_path, const std::vector<std::
   // Finished runs not yet handed to `rows`, by index: the journaled ones of a resumed study, and
   // runs that finished before an earlier one.
   std::map<std::size_t, StudyRunResult> waiting;
-  // Every run's values are resolved here, so that a bad value stops the study before anything
-  // runs, but only their fingerprint is kept: a run resolves its values again when it starts.
-  // Other ranks of an MPI job leave this to rank 0.
-  const auto fingerprint_runs = [&] {
+  // The study is checked and identified before anything runs, in a time that does not grow with the
+  // number of runs of a grid: a listed study (compare, reproduce: a few runs) resolves every run; a
+  // grid study resolves the representative points of its grid (each axis's values in turn with the
+  // other axes at their first value, a range by its two ends), so that a bad value, a key that acts
+  // on no run or an output too large stops it at once. A run resolves its values again when it
+  // starts. Other ranks of an MPI job leave this to rank 0. A signal here stops the study too.
+  const auto check_interrupt = [&] {
+    if (interrupt_requested()) throw StudyInterrupted(interrupt_signal(), out_dir, 0, runs.size());
+  };
+  const auto prepare = [&] {
     StudyFingerprint fingerprint(kind);
     // --set and the grid's keys must act on some run of the study; a listed run's own keys on it.
     OverrideUse study_keys;
     for (const auto& item : base_overrides)
       if (override_key(item) != "controller.name") study_keys.add(item, "--set");
-    for (std::size_t i = 0; i < runs.size(); ++i) {
-      const StudyRunSpec spec = runs.at(i);
+    OutputEstimate per_run, listed_runs;  // per_run: the largest of a grid's representative runs
+    std::optional<ParameterValues> any_values;
+    const auto examine = [&](const StudyRunSpec& spec, bool listed) {
+      check_interrupt();
       const ParameterValues values = resolve_run(spec);
-      fingerprint.add_run(spec, &values);
-      if (runs.is_grid()) {
-        for (const auto& item : spec.overrides) study_keys.add(item, options.axis_origin);
-      } else {
+      if (listed) {
+        fingerprint.add_run(spec, &values);
         OverrideUse own;
-        for (const auto& item : spec.overrides) own.add(item, "run '" + spec.label + "', override");
+        for (const auto& item : spec.overrides) own.add(item, "run '" + printable(spec.label) + "', override");
         own.record(source.schema(), values);
         own.refuse_unused();
+        listed_runs.add(estimated_run_output(values));
+      } else {
+        for (const auto& item : spec.overrides) study_keys.add(item, options.axis_origin);
+        const OutputEstimate e = estimated_run_output(values);
+        if (e.total() > per_run.total()) per_run = e;
       }
       study_keys.record(source.schema(), values);
+      if (!any_values) any_values = values;
+    };
+    if (!runs.is_grid()) {
+      for (std::size_t i = 0; i < runs.size(); ++i) examine(runs.at(i), true);
+    } else {
+      fingerprint.add_grid(source.resolve(base_overrides), runs.axes());
+      std::size_t stride = runs.size();
+      for (const auto& axis : runs.axes()) {
+        stride /= axis.size();
+        for (const auto& piece : axis.pieces()) {
+          examine(runs.at(piece.start * stride), false);
+          if (piece.range && piece.last > piece.first)
+            examine(runs.at((piece.start + static_cast<std::size_t>(piece.last - piece.first)) * stride), false);
+        }
+      }
+      if (runs.axes().empty() && runs.size() > 0) examine(runs.at(0), false);
     }
     study_keys.refuse_unused();
+    // Each run's folder, and its rows of runs.csv, timings.csv, study.json and the journal.
+    constexpr double table_bytes_per_run = 6e3;
+    OutputEstimate study = listed_runs;
+    if (runs.is_grid()) study.add(per_run, static_cast<double>(runs.size()));
+    study.tables = table_bytes_per_run * static_cast<double>(runs.size());
+    if (any_values) check_output_size(*any_values, study, "the study of " + std::to_string(runs.size()) + " runs");
     return fingerprint.finish();
   };
   // The fingerprint (which throws on a bad run) is made before the header: GCC 12 destroys the
   // members of a braced temporary twice when a later initializer throws (ASan: stack-use-after-scope).
-  const std::string fingerprint = root ? fingerprint_runs() : std::string();
+  const std::string fingerprint = root ? prepare() : std::string();
   const JournalHeader header{kind, runs.size(), fingerprint};
   std::optional<JournalWriter> journal =
       root ? open_journal(out_dir, header, options.resume, runs, waiting) : std::nullopt;
@@ -149,12 +185,29 @@ StudyTally execute_study(const std::string& config_path, const std::vector<std::
   PendingRuns pending = PendingRuns::all(runs.size());
   if (options.resume && root) {
     std::vector<std::size_t> listed;
-    for (std::size_t i = 0; i < runs.size(); ++i) {
-      if (waiting.count(i)) continue;  // journaled by an earlier session
-      listed.push_back(i);
-      // A run that was in flight when that session died may have left a partial folder.
-      const StudyRunSpec spec = runs.at(i);
-      if (!out_dir.empty() && !spec.subdir.empty()) std::filesystem::remove_all(std::filesystem::path(out_dir) / spec.subdir);
+    for (std::size_t i = 0; i < runs.size(); ++i)
+      if (!waiting.count(i)) listed.push_back(i);  // not journaled by an earlier session
+    // A run that was in flight when that session died may have left a partial folder. A grid's
+    // folders are found by listing runs/ (not by asking for each of its runs).
+    if (!out_dir.empty()) {
+      namespace fs = std::filesystem;
+      std::error_code ec;
+      if (runs.is_grid()) {
+        const fs::path folder = fs::path(out_dir) / "runs";
+        std::vector<fs::path> stale;
+        for (const auto& entry : fs::directory_iterator(folder, ec)) {
+          const std::string name = entry.path().filename().string();
+          std::size_t index = 0;
+          const auto r = std::from_chars(name.data(), name.data() + name.size(), index);
+          if (r.ec == std::errc() && r.ptr == name.data() + name.size() && !waiting.count(index)) stale.push_back(entry.path());
+        }
+        for (const auto& path : stale) fs::remove_all(path, ec);
+      } else {
+        for (const std::size_t i : listed) {
+          const StudyRunSpec spec = runs.at(i);
+          if (!spec.subdir.empty()) fs::remove_all(fs::path(out_dir) / spec.subdir, ec);
+        }
+      }
     }
     pending = PendingRuns::listed(std::move(listed));
   }

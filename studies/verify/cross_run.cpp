@@ -37,17 +37,22 @@ RunSummary read_run_summary(const std::string& path, const std::string& folder) 
 
 std::vector<RunSummary> read_run_summaries(const std::string& dir) {
   std::error_code ec;
-  if (!fs::is_directory(dir, ec)) throw ConfigError("--sweep '" + dir + "': not a folder");
+  if (!fs::is_directory(dir, ec)) throw ConfigError("--sweep '" + printable(dir, 400) + "': not a folder");
   std::vector<std::pair<std::string, fs::path>> found;
   for (auto it = fs::recursive_directory_iterator(dir, ec); !ec && it != fs::recursive_directory_iterator();
        it.increment(ec)) {
+    // A hidden folder (the previous output a --force set aside, .replaced-PID) holds no run of this sweep.
+    if (it->is_directory() && it->path().filename().string().rfind('.', 0) == 0) {
+      it.disable_recursion_pending();
+      continue;
+    }
     if (!it->is_regular_file() || it->path().filename() != "summary.json") continue;
     const fs::path folder = fs::relative(it->path().parent_path(), dir);
     if (folder.empty() || folder == ".") continue;  // the folder's own summary is not a run
     found.emplace_back(folder.string(), it->path());
   }
   if (found.empty())
-    throw ConfigError("--sweep '" + dir + "': no run sub-folder with a summary.json (allowed: a folder of runs, as "
+    throw ConfigError("--sweep '" + printable(dir, 400) + "': no run sub-folder with a summary.json (allowed: a folder of runs, as "
                       "written by usvtrack run or usvtrack sweep)");
   std::sort(found.begin(), found.end());
   std::vector<RunSummary> runs;

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "core/errors.hpp"
+#include "core/text.hpp"
 
 namespace usv {
 
@@ -230,10 +231,10 @@ JsonValue parse_json(const std::string& text, const std::string& source) { retur
 
 JsonValue read_json_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw ConfigError("cannot read '" + path + "'");
+  if (!in) throw ConfigError("cannot read '" + printable(path, 400) + "'");
   std::ostringstream buf;
   buf << in.rdbuf();
-  return parse_json(buf.str(), path);
+  return parse_json(without_bom(buf.str()), path);  // an editor may have put a byte-order mark in front
 }
 
 }  // namespace usv

@@ -7,6 +7,7 @@
 
 #include <fcntl.h>
 #include <spawn.h>
+#include <sys/file.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -24,6 +25,7 @@
 #include "core/controller_registry.hpp"
 #include "core/disturbance_registry.hpp"
 #include "core/parameters.hpp"
+#include "studies/output_dir.hpp"
 #include "studies/scenario.hpp"
 
 extern char** environ;
@@ -648,6 +650,97 @@ TEST_CASE("an output path that exists and is not empty, or cannot be written, is
     cases.push_back({"read-only, empty --out", run_args(readonly, true), {"'" + readonly.string() + "'", "not writable"}, readonly,
                      Leaves::unchanged});
   }
+  // --force replaces what a usvtrack command wrote, never a folder of other files.
+  for (const std::string command : {"run", "sweep"}) {
+    std::vector<std::string> args = command == "run" ? run_args(full, true)
+                                                     : std::vector<std::string>{"sweep", "--config", paper51, "--grid",
+                                                                                "pt-ntsmc.alpha=1.2,1.3", "--force", "--out",
+                                                                                full.string()};
+    cases.push_back({"--force over a folder of other files (" + command + ")", args,
+                     {"'" + full.string() + "'", "holds no usvtrack output"}, full, Leaves::unchanged});
+  }
+  // A folder another usvtrack is writing (its lock held, its pid recorded): refused naming the pid.
+  const fs::path busy = dir / "busy";
+  fs::create_directories(busy);
+  write_bytes(busy / "summary.json", "{}");
+  const int lock = ::open((busy / output_lock_name).c_str(), O_RDWR | O_CREAT, 0644);
+  REQUIRE(lock >= 0);
+  REQUIRE(::flock(lock, LOCK_EX | LOCK_NB) == 0);
+  REQUIRE(::write(lock, "31337\n", 6) == 6);
+  cases.push_back({"a folder another usvtrack writes", run_args(busy, true), {"'" + busy.string() + "'", "pid 31337"}, busy,
+                   Leaves::unchanged});
+  cases.push_back({"a folder another usvtrack writes (sweep --resume)",
+                   {"sweep", "--config", paper51, "--grid", "pt-ntsmc.alpha=1.2,1.3", "--resume", "--out", busy.string()},
+                   {"'" + busy.string() + "'"}, busy, Leaves::unchanged});
+  // Outputs larger than output.max_bytes, by the estimate made before anything is written.
+  const fs::path big_run = dir / "big-run", big_sweep = dir / "big-sweep", big_montecarlo = dir / "big-montecarlo";
+  cases.push_back({"an output above output.max_bytes (run)",
+                   {"run", "--config", paper51, "--set", "simulation.duration=1e9", "--out", big_run.string()},
+                   {"would write about", "timeseries.csv", "output.max_bytes = 4 GB", "output.timeseries = false"}, big_run});
+  cases.push_back({"an output above output.max_bytes (sweep)",
+                   {"sweep", "--config", paper51, "--grid", "simulation.duration=1e6,2e6", "--out", big_sweep.string()},
+                   {"the study of 2 runs", "output.max_bytes"}, big_sweep});
+  cases.push_back({"an output above output.max_bytes (montecarlo)",
+                   {"montecarlo", "--config", paper52, "--seeds", "10000000", "--out", big_montecarlo.string()},
+                   {"the study of 10000000 runs", "summary.json", "fewer runs", "output.max_bytes"}, big_montecarlo});
   report_counts("output paths", check_catalogue(cases, dir));
+  ::close(lock);
   fs::permissions(readonly, fs::perms::owner_all);
+}
+
+TEST_CASE("user text of 100 kB in any option or file is quoted cut to a readable length, the cut marked") {
+  const fs::path dir = scratch("long-text");
+  const std::string k(100000, 'k');
+  const std::string cut = "[100000 bytes, cut]";
+  std::vector<BadCase> cases;
+  int n = 0;
+  auto add = [&](const std::string& kind, std::vector<std::string> args, std::vector<std::string> names = {}) {
+    const fs::path out = dir / ("out" + std::to_string(n++));
+    for (auto& a : args)
+      if (a == "OUT") a = out.string();
+    names.push_back("bytes, cut]");
+    cases.push_back({kind, args, names, out});
+  };
+  add("--set of a long unknown key", {"run", "--config", paper51, "--set", k + "=1", "--out", "OUT"}, {cut});
+  add("--set of a long value", {"run", "--config", paper51, "--set", "simulation.duration=" + k, "--out", "OUT"},
+      {"simulation.duration", cut});
+  add("--set of long text without '='", {"run", "--config", paper51, "--set", k, "--out", "OUT"}, {"key=value"});
+  add("--set of a long choice", {"run", "--config", paper51, "--set", "saturation.model=" + k, "--out", "OUT"},
+      {"saturation.model"});
+  add("--controller of a long name", {"run", "--config", paper51, "--controller", k, "--out", "OUT"}, {"controller"});
+  add("--config of a long path", {"run", "--config", "/" + k, "--out", "OUT"});
+  add("--from of a long path", {"run", "--from", "/" + k, "--out", "OUT"});
+  add("--out of a long path", {"run", "--config", paper51, "--out", dir.string() + "/" + k});
+  add("--plugin of a long path", {"run", "--plugin", "/" + k + ".so", "--config", paper51, "--out", "OUT"});
+  add("--grid of a long key", {"sweep", "--config", paper51, "--grid", k + "=1,2", "--out", "OUT"});
+  add("--grid of a long value", {"sweep", "--config", paper51, "--grid", "pt-ntsmc.alpha=1.2," + k, "--out", "OUT"},
+      {"pt-ntsmc.alpha"});
+  add("--controllers with a long name", {"compare", "--config", paper51, "--controllers", "pt-ntsmc," + k, "--out", "OUT"});
+  add("a long controller variant", {"compare", "--config", paper51, "--controllers", "pt-ntsmc[" + k + "=1]", "--out", "OUT"});
+  add("--seed-key of a long key", {"montecarlo", "--config", paper52, "--seeds", "2", "--seed-key", k, "--out", "OUT"},
+      {"--seed-key"});
+  add("--jobs of long text", {"sweep", "--config", paper51, "--grid", "pt-ntsmc.alpha=1.2,1.3", "--jobs", k, "--out", "OUT"},
+      {"--jobs"});
+  add("a long unknown option", {"run", "--config", paper51, "--" + k, "--out", "OUT"});
+  add("a long stray argument", {"run", "--config", paper51, k, "--out", "OUT"});
+  add("--set waves.file of a long path", {"run", "--config", paper52, "--set", "waves.file=/" + k, "--out", "OUT"},
+      {"wave file"});
+  add("a long command", {k}, {"unknown command", "allowed: compare"});
+  // Files that hold long text: a config line, a key, a section, a value; a wave file line.
+  const std::vector<std::pair<std::string, std::string>> files{
+      {"a config line without '='", "[simulation]\n" + k + "\n"},
+      {"a config key", "[simulation]\n" + k + " = 1\n"},
+      {"a config section", "[" + k + "]\nx = 1\n"},
+      {"a config value", "[simulation]\nduration = " + k + "\n"},
+      {"a config key that is unknown", "[simulation]\n" + k + "x = 1\n"}};
+  for (const auto& [kind, text] : files) {
+    const fs::path ini = dir / ("long" + std::to_string(n) + ".ini");
+    write_bytes(ini, text);
+    add(kind, {"run", "--config", ini.string(), "--out", "OUT"}, {ini.string()});
+  }
+  const fs::path sea = dir / "long-sea.csv";
+  write_bytes(sea, "i,j,omega,theta,amplitude,phase\n" + k + "\n");
+  add("a wave file line", {"run", "--config", paper52, "--set", "waves.file=" + sea.string(), "--out", "OUT"},
+      {sea.string()});
+  report_counts("long text", check_catalogue(cases, dir));
 }

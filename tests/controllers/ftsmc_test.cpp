@@ -151,7 +151,7 @@ TEST_CASE("FTSMC's alpha1 outside (0, 1) is refused with an error naming the key
   }
 }
 
-TEST_CASE("mass-scaled FTSMC brings the section 5.1 errors below 1e-2 within 5 s; the literal form does not") {
+TEST_CASE("mass-scaled FTSMC brings the section 5.1 errors below 1e-2 within 5 s and the literal form does not") {
   auto final_errors = [](const std::string& form) {
     const Scenario sc = scenario_with({"ftsmc.form=" + form});
     SimulationSpan span = sc.span();

@@ -1,6 +1,7 @@
 // The published numbers do not move unnoticed: every case of tests/regression/cases.txt is run
 // afresh and its metrics compared with the summary kept in tests/regression/answers/NAME.json
-// (scripts/update_regression_answers.sh rewrites them after an intended change).
+// (scripts/update_regression_answers.sh rewrites them after an intended change, and records why
+// in tests/regression/answers/REASONS.md; the last test below holds the answers to that record).
 //
 // Tolerance: |fresh - answer| <= 1e-6 |answer| + absolute floor. The runs are deterministic,
 // so on one build the difference is zero; another compiler, optimization level or libm moves
@@ -11,7 +12,11 @@
 // quantities near zero, such as the final tracking error.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -168,4 +173,49 @@ TEST_CASE("section 5.1 with AI-FTSMC reproduces its stored metrics and final sta
 
 TEST_CASE("section 5.2 (10 s) with adaptive PT-NTSMC reproduces its stored metrics and final state") {
   compare_with_answer(case_named("paper-5.2-adaptive-pt-ntsmc-10s"));
+}
+
+namespace {
+
+// FNV-1a 64 over the answer files in name order, each preceded by its name and a newline: the
+// digest scripts/regression_answers.py records in REASONS.md.
+std::string answers_digest() {
+  namespace fs = std::filesystem;
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(source_dir + "/tests/regression/answers"))
+    if (e.path().extension() == ".json") names.push_back(e.path().filename().string());
+  std::sort(names.begin(), names.end());
+  std::uint64_t h = 14695981039346656037ull;
+  const auto mix = [&](const std::string& bytes) {
+    for (unsigned char c : bytes) {
+      h ^= c;
+      h *= 1099511628211ull;
+    }
+  };
+  for (const auto& name : names) {
+    std::ifstream in(source_dir + "/tests/regression/answers/" + name, std::ios::binary);
+    std::ostringstream bytes;
+    bytes << in.rdbuf();
+    mix(name + "\n");
+    mix(bytes.str());
+  }
+  char text[17];
+  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(h));
+  return text;
+}
+
+}  // namespace
+
+TEST_CASE("the regression answers are the ones the last entry of their REASONS.md records, with a reason") {
+  std::ifstream in(source_dir + "/tests/regression/answers/REASONS.md");
+  REQUIRE(in.good());
+  std::string last_digest, last_reason;
+  const std::string digest_label = "Digest of the answers: ", reason_label = "Reason: ";
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind(digest_label, 0) == 0) last_digest = line.substr(digest_label.size());
+    if (line.rfind(reason_label, 0) == 0) last_reason = line.substr(reason_label.size());
+  }
+  INFO("answers changed without scripts/update_regression_answers.sh --reason \"...\"");
+  CHECK(last_reason.find_first_not_of(' ') != std::string::npos);
+  CHECK(last_digest == answers_digest());
 }

@@ -31,3 +31,33 @@ TEST_CASE("malformed INI is refused naming the file and line") {
 TEST_CASE("a missing config file is reported by name") {
   CHECK_THROWS_WITH(read_ini_file("/nonexistent/x.ini"), Catch::Contains("/nonexistent/x.ini"));
 }
+
+TEST_CASE("a config reads the same with LF, CR LF or lone CR line ends and with a byte-order mark") {
+  const std::string lf = "# paper\n[controller]\nname = adaptive-pt-ntsmc\n\n[disturbance]\ntype = waves  # short-crested\n";
+  auto with_ends = [&](const std::string& end) {
+    std::string text;
+    for (char c : lf) text += c == '\n' ? end : std::string(1, c);
+    return text;
+  };
+  const auto reference = parse_ini(lf, "t.ini");
+  REQUIRE(reference.values.size() == 2);
+  for (const std::string& text : {with_ends("\r\n"), with_ends("\r"), "\xEF\xBB\xBF" + lf, "\xEF\xBB\xBF" + with_ends("\r")}) {
+    INFO(Catch::Detail::stringify(text));
+    const auto ini = parse_ini(text, "t.ini");
+    CHECK(ini.values == reference.values);
+    CHECK(ini.origins == reference.origins);  // the same line numbers
+  }
+}
+
+TEST_CASE("a config error quotes a long line cut to a readable length, marked as cut") {
+  const std::string line(100000, 'k');
+  try {
+    parse_ini("[s]\n" + line + "\n", "long.ini");
+    FAIL("a line without '=' was accepted");
+  } catch (const ConfigError& e) {
+    const std::string message = e.what();
+    CHECK(message.find("long.ini:2") != std::string::npos);
+    CHECK(message.find("[100000 bytes, cut]") != std::string::npos);
+    CHECK(message.size() < 400);
+  }
+}

@@ -31,6 +31,17 @@ std::string without_timing(const std::string& summary) {
   return summary.substr(0, comma) + summary.substr(close + 1);
 }
 
+// A rerun's summary names the summary it was rerun from (config.from_summary, one line); the
+// rest of its account of where the values came from is the original's.
+std::string without_rerun_source(const std::string& summary) {
+  const std::size_t key = summary.find("\"from_summary\": ");
+  REQUIRE(key != std::string::npos);
+  const std::size_t line = summary.rfind('\n', key), end = summary.find('\n', key);
+  REQUIRE(line != std::string::npos);
+  REQUIRE(end != std::string::npos);
+  return summary.substr(0, line) + summary.substr(end);
+}
+
 std::string summary_of(const fs::path& dir) {
   const std::string text = read_text(dir / "summary.json");
   REQUIRE(text.find("\"timing\": {") != std::string::npos);
@@ -101,7 +112,7 @@ TEST_CASE("a run redone from its summary.json alone writes the same summary") {
   REQUIRE(b.status == 0);
   CHECK(b.output.find("warning") == std::string::npos);
   const std::string original = summary_of(first), redone = summary_of(again);
-  CHECK(without_timing(original) == without_timing(redone));
+  CHECK(without_timing(original) == without_timing(without_rerun_source(redone)));
   CHECK(redone.find("\"ftsmc.mu\": \"0.8\"") != std::string::npos);
   CHECK(read_text(first / "timeseries.csv") == read_text(again / "timeseries.csv"));
 }
@@ -112,7 +123,7 @@ TEST_CASE("a wave run redone from its summary gives the same summary") {
   const auto b = run_cli("run --from " + (first / "summary.json").string() + " --out " + again.string());
   INFO(b.output);
   REQUIRE(b.status == 0);
-  CHECK(without_timing(summary_of(first)) == without_timing(summary_of(again)));
+  CHECK(without_timing(summary_of(first)) == without_timing(without_rerun_source(summary_of(again))));
 }
 
 TEST_CASE("run --from refuses --config, --set and --controller with a message naming both options") {
@@ -147,7 +158,7 @@ TEST_CASE("a summary written by another revision is rerun with a warning naming 
   CHECK(r.output.find("0123456789ab") != std::string::npos);
   CHECK(r.output.find(revision) != std::string::npos);
   // Same scenario, same build: the same numbers (the summary records this build's revision).
-  CHECK(without_timing(summary_of(first)) == without_timing(summary_of(again)));
+  CHECK(without_timing(summary_of(first)) == without_timing(without_rerun_source(summary_of(again))));
 }
 
 TEST_CASE("a summary that read a wave file records its checksum, and a changed file is refused on rerun") {
@@ -170,7 +181,7 @@ TEST_CASE("a summary that read a wave file records its checksum, and a changed f
   const auto b = run_cli("run --from " + (first / "summary.json").string() + " --out " + again.string());
   INFO(b.output);
   REQUIRE(b.status == 0);
-  CHECK(without_timing(summary) == without_timing(summary_of(again)));
+  CHECK(without_timing(summary) == without_timing(without_rerun_source(summary_of(again))));
   // One more comment line changes the bytes: refused, nothing written.
   { std::ofstream(sea, std::ios::app) << "# edited\n"; }
   const auto c = run_cli("run --from " + (first / "summary.json").string() + " --out " + changed.string());

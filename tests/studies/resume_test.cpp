@@ -18,17 +18,14 @@
 #include <vector>
 
 #include "studies/study/study_journal.hpp"
+#include "tests/studies/child_process.hpp"
 #include "tests/studies/cli_test_support.hpp"
-
-extern char** environ;
 
 using namespace usv;
 using namespace usv::testing;
 namespace fs = std::filesystem;
 
 namespace {
-
-using Args = std::vector<std::string>;
 
 const std::string paper_51 = std::string(USVTRACK_SOURCE_DIR) + "/configs/paper-5.1.ini";
 const std::string paper_52 = std::string(USVTRACK_SOURCE_DIR) + "/configs/paper-5.2.ini";
@@ -58,59 +55,6 @@ Args sweep_of_30(const fs::path& out) {
 Args with(Args args, const Args& more) {
   args.insert(args.end(), more.begin(), more.end());
   return args;
-}
-
-// Starts usvtrack with args (no shell), stdout and stderr to log.
-pid_t spawn_cli(const Args& args, const fs::path& log) {
-  std::vector<std::string> words{USVTRACK_CLI};
-  words.insert(words.end(), args.begin(), args.end());
-  std::vector<char*> argv;
-  for (auto& w : words) argv.push_back(w.data());
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t files;
-  posix_spawn_file_actions_init(&files);
-  posix_spawn_file_actions_addopen(&files, STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&files, STDOUT_FILENO, STDERR_FILENO);
-  posix_spawnattr_t attributes;
-  posix_spawnattr_init(&attributes);
-  sigset_t none;
-  sigemptyset(&none);
-  posix_spawnattr_setsigmask(&attributes, &none);  // the child sees the signals sent to it
-  posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETSIGMASK);
-  pid_t pid = -1;
-  const int rc = posix_spawn(&pid, USVTRACK_CLI, &files, &attributes, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&files);
-  posix_spawnattr_destroy(&attributes);
-  return rc == 0 ? pid : -1;
-}
-
-struct Ended {
-  bool exited = false;
-  int status = -1;  // exit status, when exited
-  int signal = 0;   // the signal that ended it, when not
-  std::string output;
-};
-
-Ended wait_for(pid_t pid, const fs::path& log) {
-  int raw = 0;
-  Ended e;
-  if (waitpid(pid, &raw, 0) != pid) return e;
-  e.exited = WIFEXITED(raw);
-  if (e.exited) e.status = WEXITSTATUS(raw);
-  if (WIFSIGNALED(raw)) e.signal = WTERMSIG(raw);
-  e.output = read_text(log);
-  return e;
-}
-
-Ended run_to_end(const Args& args, const fs::path& log) {
-  const pid_t pid = spawn_cli(args, log);
-  REQUIRE(pid > 0);
-  return wait_for(pid, log);
-}
-
-std::string read_bytes(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
 }
 
 // The runs the journal in dir records now (the study may be writing it).
@@ -371,4 +315,53 @@ TEST_CASE("a reproduction stopped inside its second study resumes it and writes 
   const auto without_wall_time = [](std::string text) { return text.substr(0, text.find("Wall-clock time")); };
   CHECK(without_wall_time(read_text(out / "REPORT.md")) == without_wall_time(read_text(reference / "REPORT.md")));
   CHECK(journal_of(out / "sw").finished.size() == 4);
+}
+
+TEST_CASE("a study stopped while it is being prepared offers no resume, and leaves no folder behind") {
+  // Three listed axes of 12 000 values each: their preparation (every value checked against the
+  // scenario) takes seconds, and the grid of 1.7e12 runs would be refused for its size at its end,
+  // so the study can only end by the signal or that refusal.
+  auto values = [](double first, double step) {
+    std::string list;
+    for (int i = 0; i < 12000; ++i) list += (i ? "," : "") + std::to_string(first + step * i);
+    return list;
+  };
+  const fs::path out = scratch_path("stopped-in-preparation"), log = scratch_path("stopped-in-preparation.log");
+  const Args sweep{"sweep", "--config", paper_51, "--controller", "pt-ntsmc", "--no-figures",
+                   "--grid", "pt-ntsmc.predefined_time=" + values(1.0, 1e-5),
+                   "--grid", "pt-ntsmc.alpha=" + values(1.2, 1e-6),
+                   "--grid", "pt-ntsmc.b=" + values(0.005, 1e-7), "--out", out.string()};
+  const pid_t pid = spawn_cli(sweep, log);
+  REQUIRE(pid > 0);
+  REQUIRE(wait_for_path(pid, out / ".usvtrack"));  // the folder is locked: preparation begins
+  kill(pid, SIGTERM);
+  const Ended e = wait_for(pid, log);
+  INFO(e.output);
+  REQUIRE(e.exited);
+  CHECK(e.status == 143);
+  CHECK_THAT(e.output, Catch::Contains("before its first run") && Catch::Contains("nothing to resume"));
+  CHECK(e.output.find("--resume") == std::string::npos);
+  CHECK_FALSE(fs::exists(out));
+}
+
+TEST_CASE("a Monte Carlo study of ten million seeds starts at once, and SIGTERM then offers to resume it") {
+  // Preparation resolves the seed range by its two ends: the journal (written after it) appears
+  // while the first runs go, not after ten million resolutions.
+  const fs::path out = scratch_path("ten-million"), log = scratch_path("ten-million.log");
+  const Args montecarlo{"montecarlo", "--config", paper_52, "--seeds", "10000000", "--set", "simulation.duration=0.5",
+                        "--set", "output.errors=false", "--set", "output.max_bytes=1e15", "--no-figures", "--jobs", "1",
+                        "--out", out.string()};
+  const pid_t pid = spawn_cli(montecarlo, log);
+  REQUIRE(pid > 0);
+  const bool started = wait_for_journal(pid, out, 1);
+  kill(pid, SIGTERM);
+  const Ended e = wait_for(pid, log);
+  REQUIRE(started);
+  INFO(e.output);
+  REQUIRE(e.exited);
+  CHECK(e.status == 143);
+  CHECK_THAT(e.output, Catch::Contains("of 10000000 runs") && Catch::Contains("--resume"));
+  const JournalContents journal = journal_of(out);
+  CHECK(journal.header.runs == 10000000);
+  CHECK(run_folders(out).count("0000000") == 1);  // seven digits: the width of the study's size
 }

@@ -1,8 +1,10 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <cstdlib>
 #include <random>
 
+#include "core/errors.hpp"
 #include "core/types.hpp"
 #include "models/waves/wave_kernel.hpp"
 #include "models/waves/wave_loads.hpp"
@@ -204,4 +206,35 @@ TEST_CASE("random in-band frequencies leave no period shorter than the run, whil
   INFO("largest autocorrelation of the random in-band load: " << largest);
   CHECK(largest < 0.95);
   CHECK(autocorrelation(random, lag_of(period)) < 0.95);
+}
+
+TEST_CASE("every variant of the kernel this machine runs agrees with the scalar loop to 1e-12 relative", "[waves]") {
+  // USVTRACK_WAVE_KERNEL forces a variant; without it the kernel takes the best the machine has,
+  // so the others would never run here.
+  const WaveRealization r = make_realization(RealizationSettings{});
+  const VesselDimensions d;
+  int checked = 0;
+  for (const auto& variant : WaveKernel::variants()) {
+    if (!WaveKernel::variant_supported(variant)) {
+      WARN("this machine does not run the " << variant << " variant: not checked here");
+      continue;
+    }
+    INFO(variant);
+    ::setenv("USVTRACK_WAVE_KERNEL", variant.c_str(), 1);
+    const WaveKernel kernel(r, d);
+    ::unsetenv("USVTRACK_WAVE_KERNEL");
+    CHECK(kernel.variant() == variant);
+    for (const auto& s : sample_states(20)) {
+      const WaveLoads fast = kernel.evaluate(WavePhase::encounter, s.t, s.eta, s.nu);
+      const WaveLoads ref = reference_wave_loads(r, d, WavePhase::encounter, s.t, s.eta, s.nu);
+      const WaveLoads scale = absolute_sums(r, d, WavePhase::encounter, s.t, s.eta, s.nu);
+      for (int a = 0; a < 3; ++a) CHECK(std::abs(fast.first_order[a] - ref.first_order[a]) <= 1e-12 * scale.first_order[a]);
+    }
+    ++checked;
+  }
+  CHECK(checked >= 1);
+  CHECK(WaveKernel(r, d).variant() == WaveKernel::instruction_set());  // the default: the best one
+  ::setenv("USVTRACK_WAVE_KERNEL", "sse9", 1);
+  CHECK_THROWS_AS(WaveKernel(r, d), usv::ConfigError);
+  ::unsetenv("USVTRACK_WAVE_KERNEL");
 }
