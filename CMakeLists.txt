@@ -30,6 +30,8 @@ find_package(SUNDIALS 6.4 REQUIRED CONFIG)
 find_package(Eigen3 3.4 REQUIRED CONFIG)
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
 find_package(Threads REQUIRED)
+find_package(OpenSSL 3 REQUIRED COMPONENTS Crypto)  # SHA-256 of input files (EVP)
+find_package(nlohmann_json 3.10 REQUIRED)           # the strict JSON reader
 # MPI (docs/SCALING.md): studies run across the processes of an MPI job. On when an MPI library
 # is found; off, the framework is the same without it. Only MPI's C API is used (from C++, so the
 # CXX component, with the deprecated C++ bindings kept out).
@@ -82,7 +84,7 @@ add_library(usvtrack SHARED
   $<TARGET_OBJECTS:usvtrack_studies>)
 target_link_libraries(usvtrack PUBLIC usvtrack_headers
   PRIVATE SUNDIALS::cvodes SUNDIALS::nvecserial SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense
-          Boost::program_options Threads::Threads ${CMAKE_DL_LIBS})
+          Boost::program_options Threads::Threads OpenSSL::Crypto ${CMAKE_DL_LIBS})
 if(USVTRACK_MPI)
   target_link_libraries(usvtrack PRIVATE MPI::MPI_CXX)  # the objects of studies/study/mpi_*.cpp
 endif()
@@ -119,6 +121,16 @@ install(DIRECTORY core models controllers integrators studies
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/generated/usvtrack/build_info.hpp
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/usvtrack/usvtrack)
 install(EXPORT usvtrackTargets NAMESPACE usvtrack:: DESTINATION ${USVTRACK_INSTALL_CMAKEDIR})
+# The files the tool brings with it, found from the executable (studies/data_files.hpp): installed
+# under share/usvtrack, and in the build tree as links to the source tree's folders.
+install(DIRECTORY configs DESTINATION ${CMAKE_INSTALL_DATADIR}/usvtrack)
+install(FILES scripts/plot.py scripts/plot_claims.py scripts/plot_work_precision.py
+  DESTINATION ${CMAKE_INSTALL_DATADIR}/usvtrack/scripts)
+install(DIRECTORY docs DESTINATION ${CMAKE_INSTALL_DATADIR}/usvtrack)
+file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/share/usvtrack)
+foreach(_folder configs scripts docs)
+  file(CREATE_LINK ${PROJECT_SOURCE_DIR}/${_folder} ${PROJECT_BINARY_DIR}/share/usvtrack/${_folder} SYMBOLIC)
+endforeach()
 file(STRINGS core/plugin_abi.hpp _abi_line REGEX "^#define USVTRACK_PLUGIN_ABI_VERSION [0-9]+$")
 string(REGEX REPLACE "^#define USVTRACK_PLUGIN_ABI_VERSION ([0-9]+)$" "\\1" USVTRACK_PLUGIN_ABI_VERSION "${_abi_line}")
 configure_package_config_file(cmake/usvtrackConfig.cmake.in

@@ -43,7 +43,7 @@ void run_benchmark(benchmark::State& state, const usv::ParameterValues& values) 
     const auto record = usv::execute_run(scenario);
     steps = record.simulation.stats.steps;
     rhs = record.simulation.stats.rhs_evals;
-    status = record.status;
+    status = usv::to_string(record.status);
     benchmark::DoNotOptimize(record.metrics.iae.data());
   }
   if (status != "completed") state.SkipWithError(("the run " + status).c_str());

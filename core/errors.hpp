@@ -1,6 +1,8 @@
 #pragma once
-// Errors the framework reports to its user. ConfigError is bad input (exit status 2,
-// nothing run); SolverError is a numerical failure of a run that did start.
+// Errors the framework reports to its user. ConfigError is bad input (exit status 2, nothing
+// run); SolverError is a numerical failure of a run that did start; IoError is the system failing
+// a valid request: an output that cannot be written or renamed, a full disk, a lost folder (exit
+// status 4: the input was fine, the same command may succeed elsewhere).
 #include <stdexcept>
 #include <string>
 
@@ -12,6 +14,11 @@ class ConfigError : public std::runtime_error {
 };
 
 class SolverError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+class IoError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };

@@ -36,6 +36,14 @@ std::string trim(const std::string& text) {
   return text.substr(b, text.find_last_not_of(blanks) - b + 1);
 }
 
+std::string shell_word(const std::string& word) {
+  constexpr const char* literal = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789_./=:,+-@%";
+  if (!word.empty() && word.find_first_not_of(literal) == std::string::npos) return word;
+  std::string quoted = "'";
+  for (char c : word) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return quoted + "'";
+}
+
 std::string printable(const std::string& text, std::size_t max_length) {
   std::string out;
   for (unsigned char c : text) {

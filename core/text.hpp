@@ -23,4 +23,8 @@ std::string trim(const std::string& text);
 // line whatever the input holds.
 std::string printable(const std::string& text, std::size_t max_length = 120);
 
+// A word as a POSIX shell reads it back: as it is when it holds only characters the shell takes
+// literally, else in single quotes (a ' inside as '\'').
+std::string shell_word(const std::string& word);
+
 }  // namespace usv

@@ -2,7 +2,7 @@
 # Installs the Debian packages usvtrack needs, if any is missing (run as root).
 set -euo pipefail
 packages=(build-essential cmake git pkg-config libsundials-dev libeigen3-dev libboost-program-options-dev
-          catch2 libbenchmark-dev libsleef-dev python3-matplotlib python3-numpy python3-pandas
+          catch2 libbenchmark-dev libssl-dev nlohmann-json3-dev python3-matplotlib python3-numpy python3-pandas
           libopenmpi-dev openmpi-bin procps
           clang-14 libclang-rt-14-dev)
 missing=()

@@ -1,6 +1,8 @@
 add_library(usvtrack_studies OBJECT
   ini.cpp
   json_writer.cpp
+  json_reader.cpp
+  data_files.cpp
   result_fields.cpp
   scenario.cpp
   run.cpp
@@ -37,7 +39,6 @@ add_library(usvtrack_studies OBJECT
   cli/montecarlo_command.cpp
   cli/reproduce_command.cpp
   cli/distributed_command.cpp
-  verify/json_reader.cpp
   verify/lyapunov_trace.cpp
   verify/claims.cpp
   verify/claims_report.cpp
@@ -48,8 +49,7 @@ add_library(usvtrack_studies OBJECT
   cli/work_precision_command.cpp
   cli/command_registry.cpp)
 target_link_libraries(usvtrack_studies PRIVATE usvtrack_headers usvtrack_warnings
-  SUNDIALS::cvodes Boost::program_options Threads::Threads)
-target_compile_definitions(usvtrack_studies PRIVATE USVTRACK_SOURCE_TREE="${PROJECT_SOURCE_DIR}")
+  SUNDIALS::cvodes Boost::program_options Threads::Threads OpenSSL::Crypto nlohmann_json::nlohmann_json)
 # The MPI dispatcher, or its stand-in for a build without MPI (a job of one process).
 if(USVTRACK_MPI)
   target_sources(usvtrack_studies PRIVATE study/mpi_session.cpp study/mpi_dispatch.cpp)

@@ -53,7 +53,7 @@ void remove_open_temporary_files() noexcept {
 
 AtomicFile::AtomicFile(std::string path) : path_(std::move(path)), tmp_(path_ + ".tmp") {
   out_.open(tmp_, std::ios::binary | std::ios::trunc);
-  if (!out_) throw ConfigError("cannot write '" + printable(tmp_, 400) + "'");
+  if (!out_) throw IoError("cannot write '" + printable(tmp_, 400) + "'");
   slot_ = list_temporary(tmp_);
 }
 
@@ -67,17 +67,17 @@ AtomicFile::~AtomicFile() {
 
 void AtomicFile::write(std::string_view text) {
   out_.write(text.data(), static_cast<std::streamsize>(text.size()));
-  if (!out_) throw ConfigError("writing '" + tmp_ + "' failed (disk full?)");
+  if (!out_) throw IoError("writing '" + printable(tmp_, 400) + "' failed (disk full?)");
 }
 
 void AtomicFile::commit() {
   out_.flush();
-  if (!out_) throw ConfigError("writing '" + tmp_ + "' failed (disk full?)");
+  if (!out_) throw IoError("writing '" + printable(tmp_, 400) + "' failed (disk full?)");
   out_.close();
-  if (out_.fail()) throw ConfigError("writing '" + tmp_ + "' failed (disk full?)");
+  if (out_.fail()) throw IoError("writing '" + printable(tmp_, 400) + "' failed (disk full?)");
   std::error_code ec;
   std::filesystem::rename(tmp_, path_, ec);
-  if (ec) throw ConfigError("cannot rename '" + tmp_ + "' to '" + path_ + "': " + ec.message());
+  if (ec) throw IoError("cannot rename '" + printable(tmp_, 400) + "' to '" + printable(path_, 400) + "': " + ec.message());
   unlist_temporary(slot_);
   slot_ = -1;
   committed_ = true;

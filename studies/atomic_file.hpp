@@ -12,16 +12,16 @@ namespace usv {
 
 class AtomicFile {
  public:
-  explicit AtomicFile(std::string path);  // throws ConfigError when path + ".tmp" cannot be created
+  explicit AtomicFile(std::string path);  // throws IoError when path + ".tmp" cannot be created
   ~AtomicFile();
   AtomicFile(const AtomicFile&) = delete;
   AtomicFile& operator=(const AtomicFile&) = delete;
 
   std::ostream& stream() { return out_; }
-  // Appends text; throws ConfigError as soon as the stream fails (disk full).
+  // Appends text; throws IoError as soon as the stream fails (disk full).
   void write(std::string_view text);
   // Flushes, checks that every byte was written and renames the file into place. Throws
-  // ConfigError (disk full, the folder gone) and leaves no temporary file then.
+  // IoError (disk full, the folder gone) and leaves no temporary file then.
   void commit();
 
  private:

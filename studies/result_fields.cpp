@@ -82,6 +82,14 @@ bool read_scalar_text(const std::string& text, std::string& v) {
   return true;
 }
 
+std::string scalar_text(RunStatus v) { return to_string(v); }
+
+bool read_scalar_text(const std::string& text, RunStatus& v) {
+  const auto status = run_status_named(text);
+  if (status) v = *status;
+  return status.has_value();
+}
+
 std::vector<Column> result_columns() {
   std::vector<Column> columns;
   StudyRunResult r;

@@ -6,7 +6,7 @@
 // that it lists them all).
 //
 // visit_run_metrics(metrics, visit) calls visit(field, value) for each field, where value is a
-// reference to one of: double, bool, int, long, std::size_t, std::string, std::optional<double>,
+// reference to one of: double, bool, int, long, std::size_t, std::string, RunStatus, std::optional<double>,
 // std::optional<bool>, Vec3, or std::array<T, 3> of double, bool, int or std::optional<double>.
 // for_each_column() expands a 3-component value into its columns (iae_x, iae_y, iae_psi).
 #include <array>
@@ -121,7 +121,7 @@ template <class Result, class Visit>
 void visit_run_identity(Result& r, Visit&& visit) {
   using A = FieldAxes;
   visit(FieldInfo{"controller", A::none, "", "the controller's registered name"}, r.controller);
-  visit(FieldInfo{"status", A::none, "", "completed or failed"}, r.status);
+  visit(FieldInfo{"status", A::none, "", "completed or failed"}, r.status);  // RunStatus, as its word
   visit(FieldInfo{"reason", A::none, "",
                   "why the run failed (the solver's flag and message; in a CSV table with ',' as ';' and '\"' as "
                   "\"'\"); empty when completed"},
@@ -166,7 +166,8 @@ struct RunMetricsMirror {
   std::size_t samples;
 };
 struct StudyRunResultMirror {
-  std::string status, reason, controller;
+  RunStatus status;
+  std::string reason, controller;
   RunMetrics metrics;
   double t_final;
   long steps, rhs_evals;
@@ -186,6 +187,7 @@ std::string scalar_text(int v);
 std::string scalar_text(long v);
 std::string scalar_text(std::size_t v);
 std::string scalar_text(const std::string& v);
+std::string scalar_text(RunStatus v);
 // The inverse: false when the text is no value of that type.
 bool read_scalar_text(const std::string& text, double& v);
 bool read_scalar_text(const std::string& text, std::optional<double>& v);
@@ -195,6 +197,7 @@ bool read_scalar_text(const std::string& text, int& v);
 bool read_scalar_text(const std::string& text, long& v);
 bool read_scalar_text(const std::string& text, std::size_t& v);
 bool read_scalar_text(const std::string& text, std::string& v);
+bool read_scalar_text(const std::string& text, RunStatus& v);
 
 // The Markdown table of every field (`usvtrack fields`, docs/OUTPUTS.md): its columns in runs.csv
 // and metrics.csv, its unit, where summary.json holds it and what it is.

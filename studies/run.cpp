@@ -171,6 +171,22 @@ std::vector<std::string> input_file_keys(const ParameterValues& values) {
 
 }  // namespace
 
+const char* to_string(RunStatus status) {
+  switch (status) {
+    case RunStatus::not_run: return "not run";
+    case RunStatus::completed: return "completed";
+    case RunStatus::failed: return "failed";
+    case RunStatus::interrupted: return "interrupted";
+  }
+  return "not run";
+}
+
+std::optional<RunStatus> run_status_named(const std::string& word) {
+  for (const RunStatus s : {RunStatus::not_run, RunStatus::completed, RunStatus::failed, RunStatus::interrupted})
+    if (word == to_string(s)) return s;
+  return std::nullopt;
+}
+
 void OutputEstimate::add(const OutputEstimate& other, double times) {
   summaries += other.summaries * times;
   timeseries += other.timeseries * times;
@@ -265,7 +281,9 @@ RunRecord execute_run(const Scenario& scenario, const std::string& out_dir, cons
     record.simulation.y_final = y0;
     record.failure_reason = std::string("exception while simulating: ") + e.what();
   }
-  record.status = record.simulation.completed ? "completed" : record.simulation.interrupted ? "interrupted" : "failed";
+  record.status = record.simulation.completed     ? RunStatus::completed
+                  : record.simulation.interrupted ? RunStatus::interrupted
+                                                  : RunStatus::failed;
   if (record.simulation.interrupted) return record;  // nothing is written; the temporary files go with csv, errors
   if (record.simulation.failure) {
     const auto& f = *record.simulation.failure;
@@ -332,7 +350,7 @@ void write_summary_json(std::ostream& out, const Scenario& scenario, const RunRe
   for (const auto& plugin : loaded_plugins()) j.value(plugin);
   j.end_array();
   j.key("controller").value(scenario.controller_name());
-  j.key("status").value(record.status);
+  j.key("status").value(to_string(record.status));
   if (!record.failure_reason.empty()) j.key("failure_reason").value(record.failure_reason);
   if (sim.failure) {
     j.key("failure").begin_object();

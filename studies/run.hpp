@@ -42,8 +42,17 @@ struct RunMetrics {
   std::size_t samples = 0;                  // output samples these were taken from
 };
 
+// How a run ended: completed (to t_end), failed (the solver, or an error where it started, stopped
+// it; the reason says why), interrupted (stopped by a signal: nothing written), or not run (a
+// study's run it never started).
+enum class RunStatus { not_run, completed, failed, interrupted };
+// "not run", "completed", "failed", "interrupted": the words of summary.json, runs.csv and the journal.
+const char* to_string(RunStatus status);
+// The status a word names; nullopt for any other text.
+std::optional<RunStatus> run_status_named(const std::string& word);
+
 struct RunRecord {
-  std::string status;  // "completed", "failed", or "interrupted" (stopped by a signal: nothing written)
+  RunStatus status = RunStatus::not_run;
   std::string failure_reason;  // empty when completed: the solver's flag and message
   SimulationResult simulation;
   RunMetrics metrics;

@@ -24,6 +24,7 @@ inline constexpr int exit_ok = 0;
 inline constexpr int exit_run_failed = 1;
 inline constexpr int exit_bad_input = 2;
 inline constexpr int exit_claim_violated = 3;  // verify --strict: a claim is violated
+inline constexpr int exit_io_error = 4;        // the system failed a valid request (IoError: disk full, ...)
 
 }  // namespace usv::cli
 

@@ -19,14 +19,15 @@
 #include "core/disturbance_registry.hpp"
 #include "core/errors.hpp"
 #include "core/text.hpp"
+#include "studies/data_files.hpp"
 #include "studies/file_checksum.hpp"
+#include "studies/json_reader.hpp"
 #include "studies/output_dir.hpp"
 #include "studies/plugin_loader.hpp"
 #include "studies/result_fields.hpp"
-#include "studies/study/interrupt.hpp"
 #include "studies/run.hpp"
 #include "studies/scenario.hpp"
-#include "studies/verify/json_reader.hpp"
+#include "studies/study/interrupt.hpp"
 #include "usvtrack/build_info.hpp"
 
 namespace po = boost::program_options;
@@ -174,7 +175,7 @@ int command_run(int argc, char** argv) {
   RunOptions run_options;
   run_options.stop_on_interrupt = true;
   const RunRecord record = execute_run(scenario, out, run_options);
-  if (record.status == "interrupted") {
+  if (record.status == RunStatus::interrupted) {
     discard_created_output_dirs();
     const int signal = interrupt_signal();
     std::cerr << "usvtrack: " << (signal == SIGTERM ? "SIGTERM" : "SIGINT") << ": the run stopped at t = "
@@ -182,7 +183,7 @@ int command_run(int argc, char** argv) {
     return interrupt_exit_status(signal == 0 ? SIGINT : signal);
   }
   const auto& m = record.metrics;
-  std::cout << scenario.controller_name() << ": " << record.status << " at t = " << record.simulation.t_final
+  std::cout << scenario.controller_name() << ": " << to_string(record.status) << " at t = " << record.simulation.t_final
             << " s; IAE = [" << m.iae.transpose() << "]; ITAE = [" << m.itae.transpose() << "]; "
             << (m.convergence_time_overall ? "settled at t = " + std::to_string(*m.convergence_time_overall) + " s"
                                            : std::string("not settled by t_end (") + settled_dofs(m) + ")")
@@ -194,7 +195,7 @@ int command_run(int argc, char** argv) {
               << "): " << f.message << "\n";
     return exit_run_failed;
   }
-  if (record.status != "completed") {
+  if (record.status != RunStatus::completed) {
     std::cerr << "usvtrack: the run failed: " << record.failure_reason << "\n";
     return exit_run_failed;
   }
@@ -262,10 +263,6 @@ void note_config_source(const ParameterValues& values, const std::string& comman
   if (!note.empty()) std::cerr << "usvtrack " << command << ": note: " << note << "\n";
 }
 
-std::string source_file(const std::string& relative) {
-  if (std::filesystem::exists(relative)) return relative;
-  return std::string(USVTRACK_SOURCE_TREE) + "/" + relative;
-}
 
 namespace {
 
@@ -354,7 +351,9 @@ int main(int argc, char** argv) {
     return exit_ok;
   }
   if (first == "--version") {
-    std::cout << "usvtrack " << build::version << " (" << build::git_revision << ", " << build::compiler << ")\n";
+    const std::string data = data_directory();
+    std::cout << "usvtrack " << build::version << " (" << build::git_revision << ", " << build::compiler << ")\n"
+              << "data: " << (data.empty() ? "not found (looked in " + data_directories().front() + ")" : data) << "\n";
     return exit_ok;
   }
   auto it = commands.find(first);
@@ -374,6 +373,9 @@ int main(int argc, char** argv) {
   } catch (const SolverError& e) {
     std::cerr << "usvtrack: solver error: " << e.what() << "\n";
     return exit_run_failed;
+  } catch (const IoError& e) {
+    std::cerr << "usvtrack: I/O error: " << e.what() << "\n";
+    return exit_io_error;
   } catch (const std::exception& e) {
     std::cerr << "usvtrack: internal error: " << e.what() << "\n";
     return exit_run_failed;

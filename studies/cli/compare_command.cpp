@@ -70,8 +70,8 @@ int command_compare(int argc, char** argv) {
   }
   for (std::size_t i = 0; i < outcome.runs.size(); ++i) {
     const auto& r = outcome.results[i];
-    std::cout << outcome.runs[i].label << ": " << r.status;
-    if (r.status == "completed")
+    std::cout << outcome.runs[i].label << ": " << to_string(r.status);
+    if (r.status == RunStatus::completed)
       std::cout << "; IAE = [" << r.metrics.iae.transpose() << "]; ITAE = [" << r.metrics.itae.transpose() << "]";
     else
       std::cout << ": " << r.reason;

@@ -23,6 +23,10 @@ int run_study_command(int argc, char** argv, int (*command)(int, char**)) {
     std::cerr << "usvtrack: " << e.what() << std::endl;
     end_studies(exit_bad_input);
     return exit_bad_input;
+  } catch (const IoError& e) {
+    std::cerr << "usvtrack: I/O error: " << e.what() << std::endl;
+    end_studies(exit_io_error);
+    return exit_io_error;
   } catch (...) {
     end_studies(exit_run_failed);
     throw;

@@ -21,8 +21,4 @@ void load_plugin_options(const boost::program_options::variables_map& vm);
 // Says on stderr when the scenario comes from no config file, or from one that sets no key.
 void note_config_source(const ParameterValues& values, const std::string& command);
 
-// A file of the distribution (configs/..., scripts/...): relative to the working directory when
-// it is there, else in the source tree the binary was built from.
-std::string source_file(const std::string& relative);
-
 }  // namespace usv::cli

@@ -9,6 +9,7 @@
 #include "studies/cli/command_registry.hpp"
 #include "studies/cli/distributed_command.hpp"
 #include "studies/cli/options.hpp"
+#include "studies/data_files.hpp"
 #include "studies/study/reproduce.hpp"
 #include "studies/study/study_cli.hpp"
 
@@ -39,8 +40,8 @@ int command_reproduce(int argc, char** argv) {
     return exit_ok;
 
   ReproduceRequest request;
-  request.plan_path = vm.count("plan") ? vm["plan"].as<std::string>() : source_file("configs/reproduce.ini");
-  request.plot_script = vm.count("plot-script") ? vm["plot-script"].as<std::string>() : source_file("scripts/plot.py");
+  request.plan_path = vm.count("plan") ? vm["plan"].as<std::string>() : data_file("configs/reproduce.ini");
+  request.plot_script = vm.count("plot-script") ? vm["plot-script"].as<std::string>() : data_file("scripts/plot.py");
   request.figures = vm.count("no-figures") == 0;
   request.out_dir = vm["out"].as<std::string>();
   request.options = study_options_from(vm, "reproduce");

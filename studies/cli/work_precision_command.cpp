@@ -12,6 +12,7 @@
 #include "core/parameters.hpp"
 #include "studies/cli/command_registry.hpp"
 #include "studies/cli/options.hpp"
+#include "studies/data_files.hpp"
 #include "studies/output_dir.hpp"
 #include "studies/scenario.hpp"
 #include "studies/study/work_precision.hpp"
@@ -85,7 +86,7 @@ int command_work_precision(int argc, char** argv) {
   request.atol_ratio = vm["atol-ratio"].as<double>();
   request.figures = !vm["no-figures"].as<bool>();
   request.plot_script =
-      vm.count("plot-script") ? vm["plot-script"].as<std::string>() : source_file("scripts/plot_work_precision.py");
+      vm.count("plot-script") ? vm["plot-script"].as<std::string>() : data_file("scripts/plot_work_precision.py");
   // Bad values are refused before the output directory is touched.
   load_scenario_values(request.config, request.overrides);
   check_work_precision_request(request);
@@ -100,7 +101,7 @@ int command_work_precision(int argc, char** argv) {
             << "wall s\n";
   for (const auto& p : outcome.points) {
     std::cout << std::setw(7) << p.method << std::setw(10) << format_real(p.method == "rk4" ? p.step : p.rtol);
-    if (p.status == "completed") {
+    if (p.status == RunStatus::completed) {
       std::cout << std::setw(14) << std::setprecision(3) << p.max_eta_error << std::setw(14) << p.iae_relative_error
                 << std::setw(10) << p.steps << std::setw(12) << p.rhs_evals << std::setprecision(3) << p.wall_s << "\n";
     } else {

@@ -18,7 +18,7 @@ const char* const dof_names[3] = {"x", "y", "psi"};
 
 const StudyRunResult* find_run(const ComparisonRuns& runs, const std::string& label) {
   for (const auto& [l, r] : runs)
-    if (l == label && r.status == "completed") return &r;
+    if (l == label && r.status == RunStatus::completed) return &r;
   return nullptr;
 }
 

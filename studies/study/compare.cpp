@@ -60,7 +60,7 @@ std::string compare_tables_markdown(const StudyOutcome& outcome) {
     const auto& r = outcome.results[k];
     const std::string name = variant_display_name(outcome.runs[k].label);
     const auto& m = r.metrics;
-    if (r.status != "completed") {
+    if (r.status != RunStatus::completed) {
       const std::vector<std::string> failed{name, "failed: " + r.reason, "", ""};
       iae.push_back(failed);
       itae.push_back(failed);

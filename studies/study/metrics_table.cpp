@@ -23,7 +23,7 @@ std::optional<double> as_number(const T& v) {
   }
 }
 
-bool completed(const StudyRunResult& r) { return r.status == "completed"; }
+bool completed(const StudyRunResult& r) { return r.status == RunStatus::completed; }
 
 }  // namespace
 

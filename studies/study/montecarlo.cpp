@@ -55,7 +55,7 @@ MetricSamples::MetricSamples() {
 
 void MetricSamples::add(const StudyRunResult& result) {
   ++runs_;
-  if (result.status != "completed") return;
+  if (result.status != RunStatus::completed) return;
   ++completed_;
   std::size_t k = 0;
   for (const auto& [name, value] : numeric_metrics(result)) {

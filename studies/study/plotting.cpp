@@ -5,19 +5,11 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include "core/text.hpp"
+
 namespace usv {
 
 namespace {
-
-// Single-quoted for /bin/sh.
-std::string shell_quote(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) {
-    if (c == '\'') out += "'\\''";
-    else out += c;
-  }
-  return out + "'";
-}
 
 int run_shell(const std::string& command) {
   const int status = std::system(command.c_str());
@@ -35,7 +27,7 @@ PlottingTool find_plotting_tool(const std::string& script) {
     return tool;
   }
   tool.python = std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
-  if (run_shell(shell_quote(tool.python) + " -c 'import matplotlib, numpy' >/dev/null 2>&1") != 0) {
+  if (run_shell(shell_word(tool.python) + " -c 'import matplotlib, numpy' >/dev/null 2>&1") != 0) {
     tool.reason = tool.python + " cannot import matplotlib and numpy (install python3-matplotlib python3-numpy)";
     return tool;
   }
@@ -53,8 +45,8 @@ PlotResult plot_folder(const PlottingTool& tool, const std::string& folder) {
   std::error_code ec;
   std::filesystem::create_directories(figures, ec);
   const std::string log = figures + "/plot.log";
-  const int code = run_shell(shell_quote(tool.python) + " " + shell_quote(tool.script) + " " + shell_quote(folder) +
-                             " >" + shell_quote(log) + " 2>&1");
+  const int code = run_shell(shell_word(tool.python) + " " + shell_word(tool.script) + " " + shell_word(folder) +
+                             " >" + shell_word(log) + " 2>&1");
   result.ok = code == 0;
   if (!result.ok) result.message = "scripts/plot.py exited with status " + std::to_string(code) + "; see " + log;
   return result;

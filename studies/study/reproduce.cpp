@@ -85,7 +85,7 @@ std::vector<ComparisonRuns> run_seas(const PlannedStudy& plan, const std::vector
   for (std::size_t i = 0; i < outcome.results.size(); ++i) {
     seas[i / variants.size()].emplace_back(variants[i % variants.size()], outcome.results[i]);
     ++report.seas_runs;
-    report.seas_failed += outcome.results[i].status != "completed";
+    report.seas_failed += outcome.results[i].status != RunStatus::completed;
   }
   return seas;
 }
@@ -190,7 +190,7 @@ std::string paper_comparison_table(const StudyReport& s, const std::map<std::str
       if (!ours) {
         row.push_back(s.ran ? "not registered" : "not run");
         row.push_back("");
-      } else if (ours->status != "completed") {
+      } else if (ours->status != RunStatus::completed) {
         row.push_back("failed");
         row.push_back("");
       } else {
@@ -218,7 +218,7 @@ std::string compare_section(const StudyReport& s) {
   const auto& plan = *s.plan;
   double duration = 0.0;
   for (const auto& r : s.outcome.results)
-    if (r.status == "completed") duration = r.metrics.duration;
+    if (r.status == RunStatus::completed) duration = r.metrics.duration;
   if (!plan.paper_iae.empty()) {
     md += "Table " + (plan.iae_table.empty() ? std::string("?") : plan.iae_table) +
           ": IAE of each DOF (ours over " + fixed(duration, 1) + " s)\n\n";
@@ -253,7 +253,7 @@ std::string sweep_section(const StudyReport& s) {
     const auto& m = r.metrics;
     std::vector<std::string> row{i < plan.cases.size() ? plan.cases[i] : std::to_string(i + 1)};
     for (const auto& [key, value] : s.outcome.runs[i].parameters) row.push_back("`" + value + "`");
-    if (r.status != "completed") {
+    if (r.status != RunStatus::completed) {
       row.push_back(fixed(m.predefined_time, 1));
       row.insert(row.end(), {"failed: " + r.reason, "", "", "", "", "", "yes"});
       rows.push_back(row);
@@ -270,7 +270,7 @@ std::string sweep_section(const StudyReport& s) {
                                "IAE x, y, psi (m s, m s, rad s)", "paper: within T"});
   double tolerance = 0.0, hold = 0.0;
   for (const auto& r : s.outcome.results)
-    if (r.status == "completed") {
+    if (r.status == RunStatus::completed) {
       tolerance = r.metrics.tolerance;
       hold = r.metrics.settling_hold;
     }
@@ -326,7 +326,7 @@ std::string report_text(const ReproduceOutcome& o, const ReproduceRequest& reque
         md << ".\n\n";
       }
       for (std::size_t i = 0; i < s.outcome.results.size(); ++i)
-        if (s.outcome.results[i].status != "completed")
+        if (s.outcome.results[i].status != RunStatus::completed)
           md << "Run " << s.outcome.runs[i].label << " failed: " << s.outcome.results[i].reason << "\n\n";
       md << (s.plan->kind == "compare" ? compare_section(s) : sweep_section(s));
     }

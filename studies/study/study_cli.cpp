@@ -8,8 +8,9 @@
 #include "core/text.hpp"
 #include "studies/cli/command_registry.hpp"
 #include "studies/cli/options.hpp"
-#include "studies/study/plotting.hpp"
+#include "studies/data_files.hpp"
 #include "studies/output_dir.hpp"
+#include "studies/study/plotting.hpp"
 #include "studies/study/study_journal.hpp"
 
 namespace po = boost::program_options;
@@ -36,16 +37,6 @@ bool holds_journal(const std::string& dir, bool nested) {
   for (const auto& entry : fs::directory_iterator(dir, ec))
     if (entry.is_directory(ec) && fs::exists(journal_path(entry.path().string()), ec)) return true;
   return false;
-}
-
-// A word as a POSIX shell reads it back.
-std::string shell_word(const std::string& word) {
-  if (!word.empty() && word.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789_./=:,+-@%") ==
-                           std::string::npos)
-    return word;
-  std::string quoted = "'";
-  for (char c : word) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return quoted + "'";
 }
 
 }  // namespace
@@ -131,7 +122,7 @@ void add_figure_options(po::options_description& desc) {
 bool draw_study_figures(const po::variables_map& vm, const std::string& out_dir, const std::string& command) {
   if (switched(vm, "no-figures")) return true;
   const std::string script =
-      vm.count("plot-script") ? vm["plot-script"].as<std::string>() : cli::source_file("scripts/plot.py");
+      vm.count("plot-script") ? vm["plot-script"].as<std::string>() : data_file("scripts/plot.py");
   const PlottingTool tool = find_plotting_tool(script);
   if (!tool.available) {
     std::cerr << "usvtrack " << command << ": figures not drawn: " << tool.reason << "\n";

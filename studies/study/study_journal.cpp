@@ -168,7 +168,7 @@ std::size_t run_from(RecordReader& r, std::string& label, StudyRunResult& out) {
 }
 
 [[noreturn]] void io_error(const std::string& what, const std::string& path) {
-  throw ConfigError(what + " '" + printable(path, 400) + "': " + std::strerror(errno));
+  throw IoError(what + " '" + printable(path, 400) + "': " + std::strerror(errno));
 }
 
 void sync_directory_of(const std::string& path) {

@@ -35,7 +35,7 @@ void StudyManifestWriter::add_run(std::size_t index, const StudyRunSpec& spec, c
   json_.key("label").value(spec.label);
   json_.key("dir").value(spec.subdir);
   json_.key("controller").value(result.controller);
-  json_.key("status").value(result.status);
+  json_.key("status").value(to_string(result.status));
   if (!result.reason.empty()) json_.key("reason").value(result.reason);
   json_.key("parameters").begin_object();
   for (const auto& [k, v] : spec.parameters) json_.key(k).value(v);

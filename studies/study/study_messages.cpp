@@ -86,6 +86,13 @@ std::string read_text(std::string_view bytes, std::size_t& offset) {
 
 void append_scalar(std::string& bytes, const std::string& v) { append_text(bytes, v); }
 void read_scalar(std::string_view bytes, std::size_t& offset, std::string& v) { v = read_text(bytes, offset); }
+// A status travels as its word, and only a known word is read back.
+void append_scalar(std::string& bytes, RunStatus v) { append_text(bytes, to_string(v)); }
+void read_scalar(std::string_view bytes, std::size_t& offset, RunStatus& v) {
+  const auto status = run_status_named(read_text(bytes, offset));
+  if (!status) throw std::runtime_error("study message: a run result with an unknown status");
+  v = *status;
+}
 
 void append_texts(std::string& bytes, const std::vector<std::string>& texts) {
   append_raw<std::uint64_t>(bytes, texts.size());

@@ -34,7 +34,7 @@ void run_one(const ParameterValues& values, const StudyRunSpec& spec, const std:
       dir = (std::filesystem::path(out_dir) / spec.subdir).string();
       std::error_code ec;
       std::filesystem::create_directories(dir, ec);
-      if (ec) throw ConfigError("cannot create '" + printable(dir, 400) + "': " + ec.message());
+      if (ec) throw IoError("cannot create '" + printable(dir, 400) + "': " + ec.message());
     }
     const RunRecord record = execute_run(scenario, dir);
     result.status = record.status;
@@ -44,7 +44,7 @@ void run_one(const ParameterValues& values, const StudyRunSpec& spec, const std:
     result.steps = record.simulation.stats.steps;
     result.rhs_evals = record.simulation.stats.rhs_evals;
   } catch (const std::exception& e) {
-    result.status = "failed";
+    result.status = RunStatus::failed;
     result.reason = e.what();
   }
   result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -90,7 +90,7 @@ std::optional<JournalWriter> open_journal(const std::string& out_dir, const Jour
 
 std::size_t count_failed(const std::vector<StudyRunResult>& results) {
   std::size_t n = 0;
-  for (const auto& r : results) n += r.status != "completed";
+  for (const auto& r : results) n += r.status != RunStatus::completed;
   return n;
 }
 
@@ -221,7 +221,7 @@ StudyTally execute_study(const std::string& config_path, const std::vector<std::
   std::atomic<bool> stopping{false};  // `rows` failed: no new run starts
   auto flush_rows = [&] {
     for (auto it = waiting.begin(); it != waiting.end() && it->first == next_row; it = waiting.erase(it), ++next_row) {
-      tally.failed += it->second.status != "completed";
+      tally.failed += it->second.status != RunStatus::completed;
       if (!rows || stopping.load()) continue;
       try {
         rows(next_row, runs.at(next_row), it->second);
@@ -245,7 +245,7 @@ StudyTally execute_study(const std::string& config_path, const std::vector<std::
         try {
           values = resolve_run(spec);
         } catch (const std::exception& e) {  // resolved once already; reported, never thrown from a worker
-          result.status = "failed";
+          result.status = RunStatus::failed;
           result.reason = e.what();
           return result;
         }
@@ -253,10 +253,10 @@ StudyTally execute_study(const std::string& config_path, const std::vector<std::
         return result;
       },
       [&](std::size_t i, StudyRunResult&& result) {
-        if (result.status == "not run") return;
+        if (result.status == RunStatus::not_run) return;
         // Journaled before it counts as done, on the process that writes the outputs.
         if (journal) journal->append_run(i, runs.at(i).label, result);
-        progress.run_finished(result.status != "completed");
+        progress.run_finished(result.status != RunStatus::completed);
         waiting.emplace(i, std::move(result));
         flush_rows();
       });

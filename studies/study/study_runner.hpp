@@ -17,7 +17,7 @@
 namespace usv {
 
 struct StudyRunResult {
-  std::string status = "not run";  // "completed" or "failed"
+  RunStatus status = RunStatus::not_run;
   std::string reason;              // why a run failed
   std::string controller;
   RunMetrics metrics;
@@ -42,7 +42,7 @@ using StudyRowSink = std::function<void(std::size_t index, const StudyRunSpec& s
 
 struct StudyTally {
   std::size_t runs = 0;
-  std::size_t failed = 0;  // status other than "completed"
+  std::size_t failed = 0;  // status other than completed
 };
 
 // Resolves every run's values first (config file, base overrides, the run's overrides); a

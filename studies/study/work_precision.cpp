@@ -93,24 +93,24 @@ void run_setting(const WorkPrecisionRequest& request, const Setting& setting, Wo
     point.wall_s = sim.stats.wall_s;
     for (int i = 0; i < 3; ++i) point.iae[i] = sim.y_final[loop.iae_offset() + i];
     if (sim.failure) {
-      point.status = "failed";
+      point.status = RunStatus::failed;
       point.reason = sim.failure->flag_name + " at t = " + format_real(sim.failure->time) + ": " + sim.failure->message;
     } else {
-      point.status = "completed";
+      point.status = RunStatus::completed;
     }
   } catch (const std::exception& e) {
-    point.status = "failed";
+    point.status = RunStatus::failed;
     point.reason = e.what();
   }
 }
 
 void measure_errors(WorkPrecisionPoint& point, const EtaRecorder& trace, const WorkPrecisionPoint& reference,
                     const EtaRecorder& reference_trace) {
-  if (point.status != "completed") return;
+  if (point.status != RunStatus::completed) return;
   const auto& ref = reference_trace;
   const auto& own = trace;
   if (own.times.size() != ref.times.size()) {
-    point.status = "failed";
+    point.status = RunStatus::failed;
     point.reason = "its output grid has " + std::to_string(own.times.size()) + " samples, the reference's " +
                    std::to_string(ref.times.size());
     return;
@@ -155,7 +155,7 @@ WorkPrecisionOutcome run_work_precision(const WorkPrecisionRequest& request) {
 
   WorkPrecisionOutcome outcome;
   outcome.reference = points[0];
-  if (outcome.reference.status != "completed")
+  if (outcome.reference.status != RunStatus::completed)
     throw SolverError("the work-precision reference (CVODE BDF, rtol " + format_real(request.reference_rtol) +
                       ", atol " + format_real(request.reference_atol) + ") failed: " + outcome.reference.reason);
   outcome.samples = traces[0].times.size();
@@ -187,9 +187,9 @@ std::string work_precision_csv(const WorkPrecisionOutcome& outcome) {
   o << "method,rtol,atol,step,status,reason,max_eta_error,iae_relative_error,iae_x,iae_y,iae_psi,steps,rhs_evals,"
        "wall_s\n";
   auto row = [&](const WorkPrecisionPoint& p) {
-    const bool measured = p.status == "completed";
+    const bool measured = p.status == RunStatus::completed;
     o << p.method << ',' << setting_field(p.rtol) << ',' << setting_field(p.atol) << ',' << setting_field(p.step)
-      << ',' << p.status << ',' << csv_text(p.reason) << ',' << (measured ? format_real(p.max_eta_error) : "") << ','
+      << ',' << to_string(p.status) << ',' << csv_text(p.reason) << ',' << (measured ? format_real(p.max_eta_error) : "") << ','
       << (measured ? format_real(p.iae_relative_error) : "");
     for (int i = 0; i < 3; ++i) o << ',' << (measured ? format_real(p.iae[i]) : "");
     o << ',' << p.steps << ',' << p.rhs_evals << ',' << format_real(p.wall_s) << '\n';

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/types.hpp"
+#include "studies/run.hpp"
 
 namespace usv {
 
@@ -28,7 +29,7 @@ struct WorkPrecisionRequest {
 struct WorkPrecisionPoint {
   std::string method;  // "reference", "bdf", "adams", "rk4"
   double rtol = 0.0, atol = 0.0, step = 0.0;  // the setting (0 where it does not apply)
-  std::string status;  // "completed" or "failed"
+  RunStatus status = RunStatus::not_run;
   std::string reason;  // why it failed
   double max_eta_error = 0.0;       // max_k max_i |eta_i(t_k) - eta_ref,i(t_k)|
   double iae_relative_error = 0.0;  // max_i |IAE_i - IAE_ref,i| / |IAE_ref,i|

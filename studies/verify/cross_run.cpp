@@ -6,7 +6,7 @@
 
 #include "core/errors.hpp"
 #include "core/parameters.hpp"
-#include "studies/verify/json_reader.hpp"
+#include "studies/json_reader.hpp"
 
 namespace usv {
 
@@ -19,7 +19,10 @@ RunSummary read_run_summary(const std::string& path, const std::string& folder) 
   r.folder = folder;
   auto text = [&](const JsonValue* v) { return v && v->kind() == JsonValue::Kind::string ? v->string() : std::string(); };
   r.controller = text(doc.find("controller"));
-  r.status = text(doc.find("status"));
+  const auto status = run_status_named(text(doc.find("status")));
+  if (!status)
+    throw ConfigError(printable(path, 400) + ": 'status' is not one of: completed, failed, interrupted, not run");
+  r.status = *status;
   if (const JsonValue* sc = doc.find("scenario")) r.initial_eta = text(sc->find("initial.eta"));
   const JsonValue* m = doc.find("metrics");
   if (!m || !m->is_object()) throw ConfigError(path + ": no 'metrics' object (is this a run's summary.json?)");

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "studies/run.hpp"
 #include "studies/verify/claims.hpp"
 
 namespace usv {
@@ -14,7 +15,7 @@ namespace usv {
 struct RunSummary {
   std::string folder;  // relative to the sweep folder
   std::string controller;
-  std::string status;
+  RunStatus status = RunStatus::not_run;
   std::string initial_eta;  // the scenario's initial.eta, as written
   double duration = 0.0;
   std::optional<double> convergence_time_overall;

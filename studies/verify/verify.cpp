@@ -9,13 +9,11 @@
 
 #include "controllers/manifold_provider.hpp"
 #include "core/errors.hpp"
+#include "core/text.hpp"
+#include "studies/data_files.hpp"
 #include "studies/run.hpp"
 #include "studies/scenario.hpp"
 #include "studies/verify/claims_report.hpp"
-
-#ifndef USVTRACK_SOURCE_TREE
-#define USVTRACK_SOURCE_TREE "."
-#endif
 
 namespace usv {
 
@@ -51,12 +49,13 @@ void put(std::ostringstream& o, const Vec3& v) {
 std::string run_figures(const std::string& out_dir, const VerifyOptions& options) {
   if (!options.figures) return "disabled (--no-figures)";
   const std::string script =
-      options.plot_script.empty() ? std::string(USVTRACK_SOURCE_TREE) + "/scripts/plot_claims.py" : options.plot_script;
+      options.plot_script.empty() ? data_file("scripts/plot_claims.py") : options.plot_script;
   std::error_code ec;
   if (!std::filesystem::exists(script, ec)) return "not drawn: the plotting script '" + script + "' is missing";
   if (!std::filesystem::exists(options.python, ec)) return "not drawn: no Python interpreter at " + options.python;
   const std::string log = out_dir + "/figures.log";
-  const std::string cmd = "'" + options.python + "' '" + script + "' '" + out_dir + "' > '" + log + "' 2>&1";
+  const std::string cmd =
+      shell_word(options.python) + " " + shell_word(script) + " " + shell_word(out_dir) + " > " + shell_word(log) + " 2>&1";
   const int rc = std::system(cmd.c_str());
   if (rc == 0) {
     std::filesystem::remove(log, ec);

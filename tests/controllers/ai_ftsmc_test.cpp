@@ -162,7 +162,7 @@ TEST_CASE("AI-FTSMC's sign and sat switching agree while every |s_i| exceeds h")
 TEST_CASE("mass-scaled AI-FTSMC reproduces Table 2's IAE on section 5.1 within 1%") {
   const Scenario sc = scenario_with("ai-ftsmc", {"output.timeseries=false"});
   const RunRecord run = execute_run(sc);
-  REQUIRE(run.status == "completed");
+  REQUIRE(run.status == RunStatus::completed);
   const Vec3 table2(0.5402, 0.9785, 0.2748);  // Table 2, AI-FTSMC: x, y, psi
   for (int i = 0; i < 3; ++i) CHECK(run.metrics.iae[i] == Approx(table2[i]).epsilon(0.01));
 }

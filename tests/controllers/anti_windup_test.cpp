@@ -49,7 +49,7 @@ RunRecord run(const std::string& config, std::vector<std::string> overrides) {
   overrides.push_back("output.timeseries=false");
   const Scenario scenario(load_scenario_values(config, overrides));
   const RunRecord r = execute_run(scenario);
-  REQUIRE(r.status == "completed");
+  REQUIRE(r.status == RunStatus::completed);
   return r;
 }
 

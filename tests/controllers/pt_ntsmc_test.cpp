@@ -62,7 +62,7 @@ TEST_CASE("along the nominal closed loop ds/dt = 0: s stays at its initial zero"
 TEST_CASE("on paper-5.1 the PT-NTSMC errors reach the tolerance before the predefined time T = 1 s") {
   const Scenario sc(load_scenario_values(paper_51, {"simulation.duration=3", "output.timeseries=false"}));
   const RunRecord r = execute_run(sc);
-  REQUIRE(r.status == "completed");
+  REQUIRE(r.status == RunStatus::completed);
   REQUIRE(r.metrics.convergence_time_overall);
   CHECK(*r.metrics.convergence_time_overall < 1.0);
   // and they stay there: only one crossing per DOF
@@ -80,7 +80,7 @@ TEST_CASE("on paper-5.1 the PT-NTSMC errors reach the tolerance before the prede
 TEST_CASE("on paper-5.1 PT-NTSMC reproduces Table 2's IAE within 2%") {
   const Scenario sc(load_scenario_values(paper_51, {"simulation.duration=20", "output.timeseries=false"}));
   const RunRecord r = execute_run(sc);
-  REQUIRE(r.status == "completed");
+  REQUIRE(r.status == RunStatus::completed);
   const Vec3 table2(0.4090, 0.6701, 0.2006);
   for (int i = 0; i < 3; ++i) CHECK(std::abs(r.metrics.iae[i] / table2[i] - 1.0) < 0.02);
 }

@@ -56,3 +56,13 @@ TEST_CASE("printable quotes user text on one line, cut after its length with the
   CHECK(printable(controls).size() < 160);
   CHECK(printable(controls).find("[1000 bytes, cut]") != std::string::npos);
 }
+
+TEST_CASE("shell_word quotes a word so that a POSIX shell reads it back as it was") {
+  CHECK(shell_word("--set") == "--set");
+  CHECK(shell_word("pt-ntsmc.alpha=27/19") == "pt-ntsmc.alpha=27/19");
+  CHECK(shell_word("") == "''");
+  CHECK(shell_word("two words") == "'two words'");
+  CHECK(shell_word("it's") == "'it'\\''s'");
+  CHECK(shell_word("$HOME;rm") == "'$HOME;rm'");
+  CHECK(shell_word("initial.eta=-1,-2,-pi/6") == "initial.eta=-1,-2,-pi/6");
+}

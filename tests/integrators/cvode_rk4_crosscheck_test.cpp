@@ -22,7 +22,7 @@ struct CrossCheckRun {
 CrossCheckRun run_config(const std::string& config, std::vector<std::string> overrides) {
   const Scenario scenario(load_scenario_values(std::string(USVTRACK_SOURCE_DIR) + "/configs/" + config, overrides));
   const RunRecord record = execute_run(scenario, "");
-  REQUIRE(record.status == "completed");
+  REQUIRE(record.status == RunStatus::completed);
   return {record.metrics.iae, record.simulation.y_final,
           ClosedLoop::controller_offset + scenario.loop().controller_state_count()};
 }

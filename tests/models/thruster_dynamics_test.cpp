@@ -86,7 +86,7 @@ TEST_CASE("in a closed loop the thrusters' force follows the command within its 
       config, {"simulation.duration=3", "actuator.time_constant=0.2", "actuator.rate_limit=100,100,60",
                "saturation.model=clip"}));
   const RunRecord r = execute_run(scenario, out.string());
-  REQUIRE(r.status == "completed");
+  REQUIRE(r.status == RunStatus::completed);
   // The applied force is a state starting at 0; between samples it moves by at most r dt.
   std::ifstream csv(out / "timeseries.csv");
   std::string line;

@@ -26,5 +26,5 @@ target_compile_definitions(usvtrack_tests PRIVATE
 # project with find_package(usvtrack), run it with the installed CLI.
 add_test(NAME "the example plugin builds against the installed package and tracks the reference"
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/run_example.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
-    ${CMAKE_CXX_COMPILER})
+    ${CMAKE_CXX_COMPILER} $<IF:$<BOOL:${USVTRACK_SANITIZE}>,sanitized,release>)
 set_tests_properties("the example plugin builds against the installed package and tracks the reference" PROPERTIES TIMEOUT 300)

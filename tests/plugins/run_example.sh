@@ -2,7 +2,7 @@
 # End-to-end check of the plugin workflow of docs/PLUGINS.md against an installed tree:
 # install the framework to a fresh prefix, build examples/plugin as an outside project with
 # find_package(usvtrack), run its controller with the installed CLI, check the run.
-# usage: run_example.sh BUILD_DIR SOURCE_DIR [CXX_COMPILER]
+# usage: run_example.sh BUILD_DIR SOURCE_DIR [CXX_COMPILER] [sanitized]
 set -eu
 build=$1
 source=$2
@@ -25,6 +25,38 @@ case $(readlink -f "$library") in
   "$(readlink -f "$prefix")"/*) ;;
   *) echo "the installed usvtrack loads '$library', not the installed library"; exit 1 ;;
 esac
+
+# The installed package stands on its own: its configs and plotting scripts under share/usvtrack,
+# found from the executable, and no path of this source tree compiled into the program or the
+# library (its read-only data is searched; debug information may name sources and is not data).
+for f in configs/reproduce.ini configs/paper-5.1.ini configs/paper-5.2.ini scripts/plot.py scripts/plot_claims.py \
+         scripts/plot_work_precision.py docs/OUTPUTS.md; do
+  [ -f "$prefix/share/usvtrack/$f" ] || { echo "not installed: share/usvtrack/$f"; exit 1; }
+done
+step version "$prefix/bin/usvtrack" --version
+grep -qx "data: $(readlink -f "$prefix")/share/usvtrack" "$work/version.log" \
+  || { echo "the installed usvtrack does not find its data under the prefix:"; cat "$work/version.log"; exit 1; }
+for binary in "$prefix/bin/usvtrack" "$(readlink -f "$library")"; do
+  if readelf -p .rodata "$binary" | grep -qF "$(readlink -f "$source")"; then
+    echo "$binary holds the path of the source tree"; exit 1
+  fi
+done
+# Run from another folder, with nothing but the prefix: verify draws its figures with the
+# installed plot_claims.py, and reproduce (Release builds only: it is 106 runs) reads the
+# installed plan and configs.
+(cd "$work" && step verify "$prefix/bin/usvtrack" verify --config "$prefix/share/usvtrack/configs/paper-5.1.ini" \
+  --set simulation.duration=1.5 --out "$work/verify")
+python3 - "$work/verify/claims.json" <<'PY'
+import json, sys
+facts = json.load(open(sys.argv[1]))
+status = facts.get("figures", "")
+if not status.startswith("written"):
+    print("verify from the prefix did not draw its figures: %r" % status); sys.exit(1)
+PY
+if [ "${4:-}" != "sanitized" ]; then
+  (cd "$work" && step reproduce "$prefix/bin/usvtrack" reproduce --no-figures --quiet --out "$work/reproduce")
+  grep -q "Table 2" "$work/reproduce/REPORT.md" || { echo "reproduce from the prefix wrote no Table 2"; exit 1; }
+fi
 
 step configure cmake -S "$source/examples/plugin" -B "$work/build" -DCMAKE_PREFIX_PATH="$prefix" \
   -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER="$cxx"

@@ -24,7 +24,7 @@
 
 #include "studies/run.hpp"
 #include "studies/scenario.hpp"
-#include "studies/verify/json_reader.hpp"
+#include "studies/json_reader.hpp"
 
 using namespace usv;
 

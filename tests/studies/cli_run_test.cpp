@@ -326,3 +326,25 @@ TEST_CASE("a second signal ends a study at once and removes the temporary files 
   CHECK(leftovers(out).empty());
   CHECK(fs::exists(out / "journal"));  // what --resume goes on from
 }
+
+TEST_CASE("an output the system will not take is an I/O error: exit status 4, said so, and nothing half written") {
+  // A file size limit of 10 kB (with SIGXFSZ ignored, a write beyond it fails with EFBIG) stands in
+  // for a full disk: the input is fine, the system fails the request.
+  const fs::path out = scratch_path("file-size-limit");
+  const std::string command = "ulimit -f 10; trap '' XFSZ; exec " + std::string(USVTRACK_CLI) + " run " + config +
+                              " --set simulation.duration=5 --out " + out.string() + " 2>&1";
+  FILE* pipe = popen(("sh -c \"" + command + "\"").c_str(), "r");
+  REQUIRE(pipe != nullptr);
+  std::string output;
+  char buffer[4096];
+  std::size_t n;
+  while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) output.append(buffer, n);
+  const int raw = pclose(pipe);
+  INFO(output);
+  REQUIRE(WIFEXITED(raw));
+  CHECK(WEXITSTATUS(raw) == 4);
+  CHECK(output.find("usvtrack: I/O error: ") != std::string::npos);
+  CHECK(output.find("timeseries.csv") != std::string::npos);
+  CHECK_FALSE(fs::exists(out / "timeseries.csv"));
+  CHECK(leftovers(out).empty());
+}

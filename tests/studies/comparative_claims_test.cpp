@@ -16,7 +16,7 @@ namespace {
 
 StudyRunResult run_with_iae(double x, double y, double psi) {
   StudyRunResult r;
-  r.status = "completed";
+  r.status = RunStatus::completed;
   r.metrics.iae = Vec3(x, y, psi);
   r.metrics.itae = 2.0 * r.metrics.iae;
   return r;
@@ -54,7 +54,7 @@ TEST_CASE("a reduction claim holds on one sea when 100 (1 - proposed / baseline)
   CHECK(claim_of(claims, "base", 0).verdict_over_seas == Verdict::not_reached);  // no seas
   // A failed run of the pair leaves the claim undecided.
   ComparisonRuns broken = sea;
-  broken[1].second.status = "failed";
+  broken[1].second.status = RunStatus::failed;
   CHECK(claim_of(evaluate_reduction_claims(plan(), broken, {}), "base", 0).verdict_on_sea == Verdict::not_reached);
 }
 

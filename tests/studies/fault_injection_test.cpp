@@ -15,7 +15,7 @@
 #include "studies/run.hpp"
 #include "studies/scenario.hpp"
 #include "studies/study/study_runner.hpp"
-#include "studies/verify/json_reader.hpp"
+#include "studies/json_reader.hpp"
 
 using namespace usv;
 using namespace usv::testing;
@@ -79,7 +79,7 @@ void check_failure_summary(const FaultRun& r, const std::string& flag) {
   REQUIRE(r.record.simulation.failure.has_value());
   const auto& f = *r.record.simulation.failure;
   INFO("flag " << f.flag_name << " (" << f.code << ") at t = " << f.time << ": " << f.message);
-  CHECK(r.record.status == "failed");
+  CHECK(r.record.status == RunStatus::failed);
   CHECK(f.flag_name == flag);
   CHECK(r.summary.find("status")->string() == "failed");
   const JsonValue* failure = r.summary.find("failure");
@@ -171,7 +171,7 @@ TEST_CASE("a disturbance that throws at the first sample leaves a failed summary
   fs::create_directories(dir);
   const Scenario scenario(load_scenario_values(paper_config, fault_overrides("throw", {"fault-injection.onset=0"})));
   const RunRecord record = execute_run(scenario, dir.string());
-  CHECK(record.status == "failed");
+  CHECK(record.status == RunStatus::failed);
   CHECK(record.failure_reason.find("injected fault") != std::string::npos);
   const JsonValue summary = read_json_file((dir / "summary.json").string());
   CHECK(summary.find("status")->string() == "failed");
@@ -208,7 +208,7 @@ TEST_CASE("a load jump that Newton cannot follow within its iteration limit fail
     CHECK(r.summary.find("failure")->find("message")->string().find("convergence") != std::string::npos);
 
     const FaultRun passed = run_with_fault(std::string("step-defaults-") + amplitude, fault_overrides("step", jump));
-    CHECK(passed.record.status == "completed");
+    CHECK(passed.record.status == RunStatus::completed);
   }
 }
 
@@ -247,8 +247,8 @@ TEST_CASE("a study with one faulty run records its failure and completes the oth
     const JsonValue summary = read_json_file((dir / runs[i].subdir / "summary.json").string());
     const bool faulty = runs[i].label.rfind("none", 0) != 0;
     INFO(runs[i].label << ": " << results[i].reason);
-    CHECK(results[i].status == (faulty ? "failed" : "completed"));
-    CHECK(summary.find("status")->string() == results[i].status);
+    CHECK(results[i].status == (faulty ? RunStatus::failed : RunStatus::completed));
+    CHECK(summary.find("status")->string() == to_string(results[i].status));
     if (!faulty) CHECK(results[i].t_final == 2.0);
   }
   CHECK(results[1].reason.find("CV_FIRST_RHSFUNC_ERR") != std::string::npos);  // NaN from the restart at T = 1 s

@@ -49,7 +49,7 @@ bool identical(const StudyRunResult& a, const StudyRunResult& b) {
 // a subnormal, a negative zero.
 StudyRunResult awkward_run() {
   StudyRunResult r;
-  r.status = "completed";
+  r.status = RunStatus::completed;
   r.controller = "pt-ntsmc";
   auto& m = r.metrics;
   m.iae = Vec3(0.1 + 0.2, 1.0 / 3.0, std::nextafter(1.0, 2.0));
@@ -75,7 +75,7 @@ StudyRunResult awkward_run() {
 // A failed run whose reason holds every character the format escapes.
 StudyRunResult failed_run() {
   StudyRunResult r;
-  r.status = "failed";
+  r.status = RunStatus::failed;
   r.reason = "CV_ERR_FAILURE at t = 0.5:\ttab, \"quote\", back\\slash\nsecond line\r";
   r.controller = "adaptive-pt-ntsmc";
   r.metrics.predefined_time = std::nullopt;

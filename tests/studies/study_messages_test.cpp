@@ -29,7 +29,7 @@ void require_same_bits(const std::optional<double>& a, const std::optional<doubl
 // A result whose every field differs from its default, with doubles that text would not keep.
 StudyRunResult unusual_result() {
   StudyRunResult r;
-  r.status = "failed";
+  r.status = RunStatus::failed;
   r.reason = "CV_CONV_FAILURE at t = 3.2\nwith a newline, a \"quote\" and a zero byte:";
   r.reason += std::string(1, '\0') + "after it";
   r.controller = "adaptive-pt-ntsmc";
@@ -87,7 +87,7 @@ TEST_CASE("a run result crosses the message bit for bit, NaN payloads and negati
   CHECK(got.rhs_evals == sent.rhs_evals);
   CHECK(bits(got.wall_s) == bits(sent.wall_s));
 
-  CHECK(second.status == "not run");
+  CHECK(second.status == RunStatus::not_run);
   CHECK_FALSE(second.metrics.predefined_time.has_value());
 }
 

@@ -45,7 +45,7 @@ TEST_CASE("a study hands its rows over in run order when a later run finishes fi
                     [&](std::size_t i, const StudyRunSpec& spec, const StudyRunResult& result) {
                       order.push_back(i);
                       labels.push_back(spec.label);
-                      CHECK(result.status == "completed");
+                      CHECK(result.status == RunStatus::completed);
                       CHECK(result.t_final == (i == 0 ? 100.0 : 0.1));
                     });
   CHECK(tally.runs == 9);

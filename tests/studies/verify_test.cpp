@@ -11,7 +11,7 @@
 #include "studies/run.hpp"
 #include "studies/scenario.hpp"
 #include "studies/verify/cross_run.hpp"
-#include "studies/verify/json_reader.hpp"
+#include "studies/json_reader.hpp"
 #include "studies/verify/verify.hpp"
 #include "tests/studies/cli_test_support.hpp"
 

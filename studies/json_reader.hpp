@@ -1,6 +1,7 @@
 #pragma once
-// A small JSON reader for the files the project writes itself (summary.json): enough to
-// walk objects and arrays and read numbers, strings, booleans and nulls.
+// JSON as read from files (summary.json for run --from, a sweep's summaries for verify): a strict
+// reader (nlohmann-json's lexer, and no member twice in one object, no number beyond a double) into
+// a small tree of objects, arrays, numbers, strings, booleans and nulls.
 #include <map>
 #include <memory>
 #include <optional>
@@ -45,7 +46,8 @@ class JsonValue {
   std::map<std::string, JsonValue> members_;
 };
 
-// Parses a whole JSON text. Throws ConfigError naming `source` and the offset of the error.
+// Parses a whole JSON text (RFC 8259). Throws ConfigError naming `source` and what is wrong, with
+// the offset of a syntax error.
 JsonValue parse_json(const std::string& text, const std::string& source);
 JsonValue read_json_file(const std::string& path);
 
