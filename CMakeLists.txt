@@ -68,36 +68,40 @@ configure_file(core/build_info.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/usvt
 
 # One concept per folder; dependencies point one way:
 # core <- models, controllers, integrators <- studies.
-add_subdirectory(core)
-add_subdirectory(models)
-add_subdirectory(controllers)
-add_subdirectory(integrators)
-add_subdirectory(studies)
+# Three layers, each a target the next links: the simulation library (core, models, controllers,
+# integrators: what a plugin or a program embedding the simulator needs), the application
+# library of studies/ (runs, studies, storage, reports, claims, the commands) and the executable.
+# Code of the simulation library is compiled with hidden visibility: only what its public headers
+# declare between USVTRACK_API_BEGIN and USVTRACK_API_END (core/api.hpp) is exported.
+set(USVTRACK_SIMULATION_FOLDERS core models controllers integrators)
+foreach(_folder ${USVTRACK_SIMULATION_FOLDERS})
+  add_subdirectory(${_folder})
+  set_target_properties(usvtrack_${_folder} PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+endforeach()
 
-# The framework is one shared library so that plugins and the CLI share a single
-# controller registry; the object libraries keep every self-registration in it.
-add_library(usvtrack SHARED
+# One shared library so that plugins, the application and the executable share a single
+# registry of each kind; the object libraries keep every self-registration in it.
+add_library(usvtrack_simulation SHARED
   $<TARGET_OBJECTS:usvtrack_core>
   $<TARGET_OBJECTS:usvtrack_models>
   $<TARGET_OBJECTS:usvtrack_controllers>
-  $<TARGET_OBJECTS:usvtrack_integrators>
-  $<TARGET_OBJECTS:usvtrack_studies>)
-target_link_libraries(usvtrack PUBLIC usvtrack_headers
-  PRIVATE SUNDIALS::cvodes SUNDIALS::nvecserial SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense
-          Boost::program_options Threads::Threads OpenSSL::Crypto ${CMAKE_DL_LIBS})
-if(USVTRACK_MPI)
-  target_link_libraries(usvtrack PRIVATE MPI::MPI_CXX)  # the objects of studies/study/mpi_*.cpp
-endif()
-set_target_properties(usvtrack PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+  $<TARGET_OBJECTS:usvtrack_integrators>)
+target_link_libraries(usvtrack_simulation PUBLIC usvtrack_headers
+  PRIVATE SUNDIALS::cvodes SUNDIALS::nvecserial SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense)
+set_target_properties(usvtrack_simulation PROPERTIES EXPORT_NAME simulation
+  VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+
+add_subdirectory(studies)
 
 add_executable(usvtrack_cli studies/cli/main.cpp)
-set_target_properties(usvtrack_cli PROPERTIES OUTPUT_NAME usvtrack ENABLE_EXPORTS ON)
-target_link_libraries(usvtrack_cli PRIVATE usvtrack usvtrack_warnings Boost::program_options ${CMAKE_DL_LIBS})
+set_target_properties(usvtrack_cli PROPERTIES OUTPUT_NAME usvtrack)
+target_link_libraries(usvtrack_cli PRIVATE usvtrack_studies usvtrack_warnings)
 
-# Plugins: a MODULE library linked to usvtrack::plugin. The definition switches
-# USVTRACK_REGISTER_CONTROLLER to plugin mode (core/controller_registry.hpp, core/plugin_abi.hpp).
+# Plugins: a MODULE library linked to usvtrack::plugin, which is the simulation library and
+# nothing of the application. The definition switches the registration macros to plugin mode
+# (core/plugin_registration.hpp, core/plugin_abi.hpp).
 add_library(usvtrack_plugin INTERFACE)
-target_link_libraries(usvtrack_plugin INTERFACE usvtrack)
+target_link_libraries(usvtrack_plugin INTERFACE usvtrack_simulation)
 target_compile_definitions(usvtrack_plugin INTERFACE USVTRACK_BUILDING_PLUGIN)
 # The headers need C++20: consumers of the installed package get it from the target.
 target_compile_features(usvtrack_headers INTERFACE cxx_std_20)
@@ -110,18 +114,22 @@ include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 set(USVTRACK_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/usvtrack)
 set_target_properties(usvtrack_cli PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
-install(TARGETS usvtrack usvtrack_headers usvtrack_plugin EXPORT usvtrackTargets
+install(TARGETS usvtrack_simulation usvtrack_studies usvtrack_headers usvtrack_plugin EXPORT usvtrackTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS usvtrack_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY core models controllers integrators studies
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/usvtrack
-  FILES_MATCHING PATTERN "*.hpp")
+  FILES_MATCHING PATTERN "*.hpp"
+  PATTERN "cli" EXCLUDE PATTERN "mpi_communicator.hpp" EXCLUDE)  # the executable's own and MPI's
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/generated/usvtrack/build_info.hpp
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/usvtrack/usvtrack)
 install(EXPORT usvtrackTargets NAMESPACE usvtrack:: DESTINATION ${USVTRACK_INSTALL_CMAKEDIR})
-# The files the tool brings with it, found from the executable (studies/data_files.hpp): installed
+# The build tree is a package too: the same config beside the build tree's targets, so that
+# find_package(usvtrack) with CMAKE_PREFIX_PATH (or usvtrack_DIR) set to the build folder works.
+export(EXPORT usvtrackTargets NAMESPACE usvtrack:: FILE ${PROJECT_BINARY_DIR}/usvtrackTargets.cmake)
+# The files the tool brings with it, found from the executable (studies/storage/data_files.hpp): installed
 # under share/usvtrack, and in the build tree as links to the source tree's folders.
 install(DIRECTORY configs DESTINATION ${CMAKE_INSTALL_DATADIR}/usvtrack)
 install(FILES scripts/plot.py scripts/plot_claims.py scripts/plot_work_precision.py

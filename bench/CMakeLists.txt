@@ -5,6 +5,6 @@ file(GLOB USVTRACK_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*
 foreach(src ${USVTRACK_BENCH_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE usvtrack usvtrack_headers benchmark::benchmark)
+  target_link_libraries(${name} PRIVATE usvtrack_studies benchmark::benchmark)
   target_compile_definitions(${name} PRIVATE USVTRACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endforeach()

@@ -5,8 +5,8 @@
 #include <vector>
 
 #include "integrators/cvode_solver.hpp"
-#include "studies/run.hpp"
-#include "studies/scenario.hpp"
+#include "studies/execution/run.hpp"
+#include "studies/setup/scenario.hpp"
 
 namespace {
 

@@ -6,7 +6,7 @@
 
 #include "core/closed_loop.hpp"
 #include "core/notation.hpp"
-#include "studies/scenario.hpp"
+#include "studies/setup/scenario.hpp"
 
 namespace {
 

@@ -11,10 +11,10 @@
 #include <string>
 #include <vector>
 
-#include "studies/run.hpp"
-#include "studies/scenario.hpp"
-#include "studies/study/grid.hpp"
-#include "studies/study/sweep.hpp"
+#include "studies/execution/run.hpp"
+#include "studies/setup/scenario.hpp"
+#include "studies/execution/grid.hpp"
+#include "studies/drivers/sweep.hpp"
 
 namespace {
 

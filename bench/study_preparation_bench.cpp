@@ -9,9 +9,9 @@
 #include <string>
 
 #include "core/errors.hpp"
-#include "studies/scenario.hpp"
-#include "studies/study/grid.hpp"
-#include "studies/study/sweep.hpp"
+#include "studies/setup/scenario.hpp"
+#include "studies/execution/grid.hpp"
+#include "studies/drivers/sweep.hpp"
 
 namespace {
 

@@ -11,8 +11,10 @@
 #include "controllers/manifold_provider.hpp"
 #include "controllers/predefined_time_manifold.hpp"
 #include "controllers/pt_ntsmc.hpp"
+#include "core/api.hpp"
 #include "core/controller.hpp"
 
+USVTRACK_API_BEGIN
 namespace usv {
 
 struct AdaptationParameters {
@@ -48,3 +50,4 @@ class AdaptivePtNtsmc final : public Controller, public ManifoldProvider {
 };
 
 }  // namespace usv
+USVTRACK_API_END

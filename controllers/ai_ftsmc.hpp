@@ -13,8 +13,10 @@
 
 #include "controllers/ftsmc.hpp"
 #include "controllers/sliding_integral_manifold.hpp"
+#include "core/api.hpp"
 #include "core/controller.hpp"
 
+USVTRACK_API_BEGIN
 namespace usv {
 
 enum class AdaptiveSwitching { smooth, sign, sat };  // smooth: s / (||s|| + gamma) of eq. (59)
@@ -57,3 +59,4 @@ class AiFtsmc final : public Controller {
 };
 
 }  // namespace usv
+USVTRACK_API_END

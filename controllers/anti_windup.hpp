@@ -30,9 +30,11 @@
 #include <vector>
 
 #include "core/actuator.hpp"
+#include "core/api.hpp"
 #include "core/parameters.hpp"
 #include "core/types.hpp"
 
+USVTRACK_API_BEGIN
 namespace usv {
 
 enum class AntiWindupScheme { none, conditional, back_calculation, clamp };
@@ -73,3 +75,4 @@ Vec3 integral_rate(const AntiWindupParameters& p, const Vec3& state, const Vec3&
 double estimate_rate(const AntiWindupParameters& p, double rate, double depth);
 
 }  // namespace usv
+USVTRACK_API_END

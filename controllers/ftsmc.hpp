@@ -12,9 +12,11 @@
 
 #include "controllers/anti_windup.hpp"
 #include "controllers/sliding_integral_manifold.hpp"
+#include "core/api.hpp"
 #include "core/controller.hpp"
 #include "core/notation.hpp"
 
+USVTRACK_API_BEGIN
 namespace usv {
 
 enum class BaselineForm { mass_scaled, literal };
@@ -69,3 +71,4 @@ class Ftsmc final : public Controller {
 };
 
 }  // namespace usv
+USVTRACK_API_END

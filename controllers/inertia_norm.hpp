@@ -2,8 +2,10 @@
 // ||M^{-1}||_2, the factor of the switching gains D_1 of eq. (32) and D1_hat of eq. (42).
 #include <limits>
 
+#include "core/api.hpp"
 #include "core/types.hpp"
 
+USVTRACK_API_BEGIN
 namespace usv {
 
 // ||M^{-1}||_2 = 1 / sigma_min(M) (rotation-invariant, so also the earth-frame norm of eq. 32).
@@ -22,3 +24,4 @@ class InverseInertiaNorm {
 };
 
 }  // namespace usv
+USVTRACK_API_END

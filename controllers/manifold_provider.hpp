@@ -3,7 +3,9 @@
 // stability claims of section 4 (Theorems 1-3) can be checked from the outside without
 // knowing the concrete law: X, X_dot, s and s_dot (eq. 29) are the manifold's.
 #include "controllers/predefined_time_manifold.hpp"
+#include "core/api.hpp"
 
+USVTRACK_API_BEGIN
 namespace usv {
 
 class ManifoldProvider {
@@ -13,3 +15,4 @@ class ManifoldProvider {
 };
 
 }  // namespace usv
+USVTRACK_API_END

@@ -8,8 +8,10 @@
 #include <array>
 #include <string>
 
+#include "core/api.hpp"
 #include "core/types.hpp"
 
+USVTRACK_API_BEGIN
 namespace usv {
 
 struct ManifoldParameters {
@@ -71,3 +73,4 @@ class PredefinedTimeManifold {
 std::array<double, 2> eq41_residual(const ManifoldParameters& p, double e0, double w0, double chi);
 
 }  // namespace usv
+USVTRACK_API_END

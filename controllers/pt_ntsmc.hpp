@@ -8,9 +8,11 @@
 #include "controllers/inertia_norm.hpp"
 #include "controllers/manifold_provider.hpp"
 #include "controllers/predefined_time_manifold.hpp"
+#include "core/api.hpp"
 #include "core/controller.hpp"
 #include "core/notation.hpp"
 
+USVTRACK_API_BEGIN
 namespace usv {
 
 struct SwitchingParameters {
@@ -63,3 +65,4 @@ double disturbance_bound_growth(const Vec3& eta_dot);
 Vec3 equivalent_control(const RigidBodyTerms& nominal, const Vec3& nu, const Mat3& rot_t, const Vec3& desired_accel);
 
 }  // namespace usv
+USVTRACK_API_END

@@ -7,9 +7,11 @@
 #include <string>
 #include <vector>
 
+#include "core/api.hpp"
 #include "core/parameters.hpp"
 #include "core/types.hpp"
 
+USVTRACK_API_BEGIN
 namespace usv {
 
 struct IntegralManifoldParameters {
@@ -37,3 +39,4 @@ std::vector<ParameterSpec> integral_manifold_parameter_specs();
 IntegralManifoldParameters read_integral_manifold_parameters(const ParameterView& p);
 
 }  // namespace usv
+USVTRACK_API_END

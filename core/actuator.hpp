@@ -7,9 +7,11 @@
 #include <string>
 #include <vector>
 
+#include "core/api.hpp"
 #include "core/parameters.hpp"
 #include "core/types.hpp"
 
+USVTRACK_API_BEGIN
 namespace usv {
 
 class Actuator {
@@ -53,3 +55,4 @@ class ActuatorView {
 };
 
 }  // namespace usv
+USVTRACK_API_END

@@ -10,12 +10,14 @@
 #include <vector>
 
 #include "core/actuator.hpp"
+#include "core/api.hpp"
 #include "core/controller.hpp"
 #include "core/disturbance.hpp"
 #include "core/ode_system.hpp"
 #include "core/reference.hpp"
 #include "core/vessel.hpp"
 
+USVTRACK_API_BEGIN
 namespace usv {
 
 struct ClosedLoopParts {
@@ -100,3 +102,4 @@ class ClosedLoop final : public OdeSystem {
 };
 
 }  // namespace usv
+USVTRACK_API_END

@@ -8,11 +8,13 @@
 #include <vector>
 
 #include "core/actuator.hpp"
+#include "core/api.hpp"
 #include "core/events.hpp"
 #include "core/parameters.hpp"
 #include "core/reference.hpp"
 #include "core/vessel.hpp"
 
+USVTRACK_API_BEGIN
 namespace usv {
 
 // What a controller may know when it is built.
@@ -69,3 +71,4 @@ class Controller {
 };
 
 }  // namespace usv
+USVTRACK_API_END

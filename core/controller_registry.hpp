@@ -8,7 +8,7 @@
 //   initialization;
 // - in a plugin (compiled with USVTRACK_BUILDING_PLUGIN, which the CMake target
 //   usvtrack::plugin sets), it only records the factory function in a list private to the
-//   plugin. The loader (studies/plugin_loader.hpp) checks the plugin's ABI version first and
+//   plugin. The loader (studies/setup/plugin_loader.hpp) checks the plugin's ABI version first and
 //   then collects the list through the entry points of core/plugin_abi.hpp, so a plugin built
 //   for another framework version never reaches the registry.
 #include <functional>
@@ -16,10 +16,12 @@
 #include <string>
 #include <vector>
 
+#include "core/api.hpp"
 #include "core/controller.hpp"
 #include "core/macros.hpp"
 #include "core/parameters.hpp"
 
+USVTRACK_API_BEGIN
 namespace usv {
 
 struct ControllerFactory {
@@ -65,6 +67,7 @@ class DirectRegistrationBarrier {
 }  // namespace detail
 
 }  // namespace usv
+USVTRACK_API_END
 
 #if defined(USVTRACK_BUILDING_PLUGIN)
 

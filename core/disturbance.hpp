@@ -4,8 +4,10 @@
 #include <string>
 #include <vector>
 
+#include "core/api.hpp"
 #include "core/types.hpp"
 
+USVTRACK_API_BEGIN
 namespace usv {
 
 class Disturbance {
@@ -25,3 +27,4 @@ class NoDisturbance final : public Disturbance {
 };
 
 }  // namespace usv
+USVTRACK_API_END

@@ -6,10 +6,12 @@
 #include <string>
 #include <vector>
 
+#include "core/api.hpp"
 #include "core/disturbance.hpp"
 #include "core/macros.hpp"
 #include "core/parameters.hpp"
 
+USVTRACK_API_BEGIN
 namespace usv {
 
 struct DisturbanceFactory {
@@ -36,6 +38,7 @@ bool register_disturbance(DisturbanceFactory (*make)());
 }
 
 }  // namespace usv
+USVTRACK_API_END
 
 #define USVTRACK_REGISTER_DISTURBANCE(factory_function)                               \
   namespace {                                                                         \

@@ -6,6 +6,9 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/api.hpp"
+
+USVTRACK_API_BEGIN
 namespace usv {
 
 class ConfigError : public std::runtime_error {
@@ -24,3 +27,4 @@ class IoError : public std::runtime_error {
 };
 
 }  // namespace usv
+USVTRACK_API_END

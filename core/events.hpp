@@ -3,6 +3,9 @@
 // the integrator's rootfinding) and named time events (integrated to exactly, then restarted).
 #include <string>
 
+#include "core/api.hpp"
+
+USVTRACK_API_BEGIN
 namespace usv {
 
 enum class Crossing { rising, falling, either };
@@ -24,3 +27,4 @@ struct EventRecord {
 };
 
 }  // namespace usv
+USVTRACK_API_END

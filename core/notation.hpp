@@ -1,8 +1,10 @@
 #pragma once
 // The paper's notation (section 1, "Notation"), element-wise on 3-vectors,
 // and the kinematic rotation of eq. (2).
+#include "core/api.hpp"
 #include "core/types.hpp"
 
+USVTRACK_API_BEGIN
 namespace usv {
 
 // sign(x) with sign(0) = 0.
@@ -27,3 +29,4 @@ enum class Switching { sign, sat };
 Vec3 switching(const Vec3& s, Switching kind, double boundary_layer_h);
 
 }  // namespace usv
+USVTRACK_API_END

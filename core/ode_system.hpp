@@ -4,8 +4,10 @@
 #include <cstddef>
 #include <vector>
 
+#include "core/api.hpp"
 #include "core/events.hpp"
 
+USVTRACK_API_BEGIN
 namespace usv {
 
 // Return codes of rhs(), in the integrator's convention.
@@ -39,3 +41,4 @@ class OdeSystem {
 };
 
 }  // namespace usv
+USVTRACK_API_END

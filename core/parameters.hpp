@@ -9,9 +9,11 @@
 #include <string>
 #include <vector>
 
+#include "core/api.hpp"
 #include "core/text.hpp"  // trim, printable
 #include "core/types.hpp"
 
+USVTRACK_API_BEGIN
 namespace usv {
 
 enum class ValueKind { real, integer, boolean, choice, vec3, text };
@@ -140,3 +142,4 @@ struct ReportValue {
 using ParameterReport = std::vector<ReportValue>;
 
 }  // namespace usv
+USVTRACK_API_END

@@ -1,8 +1,10 @@
 #pragma once
 // A reference trajectory eta_d(t) with analytic first and second derivatives.
 // Heading references are continuous: psi_d never jumps by 2*pi.
+#include "core/api.hpp"
 #include "core/types.hpp"
 
+USVTRACK_API_BEGIN
 namespace usv {
 
 struct ReferenceSample {
@@ -18,3 +20,4 @@ class Reference {
 };
 
 }  // namespace usv
+USVTRACK_API_END

@@ -11,9 +11,11 @@
 #include <optional>
 #include <string>
 
+#include "core/api.hpp"
 #include "core/events.hpp"
 #include "core/types.hpp"
 
+USVTRACK_API_BEGIN
 namespace usv {
 
 struct SettlingOptions {
@@ -72,3 +74,4 @@ class SettlingTracker {
 };
 
 }  // namespace usv
+USVTRACK_API_END

@@ -5,6 +5,9 @@
 #include <string>
 #include <vector>
 
+#include "core/api.hpp"
+
+USVTRACK_API_BEGIN
 namespace usv {
 
 // The text without a UTF-8 byte-order mark (EF BB BF) at its start.
@@ -28,3 +31,4 @@ std::string printable(const std::string& text, std::size_t max_length = 120);
 std::string shell_word(const std::string& word);
 
 }  // namespace usv
+USVTRACK_API_END

@@ -3,6 +3,9 @@
 // [u, v, r] (body frame).
 #include <Eigen/Dense>
 
+#include "core/api.hpp"
+
+USVTRACK_API_BEGIN
 namespace usv {
 
 using Vec3 = Eigen::Vector3d;
@@ -11,3 +14,4 @@ using Mat3 = Eigen::Matrix3d;
 inline constexpr double pi = 3.14159265358979323846;
 
 }  // namespace usv
+USVTRACK_API_END

@@ -7,9 +7,11 @@
 #include <string>
 #include <vector>
 
+#include "core/api.hpp"
 #include "core/ode_system.hpp"
 #include "integrators/solver_options.hpp"
 
+USVTRACK_API_BEGIN
 namespace usv {
 
 class CvodeSolver {
@@ -51,3 +53,4 @@ class CvodeSolver {
 };
 
 }  // namespace usv
+USVTRACK_API_END

@@ -8,10 +8,12 @@
 // max_step, max_steps and max_order of SolverOptions do not apply to a fixed-step method.
 #include <vector>
 
+#include "core/api.hpp"
 #include "core/ode_system.hpp"
 #include "integrators/simulator.hpp"
 #include "integrators/solver_options.hpp"
 
+USVTRACK_API_BEGIN
 namespace usv {
 
 // Failure codes of the RK4 integrator (SimulationFailure::code), negative like CVODE's.
@@ -26,3 +28,4 @@ SimulationResult simulate_rk4(const OdeSystem& system, const std::vector<double>
                               const SolverOptions& options, SimulationObserver* observer = nullptr);
 
 }  // namespace usv
+USVTRACK_API_END

@@ -6,10 +6,12 @@
 #include <string>
 #include <vector>
 
+#include "core/api.hpp"
 #include "core/events.hpp"
 #include "core/ode_system.hpp"
 #include "integrators/solver_options.hpp"
 
+USVTRACK_API_BEGIN
 namespace usv {
 
 class SimulationObserver {
@@ -49,3 +51,4 @@ SimulationResult simulate(const OdeSystem& system, const std::vector<double>& y0
                           const SolverOptions& options, SimulationObserver* observer = nullptr);
 
 }  // namespace usv
+USVTRACK_API_END

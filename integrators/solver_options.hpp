@@ -2,6 +2,9 @@
 // Options and statistics of an integration, independent of the integrator behind them.
 #include <string>
 
+#include "core/api.hpp"
+
+USVTRACK_API_BEGIN
 namespace usv {
 
 enum class IntegrationMethod { bdf, adams, rk4 };  // rk4: fixed-step, integrators/rk4_integrator.hpp
@@ -39,3 +42,4 @@ struct SolverStats {
 const char* method_name(IntegrationMethod m);
 
 }  // namespace usv
+USVTRACK_API_END

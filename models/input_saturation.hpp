@@ -2,7 +2,9 @@
 // Input saturation: the smooth saturation of eq. (60), read as tau_lim,i tanh(tau_i / tau_lim,i)
 // per axis (the default), and a hard clip to [-tau_lim,i, tau_lim,i].
 #include "core/actuator.hpp"
+#include "core/api.hpp"
 
+USVTRACK_API_BEGIN
 namespace usv {
 
 enum class SaturationShape { smooth, clip };
@@ -25,3 +27,4 @@ class InputSaturation final : public Actuator {
 };
 
 }  // namespace usv
+USVTRACK_API_END

@@ -1,7 +1,9 @@
 #pragma once
 // Reference trajectories with analytic derivatives and a continuous heading.
+#include "core/api.hpp"
 #include "core/reference.hpp"
 
+USVTRACK_API_BEGIN
 namespace usv {
 
 // eq. (55) generalised: a planar epicycle
@@ -41,3 +43,4 @@ class StraightLineReference final : public Reference {
 };
 
 }  // namespace usv
+USVTRACK_API_END

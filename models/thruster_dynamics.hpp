@@ -7,8 +7,10 @@
 #include <optional>
 
 #include "core/actuator.hpp"
+#include "core/api.hpp"
 #include "models/input_saturation.hpp"
 
+USVTRACK_API_BEGIN
 namespace usv {
 
 struct ThrusterDynamicsParameters {
@@ -34,3 +36,4 @@ class ThrusterDynamics final : public Actuator {
 };
 
 }  // namespace usv
+USVTRACK_API_END

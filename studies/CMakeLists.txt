@@ -1,59 +1,71 @@
-add_library(usvtrack_studies OBJECT
-  ini.cpp
-  json_writer.cpp
-  json_reader.cpp
-  data_files.cpp
-  result_fields.cpp
-  scenario.cpp
-  run.cpp
-  atomic_file.cpp
-  file_checksum.cpp
-  output_dir.cpp
-  plugin_loader.cpp
-  study/thread_pool.cpp
-  study/progress.cpp
-  study/grid.cpp
-  study/study_runs.cpp
-  study/study_runner.cpp
-  study/run_dispatch.cpp
-  study/study_messages.cpp
-  study/interrupt.cpp
-  study/study_journal.cpp
-  study/metrics_table.cpp
-  study/study_manifest.cpp
-  study/statistics.cpp
-  study/controller_variant.cpp
-  study/compare.cpp
-  study/comparative_claims.cpp
-  study/sweep.cpp
-  study/montecarlo.cpp
-  study/error_envelope.cpp
-  study/reproduce_plan.cpp
-  study/reproduce.cpp
-  study/plotting.cpp
-  study/work_precision.cpp
-  study/study_cli.cpp
+# The application library: everything a study command does on top of the simulation library,
+# one folder per concept (docs/ARCHITECTURE.md):
+#   setup/      a scenario from config files and --set, plugins loaded
+#   storage/    files written whole, journals, manifests, JSON, digests, the data files found
+#   execution/  one run, and the runs of a study on threads or MPI ranks
+#   drivers/    compare, sweep, montecarlo, reproduce, work-precision
+#   reports/    tables, statistics, error envelopes, figures
+#   claims/     the Lyapunov and comparative claims of the paper checked on runs
+#   cli/        the commands of the usvtrack executable
+add_library(usvtrack_studies SHARED
+  setup/ini.cpp
+  setup/plugin_loader.cpp
+  setup/scenario.cpp
+  storage/atomic_file.cpp
+  storage/data_files.cpp
+  storage/file_checksum.cpp
+  storage/journal.cpp
+  storage/json_reader.cpp
+  storage/json_writer.cpp
+  storage/manifest.cpp
+  storage/output_dir.cpp
+  execution/grid.cpp
+  execution/interrupt.cpp
+  execution/messages.cpp
+  execution/progress.cpp
+  execution/result_fields.cpp
+  execution/run.cpp
+  execution/run_dispatch.cpp
+  execution/run_list.cpp
+  execution/study_runner.cpp
+  execution/thread_pool.cpp
+  drivers/compare.cpp
+  drivers/controller_variant.cpp
+  drivers/montecarlo.cpp
+  drivers/reproduce.cpp
+  drivers/reproduce_plan.cpp
+  drivers/sweep.cpp
+  drivers/work_precision.cpp
+  reports/error_envelope.cpp
+  reports/figures.cpp
+  reports/metrics_table.cpp
+  reports/statistics.cpp
+  claims/claims.cpp
+  claims/claims_report.cpp
+  claims/comparative_claims.cpp
+  claims/cross_run.cpp
+  claims/lyapunov_trace.cpp
+  claims/verify.cpp
+  cli/command_registry.cpp
   cli/commands.cpp
   cli/compare_command.cpp
-  cli/sweep_command.cpp
+  cli/distributed_command.cpp
   cli/montecarlo_command.cpp
   cli/reproduce_command.cpp
-  cli/distributed_command.cpp
-  verify/lyapunov_trace.cpp
-  verify/claims.cpp
-  verify/claims_report.cpp
-  verify/cross_run.cpp
-  verify/verify.cpp
+  cli/study_options.cpp
+  cli/sweep_command.cpp
   cli/verify_command.cpp
   cli/waves_command.cpp
-  cli/work_precision_command.cpp
-  cli/command_registry.cpp)
-target_link_libraries(usvtrack_studies PRIVATE usvtrack_headers usvtrack_warnings
-  SUNDIALS::cvodes Boost::program_options Threads::Threads OpenSSL::Crypto nlohmann_json::nlohmann_json)
+  cli/work_precision_command.cpp)
+target_link_libraries(usvtrack_studies PUBLIC usvtrack_simulation
+  PRIVATE usvtrack_warnings SUNDIALS::cvodes Boost::program_options Threads::Threads OpenSSL::Crypto
+          nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
+set_target_properties(usvtrack_studies PROPERTIES EXPORT_NAME studies INSTALL_RPATH "$ORIGIN"
+  VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 # The MPI dispatcher, or its stand-in for a build without MPI (a job of one process).
 if(USVTRACK_MPI)
-  target_sources(usvtrack_studies PRIVATE study/mpi_session.cpp study/mpi_dispatch.cpp)
+  target_sources(usvtrack_studies PRIVATE execution/mpi_session.cpp execution/mpi_dispatch.cpp)
   target_link_libraries(usvtrack_studies PRIVATE MPI::MPI_CXX)
 else()
-  target_sources(usvtrack_studies PRIVATE study/mpi_none.cpp)
+  target_sources(usvtrack_studies PRIVATE execution/mpi_none.cpp)
 endif()

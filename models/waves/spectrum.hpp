@@ -4,6 +4,9 @@
 // are offered beside it with the same two parameters (significant height, peak period).
 #include <string>
 
+#include "core/api.hpp"
+
+USVTRACK_API_BEGIN
 namespace usv::waves {
 
 enum class SpectrumKind { ittc, jonswap, pierson_moskowitz };
@@ -41,3 +44,4 @@ class WaveSpectrum {
 double spreading(double theta, double theta_main);
 
 }  // namespace usv::waves
+USVTRACK_API_END

@@ -4,11 +4,13 @@
 #include <memory>
 #include <string>
 
+#include "core/api.hpp"
 #include "core/disturbance.hpp"
 #include "core/parameters.hpp"
 #include "models/waves/wave_kernel.hpp"
 #include "models/waves/wave_realization.hpp"
 
+USVTRACK_API_BEGIN
 namespace usv::waves {
 
 struct WaveModelSettings {
@@ -47,3 +49,4 @@ class WaveDisturbance final : public Disturbance {
 };
 
 }  // namespace usv::waves
+USVTRACK_API_END

@@ -7,8 +7,10 @@
 // the shortest form that reads back to the same double, so export then import is exact.
 #include <string>
 
+#include "core/api.hpp"
 #include "models/waves/wave_realization.hpp"
 
+USVTRACK_API_BEGIN
 namespace usv::waves {
 
 // comment: free text written as '#' lines at the top (settings, seed). Written through a
@@ -24,3 +26,4 @@ WaveRealization read_wave_file(const std::string& path);
 WaveRealization parse_wave_file(const std::string& text, const std::string& path);
 
 }  // namespace usv::waves
+USVTRACK_API_END

@@ -15,8 +15,10 @@
 #include <string>
 #include <vector>
 
+#include "core/api.hpp"
 #include "models/waves/wave_loads.hpp"
 
+USVTRACK_API_BEGIN
 namespace usv::waves {
 
 struct KernelInput;  // the inputs of one evaluation (wave_kernel.cpp)
@@ -62,3 +64,4 @@ class WaveKernel {
 };
 
 }  // namespace usv::waves
+USVTRACK_API_END

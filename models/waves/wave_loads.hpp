@@ -2,9 +2,11 @@
 // First-order wave loads, eqs. (15)-(17), and second-order drift loads, eqs. (18)-(23), of
 // one wave component, and their straightforward sum over a realization (the reference the
 // fast kernel is checked against). Body frame [X, Y, N].
+#include "core/api.hpp"
 #include "core/types.hpp"
 #include "models/waves/wave_realization.hpp"
 
+USVTRACK_API_BEGIN
 namespace usv::waves {
 
 struct VesselDimensions {
@@ -61,3 +63,4 @@ WaveLoads reference_wave_loads(const WaveRealization& realization, const VesselD
                                double t, const Vec3& eta, const Vec3& nu);
 
 }  // namespace usv::waves
+USVTRACK_API_END

@@ -7,8 +7,10 @@
 #include <string>
 #include <vector>
 
+#include "core/api.hpp"
 #include "models/waves/spectrum.hpp"
 
+USVTRACK_API_BEGIN
 namespace usv::waves {
 
 // How the representative value of each band is picked (Remark 1).
@@ -61,3 +63,4 @@ WaveRealization make_realization(const RealizationSettings& settings);
 double realized_variance(const WaveRealization& realization);
 
 }  // namespace usv::waves
+USVTRACK_API_END

@@ -9,9 +9,9 @@
 #include "studies/cli/command_registry.hpp"
 #include "studies/cli/distributed_command.hpp"
 #include "studies/cli/options.hpp"
-#include "studies/scenario.hpp"
-#include "studies/study/compare.hpp"
-#include "studies/study/study_cli.hpp"
+#include "studies/setup/scenario.hpp"
+#include "studies/drivers/compare.hpp"
+#include "studies/cli/study_options.hpp"
 
 namespace po = boost::program_options;
 

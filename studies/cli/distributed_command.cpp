@@ -3,10 +3,10 @@
 #include <iostream>
 
 #include "core/errors.hpp"
-#include "studies/output_dir.hpp"
+#include "studies/storage/output_dir.hpp"
 #include "studies/cli/command_registry.hpp"
-#include "studies/study/mpi_dispatch.hpp"
-#include "studies/study/mpi_session.hpp"
+#include "studies/execution/mpi_dispatch.hpp"
+#include "studies/execution/mpi_session.hpp"
 
 namespace usv::cli {
 

@@ -9,9 +9,9 @@
 #include "studies/cli/command_registry.hpp"
 #include "studies/cli/distributed_command.hpp"
 #include "studies/cli/options.hpp"
-#include "studies/data_files.hpp"
-#include "studies/study/reproduce.hpp"
-#include "studies/study/study_cli.hpp"
+#include "studies/storage/data_files.hpp"
+#include "studies/drivers/reproduce.hpp"
+#include "studies/cli/study_options.hpp"
 
 namespace po = boost::program_options;
 

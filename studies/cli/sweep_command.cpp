@@ -9,9 +9,9 @@
 #include "studies/cli/command_registry.hpp"
 #include "studies/cli/distributed_command.hpp"
 #include "studies/cli/options.hpp"
-#include "studies/scenario.hpp"
-#include "studies/study/study_cli.hpp"
-#include "studies/study/sweep.hpp"
+#include "studies/setup/scenario.hpp"
+#include "studies/cli/study_options.hpp"
+#include "studies/drivers/sweep.hpp"
 
 namespace po = boost::program_options;
 

@@ -9,9 +9,9 @@
 #include "core/errors.hpp"
 #include "studies/cli/command_registry.hpp"
 #include "studies/cli/options.hpp"
-#include "studies/output_dir.hpp"
-#include "studies/scenario.hpp"
-#include "studies/verify/verify.hpp"
+#include "studies/storage/output_dir.hpp"
+#include "studies/setup/scenario.hpp"
+#include "studies/claims/verify.hpp"
 
 namespace po = boost::program_options;
 

@@ -12,7 +12,7 @@
 #include "models/waves/wave_file.hpp"
 #include "studies/cli/command_registry.hpp"
 #include "studies/cli/options.hpp"
-#include "studies/scenario.hpp"
+#include "studies/setup/scenario.hpp"
 
 namespace po = boost::program_options;
 

@@ -12,10 +12,10 @@
 #include "core/parameters.hpp"
 #include "studies/cli/command_registry.hpp"
 #include "studies/cli/options.hpp"
-#include "studies/data_files.hpp"
-#include "studies/output_dir.hpp"
-#include "studies/scenario.hpp"
-#include "studies/study/work_precision.hpp"
+#include "studies/storage/data_files.hpp"
+#include "studies/storage/output_dir.hpp"
+#include "studies/setup/scenario.hpp"
+#include "studies/drivers/work_precision.hpp"
 
 namespace po = boost::program_options;
 

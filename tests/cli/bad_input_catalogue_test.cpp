@@ -25,8 +25,8 @@
 #include "core/controller_registry.hpp"
 #include "core/disturbance_registry.hpp"
 #include "core/parameters.hpp"
-#include "studies/output_dir.hpp"
-#include "studies/scenario.hpp"
+#include "studies/storage/output_dir.hpp"
+#include "studies/setup/scenario.hpp"
 
 extern char** environ;
 

@@ -8,8 +8,8 @@
 
 #include "controllers/ai_ftsmc.hpp"
 #include "core/notation.hpp"
-#include "studies/run.hpp"
-#include "studies/scenario.hpp"
+#include "studies/execution/run.hpp"
+#include "studies/setup/scenario.hpp"
 
 using namespace usv;
 

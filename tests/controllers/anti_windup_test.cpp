@@ -14,8 +14,8 @@
 #include "core/errors.hpp"
 #include "core/notation.hpp"
 #include "models/input_saturation.hpp"
-#include "studies/run.hpp"
-#include "studies/scenario.hpp"
+#include "studies/execution/run.hpp"
+#include "studies/setup/scenario.hpp"
 
 using namespace usv;
 

@@ -10,7 +10,7 @@
 #include "core/errors.hpp"
 #include "core/notation.hpp"
 #include "integrators/simulator.hpp"
-#include "studies/scenario.hpp"
+#include "studies/setup/scenario.hpp"
 
 using namespace usv;
 

@@ -5,8 +5,8 @@
 
 #include "controllers/pt_ntsmc.hpp"
 #include "integrators/simulator.hpp"
-#include "studies/run.hpp"
-#include "studies/scenario.hpp"
+#include "studies/execution/run.hpp"
+#include "studies/setup/scenario.hpp"
 
 using namespace usv;
 

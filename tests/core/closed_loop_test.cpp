@@ -5,7 +5,7 @@
 
 #include "core/closed_loop.hpp"
 #include "integrators/simulator.hpp"
-#include "studies/scenario.hpp"
+#include "studies/setup/scenario.hpp"
 
 using namespace usv;
 

@@ -11,6 +11,6 @@ add_link_options(-fsanitize=address,undefined)
 
 foreach(_target config_reader_fuzz wave_file_fuzz json_reader_fuzz journal_fuzz study_message_fuzz)
   add_executable(${_target} ${CMAKE_CURRENT_LIST_DIR}/${_target}.cpp)
-  target_link_libraries(${_target} PRIVATE usvtrack usvtrack_headers usvtrack_warnings)
+  target_link_libraries(${_target} PRIVATE usvtrack_studies usvtrack_warnings)
   target_link_options(${_target} PRIVATE -fsanitize=fuzzer)
 endforeach()

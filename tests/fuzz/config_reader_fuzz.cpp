@@ -9,8 +9,8 @@
 
 #include "core/errors.hpp"
 #include "core/parameters.hpp"
-#include "studies/ini.hpp"
-#include "studies/scenario.hpp"
+#include "studies/setup/ini.hpp"
+#include "studies/setup/scenario.hpp"
 
 namespace {
 

@@ -6,7 +6,7 @@
 #include <string>
 
 #include "core/errors.hpp"
-#include "studies/json_reader.hpp"
+#include "studies/storage/json_reader.hpp"
 
 namespace {
 std::size_t walk(const usv::JsonValue& v) {

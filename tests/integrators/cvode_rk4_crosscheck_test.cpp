@@ -6,8 +6,8 @@
 #include <vector>
 
 #include "core/closed_loop.hpp"
-#include "studies/run.hpp"
-#include "studies/scenario.hpp"
+#include "studies/execution/run.hpp"
+#include "studies/setup/scenario.hpp"
 
 using namespace usv;
 

@@ -14,8 +14,8 @@
 
 #include "core/errors.hpp"
 #include "models/thruster_dynamics.hpp"
-#include "studies/run.hpp"
-#include "studies/scenario.hpp"
+#include "studies/execution/run.hpp"
+#include "studies/setup/scenario.hpp"
 
 using namespace usv;
 

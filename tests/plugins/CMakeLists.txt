@@ -1,4 +1,4 @@
-# Plugins for tests/studies/plugin_loader_test.cpp: the example's PD plugin built in-tree, and
+# Plugins for tests/studies/setup/plugin_loader_test.cpp: the example's PD plugin built in-tree, and
 # libraries the loader must refuse. MODULE libraries, loaded only through the paths below.
 add_library(usvtrack_test_pd_plugin MODULE ${PROJECT_SOURCE_DIR}/examples/plugin/pd_controller.cpp)
 target_link_libraries(usvtrack_test_pd_plugin PRIVATE usvtrack_plugin usvtrack_warnings)
@@ -6,9 +6,9 @@ target_link_libraries(usvtrack_test_pd_plugin PRIVATE usvtrack_plugin usvtrack_w
 add_library(usvtrack_test_wrong_abi_plugin MODULE wrong_abi_plugin.cpp)
 target_link_libraries(usvtrack_test_wrong_abi_plugin PRIVATE usvtrack_headers usvtrack_warnings)
 
-# Deliberately linked to usvtrack, not usvtrack_plugin: no entry point.
+# Deliberately linked to the simulation library, not usvtrack_plugin: no entry point.
 add_library(usvtrack_test_no_entry_plugin MODULE no_entry_plugin.cpp)
-target_link_libraries(usvtrack_test_no_entry_plugin PRIVATE usvtrack usvtrack_warnings)
+target_link_libraries(usvtrack_test_no_entry_plugin PRIVATE usvtrack_simulation usvtrack_warnings)
 
 add_library(usvtrack_test_duplicate_plugin MODULE duplicate_name_plugin.cpp)
 target_link_libraries(usvtrack_test_duplicate_plugin PRIVATE usvtrack_plugin usvtrack_warnings)

@@ -19,12 +19,15 @@ step() {
 }
 
 step install cmake --install "$build" --prefix "$prefix"
-# The installed CLI must use the installed library, not the build tree's.
-library=$(ldd "$prefix/bin/usvtrack" | awk '/libusvtrack\.so/ { print $3 }')
-case $(readlink -f "$library") in
-  "$(readlink -f "$prefix")"/*) ;;
-  *) echo "the installed usvtrack loads '$library', not the installed library"; exit 1 ;;
-esac
+# The installed CLI must use the installed libraries (both layers), not the build tree's.
+libraries=""
+for name in libusvtrack_simulation libusvtrack_studies; do
+  library=$(ldd "$prefix/bin/usvtrack" | awk -v n="$name.so" 'index($1, n) == 1 { print $3 }')
+  case $(readlink -f "$library") in
+    "$(readlink -f "$prefix")"/*) libraries="$libraries $(readlink -f "$library")" ;;
+    *) echo "the installed usvtrack loads '$library' for $name, not the installed library"; exit 1 ;;
+  esac
+done
 
 # The installed package stands on its own: its configs and plotting scripts under share/usvtrack,
 # found from the executable, and no path of this source tree compiled into the program or the
@@ -36,7 +39,7 @@ done
 step version "$prefix/bin/usvtrack" --version
 grep -qx "data: $(readlink -f "$prefix")/share/usvtrack" "$work/version.log" \
   || { echo "the installed usvtrack does not find its data under the prefix:"; cat "$work/version.log"; exit 1; }
-for binary in "$prefix/bin/usvtrack" "$(readlink -f "$library")"; do
+for binary in "$prefix/bin/usvtrack" $libraries; do
   if readelf -p .rodata "$binary" | grep -qF "$(readlink -f "$source")"; then
     echo "$binary holds the path of the source tree"; exit 1
   fi

@@ -13,7 +13,7 @@
 #include "core/errors.hpp"
 #include "models/waves/wave_disturbance.hpp"
 #include "models/waves/wave_file.hpp"
-#include "studies/scenario.hpp"
+#include "studies/setup/scenario.hpp"
 
 using namespace usv::waves;
 using usv::Vec3;

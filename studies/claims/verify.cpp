@@ -1,0 +1,244 @@
+#include "studies/claims/verify.hpp"
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <sstream>
+
+#include <sys/wait.h>
+
+#include "controllers/manifold_provider.hpp"
+#include "core/errors.hpp"
+#include "core/text.hpp"
+#include "studies/storage/data_files.hpp"
+#include "studies/execution/run.hpp"
+#include "studies/setup/scenario.hpp"
+#include "studies/claims/claims_report.hpp"
+
+namespace usv {
+
+namespace {
+
+const ManifoldProvider& manifold_of(const Scenario& scenario) {
+  const auto* provider = dynamic_cast<const ManifoldProvider*>(&scenario.controller());
+  if (!provider)
+    throw ConfigError("controller '" + scenario.controller_name() +
+                      "' is not built on the predefined-time manifold of section 4.1, so the claims of "
+                      "Theorems 1-3 do not apply to it; allowed: a controller implementing ManifoldProvider "
+                      "(pt-ntsmc, adaptive-pt-ntsmc)");
+  return *provider;
+}
+
+const ReportValue* find_report(const ParameterReport& report, const std::string& name) {
+  for (const auto& r : report)
+    if (r.name == name) return &r;
+  return nullptr;
+}
+
+std::optional<double> report_number(const ParameterReport& report, const std::string& name) {
+  const ReportValue* r = find_report(report, name);
+  if (!r || r->numbers.size() != 1) return std::nullopt;
+  return r->numbers[0];
+}
+
+void put(std::ostringstream& o, double v) { o << ',' << format_real(v); }
+void put(std::ostringstream& o, const Vec3& v) {
+  for (int i = 0; i < 3; ++i) put(o, v[i]);
+}
+
+std::string run_figures(const std::string& out_dir, const VerifyOptions& options) {
+  if (!options.figures) return "disabled (--no-figures)";
+  const std::string script =
+      options.plot_script.empty() ? data_file("scripts/plot_claims.py") : options.plot_script;
+  std::error_code ec;
+  if (!std::filesystem::exists(script, ec)) return "not drawn: the plotting script '" + script + "' is missing";
+  if (!std::filesystem::exists(options.python, ec)) return "not drawn: no Python interpreter at " + options.python;
+  const std::string log = out_dir + "/figures.log";
+  const std::string cmd =
+      shell_word(options.python) + " " + shell_word(script) + " " + shell_word(out_dir) + " > " + shell_word(log) + " 2>&1";
+  const int rc = std::system(cmd.c_str());
+  if (rc == 0) {
+    std::filesystem::remove(log, ec);
+    return "written (claims_*.png)";
+  }
+  // plot_claims.py exits with 3 when matplotlib cannot be imported.
+  if (WIFEXITED(rc) && WEXITSTATUS(rc) == 3) return "not drawn: matplotlib is not available to " + options.python;
+  return "not drawn: " + script + " failed (see figures.log)";
+}
+
+}  // namespace
+
+ClaimContext claim_context(const Scenario& scenario, const VerifyOptions& options) {
+  const PredefinedTimeManifold& manifold = manifold_of(scenario).manifold();
+  const ParameterReport report = scenario.controller().parameters();
+  ClaimContext ctx;
+  ctx.manifold = manifold.parameters();
+  ctx.solution = manifold.solution();
+  if (const ReportValue* sw = find_report(report, "switching"))
+    ctx.switching = sw->text == "sign" ? Switching::sign : Switching::sat;
+  ctx.boundary_layer = report_number(report, "boundary_layer").value_or(ctx.boundary_layer);
+  ctx.rho = report_number(report, "rho").value_or(ctx.rho);
+  ctx.configured_l = report_number(report, "disturbance_bound_l");
+  for (const auto& name : scenario.controller().state_names())
+    if (name == "l_hat") ctx.adaptive = true;
+  ctx.varsigma = report_number(report, "varsigma").value_or(0.0);
+  ctx.L0 = report_number(report, "L0").value_or(0.0);
+  ctx.t0 = scenario.span().t0;
+  ctx.t_end = scenario.span().t_final;
+  ctx.convergence_tolerance = scenario.loop().options().convergence_tolerance[0];
+  ctx.sign_s_tolerance = options.sign_s_tolerance;
+  return ctx;
+}
+
+std::string verify_timeseries_csv(const LyapunovTrace& trace, const ClaimContext& ctx) {
+  const bool adaptive = trace.adaptive();
+  std::optional<AdaptiveSeries> a;
+  if (adaptive) a = adaptive_series(trace, ctx, estimated_disturbance_bound(trace));
+  Lemma2Constants lemma[3];
+  for (int i = 0; i < 3; ++i) lemma[i] = lemma2_for_X(ctx.manifold, ctx.solution.a[i], ctx.solution.X0[i]);
+  const double layer = ctx.switching == Switching::sat ? ctx.boundary_layer : ctx.sign_s_tolerance;
+
+  std::ostringstream o;
+  o << "t";
+  auto head = [&](const std::string& prefix, const char* const* names) {
+    for (int i = 0; i < 3; ++i) o << ',' << prefix << names[i];
+  };
+  const char* dof[3] = {"x", "y", "psi"};
+  const char* body[3] = {"X", "Y", "N"};
+  head("", dof);
+  o << ",x_d,y_d,psi_d";
+  head("e_", dof);
+  head("X_", dof);
+  head("Xdot_", dof);
+  head("s_", dof);
+  head("s_dot_", dof);
+  o << ",s_norm,s_abs_max,layer_h,inside_layer,V1,dV1_dt";
+  head("d_l_", dof);
+  o << ",d_l_norm,saturation_deficit_norm,H,Minv_norm,d_l_norm_over_H";
+  head("tau_cmd_", body);
+  head("tau_", body);
+  head("V2_", dof);
+  head("dV2_dt_", dof);
+  head("lemma2_rhs_", dof);
+  if (adaptive) o << ",l_hat,l_hat_dot,V3,dV3_dt,Upsilon,minus_Upsilon_sqrt_V3";
+  o << '\n';
+
+  for (std::size_t k = 0; k < trace.samples.size(); ++k) {
+    const auto& s = trace.samples[k];
+    o << format_real(s.t);
+    put(o, s.loop.eta);
+    put(o, s.loop.eta_d);
+    put(o, s.eta_e);
+    put(o, s.X);
+    put(o, s.Xdot);
+    put(o, s.s);
+    put(o, s.s_dot);
+    const double s_inf = s.s.cwiseAbs().maxCoeff();
+    put(o, s.s.norm());
+    put(o, s_inf);
+    put(o, layer);
+    put(o, s_inf <= layer ? 1.0 : 0.0);
+    put(o, s.V1);
+    put(o, s.dV1);
+    put(o, s.d_l);
+    put(o, s.d_l.norm());
+    put(o, s.saturation_deficit.norm());
+    put(o, s.H);
+    put(o, s.Minv_norm);
+    put(o, s.d_l.norm() / s.H);
+    put(o, s.loop.tau_commanded);
+    put(o, s.loop.tau_applied);
+    for (int i = 0; i < 3; ++i) put(o, 0.5 * s.X[i] * s.X[i]);  // eq. (38)
+    for (int i = 0; i < 3; ++i) put(o, s.X[i] * s.Xdot[i]);     // eq. (39)
+    for (int i = 0; i < 3; ++i) put(o, -lemma[i].c * std::pow(0.5 * s.X[i] * s.X[i], lemma[i].eps));  // eq. (12)
+    if (adaptive) {
+      put(o, s.l_hat);
+      put(o, s.l_hat_dot);
+      put(o, a->V3[k]);
+      put(o, a->dV3[k]);
+      put(o, a->Upsilon[k]);
+      put(o, -a->Upsilon[k] * std::sqrt(a->V3[k]));
+    }
+    o << '\n';
+  }
+  return o.str();
+}
+
+VerifyRunResult verify_run(const Scenario& scenario, const std::string& out_dir, const VerifyOptions& options) {
+  VerifyRunResult result;
+  result.context = claim_context(scenario, options);
+  LyapunovRecorder recorder(scenario, manifold_of(scenario).manifold());
+  result.simulation =
+      simulate(scenario.loop(), scenario.initial_state(), scenario.span(), scenario.solver_options(), &recorder);
+  result.trace = recorder.take();
+  result.context.t_end = result.simulation.t_final;
+  result.context.completed = result.simulation.completed;
+  result.claims = evaluate_run_claims(result.trace, result.context);
+  if (out_dir.empty()) return result;
+
+  write_file_atomically(out_dir + "/timeseries.csv", verify_timeseries_csv(result.trace, result.context));
+  ClaimsHeader header;
+  header.facts = {{"controller", scenario.controller_name()},
+                  {"config", options.config_path.empty() ? "(defaults)" : options.config_path},
+                  {"status", result.simulation.completed ? "completed" : "failed"},
+                  {"switching", result.context.switching == Switching::sat ? "sat" : "sign"},
+                  {"saturation", scenario.values().text("saturation.enabled")},
+                  {"disturbance", scenario.values().text("disturbance.type")},
+                  {"initial.eta", scenario.values().text("initial.eta")}};
+  const double l_est = estimated_disturbance_bound(result.trace);
+  header.numbers = {{"t_end", result.simulation.t_final},
+                    {"predefined_time", result.context.manifold.predefined_time},
+                    {"settling_time", result.context.manifold.settling_time},
+                    {"boundary_layer_h", result.context.boundary_layer},
+                    {"l_estimated_from_run", l_est}};
+  if (result.simulation.failure)
+    header.facts.push_back({"failure", result.simulation.failure->flag_name + " at t = " +
+                                           format_real(result.simulation.failure->time) + ": " +
+                                           result.simulation.failure->message});
+  for (const auto& p : scenario.controller().parameters()) {
+    std::string v = p.text;
+    for (std::size_t i = 0; i < p.numbers.size(); ++i) v += (i ? ", " : "") + format_real(p.numbers[i]);
+    header.facts.push_back({"controller." + p.name, v});
+  }
+  result.figures_status = run_figures(out_dir, options);
+  header.facts.push_back({"figures", result.figures_status});
+  header.notes = {
+      "l_estimated_from_run: l is not known in closed form; it is estimated as the largest ||dbar_l|| / H seen in this "
+      "run, dbar_l of eq. (7) computed from the plant and the nominal model (including what the actuator withholds)",
+      "dV1/dt = s^T s_dot with s_dot from eq. (29) (factor 1 - b gamma |X|^gamma, PAPER-NOTES note 1) at the plant's actual "
+      "acceleration, not by finite differences",
+      "times 'into band' are when |X_i| or |eta_e,i| enters the band " + format_real(result.context.convergence_tolerance) +
+          " for good; the predicted time into the band is T_0i minus the time eq. (37) needs from the band's edge to 0"};
+  std::ostringstream json, md;
+  write_claims_json(json, header, result.claims);
+  write_claims_markdown(md, "Claims of section 4: " + scenario.controller_name(), header, result.claims);
+  write_file_atomically(out_dir + "/claims.json", json.str());
+  write_file_atomically(out_dir + "/claims.md", md.str());
+  return result;
+}
+
+ClaimResult verify_sweep(const std::string& sweep_dir, const std::string& out_dir) {
+  const std::vector<RunSummary> runs = read_run_summaries(sweep_dir);
+  const ClaimResult claim = evaluate_predefined_time_property(runs);
+  ClaimsHeader header;
+  header.facts = {{"sweep", sweep_dir}};
+  header.numbers = {{"runs", double(runs.size())}};
+  for (const auto& r : runs) {
+    std::string line = r.folder + ": controller " + r.controller + ", initial.eta = " +
+                       (r.initial_eta.empty() ? "?" : r.initial_eta) + ", T = " +
+                       (r.predefined_time ? format_real(*r.predefined_time) : std::string("-")) +
+                       " s, convergence at " +
+                       (r.convergence_time_overall ? format_real(*r.convergence_time_overall) + " s"
+                                                   : std::string("(not converged)")) +
+                       ", duration " + format_real(r.duration) + " s";
+    header.notes.push_back(line);
+  }
+  std::ostringstream json, md;
+  write_claims_json(json, header, {claim});
+  write_claims_markdown(md, "Cross-run claims", header, {claim});
+  write_file_atomically(out_dir + "/claims.json", json.str());
+  write_file_atomically(out_dir + "/claims.md", md.str());
+  return claim;
+}
+
+}  // namespace usv

@@ -1,0 +1,48 @@
+#pragma once
+// `usvtrack verify`: runs a scenario through simulate() with a LyapunovRecorder, checks the
+// claims of section 4 on the recorded trace and writes DIR/timeseries.csv (the run plus V1,
+// dV1/dt, V3, dV3/dt, ||s||, ||dbar_l||, H, ...), DIR/claims.json, DIR/claims.md and, unless
+// disabled, the figures of scripts/plot_claims.py. On a folder of runs it checks the
+// cross-run claim (the predefined-time property).
+#include <string>
+#include <vector>
+
+#include "integrators/simulator.hpp"
+#include "studies/claims/claims.hpp"
+#include "studies/claims/cross_run.hpp"
+#include "studies/claims/lyapunov_trace.hpp"
+
+namespace usv {
+
+class Scenario;
+
+struct VerifyOptions {
+  bool figures = true;
+  double sign_s_tolerance = 1e-6;  // |s_i| that reads as 0 when sw = sign
+  std::string plot_script;         // empty: scripts/plot_claims.py of the source tree
+  std::string python = "/usr/bin/python3";
+  std::string config_path;         // recorded in the report
+};
+
+struct VerifyRunResult {
+  SimulationResult simulation;
+  LyapunovTrace trace;
+  ClaimContext context;
+  std::vector<ClaimResult> claims;
+  std::string figures_status;  // "written", "disabled", or why not
+};
+
+// The context of the claims from the scenario and its controller. Throws ConfigError when
+// the controller is not built on the predefined-time manifold (controllers/manifold_provider.hpp).
+ClaimContext claim_context(const Scenario& scenario, const VerifyOptions& options);
+
+// Simulates, evaluates; with a non-empty out_dir (which must exist) writes the files there.
+VerifyRunResult verify_run(const Scenario& scenario, const std::string& out_dir, const VerifyOptions& options);
+
+// The cross-run claims of the runs below sweep_dir, written to out_dir (claims.json, claims.md).
+ClaimResult verify_sweep(const std::string& sweep_dir, const std::string& out_dir);
+
+// The CSV text of a verified run (one row per output sample).
+std::string verify_timeseries_csv(const LyapunovTrace& trace, const ClaimContext& ctx);
+
+}  // namespace usv

@@ -1,0 +1,145 @@
+#include "studies/cli/study_options.hpp"
+
+#include <csignal>
+#include <filesystem>
+#include <iostream>
+
+#include "core/errors.hpp"
+#include "core/text.hpp"
+#include "studies/cli/command_registry.hpp"
+#include "studies/cli/options.hpp"
+#include "studies/storage/data_files.hpp"
+#include "studies/storage/output_dir.hpp"
+#include "studies/reports/figures.hpp"
+#include "studies/storage/journal.hpp"
+
+namespace po = boost::program_options;
+
+namespace usv {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// Whether a switch (--quiet, --force, ...) was given; the switches are bool_switch values.
+bool switched(const po::variables_map& vm, const char* name) {
+  if (!vm.count(name)) return false;
+  const bool* on = boost::any_cast<bool>(&vm[name].value());
+  return !on || *on;
+}
+
+bool resuming(const po::variables_map& vm) { return switched(vm, "resume"); }
+
+bool holds_journal(const std::string& dir, bool nested) {
+  std::error_code ec;
+  if (fs::exists(journal_path(dir), ec)) return true;
+  if (!nested || !fs::is_directory(dir, ec)) return false;
+  for (const auto& entry : fs::directory_iterator(dir, ec))
+    if (entry.is_directory(ec) && fs::exists(journal_path(entry.path().string()), ec)) return true;
+  return false;
+}
+
+}  // namespace
+
+void add_study_options(po::options_description& desc) {
+  desc.add_options()("jobs,j", po::value<int>()->default_value(0),
+                     "runs executed at once (0: every core); results do not depend on it")(
+      "progress", po::bool_switch(), "show the progress line even when stderr is not a terminal")(
+      "quiet,q", po::bool_switch(), "no progress line")(
+      "force", po::bool_switch(), "write into an existing, non-empty output directory")(
+      "resume", po::bool_switch(), "continue the interrupted study in --out: run only the runs its journal does not record");
+}
+
+StudyOptions study_options_from(const po::variables_map& vm, const std::string& label) {
+  StudyOptions options;
+  const int jobs = vm["jobs"].as<int>();
+  if (jobs < 0 || jobs > 4096) throw ConfigError("--jobs " + std::to_string(jobs) + ": allowed 0 (every core) to 4096");
+  options.jobs = static_cast<unsigned>(jobs);
+  if (switched(vm, "quiet") && switched(vm, "progress"))
+    throw ConfigError("--quiet and --progress exclude each other; allowed: one of them, or neither");
+  options.progress.quiet = switched(vm, "quiet");
+  options.progress.forced = switched(vm, "progress");
+  options.label = label;
+  options.resume = resuming(vm);
+  return options;
+}
+
+void prepare_study_output(const po::variables_map& vm, const std::string& out_dir, bool nested_studies) {
+  const bool force = switched(vm, "force");
+  if (!resuming(vm)) {
+    std::error_code ec;
+    if (!force && holds_journal(out_dir, nested_studies) && !fs::is_empty(out_dir, ec))
+      throw ConfigError("--out '" + printable(out_dir, 400) +
+                        "' holds a study (its journal is there): continue it with --resume, or start afresh with "
+                        "--force");
+    prepare_output_dir(out_dir, force);
+    return;
+  }
+  if (force)
+    throw ConfigError("--resume and --force exclude each other: --resume continues the study in --out, --force "
+                      "starts it afresh");
+  if (!holds_journal(out_dir, nested_studies))
+    throw ConfigError("--resume: '" + printable(out_dir, 400) + "' holds no study journal (" +
+                      printable(nested_studies ? out_dir + "/*/journal" : journal_path(out_dir), 400) +
+                      "), so there is nothing to resume; run without --resume to start the study");
+  prepare_output_dir(out_dir, OutputMode::resume);  // checks that it is still a writable folder, and locks it
+}
+
+int report_interruption(const StudyInterrupted& interruption, const std::string& out_dir, bool nested_studies, int argc,
+                        char** argv) {
+  const char* name = interruption.signal == SIGTERM ? "SIGTERM" : interruption.signal == SIGINT ? "SIGINT" : "a signal";
+  const int status = interrupt_exit_status(interruption.signal == 0 ? SIGINT : interruption.signal);
+  if (!holds_journal(out_dir, nested_studies)) {
+    discard_created_output_dirs();
+    // Stopped while it was being prepared: no journal, so --resume would have nothing to go on.
+    std::cerr << "usvtrack: " << name << ": the study stopped before its first run; nothing was run or kept, so "
+              << "there is nothing to resume: run the same command again to start it.\n";
+    return status;
+  }
+  std::string command = "usvtrack";
+  bool has_resume = false;
+  for (int i = 0; i < argc; ++i) {
+    const std::string word = argv[i];
+    if (word == "--force") continue;  // a resumed study must not start afresh
+    has_resume = has_resume || word == "--resume";
+    command += ' ';
+    command += shell_word(word);
+  }
+  if (!has_resume) command += " --resume";
+  std::cerr << "usvtrack: " << name << ": the study stopped after " << interruption.done << " of "
+            << interruption.total << " runs; the finished runs are kept in " << journal_path(interruption.out_dir)
+            << " (no runs.csv, study.json or tables are written for an unfinished study).\n"
+            << "usvtrack: to run the other " << interruption.total - interruption.done << " runs, resume with:\n  "
+            << command << "\n";
+  return status;
+}
+
+void add_figure_options(po::options_description& desc) {
+  desc.add_options()("no-figures", po::bool_switch(), "do not draw the figures (DIR/figures/, scripts/plot.py)")(
+      "plot-script", po::value<std::string>(), "the plotting script (default scripts/plot.py)");
+}
+
+bool draw_study_figures(const po::variables_map& vm, const std::string& out_dir, const std::string& command) {
+  if (switched(vm, "no-figures")) return true;
+  const std::string script =
+      vm.count("plot-script") ? vm["plot-script"].as<std::string>() : data_file("scripts/plot.py");
+  const PlottingTool tool = find_plotting_tool(script);
+  if (!tool.available) {
+    std::cerr << "usvtrack " << command << ": figures not drawn: " << tool.reason << "\n";
+    return true;
+  }
+  const PlotResult plotted = plot_folder(tool, out_dir);
+  if (!plotted.ok) {
+    std::cerr << "usvtrack " << command << ": figures: " << plotted.message << "\n";
+    return false;
+  }
+  return true;
+}
+
+int report_failed_runs(std::size_t failed, std::size_t runs, const std::string& listing) {
+  if (failed == 0) return cli::exit_ok;
+  std::cerr << "usvtrack: " << failed << " of " << runs << " runs failed; see " << listing << "\n";
+  return cli::exit_run_failed;
+}
+
+}  // namespace usv

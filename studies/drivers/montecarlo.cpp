@@ -1,0 +1,287 @@
+#include "studies/drivers/montecarlo.hpp"
+
+#include <algorithm>
+#include <filesystem>
+#include <cstdio>
+#include <limits>
+#include <type_traits>
+
+#include "core/errors.hpp"
+#include "studies/setup/ini.hpp"
+#include "studies/execution/result_fields.hpp"
+#include "studies/reports/error_envelope.hpp"
+#include "studies/execution/run.hpp"
+#include "studies/setup/scenario.hpp"
+#include "studies/reports/metrics_table.hpp"
+#include "studies/reports/statistics.hpp"
+
+namespace usv {
+
+namespace {
+
+bool is_settling_column(const std::string& name) {
+  return name.rfind("convergence_time", 0) == 0 || name.rfind("censored_", 0) == 0 || name == "converged";
+}
+
+// The settling column of a DOF (0..2) or the overall one (3).
+const char* const settling_names[4] = {"settling_time_x", "settling_time_y", "settling_time_psi", "settling_time_overall"};
+
+std::string cell(std::optional<double> v) { return v ? format_real(*v) : std::string(); }
+
+std::string percent(double f) { return fixed(100.0 * f, 1) + "%"; }
+
+std::string short_number(double v) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.4g", v);
+  return buffer;
+}
+
+}  // namespace
+
+MetricSamples::MetricSamples() {
+  StudyRunResult r;
+  auto add_columns = [&](const FieldInfo& field, const auto& value) {
+    if (!field.tabulated) return;
+    for_each_column(field, value, [&](const Column& c, const auto& scalar) {
+      using T = std::decay_t<decltype(scalar)>;
+      if constexpr (std::is_same_v<T, std::string>) return;
+      else if (!is_settling_column(c.name()))
+        columns_.push_back({c.name(), std::is_same_v<T, bool> || std::is_same_v<T, std::optional<bool>>, {}});
+    });
+  };
+  visit_run_metrics(r.metrics, add_columns);
+  visit_run_cost(r, add_columns);
+}
+
+void MetricSamples::add(const StudyRunResult& result) {
+  ++runs_;
+  if (result.status != RunStatus::completed) return;
+  ++completed_;
+  std::size_t k = 0;
+  for (const auto& [name, value] : numeric_metrics(result)) {
+    if (is_settling_column(name)) continue;
+    if (value) columns_[k].values.push_back(*value);
+    ++k;
+  }
+  const RunMetrics& m = result.metrics;
+  const double censored_at = result.t_final - m.settling_hold;  // the latest settling it could have confirmed
+  for (int i = 0; i < 3; ++i)
+    settling_[i].push_back(m.convergence_time[i] ? CensoredTime{*m.convergence_time[i], true}
+                                                 : CensoredTime{censored_at, false});
+  settling_[3].push_back(m.convergence_time_overall ? CensoredTime{*m.convergence_time_overall, true}
+                                                    : CensoredTime{censored_at, false});
+}
+
+std::vector<MetricSamples::Row> MetricSamples::rows() const {
+  std::vector<Row> out;
+  for (int i = 0; i < 4; ++i) {
+    Row r;
+    r.metric = settling_names[i];
+    r.kind = Kind::settling_time;
+    r.runs = completed_;
+    std::vector<double> settled;
+    for (const auto& t : settling_[i])
+      if (t.observed) settled.push_back(t.time);
+    r.defined = settled.size();
+    r.fraction = wilson_interval(settled.size(), completed_);
+    r.values = describe(settled);
+    r.survival = kaplan_meier(settling_[i]);
+    out.push_back(r);
+  }
+  for (const auto& c : columns_) {
+    if (!c.values.empty() && c.values.size() == completed_ &&
+        std::all_of(c.values.begin(), c.values.end(), [&](double v) { return v == c.values.front(); }))
+      continue;  // a constant
+    if (c.values.empty() && completed_ > 0) continue;  // never defined (no T, no limit): nothing to say
+    Row r;
+    r.metric = c.name;
+    r.kind = c.flag ? Kind::flag : Kind::value;
+    r.runs = completed_;
+    r.defined = c.values.size();
+    if (c.flag) {
+      std::size_t yes = 0;
+      for (double v : c.values) yes += v != 0.0;
+      r.fraction = wilson_interval(yes, c.values.size());
+    } else {
+      r.values = describe(c.values);
+    }
+    out.push_back(r);
+  }
+  return out;
+}
+
+std::vector<std::pair<std::string, double>> MetricSamples::constants() const {
+  std::vector<std::pair<std::string, double>> out;
+  for (const auto& c : columns_)
+    if (!c.values.empty() && c.values.size() == completed_ &&
+        std::all_of(c.values.begin(), c.values.end(), [&](double v) { return v == c.values.front(); }))
+      out.emplace_back(c.name, c.values.front());
+  return out;
+}
+
+std::string statistics_csv(const MetricSamples& samples) {
+  std::string csv = csv_line({"metric", "kind", "runs", "n", "fraction", "fraction_low", "fraction_high", "mean",
+                              "mean_low", "mean_high", "std", "min", "q05", "q25", "median", "q75", "q95", "max",
+                              "km_median"});
+  for (const auto& r : samples.rows()) {
+    const char* kind = r.kind == MetricSamples::Kind::flag            ? "flag"
+                       : r.kind == MetricSamples::Kind::settling_time ? "settling_time"
+                                                                      : "value";
+    std::vector<std::string> row{r.metric, kind, std::to_string(r.runs), std::to_string(r.defined)};
+    if (r.fraction) row.insert(row.end(), {format_real(r.fraction->fraction), format_real(r.fraction->low),
+                                           format_real(r.fraction->high)});
+    else row.insert(row.end(), {"", "", ""});
+    const auto& v = r.values;
+    if (r.kind != MetricSamples::Kind::flag && v.count > 0)
+      row.insert(row.end(), {format_real(v.mean), cell(v.mean_low), cell(v.mean_high), format_real(v.standard_deviation),
+                             format_real(v.min), format_real(v.q05), format_real(v.q25), format_real(v.median),
+                             format_real(v.q75), format_real(v.q95), format_real(v.max)});
+    else
+      row.insert(row.end(), 11, "");
+    row.push_back(r.survival ? cell(r.survival->median) : "");
+    csv += csv_line(row);
+  }
+  return csv;
+}
+
+std::string statistics_markdown(const MetricSamples& samples) {
+  std::string md;
+  const std::size_t failed = samples.runs() - samples.completed();
+  md += std::to_string(samples.completed()) + " of " + std::to_string(samples.runs()) + " runs completed" +
+        (failed ? "; the " + std::to_string(failed) + " failed runs are left out of every statistic below (runs.csv "
+                  "says why they failed)"
+                : "") +
+        ". Intervals are 95%: Wilson score intervals for fractions, Student-t intervals for means.\n\n";
+
+  std::vector<std::vector<std::string>> settling, flags, values;
+  for (const auto& r : samples.rows()) {
+    if (r.kind == MetricSamples::Kind::settling_time) {
+      const auto& f = *r.fraction;
+      const auto& v = r.values;
+      std::string among = "-", median = "-", q95 = "-", worst = "-";
+      if (v.count > 0) {
+        among = fixed(v.mean) + (v.mean_low ? " [" + fixed(v.mean_low) + ", " + fixed(v.mean_high) + "]" : "");
+        median = fixed(v.median);
+        q95 = fixed(v.q95);
+        worst = fixed(v.max);
+      }
+      settling.push_back({r.metric.substr(std::string("settling_time_").size()),
+                          std::to_string(f.successes) + " of " + std::to_string(f.trials) + " (" + percent(f.fraction) +
+                              ")",
+                          "[" + percent(f.low) + ", " + percent(f.high) + "]", among, median, q95, worst,
+                          r.survival->median ? fixed(r.survival->median) : "not reached (fewer than half settle)"});
+    } else if (r.kind == MetricSamples::Kind::flag) {
+      const auto& f = *r.fraction;
+      flags.push_back({r.metric, std::to_string(f.successes) + " of " + std::to_string(f.trials),
+                       percent(f.fraction), "[" + percent(f.low) + ", " + percent(f.high) + "]",
+                       r.defined < r.runs ? std::to_string(r.runs - r.defined) + " runs cannot tell" : ""});
+    } else {
+      const auto& v = r.values;
+      values.push_back({r.metric, std::to_string(v.count), short_number(v.mean),
+                        v.mean_low ? "[" + short_number(*v.mean_low) + ", " + short_number(*v.mean_high) + "]" : "-",
+                        short_number(v.standard_deviation), short_number(v.min), short_number(v.q05),
+                        short_number(v.median), short_number(v.q95), short_number(v.max)});
+    }
+  }
+  md += "## Settling\n\nA DOF settled when its error entered the band for the last time and stayed in it for at least "
+        "the settling hold to the end of the run (docs/OUTPUTS.md); the other runs are right-censored. The settling "
+        "times are those of the settled runs only; the Kaplan-Meier median uses every run, a censored one counted "
+        "as not settled by t_end - hold.\n\n";
+  md += markdown_table({"DOF", "settled", "95% interval", "settling time of the settled runs: mean [95% interval] (s)",
+                        "median (s)", "95% (s)", "max (s)", "Kaplan-Meier median, all runs (s)"},
+                       settling) +
+        "\n";
+  if (!flags.empty())
+    md += "## Flags\n\n" +
+          markdown_table({"flag", "true in", "fraction", "95% interval", "note"}, flags) + "\n";
+  md += "## Metrics over the completed runs\n\n" +
+        markdown_table({"metric", "n", "mean", "95% interval of the mean", "std", "min", "5%", "median", "95%", "max"},
+                       values);
+  const auto constants = samples.constants();
+  if (!constants.empty()) {
+    md += "\nThe same in every completed run:";
+    for (std::size_t i = 0; i < constants.size(); ++i)
+      md += std::string(i ? "," : "") + " " + constants[i].first + " = " + short_number(constants[i].second);
+    md += ".\n";
+  }
+  return md;
+}
+
+namespace {
+
+// The study sets the seed key itself; a --set of it would be overridden without a word.
+const std::string& refuse_set_seed(const MonteCarloRequest& request, const std::string& key) {
+  if (const std::string* item = find_override(request.overrides, key))
+    throw ConfigError("command line: '--set " + *item + "' sets the seed key '" + key +
+                      "', which the Monte Carlo study varies; allowed: --first-seed to choose the first seed");
+  return key;
+}
+
+}  // namespace
+
+std::string resolve_seed_key(const MonteCarloRequest& request) {
+  const ParameterSchema schema = scenario_schema();
+  if (!request.seed_key.empty()) {
+    if (!schema.find(request.seed_key))
+      throw ConfigError("--seed-key: unknown key '" + printable(request.seed_key) + "' (usvtrack keys lists every key)");
+    return refuse_set_seed(request, request.seed_key);
+  }
+  std::vector<std::string> overrides = request.overrides;
+  if (!request.controller.empty()) overrides.push_back("controller.name=" + request.controller);
+  const ParameterValues values = load_scenario_values(request.config, overrides);
+  const std::string key = values.text("disturbance.type") + ".seed";
+  if (!schema.find(key))
+    throw ConfigError("the disturbance '" + values.text("disturbance.type") + "' has no key '" + key +
+                      "'; a Monte Carlo study needs a random disturbance, or name its seed key with --seed-key");
+  return refuse_set_seed(request, key);
+}
+
+StudyTally run_montecarlo(const MonteCarloRequest& request) {
+  if (request.seeds < 1) throw ConfigError("--seeds: the number of realizations must be at least 1");
+  const ParameterSchema schema = scenario_schema();
+  const std::string seed_key = resolve_seed_key(request);
+  SweepRequest sweep;
+  sweep.config = request.config;
+  sweep.overrides = request.overrides;
+  // The product of a Monte Carlo study is its statistics and the summaries; every realization's
+  // time series (4 MB for 50 s of paper-5.2) only when the config or a --set asks for them.
+  if (!find_override(request.overrides, "output.timeseries") &&
+      (request.config.empty() || !read_ini_file(request.config).values.count("output.timeseries")))
+    sweep.overrides.insert(sweep.overrides.begin(), "output.timeseries=false");
+  // The error envelope over the realizations is drawn from each run's errors.csv.
+  if (!find_override(request.overrides, "output.errors") &&
+      (request.config.empty() || !read_ini_file(request.config).values.count("output.errors")))
+    sweep.overrides.insert(sweep.overrides.begin(), "output.errors=true");
+  sweep.controller = request.controller;
+  sweep.out_dir = request.out_dir;
+  sweep.kind = "montecarlo";
+  sweep.options = request.options;
+  sweep.options.axis_origin = "--seeds (the seed key)";
+  // One range of seeds: the axis holds its two ends, not a text per realization.
+  if (request.first_seed > std::numeric_limits<long>::max() - (request.seeds - 1))
+    throw ConfigError("--first-seed: " + std::to_string(request.first_seed) + " + " + std::to_string(request.seeds) +
+                      " seeds pass the largest integer; allowed: a first seed up to " +
+                      std::to_string(std::numeric_limits<long>::max() - (request.seeds - 1)));
+  const long last_seed = request.first_seed + (request.seeds - 1);
+  sweep.axes = parse_grids({seed_key + "=" + std::to_string(request.first_seed) + ".." + std::to_string(last_seed)},
+                           schema);  // checks both ends against the key's range
+  MetricSamples samples;
+  const StudyTally tally =
+      run_sweep(sweep, [&](std::size_t, const StudyRunSpec&, const StudyRunResult& result) { samples.add(result); });
+  const std::string dir = request.out_dir + "/";
+  write_file_atomically(dir + "statistics.csv", statistics_csv(samples));
+  // The envelope of the errors, one run's errors.csv at a time (a failed run's file covers the
+  // time up to its failure; a run without one adds nothing).
+  ErrorEnvelope envelope;
+  const StudyRuns runs = StudyRuns::grid(sweep.axes);
+  for (std::size_t i = 0; i < runs.size(); ++i)
+    envelope.add_file((std::filesystem::path(request.out_dir) / runs.at(i).subdir / "errors.csv").string());
+  if (envelope.runs() > 0) write_file_atomically(dir + "envelope.csv", envelope.csv());
+  std::string md = "# Monte Carlo study\n\nScenario: `" + request.config + "`, " + std::to_string(request.seeds) +
+                   " realizations of " + seed_key + " from " + std::to_string(request.first_seed) + ", controller " +
+                   (request.controller.empty() ? std::string("of the config") : request.controller) + ".\n\n";
+  write_file_atomically(dir + "statistics.md", md + statistics_markdown(samples));
+  return tally;
+}
+
+}  // namespace usv

@@ -1,0 +1,202 @@
+#include "studies/drivers/work_precision.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <exception>
+#include <sstream>
+
+#include "core/errors.hpp"
+#include "core/parameters.hpp"
+#include "integrators/simulator.hpp"
+#include "studies/execution/run.hpp"
+#include "studies/setup/scenario.hpp"
+#include "studies/reports/metrics_table.hpp"
+#include "studies/reports/figures.hpp"
+#include "studies/execution/thread_pool.hpp"
+
+namespace usv {
+
+namespace {
+
+// eta on the output grid.
+class EtaRecorder final : public SimulationObserver {
+ public:
+  void on_sample(double t, const double* y) override {
+    times.push_back(t);
+    eta.emplace_back(y[ClosedLoop::eta_offset], y[ClosedLoop::eta_offset + 1], y[ClosedLoop::eta_offset + 2]);
+  }
+  std::vector<double> times;
+  std::vector<Vec3> eta;
+};
+
+struct Setting {
+  WorkPrecisionPoint point;  // method and setting filled in
+  std::vector<std::string> overrides;
+};
+
+Setting cvode_setting(const std::string& method, double rtol, double atol) {
+  Setting s;
+  s.point.method = method;
+  s.point.rtol = rtol;
+  s.point.atol = atol;
+  s.overrides = {"solver.method=" + std::string(method == "reference" ? "bdf" : method),
+                 "solver.rtol=" + format_real(rtol), "solver.atol=" + format_real(atol)};
+  // The reference holds its integrals (IAE) to its tolerances too, which CVODE does not by default.
+  if (method == "reference") s.overrides.push_back("solver.quadrature_error_control=true");
+  return s;
+}
+
+Setting rk4_setting(double step) {
+  Setting s;
+  s.point.method = "rk4";
+  s.point.step = step;
+  s.overrides = {"solver.method=rk4", "solver.step=" + format_real(step)};
+  return s;
+}
+
+std::vector<std::string> joined(const std::vector<std::string>& base, const std::vector<std::string>& extra) {
+  std::vector<std::string> all = base;
+  all.insert(all.end(), extra.begin(), extra.end());
+  return all;
+}
+
+}  // namespace
+
+void check_work_precision_request(const WorkPrecisionRequest& r) {
+  for (double tol : r.tolerances)
+    if (!(tol > 0.0 && tol < 1.0))
+      throw ConfigError("work-precision tolerance " + format_real(tol) + ": allowed 0 < rtol < 1");
+  for (double step : r.rk4_steps)
+    if (!(step > 0.0) || !std::isfinite(step))
+      throw ConfigError("work-precision RK4 step " + format_real(step) + ": allowed a positive step in seconds");
+  if (!(r.atol_ratio > 0.0) || !std::isfinite(r.atol_ratio))
+    throw ConfigError("work-precision atol ratio " + format_real(r.atol_ratio) + ": allowed a positive number");
+  if (r.tolerances.empty() && r.rk4_steps.empty())
+    throw ConfigError("work-precision: no tolerance and no RK4 step given; allowed: at least one of them");
+}
+
+namespace {
+
+// Runs one setting into point and trace; failures are recorded, not thrown.
+void run_setting(const WorkPrecisionRequest& request, const Setting& setting, WorkPrecisionPoint& point,
+                 EtaRecorder& trace) {
+  point = setting.point;
+  try {
+    const Scenario scenario(load_scenario_values(request.config, joined(request.overrides, setting.overrides)));
+    const auto& loop = scenario.loop();
+    const SimulationResult sim =
+        simulate(loop, scenario.initial_state(), scenario.span(), scenario.solver_options(), &trace);
+    point.steps = sim.stats.steps;
+    point.rhs_evals = sim.stats.rhs_evals;
+    point.wall_s = sim.stats.wall_s;
+    for (int i = 0; i < 3; ++i) point.iae[i] = sim.y_final[loop.iae_offset() + i];
+    if (sim.failure) {
+      point.status = RunStatus::failed;
+      point.reason = sim.failure->flag_name + " at t = " + format_real(sim.failure->time) + ": " + sim.failure->message;
+    } else {
+      point.status = RunStatus::completed;
+    }
+  } catch (const std::exception& e) {
+    point.status = RunStatus::failed;
+    point.reason = e.what();
+  }
+}
+
+void measure_errors(WorkPrecisionPoint& point, const EtaRecorder& trace, const WorkPrecisionPoint& reference,
+                    const EtaRecorder& reference_trace) {
+  if (point.status != RunStatus::completed) return;
+  const auto& ref = reference_trace;
+  const auto& own = trace;
+  if (own.times.size() != ref.times.size()) {
+    point.status = RunStatus::failed;
+    point.reason = "its output grid has " + std::to_string(own.times.size()) + " samples, the reference's " +
+                   std::to_string(ref.times.size());
+    return;
+  }
+  double worst = 0.0;
+  for (std::size_t k = 0; k < own.eta.size(); ++k)
+    worst = std::max(worst, (own.eta[k] - ref.eta[k]).cwiseAbs().maxCoeff());
+  point.max_eta_error = worst;
+  double iae_worst = 0.0;
+  for (int i = 0; i < 3; ++i)
+    iae_worst = std::max(iae_worst, std::abs(point.iae[i] - reference.iae[i]) / std::abs(reference.iae[i]));
+  point.iae_relative_error = iae_worst;
+}
+
+// 12 significant digits: 1e-4 * 1e-2 is 1e-6, not 1.0000000000000002e-06.
+double rounded(double v) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.12g", v);
+  return std::strtod(buffer, nullptr);
+}
+
+std::string setting_field(double v) { return v > 0.0 ? format_real(v) : ""; }
+
+}  // namespace
+
+WorkPrecisionOutcome run_work_precision(const WorkPrecisionRequest& request) {
+  check_work_precision_request(request);
+  // Bad values of the config or the overrides are refused before anything runs.
+  load_scenario_values(request.config, request.overrides);
+
+  std::vector<Setting> settings;
+  settings.push_back(cvode_setting("reference", request.reference_rtol, request.reference_atol));
+  for (const char* method : {"bdf", "adams"})
+    for (double rtol : request.tolerances) settings.push_back(cvode_setting(method, rtol, rounded(rtol * request.atol_ratio)));
+  for (double step : request.rk4_steps) settings.push_back(rk4_setting(step));
+  for (const auto& s : settings) load_scenario_values(request.config, joined(request.overrides, s.overrides));
+
+  std::vector<WorkPrecisionPoint> points(settings.size());
+  std::vector<EtaRecorder> traces(settings.size());
+  parallel_for(settings.size(), request.jobs,
+               [&](std::size_t i) { run_setting(request, settings[i], points[i], traces[i]); });
+
+  WorkPrecisionOutcome outcome;
+  outcome.reference = points[0];
+  if (outcome.reference.status != RunStatus::completed)
+    throw SolverError("the work-precision reference (CVODE BDF, rtol " + format_real(request.reference_rtol) +
+                      ", atol " + format_real(request.reference_atol) + ") failed: " + outcome.reference.reason);
+  outcome.samples = traces[0].times.size();
+  for (std::size_t i = 1; i < points.size(); ++i) {
+    measure_errors(points[i], traces[i], outcome.reference, traces[0]);
+    outcome.points.push_back(points[i]);
+  }
+
+  write_file_atomically(request.out_dir + "/work_precision.csv", work_precision_csv(outcome));
+
+  if (!request.figures) {
+    outcome.figures_note = "figures not asked for";
+  } else {
+    const PlottingTool tool = find_plotting_tool(request.plot_script);
+    if (!tool.available) {
+      outcome.figures_note = tool.reason;
+    } else {
+      const PlotResult plotted = plot_folder(tool, request.out_dir);
+      outcome.figures_drawn = plotted.ok;
+      if (!plotted.ok)
+        outcome.figures_note = request.plot_script + " failed; see " + request.out_dir + "/figures/plot.log";
+    }
+  }
+  return outcome;
+}
+
+std::string work_precision_csv(const WorkPrecisionOutcome& outcome) {
+  std::ostringstream o;
+  o << "method,rtol,atol,step,status,reason,max_eta_error,iae_relative_error,iae_x,iae_y,iae_psi,steps,rhs_evals,"
+       "wall_s\n";
+  auto row = [&](const WorkPrecisionPoint& p) {
+    const bool measured = p.status == RunStatus::completed;
+    o << p.method << ',' << setting_field(p.rtol) << ',' << setting_field(p.atol) << ',' << setting_field(p.step)
+      << ',' << to_string(p.status) << ',' << csv_text(p.reason) << ',' << (measured ? format_real(p.max_eta_error) : "") << ','
+      << (measured ? format_real(p.iae_relative_error) : "");
+    for (int i = 0; i < 3; ++i) o << ',' << (measured ? format_real(p.iae[i]) : "");
+    o << ',' << p.steps << ',' << p.rhs_evals << ',' << format_real(p.wall_s) << '\n';
+  };
+  row(outcome.reference);
+  for (const auto& p : outcome.points) row(p);
+  return o.str();
+}
+
+}  // namespace usv

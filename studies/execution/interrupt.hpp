@@ -1,0 +1,43 @@
+#pragma once
+// SIGINT and SIGTERM during a study. The first signal sets a flag (nothing else is safe in a
+// signal handler): the study hands out no new run, lets the runs in flight finish and
+// journal themselves, and stops with StudyInterrupted. A second signal ends the process at
+// once: the runs in flight are discarded (never journaled) and --resume runs them again.
+#include <cstddef>
+#include <stdexcept>
+#include <string>
+
+namespace usv {
+
+// What the first signal stops: a study (no new run; the runs in flight finish and are journaled)
+// or a single run (it stops at its next step and writes nothing). The messages say which.
+enum class InterruptScope { study, run };
+
+// Installs the handlers for SIGINT and SIGTERM (the study commands and run do, before any run).
+// A second signal ends the process at once, removing the temporary files open then
+// (remove_open_temporary_files, studies/storage/atomic_file.hpp).
+void install_interrupt_handlers(InterruptScope scope = InterruptScope::study);
+
+bool interrupt_requested();
+int interrupt_signal();  // the first signal received; 0 when none
+
+// True once a second signal is ending the process: its temporary files are being removed, so a
+// run in flight may fail for want of them; the journal records nothing from then on (the runs in
+// flight are discarded, as the second signal says).
+bool ending_at_once();
+
+// The shell's convention for a process ended by a signal: 128 + signal number (130 for
+// SIGINT, 143 for SIGTERM).
+int interrupt_exit_status(int signal);
+
+// Thrown by execute_study when a signal stopped it before every run was done. The runs
+// that finished are in out_dir/journal; no study output (runs.csv, study.json, ...) is written.
+class StudyInterrupted : public std::runtime_error {
+ public:
+  StudyInterrupted(int signal, std::string out_dir, std::size_t done, std::size_t total);
+  int signal;
+  std::string out_dir;
+  std::size_t done, total;  // runs journaled (from earlier sessions too) and runs of the study
+};
+
+}  // namespace usv

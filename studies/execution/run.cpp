@@ -1,0 +1,481 @@
+#include "studies/execution/run.hpp"
+
+#include <sundials/sundials_config.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <optional>
+#include <sstream>
+
+#include "core/settling.hpp"
+#include "core/errors.hpp"
+#include "models/waves/wave_kernel.hpp"
+#include "studies/storage/atomic_file.hpp"
+#include "studies/storage/file_checksum.hpp"
+#include "studies/storage/json_writer.hpp"
+#include "studies/execution/result_fields.hpp"
+#include "studies/setup/plugin_loader.hpp"
+#include "studies/execution/interrupt.hpp"
+#include "usvtrack/build_info.hpp"
+
+namespace usv {
+
+namespace {
+
+const std::array<std::string, 3> dof_names{"x", "y", "psi"};
+
+// Streams one CSV row per output sample; the row is re-evaluated through the closed loop
+// so that every recorded quantity is exactly what the right-hand side saw.
+class TimeSeriesWriter final : public SimulationObserver {
+ public:
+  TimeSeriesWriter(const Scenario& scenario, std::ostream* csv, std::ostream* errors, SettlingTracker& tracker,
+                   bool stop_on_interrupt)
+      : scenario_(scenario), csv_(csv), errors_(errors), stop_on_interrupt_(stop_on_interrupt), tracker_(tracker),
+        ydot_(scenario.loop().size()),
+        controller_signals_(scenario.controller().signal_names().size()),
+        disturbance_signals_(scenario.disturbance().signal_names().size()) {
+    if (csv_) write_header();
+    if (errors_) {
+      *errors_ << "t,e_x,e_y,e_psi\n";
+      const double interval = scenario.span().output_interval;
+      const double wanted = scenario.values().real("output.errors_interval");
+      if (interval > 0.0) errors_stride_ = static_cast<std::size_t>(std::max<long>(1, std::lround(wanted / interval)));
+    }
+  }
+
+  void on_sample(double t, const double* y) override {
+    LoopSample s;
+    const auto& loop = scenario_.loop();
+    if (!csv_) {  // only the control part is kept: the plant and the disturbance (the wave loads) are not needed
+      loop.control(t, y, s);
+      accumulate(s);
+      return;
+    }
+    loop.evaluate(t, y, ydot_.data(), s, controller_signals_.data(), disturbance_signals_.data());
+    accumulate(s);
+    std::ostream& o = *csv_;
+    o << format_real(t);
+    auto put = [&](const Vec3& v) {
+      for (int i = 0; i < 3; ++i) o << ',' << format_real(v[i]);
+    };
+    put(s.eta);
+    put(s.eta_d);
+    put(s.eta_e);
+    put(s.nu);
+    put(s.eta_dot);
+    put(s.tau_commanded);
+    put(s.tau_applied);
+    put(s.disturbance);
+    put(s.sliding);
+    for (std::size_t i = 0; i < loop.controller_state_count(); ++i)
+      o << ',' << format_real(y[ClosedLoop::controller_offset + i]);
+    for (double v : controller_signals_) o << ',' << format_real(v);
+    for (double v : disturbance_signals_) o << ',' << format_real(v);
+    o << '\n';
+  }
+
+  void on_event(const EventRecord& event, const double*) override { tracker_.on_event(event); }
+  bool stop_requested() const override { return stop_on_interrupt_ && interrupt_requested(); }
+
+  // Over the output samples: peak |tau_i| applied and commanded, total variation of tau_i, and
+  // how many samples had |tau_cmd,i| above the actuator's limit.
+  const Vec3& peak_tau() const { return peak_tau_; }
+  const Vec3& peak_tau_commanded() const { return peak_commanded_; }
+  const Vec3& tau_total_variation() const { return tau_variation_; }
+  const std::array<std::size_t, 3>& saturated_samples() const { return saturated_; }
+  std::size_t samples() const { return samples_; }
+
+ private:
+  void write_header() {
+    std::ostream& o = *csv_;
+    o << "t";
+    auto put = [&](const std::string& prefix, const std::array<std::string, 3>& names) {
+      for (const auto& n : names) o << ',' << prefix << n;
+    };
+    const std::array<std::string, 3> body{"X", "Y", "N"};
+    put("", {"x", "y", "psi"});
+    put("", {"x_d", "y_d", "psi_d"});
+    put("e_", dof_names);
+    put("", {"u", "v", "r"});
+    put("", {"x_dot", "y_dot", "psi_dot"});
+    put("tau_cmd_", body);
+    put("tau_", body);
+    put("d_", body);
+    put("s_", dof_names);
+    for (const auto& n : scenario_.controller().state_names()) o << ",state_" << n;
+    for (const auto& n : scenario_.controller().signal_names()) o << ",ctrl_" << n;
+    for (const auto& n : scenario_.disturbance().signal_names()) o << ",dist_" << n;
+    o << '\n';
+  }
+
+  void accumulate(const LoopSample& s) {
+    tracker_.on_sample(s.t, s.eta_e);
+    if (errors_ && samples_ % errors_stride_ == 0)
+      *errors_ << format_real(s.t) << ',' << format_real(s.eta_e[0]) << ',' << format_real(s.eta_e[1]) << ','
+               << format_real(s.eta_e[2]) << '\n';
+    const Vec3& tau = s.tau_applied;
+    peak_tau_ = peak_tau_.cwiseMax(tau.cwiseAbs());
+    peak_commanded_ = peak_commanded_.cwiseMax(s.tau_commanded.cwiseAbs());
+    if (samples_ > 0) tau_variation_ += (tau - previous_tau_).cwiseAbs();
+    const Vec3 limits = scenario_.loop().parts().actuator.limits();
+    for (int i = 0; i < 3; ++i) saturated_[i] += std::abs(s.tau_commanded[i]) > limits[i];
+    previous_tau_ = tau;
+    ++samples_;
+  }
+
+  const Scenario& scenario_;
+  std::ostream* csv_;
+  std::ostream* errors_;
+  bool stop_on_interrupt_;
+  std::size_t errors_stride_ = 1;
+  Vec3 peak_tau_ = Vec3::Zero(), peak_commanded_ = Vec3::Zero(), tau_variation_ = Vec3::Zero(),
+       previous_tau_ = Vec3::Zero();
+  std::array<std::size_t, 3> saturated_{0, 0, 0};
+  std::size_t samples_ = 0;
+  SettlingTracker& tracker_;
+  std::vector<double> ydot_, controller_signals_, disturbance_signals_;
+};
+
+void write_vec(JsonWriter& j, const Vec3& v) { j.array({v[0], v[1], v[2]}); }
+
+void json_scalar(JsonWriter& j, double v) { j.value(v); }
+void json_scalar(JsonWriter& j, const std::optional<double>& v) { v ? j.value(*v) : j.null(); }
+void json_scalar(JsonWriter& j, bool v) { j.value(v); }
+void json_scalar(JsonWriter& j, const std::optional<bool>& v) { v ? j.value(*v) : j.null(); }
+void json_scalar(JsonWriter& j, int v) { j.value(v); }
+void json_scalar(JsonWriter& j, std::size_t v) { j.value(static_cast<long>(v)); }
+
+// summary.json's "metrics": every field of studies/execution/result_fields.hpp, a 3-component field as an array.
+void write_metrics_json(JsonWriter& j, const RunMetrics& m) {
+  visit_run_metrics(m, [&](const FieldInfo& field, const auto& value) {
+    j.key(field.name);
+    const bool three = field.axes != FieldAxes::none;
+    if (three) j.begin_array();
+    for_each_column(field, value, [&](const Column&, const auto& scalar) { json_scalar(j, scalar); });
+    if (three) j.end_array();
+  });
+}
+
+// The key "file" of the sections in use (the disturbance's, the controller's) names an input
+// file (waves.file); its checksum lets a rerun from the summary see a changed file.
+std::vector<std::string> input_file_keys(const ParameterValues& values) {
+  std::vector<std::string> keys;
+  for (const std::string& section : {values.text("disturbance.type"), values.text("controller.name")}) {
+    const std::string key = section + ".file";
+    const auto it = values.all().find(key);
+    if (it != values.all().end() && !it->second.empty()) keys.push_back(key);
+  }
+  return keys;
+}
+
+}  // namespace
+
+const char* to_string(RunStatus status) {
+  switch (status) {
+    case RunStatus::not_run: return "not run";
+    case RunStatus::completed: return "completed";
+    case RunStatus::failed: return "failed";
+    case RunStatus::interrupted: return "interrupted";
+  }
+  return "not run";
+}
+
+std::optional<RunStatus> run_status_named(const std::string& word) {
+  for (const RunStatus s : {RunStatus::not_run, RunStatus::completed, RunStatus::failed, RunStatus::interrupted})
+    if (word == to_string(s)) return s;
+  return std::nullopt;
+}
+
+void OutputEstimate::add(const OutputEstimate& other, double times) {
+  summaries += other.summaries * times;
+  timeseries += other.timeseries * times;
+  errors += other.errors * times;
+  tables += other.tables * times;
+}
+
+OutputEstimate estimated_run_output(const ParameterValues& values) {
+  constexpr double bytes_per_number = 20.0;  // a shortest-form double and its comma
+  constexpr double series_columns = 48.0;    // the fixed columns and room for states and signals
+  constexpr double error_columns = 4.0;      // t and the three errors
+  const double duration = values.real("simulation.duration");
+  const double interval = values.real("simulation.output_interval");
+  const double rows = interval > 0.0 ? std::floor(duration / interval) + 2.0 : 2.0;
+  OutputEstimate e;
+  e.summaries = 8e3;
+  if (values.boolean("output.timeseries")) e.timeseries = rows * series_columns * bytes_per_number;
+  if (values.boolean("output.errors")) {
+    const double stride = interval > 0.0 ? std::max(1.0, std::round(values.real("output.errors_interval") / interval)) : 1.0;
+    e.errors = rows / stride * error_columns * bytes_per_number;
+  }
+  return e;
+}
+
+namespace {
+
+std::string gigabytes(double bytes) {
+  char text[64];
+  std::snprintf(text, sizeof text, "%.3g GB", bytes / 1e9);
+  return text;
+}
+
+}  // namespace
+
+void check_output_size(const ParameterValues& values, const OutputEstimate& e, const std::string& what) {
+  const double limit = values.real("output.max_bytes");
+  if (e.total() <= limit) return;
+  std::string parts, allowed;
+  const auto part = [&](double bytes, const std::string& name, const std::string& remedy) {
+    if (bytes < 0.01 * e.total()) return;  // too small to be worth naming
+    parts += (parts.empty() ? "" : ", ") + name + " " + gigabytes(bytes);
+    if (!remedy.empty()) allowed += remedy + "; ";
+  };
+  part(e.timeseries, "timeseries.csv",
+       "output.timeseries = false or a longer simulation.output_interval (now " + values.text("simulation.output_interval") + " s)");
+  part(e.errors, "errors.csv",
+       "output.errors = false or a longer output.errors_interval (now " + values.text("output.errors_interval") + " s)");
+  part(e.summaries, "summary.json", "");
+  part(e.tables, "the study's tables and journal", "");
+  if (e.timeseries + e.errors >= 0.01 * e.total())
+    allowed += "a shorter simulation.duration (now " + values.text("simulation.duration") + " s); ";
+  if (e.summaries + e.tables >= 0.01 * e.total() && what.rfind("the study", 0) == 0) allowed += "fewer runs; ";
+  throw ConfigError(what + " would write about " + gigabytes(e.total()) + " (" + parts + "), more than output.max_bytes = " +
+                    gigabytes(limit) + "; allowed: " + allowed + "or a larger output.max_bytes");
+}
+
+void write_file_atomically(const std::string& path, const std::string& text) {
+  AtomicFile file(path);
+  file.write(text);
+  file.commit();
+}
+
+RunRecord execute_run(const Scenario& scenario, const std::string& out_dir, const RunOptions& run_options) {
+  const auto& loop = scenario.loop();
+  const std::vector<double> y0 = scenario.initial_state();
+  const Vec3 tol = loop.options().convergence_tolerance;
+
+  std::array<bool, 3> initially_below{};
+  {
+    std::vector<double> g(3);
+    loop.witness_values(scenario.span().t0, y0.data(), g.data());
+    for (int i = 0; i < 3; ++i) initially_below[i] = g[i] < 0.0;
+  }
+  const SettlingOptions& settling = scenario.settling_options();
+  SettlingTracker tracker({"converged.x", "converged.y", "converged.psi"}, initially_below, settling);
+
+  const bool want_csv = !out_dir.empty() && scenario.values().boolean("output.timeseries");
+  std::optional<AtomicFile> csv, errors;  // an exception never leaves a temporary file behind
+  if (want_csv) csv.emplace(out_dir + "/timeseries.csv");
+  if (!out_dir.empty() && scenario.values().boolean("output.errors")) errors.emplace(out_dir + "/errors.csv");
+  TimeSeriesWriter writer(scenario, csv ? &csv->stream() : nullptr, errors ? &errors->stream() : nullptr, tracker,
+                          run_options.stop_on_interrupt);
+
+  RunRecord record;
+  try {
+    record.simulation = simulate(loop, y0, scenario.span(), scenario.solver_options(), &writer);
+  } catch (const std::exception& e) {
+    // Raised outside CVODE's callbacks (the first output sample, the solver's set-up): the run
+    // failed where it started; the summary says why instead of being left unwritten.
+    record.simulation = SimulationResult{};
+    record.simulation.t_final = scenario.span().t0;
+    record.simulation.y_final = y0;
+    record.failure_reason = std::string("exception while simulating: ") + e.what();
+  }
+  record.status = record.simulation.completed     ? RunStatus::completed
+                  : record.simulation.interrupted ? RunStatus::interrupted
+                                                  : RunStatus::failed;
+  if (record.simulation.interrupted) return record;  // nothing is written; the temporary files go with csv, errors
+  if (record.simulation.failure) {
+    const auto& f = *record.simulation.failure;
+    record.failure_reason = f.flag_name + " at t = " + format_real(f.time) + ": " + f.message;
+  } else if (!record.simulation.completed && record.failure_reason.empty()) {
+    record.failure_reason = "the simulation stopped at t = " + format_real(record.simulation.t_final);
+  }
+
+  const auto& y = record.simulation.y_final;
+  auto& m = record.metrics;
+  for (int i = 0; i < 3; ++i) {
+    m.iae[i] = y[loop.iae_offset() + i];
+    m.itae[i] = y[loop.itae_offset() + i];
+    m.control_energy[i] = y[loop.energy_offset() + i];
+  }
+  m.duration = record.simulation.t_final - scenario.span().t0;
+  m.tolerance = tol[0];
+  m.settling_hold = settling.hold;
+  const SettlingReport settled = tracker.finish(record.simulation.t_final);
+  for (int i = 0; i < 3; ++i) {
+    const DofSettling& d = settled.dof[i];
+    m.convergence_time[i] = d.settling_time;
+    m.censored[i] = d.censored;
+    m.first_entry[i] = d.first_entry;
+    m.tolerance_crossings[i] = d.crossings;
+    m.fraction_in_band_after_T[i] = d.fraction_in_band_after;
+    m.sup_abs_error_after_T[i] = d.sup_abs_error_after;
+  }
+  m.convergence_time_overall = settled.overall;
+  m.converged = !settled.overall_censored;
+  m.converged_within_T = settled.within_predefined_time;
+  m.predefined_time = settling.predefined_time;
+  m.steady_state_start = settling.window_start;
+  m.peak_tau = writer.peak_tau();
+  m.peak_tau_commanded = writer.peak_tau_commanded();
+  m.tau_total_variation = writer.tau_total_variation();
+  m.samples = writer.samples();
+  if (m.duration > 0.0) m.chattering_index = m.tau_total_variation / m.duration;
+  const Vec3 limits = loop.parts().actuator.limits();
+  for (int i = 0; i < 3; ++i)
+    if (std::isfinite(limits[i]) && m.samples > 0)
+      m.saturated_fraction[i] = static_cast<double>(writer.saturated_samples()[i]) / static_cast<double>(m.samples);
+
+  if (!out_dir.empty()) {
+    if (csv) csv->commit();
+    if (errors) errors->commit();
+    std::ostringstream summary;
+    write_summary_json(summary, scenario, record);
+    write_file_atomically(out_dir + "/summary.json", summary.str());
+  }
+  return record;
+}
+
+void write_summary_json(std::ostream& out, const Scenario& scenario, const RunRecord& record) {
+  JsonWriter j(out);
+  const auto& sim = record.simulation;
+  const auto& m = record.metrics;
+  j.begin_object();
+  j.key("usvtrack_version").value(build::version);
+  j.key("git_revision").value(build::git_revision);
+  j.key("compiler").value(build::compiler);
+  j.key("sundials_version").value(SUNDIALS_VERSION);
+  j.key("plugins").begin_array();
+  for (const auto& plugin : loaded_plugins()) j.value(plugin);
+  j.end_array();
+  j.key("controller").value(scenario.controller_name());
+  j.key("status").value(to_string(record.status));
+  if (!record.failure_reason.empty()) j.key("failure_reason").value(record.failure_reason);
+  if (sim.failure) {
+    j.key("failure").begin_object();
+    j.key("cvode_code").value(static_cast<long>(sim.failure->code));
+    j.key("cvode_flag").value(sim.failure->flag_name);
+    j.key("message").value(sim.failure->message);
+    j.key("time").value(sim.failure->time);
+    j.key("state").array(sim.failure->state);
+    j.end_object();
+  }
+  // Where the values came from: a config file (and how many keys it set), the command line, a summary.
+  {
+    const ValuesProvenance& p = scenario.values().provenance();
+    j.key("config").begin_object();
+    if (!p.summary_file.empty()) j.key("from_summary").value(p.summary_file);
+    j.key("file");
+    p.config_file.empty() ? j.null() : j.value(p.config_file);
+    j.key("keys_from_file").value(static_cast<long>(p.keys_from_file));
+    j.key("keys_from_command_line").value(static_cast<long>(p.keys_from_command_line));
+    const std::string note = config_source_note(p);
+    if (!note.empty()) j.key("note").value(note);
+    j.end_object();
+  }
+  // Every resolved key (defaults included): `usvtrack run --from summary.json` reruns from it.
+  j.key("scenario").begin_object();
+  for (const auto& [key, value] : scenario.values().all()) j.key(key).value(value);
+  j.end_object();
+  j.key("input_files").begin_object();
+  for (const auto& key : input_file_keys(scenario.values())) {
+    const std::string& path = scenario.values().text(key);
+    const FileChecksum sum = file_checksum(path);
+    j.key(key).begin_object();
+    j.key("path").value(path);
+    j.key("sha256").value(sum.sha256);
+    j.key("bytes").value(static_cast<long>(sum.bytes));
+    j.end_object();
+  }
+  j.end_object();
+
+  j.key("metrics").begin_object();
+  write_metrics_json(j, m);
+  j.end_object();
+
+  // Where the run ended (t_final, or the last time the solver reached before a failure).
+  {
+    const auto& loop = scenario.loop();
+    const auto& y = sim.y_final;
+    j.key("final_state").begin_object();
+    j.key("t").value(sim.t_final);
+    if (y.size() == loop.size()) {
+      const Vec3 eta(y[ClosedLoop::eta_offset], y[ClosedLoop::eta_offset + 1], y[ClosedLoop::eta_offset + 2]);
+      const Vec3 nu(y[ClosedLoop::nu_offset], y[ClosedLoop::nu_offset + 1], y[ClosedLoop::nu_offset + 2]);
+      j.key("eta");
+      write_vec(j, eta);
+      j.key("nu");
+      write_vec(j, nu);
+      j.key("eta_e");
+      write_vec(j, eta - scenario.reference().at(sim.t_final).position);
+      j.key("controller_state")
+          .array(std::vector<double>(y.begin() + ClosedLoop::controller_offset,
+                                     y.begin() + ClosedLoop::controller_offset + loop.controller_state_count()));
+      if (loop.actuator_state_count() > 0)
+        j.key("actuator_state")
+            .array(std::vector<double>(y.begin() + loop.actuator_offset(),
+                                       y.begin() + loop.actuator_offset() + loop.actuator_state_count()));
+    }
+    j.end_object();
+  }
+
+  j.key("events").begin_array();
+  for (const auto& e : sim.events) {
+    j.begin_object();
+    j.key("name").value(e.name);
+    j.key("t").value(e.time);
+    if (e.direction != 0) j.key("direction").value(e.direction > 0 ? "rising" : "falling");
+    j.end_object();
+  }
+  j.end_array();
+
+  auto write_report = [&](const ParameterReport& report) {
+    j.begin_object();
+    for (const auto& p : report) {
+      j.key(p.name);
+      if (p.numbers.size() == 1)
+        j.value(p.numbers[0]);
+      else if (!p.numbers.empty())
+        j.array(p.numbers);
+      else
+        j.value(p.text);
+    }
+    j.end_object();
+  };
+  j.key("controller_parameters");
+  write_report(scenario.controller().parameters());
+  j.key("actuator");
+  write_report(scenario.actuator().report());
+
+  const auto& st = sim.stats;
+  const auto& opt = scenario.solver_options();
+  j.key("solver").begin_object();
+  j.key("integrator").value(opt.method == IntegrationMethod::rk4 ? "RK4" : "CVODE");
+  j.key("method").value(method_name(opt.method));
+  j.key("rtol").value(opt.rtol);
+  j.key("atol").value(opt.atol);
+  j.key("max_step").value(opt.max_step);
+  j.key("steps").value(st.steps);
+  j.key("rhs_evals").value(st.rhs_evals);
+  j.key("jacobian_rhs_evals").value(st.jacobian_rhs_evals);
+  j.key("jacobian_evals").value(st.jacobian_evals);
+  j.key("error_test_failures").value(st.error_test_failures);
+  j.key("nonlinear_iterations").value(st.nonlinear_iterations);
+  j.key("nonlinear_failures").value(st.nonlinear_failures);
+  j.key("root_function_evals").value(st.root_function_evals);
+  j.key("restarts").value(st.restarts);
+  j.end_object();
+  // The only entries that differ between two runs of the same scenario on the same build.
+  j.key("timing").begin_object();
+  j.key("wall_s").value(st.wall_s);
+  j.end_object();
+  // The machine's part: the wave kernel's clone (AVX-512 fuses multiply-adds) can move the last
+  // bits of the wave loads, so summaries from machines of different instruction sets may differ.
+  j.key("host").begin_object();
+  j.key("wave_kernel_instruction_set").value(waves::WaveKernel::variant_in_use());
+  j.end_object();
+  j.end_object();
+}
+
+}  // namespace usv

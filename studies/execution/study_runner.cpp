@@ -1,0 +1,287 @@
+#include "studies/execution/study_runner.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <charconv>
+#include <chrono>
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <optional>
+
+#include "core/errors.hpp"
+#include "core/text.hpp"
+#include "studies/setup/scenario.hpp"
+#include "studies/execution/interrupt.hpp"
+#include "studies/execution/mpi_dispatch.hpp"
+#include "studies/execution/mpi_session.hpp"
+#include "studies/execution/run_dispatch.hpp"
+#include "studies/storage/journal.hpp"
+
+namespace usv {
+
+namespace {
+
+void run_one(const ParameterValues& values, const StudyRunSpec& spec, const std::string& out_dir,
+             StudyRunResult& result) {
+  const auto start = std::chrono::steady_clock::now();
+  result.controller = values.text("controller.name");
+  try {
+    const Scenario scenario(values);
+    std::string dir;
+    if (!spec.subdir.empty()) {
+      dir = (std::filesystem::path(out_dir) / spec.subdir).string();
+      std::error_code ec;
+      std::filesystem::create_directories(dir, ec);
+      if (ec) throw IoError("cannot create '" + printable(dir, 400) + "': " + ec.message());
+    }
+    const RunRecord record = execute_run(scenario, dir);
+    result.status = record.status;
+    result.reason = record.failure_reason;
+    result.metrics = record.metrics;
+    result.t_final = record.simulation.t_final;
+    result.steps = record.simulation.stats.steps;
+    result.rhs_evals = record.simulation.stats.rhs_evals;
+  } catch (const std::exception& e) {
+    result.status = RunStatus::failed;
+    result.reason = e.what();
+  }
+  result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+void check_same_study(const JournalHeader& recorded, const JournalHeader& now, const std::string& path) {
+  if (recorded.kind == now.kind && recorded.runs == now.runs && recorded.fingerprint == now.fingerprint) return;
+  std::string what = "a " + recorded.kind + " of " + std::to_string(recorded.runs) + " runs";
+  if (recorded.kind == now.kind && recorded.runs == now.runs)
+    what += " with other values (config file contents, --controller, --set or grid values differ)";
+  else
+    what += ", this is a " + now.kind + " of " + std::to_string(now.runs) + " runs";
+  throw JournalMismatch("--resume: " + path + " records a different study (" + what +
+                        "); resume with the command that started it, or start this study with --force or "
+                        "into another --out");
+}
+
+// The journal of the study in out_dir: a new one, or with resume the one there (checked to be
+// this study's), whose runs are copied into `journaled`.
+std::optional<JournalWriter> open_journal(const std::string& out_dir, const JournalHeader& header, bool resume,
+                                          const StudyRuns& runs, std::map<std::size_t, StudyRunResult>& journaled) {
+  if (out_dir.empty()) return std::nullopt;
+  const std::string path = journal_path(out_dir);
+  std::error_code ec;
+  if (resume && std::filesystem::exists(path, ec)) {
+    JournalContents journal = read_journal(path);
+    if (journal.has_header) {  // else it was cut before its header: no run finished
+      check_same_study(journal.header, header, path);
+      for (auto& [i, result] : journal.finished) {
+        const std::string label = runs.at(i).label;
+        if (journal.labels[i] != label)
+          throw JournalMismatch("--resume: " + path + " records run " + std::to_string(i) + " as '" +
+                                journal.labels[i] + "', this study calls it '" + printable(label) + "'");
+        journaled.emplace(i, std::move(result));
+      }
+      return JournalWriter::resume(path, journal.valid_bytes);
+    }
+  }
+  return JournalWriter::create(path, header);
+}
+
+}  // namespace
+
+std::size_t count_failed(const std::vector<StudyRunResult>& results) {
+  std::size_t n = 0;
+  for (const auto& r : results) n += r.status != RunStatus::completed;
+  return n;
+}
+
+StudyTally execute_study(const std::string& config_path, const std::vector<std::string>& base_overrides,
+                         const StudyRuns& runs, const std::string& out_dir, const StudyOptions& options,
+                         const StudyRowSink& rows) {
+  const ScenarioSource source(config_path);
+  auto run_overrides = [&](const StudyRunSpec& spec) {
+    std::vector<std::string> overrides = base_overrides;
+    overrides.insert(overrides.end(), spec.overrides.begin(), spec.overrides.end());
+    return overrides;
+  };
+  auto resolve_run = [&](const StudyRunSpec& spec) {
+    try {
+      return source.resolve(run_overrides(spec));
+    } catch (const ConfigError& e) {
+      throw ConfigError("run '" + printable(spec.label) + "': " + e.what());
+    }
+  };
+  const std::string kind = options.kind.empty() ? options.label : options.kind;
+  const bool root = MpiSession::is_root();  // in an MPI job, rank 0 checks, journals and reports
+
+  // Finished runs not yet handed to `rows`, by index: the journaled ones of a resumed study, and
+  // runs that finished before an earlier one.
+  std::map<std::size_t, StudyRunResult> waiting;
+  // The study is checked and identified before anything runs, in a time that does not grow with the
+  // number of runs of a grid: a listed study (compare, reproduce: a few runs) resolves every run; a
+  // grid study resolves the representative points of its grid (each axis's values in turn with the
+  // other axes at their first value, a range by its two ends), so that a bad value, a key that acts
+  // on no run or an output too large stops it at once. A run resolves its values again when it
+  // starts. Other ranks of an MPI job leave this to rank 0. A signal here stops the study too.
+  const auto check_interrupt = [&] {
+    if (interrupt_requested()) throw StudyInterrupted(interrupt_signal(), out_dir, 0, runs.size());
+  };
+  const auto prepare = [&] {
+    StudyFingerprint fingerprint(kind);
+    // --set and the grid's keys must act on some run of the study; a listed run's own keys on it.
+    OverrideUse study_keys;
+    for (const auto& item : base_overrides)
+      if (override_key(item) != "controller.name") study_keys.add(item, "--set");
+    OutputEstimate per_run, listed_runs;  // per_run: the largest of a grid's representative runs
+    std::optional<ParameterValues> any_values;
+    const auto examine = [&](const StudyRunSpec& spec, bool listed) {
+      check_interrupt();
+      const ParameterValues values = resolve_run(spec);
+      if (listed) {
+        fingerprint.add_run(spec, &values);
+        OverrideUse own;
+        for (const auto& item : spec.overrides) own.add(item, "run '" + printable(spec.label) + "', override");
+        own.record(source.schema(), values);
+        own.refuse_unused();
+        listed_runs.add(estimated_run_output(values));
+      } else {
+        for (const auto& item : spec.overrides) study_keys.add(item, options.axis_origin);
+        const OutputEstimate e = estimated_run_output(values);
+        if (e.total() > per_run.total()) per_run = e;
+      }
+      study_keys.record(source.schema(), values);
+      if (!any_values) any_values = values;
+    };
+    if (!runs.is_grid()) {
+      for (std::size_t i = 0; i < runs.size(); ++i) examine(runs.at(i), true);
+    } else {
+      fingerprint.add_grid(source.resolve(base_overrides), runs.axes());
+      std::size_t stride = runs.size();
+      for (const auto& axis : runs.axes()) {
+        stride /= axis.size();
+        for (const auto& piece : axis.pieces()) {
+          examine(runs.at(piece.start * stride), false);
+          if (piece.range && piece.last > piece.first)
+            examine(runs.at((piece.start + static_cast<std::size_t>(piece.last - piece.first)) * stride), false);
+        }
+      }
+      if (runs.axes().empty() && runs.size() > 0) examine(runs.at(0), false);
+    }
+    study_keys.refuse_unused();
+    // Each run's folder, and its rows of runs.csv, timings.csv, study.json and the journal.
+    constexpr double table_bytes_per_run = 6e3;
+    OutputEstimate study = listed_runs;
+    if (runs.is_grid()) study.add(per_run, static_cast<double>(runs.size()));
+    study.tables = table_bytes_per_run * static_cast<double>(runs.size());
+    if (any_values) check_output_size(*any_values, study, "the study of " + std::to_string(runs.size()) + " runs");
+    return fingerprint.finish();
+  };
+  // The fingerprint (which throws on a bad run) is made before the header: GCC 12 destroys the
+  // members of a braced temporary twice when a later initializer throws (ASan: stack-use-after-scope).
+  const std::string fingerprint = root ? prepare() : std::string();
+  const JournalHeader header{kind, runs.size(), fingerprint};
+  std::optional<JournalWriter> journal =
+      root ? open_journal(out_dir, header, options.resume, runs, waiting) : std::nullopt;
+
+  PendingRuns pending = PendingRuns::all(runs.size());
+  if (options.resume && root) {
+    std::vector<std::size_t> listed;
+    for (std::size_t i = 0; i < runs.size(); ++i)
+      if (!waiting.count(i)) listed.push_back(i);  // not journaled by an earlier session
+    // A run that was in flight when that session died may have left a partial folder. A grid's
+    // folders are found by listing runs/ (not by asking for each of its runs).
+    if (!out_dir.empty()) {
+      namespace fs = std::filesystem;
+      std::error_code ec;
+      if (runs.is_grid()) {
+        const fs::path folder = fs::path(out_dir) / "runs";
+        std::vector<fs::path> stale;
+        for (const auto& entry : fs::directory_iterator(folder, ec)) {
+          const std::string name = entry.path().filename().string();
+          std::size_t index = 0;
+          const auto r = std::from_chars(name.data(), name.data() + name.size(), index);
+          if (r.ec == std::errc() && r.ptr == name.data() + name.size() && !waiting.count(index)) stale.push_back(entry.path());
+        }
+        for (const auto& path : stale) fs::remove_all(path, ec);
+      } else {
+        for (const std::size_t i : listed) {
+          const StudyRunSpec spec = runs.at(i);
+          if (!spec.subdir.empty()) fs::remove_all(fs::path(out_dir) / spec.subdir, ec);
+        }
+      }
+    }
+    pending = PendingRuns::listed(std::move(listed));
+  }
+  if (options.resume && !options.progress.quiet && pending.size() < runs.size())
+    std::cerr << options.label << ": resuming: " << runs.size() - pending.size() << " of " << runs.size()
+              << " runs are in " << journal_path(out_dir) << ", " << pending.size() << " to run\n";
+
+  StudyTally tally;
+  tally.runs = runs.size();
+  std::size_t next_row = 0;  // the first run not yet handed to `rows`
+  std::atomic<bool> stopping{false};  // `rows` failed: no new run starts
+  auto flush_rows = [&] {
+    for (auto it = waiting.begin(); it != waiting.end() && it->first == next_row; it = waiting.erase(it), ++next_row) {
+      tally.failed += it->second.status != RunStatus::completed;
+      if (!rows || stopping.load()) continue;
+      try {
+        rows(next_row, runs.at(next_row), it->second);
+      } catch (...) {
+        stopping.store(true);
+        throw;  // the dispatcher stops handing out runs and rethrows it once the runs in flight are done
+      }
+    }
+  };
+  if (root) flush_rows();
+
+  ProgressLine progress(options.label, pending.size(), progress_enabled(options.progress, pending.size()), std::cerr,
+                        stderr_is_terminal());
+  dispatch_study(
+      {config_path, base_overrides, runs, out_dir, options}, pending,
+      [&](std::size_t i) {
+        StudyRunResult result;
+        if (interrupt_requested() || stopping.load()) return result;  // "not run": the study is stopping
+        const StudyRunSpec spec = runs.at(i);
+        ParameterValues values;
+        try {
+          values = resolve_run(spec);
+        } catch (const std::exception& e) {  // resolved once already; reported, never thrown from a worker
+          result.status = RunStatus::failed;
+          result.reason = e.what();
+          return result;
+        }
+        run_one(values, spec, out_dir, result);
+        return result;
+      },
+      [&](std::size_t i, StudyRunResult&& result) {
+        if (result.status == RunStatus::not_run) return;
+        // Journaled before it counts as done, on the process that writes the outputs.
+        if (journal) journal->append_run(i, runs.at(i).label, result);
+        progress.run_finished(result.status != RunStatus::completed);
+        waiting.emplace(i, std::move(result));
+        flush_rows();
+      });
+  progress.finish();
+  if (!root) return tally;  // another rank of an MPI job: rank 0 holds the results
+  const std::size_t done = next_row + waiting.size();
+  if (done < runs.size()) throw StudyInterrupted(interrupt_signal(), out_dir, done, runs.size());
+  return tally;
+}
+
+StudyRowSink collect_into(StudyOutcome& outcome) {
+  return [&outcome](std::size_t, const StudyRunSpec& spec, const StudyRunResult& result) {
+    outcome.runs.push_back(spec);
+    outcome.results.push_back(result);
+  };
+}
+
+StudyOutcome collect_study(const std::string& config_path, const std::vector<std::string>& base_overrides,
+                           std::vector<StudyRunSpec> runs, const std::string& out_dir, const StudyOptions& options) {
+  StudyOutcome outcome;
+  outcome.runs.reserve(runs.size());
+  outcome.results.reserve(runs.size());
+  execute_study(config_path, base_overrides, StudyRuns::listed(std::move(runs)), out_dir, options,
+                collect_into(outcome));
+  return outcome;
+}
+
+}  // namespace usv

@@ -1,0 +1,122 @@
+#pragma once
+// A scenario: every value of one closed-loop run, checked against the schema, and the
+// objects built from it (plant, nominal model, disturbance, reference, actuator, controller).
+#include <map>
+#include <optional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/actuator.hpp"
+#include "core/closed_loop.hpp"
+#include "core/controller.hpp"
+#include "core/disturbance.hpp"
+#include "core/parameters.hpp"
+#include "core/reference.hpp"
+#include "core/settling.hpp"
+#include "integrators/simulator.hpp"
+#include "models/cybership2.hpp"
+#include "studies/setup/ini.hpp"
+
+namespace usv {
+
+// The schema of every key: the scenario's own and those of every registered controller
+// and disturbance (each under its own section).
+ParameterSchema scenario_schema();
+
+// Config file (optional: empty path) plus "key=value" overrides, resolved and checked.
+// Throws ConfigError naming the key or file, the value and what is allowed.
+ParameterValues load_scenario_values(const std::string& config_path, const std::vector<std::string>& overrides);
+// A note for the user when the values come from no config file, or from one that sets no key: the
+// run then takes every default without a word otherwise. Empty when there is nothing to say, and
+// for values rerun from a summary (its note, if any, is the original's: config_source_note(provenance)).
+std::string config_source_note(const ParameterValues& values);
+std::string config_source_note(const ValuesProvenance& provenance);
+
+// The key of a --set item "key=value" (the whole item when it has no '=').
+std::string override_key(const std::string& item);
+// The first item of overrides that sets key, or nullptr.
+const std::string* find_override(const std::vector<std::string>& overrides, const std::string& key);
+
+// Why a key has no effect on a run with these values, or nullopt when it has one: a key of a
+// controller or disturbance the run does not use, or a key that acts only with another value of
+// a key of its section (ParameterSpec::used_when: reference.radius only with reference.type =
+// circle). A config file may hold such keys (paper-5.2.ini keeps sections for several
+// controllers); a value given explicitly for one does nothing, and is refused.
+std::optional<std::string> why_unused(const ParameterSchema& schema, const ParameterValues& values,
+                                      const std::string& key);
+
+// Tracks whether the explicit overrides of a study ("key=value", each with where it came from:
+// "--set", "--grid", ...) have an effect on at least one of its runs.
+class OverrideUse {
+ public:
+  void add(const std::string& item, const std::string& origin);  // once per key; later adds are ignored
+  // Marks the keys that have an effect on the run with these values.
+  void record(const ParameterSchema& schema, const ParameterValues& values);
+  // Throws ConfigError for the first key no recorded run uses, naming it, its section and why.
+  void refuse_unused() const;
+
+ private:
+  struct Entry {
+    std::string key, item, origin, reason;
+    bool used = false;
+  };
+  std::vector<Entry> entries_;
+};
+
+// OverrideUse of one run: throws ConfigError for the first override without effect.
+void refuse_unused_overrides(const ParameterSchema& schema, const ParameterValues& values,
+                             const std::vector<std::string>& overrides, const std::string& origin);
+
+// A config file read and parsed once, and the schema built once, to resolve the values of many
+// runs that differ only in their overrides (a study's). resolve() is const and thread-safe.
+class ScenarioSource {
+ public:
+  explicit ScenarioSource(const std::string& config_path);  // empty: no file; throws ConfigError
+  ParameterValues resolve(const std::vector<std::string>& overrides) const;
+  const ParameterSchema& schema() const { return schema_; }
+
+ private:
+  std::string config_path_;
+  IniContents ini_;
+  ParameterSchema schema_;
+};
+
+class Scenario {
+ public:
+  explicit Scenario(const ParameterValues& values);  // throws ConfigError
+
+  const ParameterValues& values() const { return values_; }
+  const std::string& controller_name() const { return controller_name_; }
+  const ClosedLoop& loop() const { return *loop_; }
+  const Controller& controller() const { return *controller_; }
+  const CybershipII& plant() const { return *plant_; }
+  const CybershipII& nominal() const { return *nominal_; }
+  const Disturbance& disturbance() const { return *disturbance_; }
+  const Reference& reference() const { return *reference_; }
+  const SimulationSpan& span() const { return span_; }
+  const Actuator& actuator() const { return *actuator_; }
+  // The settling rule of simulation.* (core/settling.hpp): the hold time, the controller's
+  // predefined time T (its time event "predefined_time", if any) and the after-T window.
+  const SettlingOptions& settling_options() const { return settling_; }
+  const SolverOptions& solver_options() const { return solver_; }
+  const Vec3& eta0() const { return eta0_; }
+  const Vec3& nu0() const { return nu0_; }
+  std::vector<double> initial_state() const { return loop_->initial_state(span_.t0, eta0_, nu0_); }
+
+ private:
+  ParameterValues values_;
+  std::string controller_name_;
+  Vec3 eta0_, nu0_;
+  SimulationSpan span_;
+  SettlingOptions settling_;
+  SolverOptions solver_;
+  std::unique_ptr<CybershipII> plant_, nominal_;
+  std::unique_ptr<Disturbance> disturbance_;
+  std::unique_ptr<Reference> reference_;
+  std::unique_ptr<Actuator> actuator_;
+  std::unique_ptr<Controller> controller_;
+  std::unique_ptr<ClosedLoop> loop_;
+};
+
+}  // namespace usv

@@ -1,0 +1,68 @@
+#include "studies/storage/file_checksum.hpp"
+
+#include <openssl/evp.h>
+
+#include <array>
+#include <fstream>
+#include <memory>
+
+#include "core/errors.hpp"
+#include "core/text.hpp"
+
+namespace usv {
+
+namespace {
+
+// OpenSSL's streaming digest (EVP), freed on every path.
+class Sha256 {
+ public:
+  Sha256() : context_(EVP_MD_CTX_new(), EVP_MD_CTX_free) {
+    if (!context_ || EVP_DigestInit_ex(context_.get(), EVP_sha256(), nullptr) != 1)
+      throw IoError("OpenSSL cannot start a SHA-256 digest");
+  }
+  void add(const char* bytes, std::size_t n) {
+    if (n > 0 && EVP_DigestUpdate(context_.get(), bytes, n) != 1) throw IoError("OpenSSL SHA-256: update failed");
+  }
+  std::string hex() {
+    std::array<unsigned char, EVP_MAX_MD_SIZE> digest{};
+    unsigned int length = 0;
+    if (EVP_DigestFinal_ex(context_.get(), digest.data(), &length) != 1) throw IoError("OpenSSL SHA-256: final failed");
+    static const char* digits = "0123456789abcdef";
+    std::string text;
+    for (unsigned int i = 0; i < length; ++i) {
+      text.push_back(digits[digest[i] >> 4]);
+      text.push_back(digits[digest[i] & 0xf]);
+    }
+    return text;
+  }
+
+ private:
+  std::unique_ptr<EVP_MD_CTX, decltype(&EVP_MD_CTX_free)> context_;
+};
+
+}  // namespace
+
+std::string sha256_hex(const std::string& bytes) {
+  Sha256 digest;
+  digest.add(bytes.data(), bytes.size());
+  return digest.hex();
+}
+
+FileChecksum file_checksum(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ConfigError("cannot read '" + printable(path, 400) + "' to checksum it");
+  Sha256 digest;
+  FileChecksum checksum;
+  std::array<char, 1 << 16> buffer;
+  while (in) {
+    in.read(buffer.data(), buffer.size());
+    const auto n = static_cast<std::size_t>(in.gcount());
+    digest.add(buffer.data(), n);
+    checksum.bytes += n;
+  }
+  if (in.bad()) throw IoError("reading '" + printable(path, 400) + "' failed");
+  checksum.sha256 = digest.hex();
+  return checksum;
+}
+
+}  // namespace usv

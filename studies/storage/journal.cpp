@@ -1,0 +1,342 @@
+#include "studies/storage/journal.hpp"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <charconv>
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <optional>
+#include <sstream>
+
+#include "core/errors.hpp"
+#include "core/text.hpp"
+#include "studies/execution/result_fields.hpp"
+#include "studies/execution/interrupt.hpp"
+
+namespace usv {
+
+namespace {
+
+constexpr const char* magic = "usvtrack-journal";
+constexpr const char* version = "2";  // 2: the fields of studies/execution/result_fields.hpp
+
+constexpr std::uint64_t fnv1a_basis = 14695981039346656037ull;
+
+std::uint64_t fnv1a_update(std::uint64_t h, const std::string& text) {
+  for (unsigned char c : text) {
+    h ^= c;
+    h *= 1099511628211ull;
+  }
+  return h;
+}
+
+std::uint64_t fnv1a(const std::string& text) { return fnv1a_update(fnv1a_basis, text); }
+
+std::string hex16(std::uint64_t v) {
+  char buffer[17];
+  std::snprintf(buffer, sizeof buffer, "%016llx", static_cast<unsigned long long>(v));
+  return buffer;
+}
+
+std::string escape(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    switch (c) {
+      case '\\': out += "\\\\"; break;
+      case '\t': out += "\\t"; break;
+      case '\n': out += "\\n"; break;
+      case '\r': out += "\\r"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+std::optional<std::string> unescape(const std::string& text) {
+  std::string out;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    if (text[i] != '\\') {
+      out += text[i];
+      continue;
+    }
+    if (++i == text.size()) return std::nullopt;
+    switch (text[i]) {
+      case '\\': out += '\\'; break;
+      case 't': out += '\t'; break;
+      case 'n': out += '\n'; break;
+      case 'r': out += '\r'; break;
+      default: return std::nullopt;
+    }
+  }
+  return out;
+}
+
+// Fields of one record, in order.
+class RecordWriter {
+ public:
+  RecordWriter& text(const std::string& s) {
+    if (fields_++ > 0) line_ += '\t';
+    line_ += escape(s);
+    return *this;
+  }
+  RecordWriter& integer(long v) { return text(std::to_string(v)); }
+  std::string finish() const { return line_ + "\t" + hex16(fnv1a(line_)) + "\n"; }
+
+ private:
+  std::string line_;
+  std::size_t fields_ = 0;
+};
+
+struct BadRecord {
+  std::string what;
+};
+
+class RecordReader {
+ public:
+  explicit RecordReader(std::vector<std::string> fields) : fields_(std::move(fields)) {}
+  const std::string& text() {
+    if (next_ >= fields_.size()) throw BadRecord{"too few fields"};
+    return fields_[next_++];
+  }
+  long integer() {
+    const std::string& s = text();
+    long v = 0;
+    const auto r = std::from_chars(s.data(), s.data() + s.size(), v);
+    if (s.empty() || r.ec != std::errc() || r.ptr != s.data() + s.size()) throw BadRecord{"'" + s + "' is no integer"};
+    return v;
+  }
+  void expect_end() const {
+    if (next_ != fields_.size()) throw BadRecord{"too many fields"};
+  }
+
+ private:
+  std::vector<std::string> fields_;
+  std::size_t next_ = 0;
+};
+
+// The fields of a line whose hash checks out; nullopt for a damaged line.
+std::optional<std::vector<std::string>> intact_fields(const std::string& line) {
+  const auto tab = line.rfind('\t');
+  if (tab == std::string::npos) return std::nullopt;
+  const std::string body = line.substr(0, tab);
+  if (line.substr(tab + 1) != hex16(fnv1a(body))) return std::nullopt;
+  std::vector<std::string> fields;
+  std::size_t start = 0;
+  while (true) {
+    const auto end = body.find('\t', start);
+    const auto field = unescape(body.substr(start, end == std::string::npos ? std::string::npos : end - start));
+    if (!field) return std::nullopt;
+    fields.push_back(*field);
+    if (end == std::string::npos) break;
+    start = end + 1;
+  }
+  return fields;
+}
+
+JournalHeader header_from(RecordReader& r) {
+  if (r.text() != magic) throw BadRecord{"not a usvtrack journal"};
+  const std::string v = r.text();
+  if (v != version) throw BadRecord{"journal format " + v + " (this usvtrack reads format " + version + ")"};
+  JournalHeader h;
+  h.kind = r.text();
+  const long runs = r.integer();
+  if (runs < 0) throw BadRecord{"a negative run count"};
+  h.runs = static_cast<std::size_t>(runs);
+  h.fingerprint = r.text();
+  r.expect_end();
+  return h;
+}
+
+std::size_t run_from(RecordReader& r, std::string& label, StudyRunResult& out) {
+  if (r.text() != "run") throw BadRecord{"not a run record"};
+  const long index = r.integer();
+  if (index < 0) throw BadRecord{"a negative run index"};
+  label = r.text();
+  visit_study_run_result(out, [&](const FieldInfo& field, auto& value) {
+    for_each_column(field, value, [&](const Column& column, auto& scalar) {
+      const std::string& text = r.text();
+      if (!read_scalar_text(text, scalar)) throw BadRecord{"'" + text + "' is no value of " + column.name()};
+    });
+  });
+  r.expect_end();
+  return static_cast<std::size_t>(index);
+}
+
+[[noreturn]] void io_error(const std::string& what, const std::string& path) {
+  throw IoError(what + " '" + printable(path, 400) + "': " + std::strerror(errno));
+}
+
+void sync_directory_of(const std::string& path) {
+  // The file's entry in its folder must reach the disk too, or a power cut can lose the file.
+  const std::string dir = std::filesystem::path(path).parent_path().string();
+  const int fd = ::open(dir.empty() ? "." : dir.c_str(), O_RDONLY | O_DIRECTORY);
+  if (fd < 0) return;
+  ::fsync(fd);
+  ::close(fd);
+}
+
+}  // namespace
+
+std::string journal_path(const std::string& out_dir) { return (std::filesystem::path(out_dir) / "journal").string(); }
+
+StudyFingerprint::StudyFingerprint(const std::string& kind) : hash_(fnv1a_update(fnv1a_basis, kind + "\n")) {}
+
+void StudyFingerprint::add_run(const StudyRunSpec& run, const ParameterValues* values) {
+  hash_ = fnv1a_update(hash_, "run\t" + escape(run.label) + "\t" + escape(run.subdir) + "\n");
+  if (!values) return;
+  for (const auto& [key, value] : values->all()) hash_ = fnv1a_update(hash_, escape(key) + "=" + escape(value) + "\n");
+}
+
+void StudyFingerprint::add_grid(const ParameterValues& base, const std::vector<GridAxis>& axes) {
+  hash_ = fnv1a_update(hash_, "grid\n");
+  for (const auto& [key, value] : base.all()) hash_ = fnv1a_update(hash_, escape(key) + "=" + escape(value) + "\n");
+  for (const auto& axis : axes) {
+    hash_ = fnv1a_update(hash_, "axis\t" + escape(axis.key) + "\n");
+    for (const auto& piece : axis.pieces())
+      hash_ = fnv1a_update(hash_, piece.range ? "range\t" + std::to_string(piece.first) + "\t" + std::to_string(piece.last) + "\n"
+                                              : "value\t" + escape(piece.text) + "\n");
+  }
+}
+
+std::string StudyFingerprint::finish() const { return hex16(hash_); }
+
+std::string study_fingerprint(const std::string& kind, const std::vector<StudyRunSpec>& runs,
+                              const std::vector<ParameterValues>& values) {
+  StudyFingerprint fingerprint(kind);
+  for (std::size_t i = 0; i < runs.size(); ++i) fingerprint.add_run(runs[i], i < values.size() ? &values[i] : nullptr);
+  return fingerprint.finish();
+}
+
+std::string journal_header_line(const JournalHeader& header) {
+  return RecordWriter()
+      .text(magic)
+      .text(version)
+      .text(header.kind)
+      .integer(static_cast<long>(header.runs))
+      .text(header.fingerprint)
+      .finish();
+}
+
+std::string journal_run_line(std::size_t index, const std::string& label, const StudyRunResult& r) {
+  RecordWriter w;
+  w.text("run").integer(static_cast<long>(index)).text(label);
+  visit_study_run_result(r, [&](const FieldInfo& field, const auto& value) {
+    for_each_column(field, value, [&](const Column&, const auto& scalar) { w.text(scalar_text(scalar)); });
+  });
+  return w.finish();
+}
+
+JournalContents parse_journal(const std::string& text, const std::string& name) {
+  JournalContents out;
+  std::size_t start = 0, line_number = 0;
+  while (start < text.size()) {
+    ++line_number;
+    const auto newline = text.find('\n', start);
+    const bool complete = newline != std::string::npos;
+    const std::string line = text.substr(start, complete ? newline - start : std::string::npos);
+    const std::size_t next = complete ? newline + 1 : text.size();
+    const bool last = next >= text.size();
+    const auto fields = complete ? intact_fields(line) : std::nullopt;
+    const auto damaged = [&](const std::string& why) -> JournalContents {
+      if (last) {
+        out.torn_tail = true;  // the process died while writing it
+        return out;
+      }
+      throw ConfigError(name + " line " + std::to_string(line_number) + ": " + why +
+                        "; the journal is damaged (start the study afresh with --force)");
+    };
+    if (!fields) return damaged("torn or altered record");
+    try {
+      RecordReader reader(*fields);
+      if (!out.has_header) {
+        out.header = header_from(reader);
+        out.has_header = true;
+      } else {
+        StudyRunResult result;
+        std::string label;
+        const std::size_t index = run_from(reader, label, result);
+        if (index >= out.header.runs)
+          throw BadRecord{"run " + std::to_string(index) + " of a study of " + std::to_string(out.header.runs) +
+                          " runs"};
+        if (!out.finished.emplace(index, std::move(result)).second)
+          throw BadRecord{"run " + std::to_string(index) + " is recorded twice"};
+        out.labels[index] = label;
+      }
+    } catch (const BadRecord& e) {
+      // An intact line that does not parse was not torn: it is never dropped.
+      throw ConfigError(name + " line " + std::to_string(line_number) + ": " + e.what);
+    }
+    out.valid_bytes = next;
+    start = next;
+  }
+  return out;
+}
+
+JournalContents read_journal(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ConfigError("cannot read the journal '" + printable(path, 400) + "'");
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw ConfigError("cannot read the journal '" + printable(path, 400) + "'");
+  return parse_journal(text.str(), path);
+}
+
+JournalWriter JournalWriter::create(const std::string& path, const JournalHeader& header) {
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_APPEND | O_CLOEXEC, 0644);
+  if (fd < 0) io_error("cannot create the journal", path);
+  JournalWriter writer(fd, path);
+  writer.append_line(journal_header_line(header));
+  sync_directory_of(path);
+  return writer;
+}
+
+JournalWriter JournalWriter::resume(const std::string& path, std::size_t valid_bytes) {
+  const int fd = ::open(path.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC);
+  if (fd < 0) io_error("cannot open the journal", path);
+  JournalWriter writer(fd, path);
+  // A torn last record would otherwise run into the next one.
+  if (::ftruncate(fd, static_cast<off_t>(valid_bytes)) != 0) io_error("cannot cut the torn end of the journal", path);
+  return writer;
+}
+
+JournalWriter::JournalWriter(JournalWriter&& other) noexcept
+    : fd_(other.fd_), path_(std::move(other.path_)), last_sync_(other.last_sync_) {
+  other.fd_ = -1;
+}
+
+JournalWriter::~JournalWriter() {
+  if (fd_ < 0) return;
+  ::fsync(fd_);  // a destructor cannot report; the records were written already
+  ::close(fd_);
+}
+
+void JournalWriter::sync() {
+  if (::fsync(fd_) != 0) io_error("cannot sync the journal", path_);
+  last_sync_ = std::chrono::steady_clock::now();
+}
+
+void JournalWriter::append_run(std::size_t index, const std::string& label, const StudyRunResult& result) {
+  append_line(journal_run_line(index, label, result));
+}
+
+void JournalWriter::append_line(const std::string& line) {
+  if (ending_at_once()) return;  // a second signal: this run is discarded, not recorded
+  // One write per record: a kill leaves at most the last record torn, never two interleaved.
+  std::size_t written = 0;
+  while (written < line.size()) {
+    const ssize_t n = ::write(fd_, line.data() + written, line.size() - written);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      io_error("cannot write the journal", path_);
+    }
+    written += static_cast<std::size_t>(n);
+  }
+  if (std::chrono::steady_clock::now() - last_sync_ >= std::chrono::seconds(1)) sync();
+}
+
+}  // namespace usv

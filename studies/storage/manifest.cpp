@@ -1,0 +1,54 @@
+#include "studies/storage/manifest.hpp"
+
+#include <cctype>
+
+namespace usv {
+
+std::string display_name(const std::string& controller) {
+  std::string rest = controller, prefix;
+  const std::string adaptive = "adaptive-";
+  if (rest.rfind(adaptive, 0) == 0) {
+    prefix = "Adaptive ";
+    rest = rest.substr(adaptive.size());
+  }
+  for (auto& c : rest) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  return prefix + rest;
+}
+
+StudyManifestWriter::StudyManifestWriter(const std::string& path, const StudyManifest& manifest)
+    : file_(path), json_(file_.stream()) {
+  json_.begin_object();
+  json_.key("kind").value(manifest.kind);
+  json_.key("config").value(manifest.config);
+  json_.key("overrides").begin_array();
+  for (const auto& o : manifest.overrides) json_.value(o);
+  json_.end_array();
+  json_.key("grid_keys").begin_array();
+  for (const auto& k : manifest.grid_keys) json_.value(k);
+  json_.end_array();
+  json_.key("runs").begin_array();
+}
+
+void StudyManifestWriter::add_run(std::size_t index, const StudyRunSpec& spec, const StudyRunResult& result) {
+  json_.begin_object();
+  json_.key("index").value(static_cast<long>(index));
+  json_.key("label").value(spec.label);
+  json_.key("dir").value(spec.subdir);
+  json_.key("controller").value(result.controller);
+  json_.key("status").value(to_string(result.status));
+  if (!result.reason.empty()) json_.key("reason").value(result.reason);
+  json_.key("parameters").begin_object();
+  for (const auto& [k, v] : spec.parameters) json_.key(k).value(v);
+  json_.end_object();
+  if (result.metrics.predefined_time) json_.key("predefined_time").value(*result.metrics.predefined_time);
+  json_.end_object();
+}
+
+void StudyManifestWriter::commit() {
+  json_.end_array();
+  json_.end_object();
+  file_.stream() << "\n";
+  file_.commit();
+}
+
+}  // namespace usv

@@ -1,0 +1,304 @@
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "core/errors.hpp"
+#include "core/notation.hpp"
+#include "studies/execution/run.hpp"
+#include "studies/setup/scenario.hpp"
+#include "studies/claims/cross_run.hpp"
+#include "studies/storage/json_reader.hpp"
+#include "studies/claims/verify.hpp"
+#include "tests/studies/cli_test_support.hpp"
+
+using namespace usv;
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string paper51 = std::string(USVTRACK_SOURCE_DIR) + "/configs/paper-5.1.ini";
+
+Scenario scenario_51(std::vector<std::string> overrides) {
+  overrides.push_back("controller.name=pt-ntsmc");
+  return Scenario(load_scenario_values(paper51, overrides));
+}
+
+const ClaimResult& find_claim(const std::vector<ClaimResult>& claims, const std::string& name) {
+  for (const auto& c : claims)
+    if (c.name == name) return c;
+  FAIL("no claim named " << name);
+  return claims.front();
+}
+
+VerifyOptions quiet() {
+  VerifyOptions o;
+  o.figures = false;
+  return o;
+}
+
+}  // namespace
+
+TEST_CASE("the lumped disturbance of eq. (7) closes eq. (8): PT-NTSMC's switching acceleration is -(D1 + rho) sat(s)") {
+  // X_ddot - X_ddot_eq - Mbar_n^{-1} dbar_l must be exactly the law's switching term of eq. (32),
+  // which holds only if dbar_l (with the S(r) terms cancelled) is right.
+  const Scenario scenario = scenario_51({"simulation.duration=3"});
+  const VerifyRunResult r = verify_run(scenario, "", quiet());
+  const auto& names = r.trace.controller_signal_names;
+  const auto d1_at = std::find(names.begin(), names.end(), "D1") - names.begin();
+  REQUIRE(d1_at < long(names.size()));
+  double worst = 0.0, scale = 0.0;
+  for (std::size_t k = 0; k < r.trace.samples.size(); ++k) {
+    const auto& s = r.trace.samples[k];
+    const double D1 = r.trace.controller_signals[k][d1_at];
+    const Vec3 expected = -(D1 + r.context.rho) * sat(s.s, r.context.boundary_layer);
+    worst = std::max(worst, (s.switching_accel - expected).cwiseAbs().maxCoeff());
+    scale = std::max(scale, expected.cwiseAbs().maxCoeff());
+  }
+  REQUIRE(scale > 1e-3);
+  CHECK(worst <= 1e-7 * std::max(1.0, scale));
+}
+
+TEST_CASE("dV1/dt from eq. (29) at the plant's acceleration matches the finite differences of V1") {
+  // Tight tolerances: the test is of eq. (29), so the sampled V1 must be accurate far beyond the
+  // finite differences' own error (at rtol 1e-7 the interpolated samples' error shows).
+  const Scenario scenario = scenario_51({"simulation.duration=2", "simulation.output_interval=0.0005",
+                                         "solver.rtol=1e-10", "solver.atol=1e-12"});
+  const VerifyRunResult r = verify_run(scenario, "", quiet());
+  const auto& s = r.trace.samples;
+  REQUIRE(s.size() > 100);
+  double worst = 0.0, scale = 0.0;
+  // The first 5 ms (the law's fast initial transient) are not resolved by the 0.5 ms samples.
+  for (std::size_t k = 1; k + 1 < s.size(); ++k) {
+    if (s[k].t < 0.005) continue;
+    const double fd = (s[k + 1].V1 - s[k - 1].V1) / (s[k + 1].t - s[k - 1].t);
+    worst = std::max(worst, std::abs(fd - s[k].dV1));
+    scale = std::max(scale, std::abs(s[k].dV1));
+  }
+  REQUIRE(scale > 0.0);
+  CHECK(worst <= 0.02 * scale);
+}
+
+TEST_CASE("under the paper's section 5.1 settings s stays inside the boundary layer and eta_e settles by T_c") {
+  const Scenario scenario = scenario_51({"simulation.duration=3"});
+  const VerifyRunResult r = verify_run(scenario, "", quiet());
+  const auto& t1 = find_claim(r.claims, "theorem1.sliding_mode");
+  CHECK(t1.verdict == Verdict::holds_within_tolerance);
+  CHECK(t1.margin > 0.0);
+  for (const char* dof : {"x", "y", "psi"}) {
+    const auto& c = find_claim(r.claims, std::string("theorem2.eta_e_settling.") + dof);
+    CHECK(c.verdict == Verdict::holds_within_tolerance);
+    REQUIRE(c.time);
+    CHECK(*c.time <= 1.0);
+  }
+  // with sat in place of sign, V1 does rise inside the layer: the literal claim fails
+  CHECK(find_claim(r.claims, "lyapunov.V1_nonincreasing").verdict == Verdict::violated);
+  CHECK(find_claim(r.claims, "theorem3").verdict == Verdict::not_applicable);
+}
+
+TEST_CASE("a controller with a deliberately wrong switching gain makes Theorem 1 report violated") {
+  // l = 0 and a tiny rho: the switching term of eq. (32) cannot dominate dbar_l, so s leaves the layer.
+  const Scenario scenario =
+      scenario_51({"simulation.duration=3", "pt-ntsmc.disturbance_bound_l=0", "pt-ntsmc.rho=1e-6"});
+  const VerifyRunResult r = verify_run(scenario, "", quiet());
+  const auto& t1 = find_claim(r.claims, "theorem1.sliding_mode");
+  CHECK(t1.verdict == Verdict::violated);
+  CHECK(t1.margin < 0.0);
+  REQUIRE(t1.time);
+  CHECK(find_claim(r.claims, "eq35.switching_dominates").verdict == Verdict::violated);
+  CHECK(find_claim(r.claims, "lyapunov.V1_outside_layer").verdict == Verdict::violated);
+}
+
+TEST_CASE("a run cut short before T_c makes the convergence claims report not reached") {
+  const Scenario scenario = scenario_51({"simulation.duration=0.5"});
+  const VerifyRunResult r = verify_run(scenario, "", quiet());
+  for (const char* dof : {"x", "y", "psi"}) {
+    CHECK(find_claim(r.claims, std::string("theorem2.eta_e_settling.") + dof).verdict == Verdict::not_reached);
+    CHECK(find_claim(r.claims, std::string("theorem2.X_settling.") + dof).verdict == Verdict::not_reached);
+    CHECK(find_claim(r.claims, std::string("lemma2.V2.") + dof).verdict == Verdict::not_reached);
+  }
+}
+
+TEST_CASE("verify refuses a controller without the predefined-time manifold, naming what is allowed") {
+  const Scenario scenario = Scenario(load_scenario_values(paper51, {"controller.name=ftsmc"}));
+  CHECK_THROWS_WITH(verify_run(scenario, "", quiet()), Catch::Contains("ftsmc") && Catch::Contains("pt-ntsmc"));
+}
+
+TEST_CASE("the adaptive law's claims of Theorem 3 are evaluated on its l_hat state") {
+  const Scenario scenario = Scenario(load_scenario_values(
+      paper51, {"controller.name=adaptive-pt-ntsmc", "simulation.duration=4"}));
+  const VerifyRunResult r = verify_run(scenario, "", quiet());
+  REQUIRE(r.trace.adaptive());
+  const auto& premise = find_claim(r.claims, "theorem3.premise");
+  const double l = estimated_disturbance_bound(r.trace);
+  REQUIRE(premise.measured.size() >= 1);
+  CHECK(premise.measured[0].second == Approx(r.context.varsigma * l));
+  CHECK(premise.verdict == (r.context.varsigma * l < 1.0 ? Verdict::holds : Verdict::violated));
+  // l_hat never decreases under eq. (43)
+  for (std::size_t k = 1; k < r.trace.samples.size(); ++k)
+    CHECK(r.trace.samples[k].l_hat >= r.trace.samples[k - 1].l_hat);
+}
+
+TEST_CASE("usvtrack verify writes claims.json, claims.md and the Lyapunov time series of the run") {
+  const fs::path out = usv::testing::scratch_path("verify-cli");
+  const auto r = usv::testing::run_cli("verify --config " + paper51 +
+                                       " --controller pt-ntsmc --set simulation.duration=1.5 --no-figures --out " +
+                                       out.string());
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  const JsonValue doc = read_json_file((out / "claims.json").string());
+  const auto& claims = doc.find("claims")->items();
+  REQUIRE(claims.size() > 10);
+  for (const auto& c : claims) {
+    CHECK(c.find("name"));
+    CHECK(c.find("equations"));
+    CHECK(c.find("measured"));
+    CHECK(c.find("bound"));
+    CHECK(c.find("verdict"));
+    CHECK(c.find("margin"));
+  }
+  const std::string md = usv::testing::read_text(out / "claims.md");
+  CHECK(md.find("theorem1.sliding_mode") != std::string::npos);
+  CHECK(md.find("disabled (--no-figures)") != std::string::npos);
+  const std::string csv = usv::testing::read_text(out / "timeseries.csv");
+  const std::string header = csv.substr(0, csv.find('\n'));
+  for (const char* col : {"V1", "dV1_dt", "s_norm", "d_l_norm", ",H,", "layer_h"})
+    CHECK(header.find(col) != std::string::npos);
+}
+
+TEST_CASE("usvtrack verify exits with status 2 for a controller the claims do not apply to, writing nothing") {
+  const fs::path out = usv::testing::scratch_path("verify-bad");
+  const auto r = usv::testing::run_cli("verify --config " + paper51 + " --controller ftsmc --no-figures --out " +
+                                       out.string());
+  CHECK(r.status == 2);
+  CHECK(r.output.find("manifold") != std::string::npos);
+  CHECK_FALSE(fs::exists(out));
+}
+
+TEST_CASE("over the paper's five initial positions the errors settle before T = 1 s (cross-run claim)") {
+  const fs::path dir = usv::testing::scratch_path("verify-sweep");
+  const std::vector<std::string> cases = {"-1,-2,-pi/6", "-0.5,-6,pi/6", "1,-2.5,-2*pi/3", "-1.5,-5,pi/3",
+                                          "1.5,-5.5,pi/4"};
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    const fs::path run_dir = dir / ("case" + std::to_string(i + 1));
+    fs::create_directories(run_dir);
+    const Scenario s = scenario_51({"initial.eta=" + cases[i], "simulation.duration=2", "output.timeseries=false"});
+    execute_run(s, run_dir.string());
+  }
+  const auto runs = read_run_summaries(dir.string());
+  REQUIRE(runs.size() == 5);
+  const ClaimResult c = evaluate_predefined_time_property(runs);
+  CHECK(c.verdict == Verdict::holds_within_tolerance);
+  CHECK(c.margin > 0.0);
+
+  const auto r = usv::testing::run_cli("verify --sweep " + dir.string());
+  INFO(r.output);
+  CHECK(r.status == 0);
+  CHECK(fs::exists(dir / "claims.json"));
+  CHECK(usv::testing::read_text(dir / "claims.md").find("case5") != std::string::npos);
+}
+
+TEST_CASE("on a run the solver did not finish no claim holds: they are not reached or violated") {
+  // sign switching (eq. 32 as printed) chatters; one step allowed per output interval stops the solver early
+  const Scenario scenario = scenario_51({"simulation.duration=2", "pt-ntsmc.switching=sign", "solver.max_steps=1"});
+  const VerifyRunResult r = verify_run(scenario, "", quiet());
+  REQUIRE_FALSE(r.simulation.completed);
+  for (const auto& c : r.claims) {
+    INFO(c.name);
+    CHECK(c.verdict != Verdict::holds);
+    CHECK(c.verdict != Verdict::holds_within_tolerance);
+  }
+}
+
+TEST_CASE("verify draws the figures of V1, dV1/dt and |s| against h, and says so in claims.md when matplotlib is missing") {
+  const Scenario scenario = scenario_51({"simulation.duration=1.2"});
+  {
+    const fs::path out = usv::testing::scratch_path("verify-figures");
+    fs::create_directories(out);
+    VerifyOptions o;
+    const VerifyRunResult r = verify_run(scenario, out.string(), o);
+    INFO(r.figures_status);
+    CHECK(fs::exists(out / "claims_V1.png"));
+    CHECK(fs::exists(out / "claims_dV1.png"));
+    CHECK(fs::exists(out / "claims_s.png"));
+  }
+  {
+    // an interpreter without site-packages cannot import matplotlib
+    const fs::path out = usv::testing::scratch_path("verify-no-matplotlib");
+    fs::create_directories(out);
+    const fs::path python = out.parent_path() / "python-without-site";
+    {
+      std::ofstream w(python);
+      w << "#!/bin/sh\nexec /usr/bin/python3 -S -I \"$@\"\n";
+    }
+    fs::permissions(python, fs::perms::owner_all);
+    VerifyOptions o;
+    o.python = python.string();
+    const VerifyRunResult r = verify_run(scenario, out.string(), o);
+    CHECK(r.figures_status.find("matplotlib is not available") != std::string::npos);
+    CHECK(usv::testing::read_text(out / "claims.md").find("matplotlib is not available") != std::string::npos);
+    CHECK_FALSE(fs::exists(out / "claims_V1.png"));
+  }
+}
+
+namespace {
+std::size_t violated_in(const fs::path& claims_json) {
+  const JsonValue doc = read_json_file(claims_json.string());
+  std::size_t n = 0;
+  for (const auto& c : doc.find("claims")->items()) n += c.find("verdict")->string() == "violated";
+  return n;
+}
+}  // namespace
+
+TEST_CASE("verify --strict exits with status 3 exactly when claims.json holds a violated verdict") {
+  const fs::path clean = usv::testing::scratch_path("verify-strict-clean"), faulty = usv::testing::scratch_path("verify-strict-faulty");
+  // The nominal plant without disturbance: nothing for a claim to fail on.
+  const auto ok = usv::testing::run_cli("verify --config " + paper51 +
+                                        " --controller pt-ntsmc --set disturbance.type=none --set vessel.uncertainty=none"
+                                        " --set simulation.duration=3 --no-figures --strict --out " + clean.string());
+  INFO(ok.output);
+  CHECK(ok.status == 0);
+  CHECK(violated_in(clean / "claims.json") == 0);
+  // Section 5.1 as published: V1 rises inside the boundary layer (docs/REPRODUCTION.md).
+  const auto strict = usv::testing::run_cli("verify --config " + paper51 +
+                                            " --controller pt-ntsmc --set simulation.duration=1.5 --no-figures --strict --out " +
+                                            faulty.string());
+  INFO(strict.output);
+  CHECK(strict.status == 3);
+  CHECK(violated_in(faulty / "claims.json") > 0);
+  CHECK_THAT(strict.output, Catch::Contains("--strict") && Catch::Contains("violated"));
+  // Without --strict the same run exits 0, as before.
+  const auto lenient = usv::testing::run_cli("verify --config " + paper51 +
+                                             " --controller pt-ntsmc --set simulation.duration=1.5 --no-figures --force --out " +
+                                             faulty.string());
+  CHECK(lenient.status == 0);
+}
+
+TEST_CASE("a claim whose condition never arose is not exercised, and claims.md states each claim and its inequality") {
+  const fs::path out = usv::testing::scratch_path("verify-not-exercised");
+  const auto r = usv::testing::run_cli("verify --config " + paper51 +
+                                       " --controller pt-ntsmc --set disturbance.type=none --set vessel.uncertainty=none"
+                                       " --set simulation.duration=2 --no-figures --out " + out.string());
+  REQUIRE(r.status == 0);
+  const JsonValue doc = read_json_file((out / "claims.json").string());
+  bool found = false;
+  for (const auto& c : doc.find("claims")->items()) {
+    if (c.find("verdict")->string() != "not applicable") CHECK_FALSE(c.find("inequality")->string().empty());
+    if (c.find("name")->string() != "lyapunov.V1_outside_layer") continue;
+    found = true;
+    CHECK(c.find("verdict")->string() == "not exercised");  // s stayed inside the layer all along
+    CHECK_THAT(c.find("note")->string(), Catch::Contains("never left the layer"));
+  }
+  CHECK(found);
+  const std::string md = usv::testing::read_text(out / "claims.md");
+  CHECK_THAT(md, Catch::Contains("- Claim: s(t) = 0 for all t") && Catch::Contains("- Checked: max over t and i of |s_i(t)| <= h") &&
+                     Catch::Contains("bound minus what was measured"));
+  // Numbers are rounded for reading: no 16-digit mantissas on the page (claims.json keeps them).
+  for (std::size_t i = 0, run = 0; i < md.size(); ++i) {
+    run = std::isdigit(static_cast<unsigned char>(md[i])) ? run + 1 : 0;
+    if (run > 8) FAIL("an unrounded number in claims.md near: " << md.substr(i > 30 ? i - 30 : 0, 60));
+  }
+}
