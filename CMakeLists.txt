@@ -108,7 +108,7 @@ target_compile_features(usvtrack_headers INTERFACE cxx_std_20)
 set_target_properties(usvtrack_headers PROPERTIES EXPORT_NAME headers)
 set_target_properties(usvtrack_plugin PROPERTIES EXPORT_NAME plugin)
 
-# Install: headers under include/usvtrack/ with their source layout, the library, the CLI and
+# Install: headers under include/usvtrack/ with their source layout (#include <usvtrack/core/...>), the library, the CLI and
 # a package config, so that an outside project's find_package(usvtrack) works (docs/PLUGINS.md).
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
@@ -124,7 +124,7 @@ install(DIRECTORY core models controllers integrators studies
   FILES_MATCHING PATTERN "*.hpp"
   PATTERN "cli" EXCLUDE PATTERN "mpi_communicator.hpp" EXCLUDE)  # the executable's own and MPI's
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/generated/usvtrack/build_info.hpp
-  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/usvtrack/usvtrack)
+  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/usvtrack)
 install(EXPORT usvtrackTargets NAMESPACE usvtrack:: DESTINATION ${USVTRACK_INSTALL_CMAKEDIR})
 # The build tree is a package too: the same config beside the build tree's targets, so that
 # find_package(usvtrack) with CMAKE_PREFIX_PATH (or usvtrack_DIR) set to the build folder works.

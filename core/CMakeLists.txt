@@ -1,8 +1,13 @@
+# Every header is included as <usvtrack/FOLDER/NAME.hpp>, in the tree as from an installed package:
+# the build tree's include root holds usvtrack/ with links to the source folders beside the
+# generated build_info.hpp; the install tree holds include/usvtrack/ with the same layout.
 add_library(usvtrack_headers INTERFACE)
+foreach(_folder core models controllers integrators studies)
+  file(CREATE_LINK ${PROJECT_SOURCE_DIR}/${_folder} ${PROJECT_BINARY_DIR}/generated/usvtrack/${_folder} SYMBOLIC)
+endforeach()
 target_include_directories(usvtrack_headers INTERFACE
-  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
   $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>
-  $<INSTALL_INTERFACE:include/usvtrack>)
+  $<INSTALL_INTERFACE:include>)
 target_link_libraries(usvtrack_headers INTERFACE Eigen3::Eigen)
 
 add_library(usvtrack_core OBJECT

@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "core/api.hpp"
-#include "core/ode_system.hpp"
-#include "integrators/solver_options.hpp"
+#include "usvtrack/core/api.hpp"
+#include "usvtrack/core/ode_system.hpp"
+#include "usvtrack/integrators/solver_options.hpp"
 
 USVTRACK_API_BEGIN
 namespace usv {

@@ -9,6 +9,7 @@ target_link_libraries(usvtrack_tests PRIVATE usvtrack_studies usvtrack_warnings 
 target_compile_definitions(usvtrack_tests PRIVATE
   USVTRACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   USVTRACK_CLI="$<TARGET_FILE:usvtrack_cli>")
+target_include_directories(usvtrack_tests PRIVATE ${PROJECT_SOURCE_DIR})  # tests/support, tests/studies helpers
 add_dependencies(usvtrack_tests usvtrack_cli)
 # --warn NoTests: an entry whose name matches no test case fails instead of passing empty.
 catch_discover_tests(usvtrack_tests EXTRA_ARGS --warn NoTests PROPERTIES LABELS catch)
