@@ -1,44 +1,37 @@
 #pragma once
-// Disturbance models register themselves by name, like controllers. The scenario's
-// "disturbance.type" picks one; its parameters live under the section of the same name.
+// Disturbance models register themselves by name, like controllers (core/registry.hpp): the
+// scenario's "disturbance.type" picks one; its parameters live under the section of the same
+// name. In a plugin, USVTRACK_REGISTER_DISTURBANCE records the factory for the loader
+// (usvtrack_plugin_disturbances, core/plugin_abi.hpp).
 #include <functional>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "core/disturbance.hpp"
-#include "core/macros.hpp"
 #include "core/parameters.hpp"
+#include "core/registry.hpp"
 
 namespace usv {
 
 struct DisturbanceFactory {
-  std::string name;
-  std::string summary;
+  std::string name;     // registered name, the value of disturbance.type and the section of its keys
+  std::string summary;  // one line
   std::vector<ParameterSpec> parameters;  // keys relative to the section
   std::function<std::unique_ptr<Disturbance>(const ParameterView&)> create;
 };
 
-class DisturbanceRegistry {
- public:
-  static DisturbanceRegistry& instance();
-  void add(DisturbanceFactory factory);  // throws std::invalid_argument on duplicates
-  const DisturbanceFactory* find(const std::string& name) const;
-  std::vector<std::string> names() const;
-  std::vector<ParameterSpec> all_parameter_specs() const;  // keys prefixed "name."
+// Each disturbance's keys in its own section: [waves] height = ...
+using DisturbanceRegistry = Registry<DisturbanceFactory>;
+template <>
+DisturbanceRegistry& DisturbanceRegistry::instance();
 
- private:
-  std::vector<DisturbanceFactory> factories_;
-};
-
-namespace detail {
-bool register_disturbance(DisturbanceFactory (*make)());
-}
+// Creates the disturbance registered as `type` from checked values ("type.key").
+std::unique_ptr<Disturbance> make_disturbance(const std::string& type, const ParameterValues& values);
 
 }  // namespace usv
 
-#define USVTRACK_REGISTER_DISTURBANCE(factory_function)                               \
-  namespace {                                                                         \
-  [[maybe_unused]] const bool USVTRACK_CONCAT(usvtrack_disturbance_, __LINE__) =      \
-      ::usv::detail::register_disturbance(&factory_function);                         \
-  }
+USVTRACK_DEFINE_PLUGIN_ENTRY(usvtrack_plugin_disturbances, ::usv::DisturbanceFactory)
+
+#define USVTRACK_REGISTER_DISTURBANCE(factory_function) \
+  USVTRACK_REGISTER_FACTORY(::usv::DisturbanceFactory, factory_function)

@@ -1,0 +1,86 @@
+#include <catch2/catch.hpp>
+
+#include <functional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "core/parameters.hpp"
+#include "core/registry.hpp"
+
+using namespace usv;
+
+namespace {
+
+// A kind of its own, so that the tests touch no registry of the framework.
+struct WidgetFactory {
+  std::string name;
+  std::string summary;
+  std::vector<ParameterSpec> parameters;
+  std::function<int(const ParameterView&)> create;
+};
+
+WidgetFactory widget(const std::string& name, std::vector<ParameterSpec> parameters = {}) {
+  return {name, "a widget", std::move(parameters), [](const ParameterView&) { return 1; }};
+}
+
+std::string refusal(Registry<WidgetFactory>& registry, WidgetFactory factory) {
+  try {
+    registry.add(std::move(factory));
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST_CASE("a registry refuses an empty name, a factory without create and a taken name, naming the kind") {
+  Registry<WidgetFactory> registry({"widget", "", ""});
+  registry.add(widget("knob"));
+  CHECK(refusal(registry, widget("")) == "a widget cannot be registered without a name");
+  WidgetFactory no_create = widget("lever");
+  no_create.create = nullptr;
+  CHECK(refusal(registry, no_create) == "widget 'lever' has no create function");
+  CHECK(refusal(registry, widget("knob")) == "a widget named 'knob' is already registered");
+  CHECK(registry.all().size() == 1);
+  CHECK(registry.find("knob") != nullptr);
+  CHECK(registry.find("lever") == nullptr);
+}
+
+TEST_CASE("a registry lists names sorted and keeps the registration order for a selector's choices") {
+  Registry<WidgetFactory> registry({"widget", "", ""});
+  for (const char* name : {"knob", "dial", "switch"}) registry.add(widget(name));
+  CHECK(registry.names() == std::vector<std::string>{"dial", "knob", "switch"});
+  CHECK(registry.names_in_registration_order() == std::vector<std::string>{"knob", "dial", "switch"});
+}
+
+TEST_CASE("a factory's keys go under a section of its own name when its kind has no shared section") {
+  Registry<WidgetFactory> registry({"widget", "", ""});
+  registry.add(widget("knob", {real_param("turns", "1", "turns"), real_param("detents", "12", "detents")}));
+  registry.add(widget("dial", {real_param("turns", "3", "turns")}));
+  const auto specs = registry.all_parameter_specs();
+  REQUIRE(specs.size() == 3);
+  CHECK(specs[0].key == "knob.turns");
+  CHECK(specs[1].key == "knob.detents");
+  CHECK(specs[2].key == "dial.turns");
+  CHECK(specs[0].used_when.empty());
+  CHECK(registry.section_of("dial") == "dial");
+}
+
+TEST_CASE("in a shared section a factory's keys act only with the selector naming it, or under their own condition") {
+  Registry<WidgetFactory> registry({"widget", "panel", "type"});
+  auto mode = choice_param("mode", "fine", {"fine", "coarse"}, "mode");
+  auto step = real_param("step", "0.1", "step");
+  registry.add(widget("knob", {mode, used_when(step, "mode", {"fine"})}));
+  const auto specs = registry.all_parameter_specs();
+  REQUIRE(specs.size() == 2);
+  CHECK(specs[0].key == "panel.mode");
+  CHECK(specs[0].used_when == "type");
+  CHECK(specs[0].used_when_values == std::vector<std::string>{"knob"});
+  // Its own condition stays: it names a key of the same section, which itself acts only for knob.
+  CHECK(specs[1].key == "panel.step");
+  CHECK(specs[1].used_when == "mode");
+  CHECK(specs[1].used_when_values == std::vector<std::string>{"fine"});
+  CHECK(registry.section_of("knob") == "panel");
+}
