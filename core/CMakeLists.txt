@@ -11,6 +11,8 @@ add_library(usvtrack_core OBJECT
   registry.cpp
   controller_registry.cpp
   disturbance_registry.cpp
+  reference_registry.cpp
+  vessel_registry.cpp
   closed_loop.cpp
   settling.cpp
   text.cpp

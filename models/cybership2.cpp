@@ -1,8 +1,10 @@
 #include "models/cybership2.hpp"
 
 #include <cmath>
+#include <memory>
 
 #include "core/types.hpp"
+#include "core/vessel_registry.hpp"
 
 namespace usv {
 
@@ -59,5 +61,32 @@ void CybershipII::evaluate(double t, const Vec3& nu, RigidBodyTerms& out) const 
   const double d33 = -p_.N_r - (p_.N_absv_r * av + p_.N_absr_r * ar);
   out.damping << f_d11 * d11, 0.0, 0.0, 0.0, f_d22 * d22, f_d23 * d23, 0.0, f_d32 * d32, d33;
 }
+
+namespace {
+
+// vessel.model = cybership2: the plant with the variations of eq. (56) when vessel.uncertainty =
+// eq56, the nominal model (what the controllers know) without them.
+VesselFactory cybership2_factory() {
+  VesselFactory f;
+  f.name = "cybership2";
+  f.summary = "Cybership II, eqs. (1)-(5), with the parameter variations of eq. (56)";
+  auto scale = real_param("uncertainty_scale", "0.2", "relative amplitude of eq. (56)'s variations");
+  f.parameters = {choice_param("uncertainty", "eq56", {"eq56", "none"}, "parameter variations of the plant, eq. (56)"),
+                  used_when(above(scale, 0.0, false), "uncertainty", {"eq56"})};
+  f.create = [](const ParameterView& p) {
+    ParameterVariation variation;
+    variation.enabled = p.text("uncertainty") == "eq56";
+    variation.scale = p.real("uncertainty_scale");
+    VesselModels models;
+    models.plant = std::make_unique<CybershipII>(CybershipParameters{}, variation);
+    models.nominal = std::make_unique<CybershipII>(CybershipParameters{});
+    return models;
+  };
+  return f;
+}
+
+}  // namespace
+
+USVTRACK_REGISTER_VESSEL(cybership2_factory)
 
 }  // namespace usv

@@ -1,7 +1,10 @@
 #include "models/references.hpp"
 
 #include <cmath>
+#include <memory>
 #include <stdexcept>
+
+#include "core/reference_registry.hpp"
 
 namespace usv {
 
@@ -65,5 +68,62 @@ ReferenceSample StraightLineReference::at(double t) const {
   r.acceleration = Vec3::Zero();
   return r;
 }
+
+namespace {
+
+// reference.type = epicycle, circle, line: registered in this order, which is the order of the
+// choices of reference.type.
+ReferenceFactory epicycle_factory() {
+  ReferenceFactory f;
+  f.name = "epicycle";
+  f.summary = "the epicycle of eq. (55)";
+  auto scale = real_param("scale", "0.2", "epicycle: overall scale (0.2 in eq. 55)", "m");
+  auto a1 = real_param("a1", "20", "epicycle: main amplitude (20 in eq. 55)");
+  auto a2 = real_param("a2", "1.2", "epicycle: second amplitude (1.2 in eq. 55)");
+  auto w1 = real_param("w1", "6/50", "epicycle: main rate (6/50 in eq. 55)", "rad/s");
+  auto w2 = real_param("w2", "30/50", "epicycle: second rate (30/50 in eq. 55)", "rad/s");
+  f.parameters = {above(scale, 0.0), above(a1, 0.0), above(a2, 0.0, false), above(w1, 0.0), above(w2, 0.0, false)};
+  f.create = [](const ParameterView& p) -> std::unique_ptr<Reference> {
+    return std::make_unique<EpicycleReference>(p.real("scale"), p.real("a1"), p.real("a2"), p.real("w1"),
+                                               p.real("w2"));
+  };
+  return f;
+}
+
+ReferenceFactory circle_factory() {
+  ReferenceFactory f;
+  f.name = "circle";
+  f.summary = "a circle travelled at a constant angular rate";
+  auto radius = real_param("radius", "5", "circle: radius", "m");
+  f.parameters = {real_param("center_x", "0", "circle: centre x", "m"),
+                  real_param("center_y", "0", "circle: centre y", "m"),
+                  above(radius, 0.0),
+                  real_param("omega", "0.1", "circle: angular rate, sign = direction", "rad/s"),
+                  real_param("phase", "0", "circle: initial angle", "rad")};
+  f.create = [](const ParameterView& p) -> std::unique_ptr<Reference> {
+    return std::make_unique<CircleReference>(p.real("center_x"), p.real("center_y"), p.real("radius"),
+                                             p.real("omega"), p.real("phase"));
+  };
+  return f;
+}
+
+ReferenceFactory line_factory() {
+  ReferenceFactory f;
+  f.name = "line";
+  f.summary = "a straight line at a constant speed";
+  f.parameters = {real_param("x0", "0", "line: start x", "m"), real_param("y0", "0", "line: start y", "m"),
+                  real_param("heading", "0", "line: heading", "rad"),
+                  real_param("speed", "0.5", "line: speed", "m/s")};
+  f.create = [](const ParameterView& p) -> std::unique_ptr<Reference> {
+    return std::make_unique<StraightLineReference>(p.real("x0"), p.real("y0"), p.real("heading"), p.real("speed"));
+  };
+  return f;
+}
+
+}  // namespace
+
+USVTRACK_REGISTER_REFERENCE(epicycle_factory)
+USVTRACK_REGISTER_REFERENCE(circle_factory)
+USVTRACK_REGISTER_REFERENCE(line_factory)
 
 }  // namespace usv

@@ -6,10 +6,11 @@
 #include "core/controller_registry.hpp"
 #include "core/disturbance_registry.hpp"
 #include "core/errors.hpp"
+#include "core/reference_registry.hpp"
 #include "core/text.hpp"
+#include "core/vessel_registry.hpp"
 #include "models/input_saturation.hpp"
 #include "models/thruster_dynamics.hpp"
-#include "models/references.hpp"
 #include "studies/ini.hpp"
 
 namespace usv {
@@ -50,7 +51,6 @@ std::vector<ParameterSpec> base_specs() {
                                   "most Newton failures in one step before CV_CONV_FAILURE");
   auto max_err_fails = int_param("solver.max_error_test_failures", "7",
                                  "most error-test failures in one step before CV_ERR_FAILURE");
-  auto unc_scale = real_param("vessel.uncertainty_scale", "0.2", "relative amplitude of eq. (56)'s variations");
   auto limits = vec3_param("saturation.limits", "50,50,30", "tau_lim of eq. (60), per axis", "N, N, N m");
   auto lag = real_param("actuator.time_constant", "0",
                         "T_a of the thruster lag d tau_a/dt = (sat(tau_cmd) - tau_a) / T_a (0: no lag, tau_applied = "
@@ -62,13 +62,6 @@ std::vector<ParameterSpec> base_specs() {
   rate.components = limits.components = {"X", "Y", "N"};
   auto nu0 = vec3_param("initial.nu", "0,0,0", "nu(0) = [u, v, r]", "m/s, m/s, rad/s");
   nu0.components = {"u", "v", "r"};
-  auto ref_scale = real_param("reference.scale", "0.2", "epicycle: overall scale (0.2 in eq. 55)", "m");
-  auto ref_a1 = real_param("reference.a1", "20", "epicycle: main amplitude (20 in eq. 55)");
-  auto ref_a2 = real_param("reference.a2", "1.2", "epicycle: second amplitude (1.2 in eq. 55)");
-  auto ref_w1 = real_param("reference.w1", "6/50", "epicycle: main rate (6/50 in eq. 55)", "rad/s");
-  auto ref_w2 = real_param("reference.w2", "30/50", "epicycle: second rate (30/50 in eq. 55)", "rad/s");
-  auto radius = real_param("reference.radius", "5", "circle: radius", "m");
-  auto speed = real_param("reference.speed", "0.5", "line: speed", "m/s");
   std::vector<ParameterSpec> specs{
       above(duration, 0.0),
       above(interval, 0.0, false),
@@ -90,22 +83,18 @@ std::vector<ParameterSpec> base_specs() {
                  "whether the integrals (IAE, ITAE, control energy) take part in CVODE's error test"),
       vec3_param("initial.eta", "-1,-2,-pi/6", "eta(0) = [x, y, psi]", "m, m, rad"),
       nu0,
-      choice_param("vessel.model", "cybership2", {"cybership2"}, "vessel model, eqs. (1)-(5)"),
-      choice_param("vessel.uncertainty", "eq56", {"eq56", "none"}, "parameter variations of the plant, eq. (56)"),
-      above(unc_scale, 0.0, false),
-      choice_param("reference.type", "epicycle", {"epicycle", "circle", "line"},
-                   "reference trajectory: eq. (55) (epicycle), a circle or a straight line"),
-      above(ref_scale, 0.0), above(ref_a1, 0.0), above(ref_a2, 0.0, false), above(ref_w1, 0.0),
-      above(ref_w2, 0.0, false),
-      real_param("reference.center_x", "0", "circle: centre x", "m"),
-      real_param("reference.center_y", "0", "circle: centre y", "m"),
-      above(radius, 0.0),
-      real_param("reference.omega", "0.1", "circle: angular rate, sign = direction", "rad/s"),
-      real_param("reference.phase", "0", "circle: initial angle", "rad"),
-      real_param("reference.x0", "0", "line: start x", "m"),
-      real_param("reference.y0", "0", "line: start y", "m"),
-      real_param("reference.heading", "0", "line: heading", "rad"),
-      speed,
+  };
+  // The vessel and the reference: a selector key naming a registered type, then the keys of
+  // every type (each acting only with its own), in registration order.
+  const auto& vessels = VesselRegistry::instance();
+  specs.push_back(choice_param("vessel.model", "cybership2", vessels.names_in_registration_order(),
+                               "vessel model, eqs. (1)-(5)"));
+  for (auto& spec : vessels.all_parameter_specs()) specs.push_back(std::move(spec));
+  const auto& references = ReferenceRegistry::instance();
+  specs.push_back(choice_param("reference.type", "epicycle", references.names_in_registration_order(),
+                               "reference trajectory: eq. (55) (epicycle), a circle or a straight line"));
+  for (auto& spec : references.all_parameter_specs()) specs.push_back(std::move(spec));
+  std::vector<ParameterSpec> rest{
       choice_param("disturbance.type", "sinusoid", disturbances, "external load model"),
       bool_param("saturation.enabled", "false", "limit the commanded tau to saturation.limits (eq. 60)"),
       choice_param("saturation.model", "smooth", {"smooth", "clip"},
@@ -121,15 +110,11 @@ std::vector<ParameterSpec> base_specs() {
                  "a Monte Carlo study is drawn from them (montecarlo turns it on)"),
       used_when(above(errors_interval, 0.0), "errors", {"true"}),
   };
+  for (auto& spec : rest) specs.push_back(std::move(spec));
   // Keys that have an effect only with some value of another key of their section.
   const std::vector<std::string> cvode{"bdf", "adams"};
   const std::vector<std::pair<std::vector<std::string>, std::pair<std::string, std::vector<std::string>>>> conditions{
-      {{"reference.scale", "reference.a1", "reference.a2", "reference.w1", "reference.w2"}, {"type", {"epicycle"}}},
-      {{"reference.center_x", "reference.center_y", "reference.radius", "reference.omega", "reference.phase"},
-       {"type", {"circle"}}},
-      {{"reference.x0", "reference.y0", "reference.heading", "reference.speed"}, {"type", {"line"}}},
       {{"saturation.limits", "saturation.model"}, {"enabled", {"true"}}},
-      {{"vessel.uncertainty_scale"}, {"uncertainty", {"eq56"}}},
       {{"solver.step"}, {"method", {"rk4"}}},
       {{"solver.rtol", "solver.atol", "solver.max_step", "solver.max_steps", "solver.max_order",
         "solver.max_nonlinear_iterations", "solver.max_convergence_failures", "solver.max_error_test_failures",
@@ -141,23 +126,6 @@ std::vector<ParameterSpec> base_specs() {
       if (std::find(keys.begin(), keys.end(), spec.key) != keys.end())
         used_when(spec, condition.first, condition.second);
   return specs;
-}
-
-std::unique_ptr<Reference> make_reference(const ParameterValues& v) {
-  const std::string& type = v.text("reference.type");
-  try {
-    if (type == "circle")
-      return std::make_unique<CircleReference>(v.real("reference.center_x"), v.real("reference.center_y"),
-                                               v.real("reference.radius"), v.real("reference.omega"),
-                                               v.real("reference.phase"));
-    if (type == "line")
-      return std::make_unique<StraightLineReference>(v.real("reference.x0"), v.real("reference.y0"),
-                                                     v.real("reference.heading"), v.real("reference.speed"));
-    return std::make_unique<EpicycleReference>(v.real("reference.scale"), v.real("reference.a1"),
-                                               v.real("reference.a2"), v.real("reference.w1"), v.real("reference.w2"));
-  } catch (const std::invalid_argument& e) {
-    throw ConfigError(std::string("reference (type ") + type + "): " + e.what());
-  }
 }
 
 std::unique_ptr<Actuator> make_actuator(const ParameterValues& v) {
@@ -179,6 +147,25 @@ std::unique_ptr<Actuator> make_actuator(const ParameterValues& v) {
   p.time_constant = lag;
   if (v.is_set("actuator.rate_limit")) p.rate_limit = v.vec3("actuator.rate_limit");
   return std::make_unique<ThrusterDynamics>(p);
+}
+
+// A key of a shared section (vessel.*, reference.*) that a type other than the run's declares,
+// whatever condition of its own the key has: why it does nothing, in the words of used_when.
+template <class Factory>
+std::optional<std::string> key_of_another_type(const Registry<Factory>& registry, const ParameterValues& values,
+                                               const std::string& key) {
+  const KindLayout& layout = registry.layout();
+  if (key.rfind(layout.shared_section + ".", 0) != 0) return std::nullopt;
+  const std::string selector = layout.shared_section + "." + layout.selector;
+  const std::string& now = values.text(selector);
+  for (const auto& factory : registry.all()) {
+    if (factory.name == now) continue;
+    for (const auto& spec : registry.parameter_specs(factory))
+      if (spec.key == key)
+        return "it acts only with " + selector + " = " + factory.name + ", and this run has " + selector + " = '" +
+               printable(now) + "'";
+  }
+  return std::nullopt;
 }
 
 }  // namespace
@@ -212,6 +199,8 @@ std::optional<std::string> why_unused(const ParameterSchema& schema, const Param
   if (DisturbanceRegistry::instance().find(section) && section != disturbance)
     return "it belongs to section [" + section + "], the disturbance " + section +
            ", and this run uses disturbance.type = " + disturbance;
+  if (auto other = key_of_another_type(VesselRegistry::instance(), values, key)) return other;
+  if (auto other = key_of_another_type(ReferenceRegistry::instance(), values, key)) return other;
   const ParameterSpec* spec = schema.find(key);
   if (!spec || spec->used_when.empty()) return std::nullopt;
   const std::string condition = section + "." + spec->used_when;
@@ -324,17 +313,11 @@ Scenario::Scenario(const ParameterValues& values) : values_(values) {
   solver_.max_convergence_failures = static_cast<int>(v.integer("solver.max_convergence_failures"));
   solver_.max_error_test_failures = static_cast<int>(v.integer("solver.max_error_test_failures"));
 
-  ParameterVariation variation;
-  variation.enabled = v.text("vessel.uncertainty") == "eq56";
-  variation.scale = v.real("vessel.uncertainty_scale");
-  plant_ = std::make_unique<CybershipII>(CybershipParameters{}, variation);
-  nominal_ = std::make_unique<CybershipII>(CybershipParameters{});
-  reference_ = make_reference(v);
-
-  const std::string& dist = v.text("disturbance.type");
-  const auto* factory = DisturbanceRegistry::instance().find(dist);
-  if (!factory) throw ConfigError("unknown disturbance type '" + dist + "'");
-  disturbance_ = factory->create(ParameterView(v, dist + "."));
+  VesselModels vessel = make_vessel(v.text("vessel.model"), v);
+  plant_ = std::move(vessel.plant);
+  nominal_ = std::move(vessel.nominal);
+  reference_ = make_reference(v.text("reference.type"), v);
+  disturbance_ = make_disturbance(v.text("disturbance.type"), v);
 
   actuator_ = make_actuator(v);
   settling_.t0 = span_.t0;

@@ -1,6 +1,8 @@
 #pragma once
 // A scenario: every value of one closed-loop run, checked against the schema, and the
-// objects built from it (plant, nominal model, disturbance, reference, actuator, controller).
+// objects built from it (plant, nominal model, disturbance, reference, actuator, controller),
+// each of a registered kind picked by name (vessel.model, reference.type, disturbance.type,
+// controller.name).
 #include <map>
 #include <optional>
 #include <memory>
@@ -14,8 +16,8 @@
 #include "core/parameters.hpp"
 #include "core/reference.hpp"
 #include "core/settling.hpp"
+#include "core/vessel.hpp"
 #include "integrators/simulator.hpp"
-#include "models/cybership2.hpp"
 #include "studies/ini.hpp"
 
 namespace usv {
@@ -90,8 +92,8 @@ class Scenario {
   const std::string& controller_name() const { return controller_name_; }
   const ClosedLoop& loop() const { return *loop_; }
   const Controller& controller() const { return *controller_; }
-  const CybershipII& plant() const { return *plant_; }
-  const CybershipII& nominal() const { return *nominal_; }
+  const VesselModel& plant() const { return *plant_; }      // vessel.model with its variations
+  const VesselModel& nominal() const { return *nominal_; }  // what the controller knows of it
   const Disturbance& disturbance() const { return *disturbance_; }
   const Reference& reference() const { return *reference_; }
   const SimulationSpan& span() const { return span_; }
@@ -111,7 +113,7 @@ class Scenario {
   SimulationSpan span_;
   SettlingOptions settling_;
   SolverOptions solver_;
-  std::unique_ptr<CybershipII> plant_, nominal_;
+  std::unique_ptr<VesselModel> plant_, nominal_;
   std::unique_ptr<Disturbance> disturbance_;
   std::unique_ptr<Reference> reference_;
   std::unique_ptr<Actuator> actuator_;

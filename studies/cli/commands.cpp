@@ -18,7 +18,9 @@
 #include "core/controller_registry.hpp"
 #include "core/disturbance_registry.hpp"
 #include "core/errors.hpp"
+#include "core/reference_registry.hpp"
 #include "core/text.hpp"
+#include "core/vessel_registry.hpp"
 #include "studies/data_files.hpp"
 #include "studies/file_checksum.hpp"
 #include "studies/json_reader.hpp"
@@ -230,6 +232,13 @@ int command_fields(int argc, char** argv) {
   return exit_ok;
 }
 
+// One kind of `usvtrack list`: its heading, then each name and summary, sorted by name.
+template <class Factory>
+void list_kind(const std::string& heading, const Registry<Factory>& registry) {
+  std::cout << heading << ":\n";
+  for (const auto& name : registry.names()) std::cout << "  " << name << "  " << registry.find(name)->summary << "\n";
+}
+
 int command_list(int argc, char** argv) {
   po::options_description desc("options");
   desc.add_options()("help,h", "show this help");
@@ -237,12 +246,10 @@ int command_list(int argc, char** argv) {
   add_plugin_option(desc);
   if (!parse(argc, argv, desc, vm, "usage: usvtrack list [--plugin LIB ...]")) return exit_ok;
   load_plugin_options(vm);
-  std::cout << "controllers:\n";
-  for (const auto& name : ControllerRegistry::instance().names())
-    std::cout << "  " << name << "  " << ControllerRegistry::instance().find(name)->summary << "\n";
-  std::cout << "disturbances:\n";
-  for (const auto& name : DisturbanceRegistry::instance().names())
-    std::cout << "  " << name << "  " << DisturbanceRegistry::instance().find(name)->summary << "\n";
+  list_kind("controllers", ControllerRegistry::instance());
+  list_kind("disturbances", DisturbanceRegistry::instance());
+  list_kind("references", ReferenceRegistry::instance());
+  list_kind("vessel models", VesselRegistry::instance());
   return exit_ok;
 }
 

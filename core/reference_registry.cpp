@@ -1,0 +1,31 @@
+#include "core/reference_registry.hpp"
+
+#include <stdexcept>
+
+#include "core/errors.hpp"
+#include "core/text.hpp"
+
+namespace usv {
+
+template <>
+ReferenceRegistry& ReferenceRegistry::instance() {
+  static ReferenceRegistry registry({"reference", "reference", "type"});
+  return registry;
+}
+
+std::unique_ptr<Reference> make_reference(const std::string& type, const ParameterValues& values) {
+  const auto& registry = ReferenceRegistry::instance();
+  const auto* factory = registry.find(type);
+  if (!factory) {
+    std::string known;
+    for (const auto& n : registry.names()) known += (known.empty() ? "" : ", ") + n;
+    throw ConfigError("unknown reference type '" + printable(type) + "'; registered references: " + known);
+  }
+  try {
+    return factory->create(ParameterView(values, registry.layout().shared_section + "."));
+  } catch (const std::invalid_argument& e) {
+    throw ConfigError(std::string("reference (type ") + type + "): " + e.what());
+  }
+}
+
+}  // namespace usv

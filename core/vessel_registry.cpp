@@ -1,0 +1,29 @@
+#include "core/vessel_registry.hpp"
+
+#include "core/errors.hpp"
+#include "core/text.hpp"
+
+namespace usv {
+
+template <>
+VesselRegistry& VesselRegistry::instance() {
+  static VesselRegistry registry({"vessel model", "vessel", "model"});
+  return registry;
+}
+
+VesselModels make_vessel(const std::string& model, const ParameterValues& values) {
+  const auto& registry = VesselRegistry::instance();
+  const auto* factory = registry.find(model);
+  if (!factory) {
+    std::string known;
+    for (const auto& n : registry.names()) known += (known.empty() ? "" : ", ") + n;
+    throw ConfigError("unknown vessel model '" + printable(model) + "'; registered vessel models: " + known);
+  }
+  VesselModels models = factory->create(ParameterView(values, registry.layout().shared_section + "."));
+  if (!models.plant || !models.nominal)
+    throw ConfigError("vessel model '" + model + "' made no " + (models.plant ? "nominal model" : "plant") +
+                      "; a vessel factory returns both");
+  return models;
+}
+
+}  // namespace usv
