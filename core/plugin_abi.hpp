@@ -1,32 +1,49 @@
 #pragma once
-// The binary interface between the framework and a controller plugin (a shared library
-// loaded with `usvtrack run --plugin PATH`).
+// The binary interface between the framework and a plugin (a shared library loaded with
+// `usvtrack run --plugin PATH`) that adds controllers, disturbances, references or vessel models.
 //
-// A plugin exports two functions with C linkage:
-//   int  usvtrack_plugin_abi_version(void);
+// A plugin exports, with C linkage:
+//   int  usvtrack_plugin_abi_version(void);                      required
 //        the USVTRACK_PLUGIN_ABI_VERSION the plugin was compiled with. Its signature never
 //        changes, so any plugin, old or new, can be asked safely.
-//   void usvtrack_plugin_controllers(std::vector<usv::ControllerFactory>* out);
-//        appends the plugin's controllers. Called only after the version matched, because
-//        the types it passes are exactly what the version protects.
-// Both are defined by core/controller_registry.hpp when a source is compiled with
-// USVTRACK_BUILDING_PLUGIN (the CMake target usvtrack::plugin sets it), so a plugin's
-// sources contain nothing but USVTRACK_REGISTER_CONTROLLER(...), as in-tree controllers do.
+//   const char* usvtrack_plugin_framework_version(void);         optional, for messages only
+//   void usvtrack_plugin_controllers(std::vector<usv::ControllerFactory>* out);    one per kind,
+//   void usvtrack_plugin_disturbances(std::vector<usv::DisturbanceFactory>* out);  each optional
+//   void usvtrack_plugin_references(std::vector<usv::ReferenceFactory>* out);
+//   void usvtrack_plugin_vessels(std::vector<usv::VesselFactory>* out);
+//        append the plugin's factories of that kind. Called only after the version matched,
+//        because the types they pass are exactly what the version protects. A kind's entry point
+//        is there when a source of the plugin includes that kind's registry header; a plugin
+//        without it offers none of that kind. A plugin offers at least one factory.
+// Every symbol the loader looks up must be a function (ELF STT_FUNC or STT_GNU_IFUNC) of the
+// plugin itself; anything else is refused before it is called.
+// The entry points are defined by core/registry.hpp and the kind headers
+// (core/controller_registry.hpp, disturbance_registry.hpp, reference_registry.hpp,
+// vessel_registry.hpp) when a source is compiled with USVTRACK_BUILDING_PLUGIN (the CMake
+// target usvtrack::plugin sets it), so a plugin's sources contain nothing but
+// USVTRACK_REGISTER_CONTROLLER(...), USVTRACK_REGISTER_DISTURBANCE(...), ... lines, as in-tree
+// sources do.
 //
 // Raise USVTRACK_PLUGIN_ABI_VERSION whenever a type a plugin sees changes its layout or
 // virtual functions: Controller, ControllerSetup, ControlInput, ControlOutput, ControllerFactory,
-// ParameterSpec, ParameterView, ParameterValues, ReportValue, VesselModel, RigidBodyTerms,
-// Reference, ReferenceSample, TimeEvent, Actuator, ActuatorView.
+// Disturbance, DisturbanceFactory, Reference, ReferenceSample, ReferenceFactory, VesselModel,
+// RigidBodyTerms, VesselModels, VesselFactory, ParameterSpec, ParameterView, ParameterValues,
+// ReportValue, TimeEvent, Actuator, ActuatorView; or when an entry point is added or changes.
 //
 // Versions: 1, the first; 2, ControlInput carries the ActuatorView (what the actuators deliver
-// and their limits, for anti-windup) and Actuator has states of its own.
+// and their limits, for anti-windup) and Actuator has states of its own; 3, plugins offer
+// disturbances, references and vessel models beside controllers (usvtrack_plugin_disturbances,
+// usvtrack_plugin_references, usvtrack_plugin_vessels; every entry point optional but the version).
 #include <vector>
 
-#define USVTRACK_PLUGIN_ABI_VERSION 2
+#define USVTRACK_PLUGIN_ABI_VERSION 3
 
 namespace usv {
 
 struct ControllerFactory;
+struct DisturbanceFactory;
+struct ReferenceFactory;
+struct VesselFactory;
 
 namespace plugin_abi {
 
@@ -34,13 +51,17 @@ inline constexpr int version = USVTRACK_PLUGIN_ABI_VERSION;
 
 // Names the loader looks up with dlsym.
 inline constexpr const char* version_symbol = "usvtrack_plugin_abi_version";
-inline constexpr const char* controllers_symbol = "usvtrack_plugin_controllers";
-// Optional: the framework version the plugin was built against, for messages only.
 inline constexpr const char* framework_version_symbol = "usvtrack_plugin_framework_version";
+inline constexpr const char* controllers_symbol = "usvtrack_plugin_controllers";
+inline constexpr const char* disturbances_symbol = "usvtrack_plugin_disturbances";
+inline constexpr const char* references_symbol = "usvtrack_plugin_references";
+inline constexpr const char* vessels_symbol = "usvtrack_plugin_vessels";
 
 using VersionFunction = int (*)();
-using ControllersFunction = void (*)(std::vector<ControllerFactory>*);
 using FrameworkVersionFunction = const char* (*)();
+// The entry point of the kind of Factory: void (std::vector<Factory>*).
+template <class Factory>
+using FactoriesFunction = void (*)(std::vector<Factory>*);
 
 }  // namespace plugin_abi
 }  // namespace usv

@@ -255,10 +255,10 @@ int command_list(int argc, char** argv) {
 
 }  // namespace
 
-// --plugin PATH, repeatable: controller plugins to load before the schema is built.
+// --plugin PATH, repeatable: plugins to load before the schema is built.
 void add_plugin_option(po::options_description& desc) {
   desc.add_options()("plugin", po::value<std::vector<std::string>>()->composing(),
-                     "load a controller plugin (shared library; repeatable; see docs/PLUGINS.md)");
+                     "load a plugin of controllers, disturbances, references or vessel models (shared library; repeatable; see docs/PLUGINS.md)");
 }
 
 void load_plugin_options(const po::variables_map& vm) {

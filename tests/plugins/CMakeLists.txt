@@ -1,7 +1,11 @@
-# Plugins for tests/studies/plugin_loader_test.cpp: the example's PD plugin built in-tree, and
-# libraries the loader must refuse. MODULE libraries, loaded only through the paths below.
+# Plugins for tests/studies/plugin_loader_test.cpp: the example's PD plugin built in-tree, a
+# plugin of the kinds with a shared section, and libraries the loader must refuse.
+# MODULE libraries, loaded only through the paths below.
 add_library(usvtrack_test_pd_plugin MODULE ${PROJECT_SOURCE_DIR}/examples/plugin/pd_controller.cpp)
 target_link_libraries(usvtrack_test_pd_plugin PRIVATE usvtrack_plugin usvtrack_warnings)
+
+add_library(usvtrack_test_station_plugin MODULE station_and_barge_plugin.cpp)
+target_link_libraries(usvtrack_test_station_plugin PRIVATE usvtrack_plugin usvtrack_warnings)
 
 add_library(usvtrack_test_wrong_abi_plugin MODULE wrong_abi_plugin.cpp)
 target_link_libraries(usvtrack_test_wrong_abi_plugin PRIVATE usvtrack_headers usvtrack_warnings)
@@ -13,14 +17,28 @@ target_link_libraries(usvtrack_test_no_entry_plugin PRIVATE usvtrack usvtrack_wa
 add_library(usvtrack_test_duplicate_plugin MODULE duplicate_name_plugin.cpp)
 target_link_libraries(usvtrack_test_duplicate_plugin PRIVATE usvtrack_plugin usvtrack_warnings)
 
-set(_plugins usvtrack_test_pd_plugin usvtrack_test_wrong_abi_plugin usvtrack_test_no_entry_plugin
-  usvtrack_test_duplicate_plugin)
+add_library(usvtrack_test_duplicate_disturbance_plugin MODULE duplicate_disturbance_plugin.cpp)
+target_link_libraries(usvtrack_test_duplicate_disturbance_plugin PRIVATE usvtrack_plugin usvtrack_warnings)
+
+# Entry symbols that are data objects: refused, never called.
+add_library(usvtrack_test_data_entry_plugin MODULE data_entry_plugin.cpp)
+target_link_libraries(usvtrack_test_data_entry_plugin PRIVATE usvtrack_headers usvtrack_warnings)
+add_library(usvtrack_test_data_kind_entry_plugin MODULE data_kind_entry_plugin.cpp)
+target_link_libraries(usvtrack_test_data_kind_entry_plugin PRIVATE usvtrack_headers usvtrack_warnings)
+
+set(_plugins usvtrack_test_pd_plugin usvtrack_test_station_plugin
+  usvtrack_test_wrong_abi_plugin usvtrack_test_no_entry_plugin usvtrack_test_duplicate_plugin
+  usvtrack_test_duplicate_disturbance_plugin usvtrack_test_data_entry_plugin usvtrack_test_data_kind_entry_plugin)
 add_dependencies(usvtrack_tests ${_plugins})
 target_compile_definitions(usvtrack_tests PRIVATE
   USVTRACK_TEST_PD_PLUGIN="$<TARGET_FILE:usvtrack_test_pd_plugin>"
+  USVTRACK_TEST_STATION_PLUGIN="$<TARGET_FILE:usvtrack_test_station_plugin>"
   USVTRACK_TEST_WRONG_ABI_PLUGIN="$<TARGET_FILE:usvtrack_test_wrong_abi_plugin>"
   USVTRACK_TEST_NO_ENTRY_PLUGIN="$<TARGET_FILE:usvtrack_test_no_entry_plugin>"
-  USVTRACK_TEST_DUPLICATE_PLUGIN="$<TARGET_FILE:usvtrack_test_duplicate_plugin>")
+  USVTRACK_TEST_DUPLICATE_PLUGIN="$<TARGET_FILE:usvtrack_test_duplicate_plugin>"
+  USVTRACK_TEST_DUPLICATE_DISTURBANCE_PLUGIN="$<TARGET_FILE:usvtrack_test_duplicate_disturbance_plugin>"
+  USVTRACK_TEST_DATA_ENTRY_PLUGIN="$<TARGET_FILE:usvtrack_test_data_entry_plugin>"
+  USVTRACK_TEST_DATA_KIND_ENTRY_PLUGIN="$<TARGET_FILE:usvtrack_test_data_kind_entry_plugin>")
 
 # End to end, against the installed tree: install, build examples/plugin as an outside
 # project with find_package(usvtrack), run it with the installed CLI.

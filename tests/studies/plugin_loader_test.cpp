@@ -9,9 +9,12 @@
 
 #include "cli_test_support.hpp"
 #include "core/controller_registry.hpp"
+#include "core/disturbance_registry.hpp"
 #include "core/errors.hpp"
 #include "core/notation.hpp"
 #include "core/plugin_abi.hpp"
+#include "core/reference_registry.hpp"
+#include "core/vessel_registry.hpp"
 #include "models/cybership2.hpp"
 #include "models/references.hpp"
 #include "studies/plugin_loader.hpp"
@@ -150,6 +153,94 @@ TEST_CASE("a plugin reusing a registered controller name is refused as a whole")
         loaded.end());
 }
 
+TEST_CASE("an entry symbol that is a data object is refused, naming the symbol and the file, and never called") {
+  // Called as code, the int would crash the process: reaching the CHECKs proves it was not.
+  const std::string message = load_error(USVTRACK_TEST_DATA_ENTRY_PLUGIN);
+  CHECK(contains(message, std::string("plugin '") + USVTRACK_TEST_DATA_ENTRY_PLUGIN + "'"));
+  CHECK(contains(message, "entry point usvtrack_plugin_abi_version is a data object, not a function"));
+  const auto loaded = loaded_plugins();
+  CHECK(std::find(loaded.begin(), loaded.end(), fs::canonical(USVTRACK_TEST_DATA_ENTRY_PLUGIN).string()) ==
+        loaded.end());
+}
+
+TEST_CASE("every entry point is checked to be a function, not only the version's") {
+  const std::string message = load_error(USVTRACK_TEST_DATA_KIND_ENTRY_PLUGIN);
+  CHECK(contains(message, std::string("plugin '") + USVTRACK_TEST_DATA_KIND_ENTRY_PLUGIN + "'"));
+  CHECK(contains(message, "entry point usvtrack_plugin_disturbances is a data object, not a function"));
+}
+
+TEST_CASE("a plugin's reference and vessel model keep their keys in the shared sections, each acting for its own type") {
+  load_plugins({USVTRACK_TEST_STATION_PLUGIN});
+  REQUIRE(ReferenceRegistry::instance().find("station") != nullptr);
+  REQUIRE(VesselRegistry::instance().find("test-barge") != nullptr);
+  const ParameterSchema schema = scenario_schema();
+  // The plugin's type is a choice after the in-tree ones, which keep their order.
+  const ParameterSpec* type = schema.find("reference.type");
+  REQUIRE(type != nullptr);
+  CHECK(std::vector<std::string>(type->choices.begin(), type->choices.begin() + 3) ==
+        std::vector<std::string>{"epicycle", "circle", "line"});
+  CHECK(std::find(type->choices.begin(), type->choices.end(), "station") != type->choices.end());
+  REQUIRE(schema.find("reference.station_x") != nullptr);
+  REQUIRE(schema.find("vessel.mass") != nullptr);
+
+  const ParameterValues defaults = load_scenario_values("", {});
+  const auto station_key = why_unused(schema, defaults, "reference.station_x");
+  REQUIRE(station_key);
+  CHECK(*station_key == "it acts only with reference.type = station, and this run has reference.type = 'epicycle'");
+  const auto barge_key = why_unused(schema, defaults, "vessel.mass");
+  REQUIRE(barge_key);
+  CHECK(contains(*barge_key, "vessel.model = test-barge"));
+
+  const ParameterValues values = load_scenario_values(
+      "", {"reference.type=station", "reference.station_x=4", "vessel.model=test-barge", "vessel.mass=60"});
+  CHECK_FALSE(why_unused(schema, values, "reference.station_x"));
+  CHECK_FALSE(why_unused(schema, values, "vessel.mass"));
+  // Cybership II's keys do nothing on the barge, vessel.uncertainty_scale too, though its own
+  // condition (vessel.uncertainty = eq56) holds by default.
+  const auto scale = why_unused(schema, values, "vessel.uncertainty_scale");
+  REQUIRE(scale);
+  CHECK(*scale == "it acts only with vessel.model = cybership2, and this run has vessel.model = 'test-barge'");
+  CHECK(why_unused(schema, values, "vessel.uncertainty"));
+
+  const Scenario scenario(values);
+  CHECK((scenario.reference().at(7.0).position - Vec3(4, 2, 0.5)).norm() == 0.0);
+  const RigidBodyTerms plant = scenario.plant().at(0.0, Vec3(0.3, 0.1, 0.0));
+  CHECK(plant.inertia.diagonal() == Vec3(60, 60, 5));
+  CHECK(scenario.nominal().at(0.0, Vec3::Zero()).damping.diagonal() == Vec3(5, 10, 2));
+}
+
+TEST_CASE("a plugin of two kinds with one taken name is refused as a whole, registering neither") {
+  REQUIRE(DisturbanceRegistry::instance().find("waves") != nullptr);
+  const std::string message = load_error(USVTRACK_TEST_DUPLICATE_DISTURBANCE_PLUGIN);
+  CHECK(contains(message, std::string("plugin '") + USVTRACK_TEST_DUPLICATE_DISTURBANCE_PLUGIN + "'"));
+  CHECK(contains(message, "a disturbance named 'waves' is already registered"));
+  CHECK(ReferenceRegistry::instance().find("duplicate-test-origin") == nullptr);
+  const auto loaded = loaded_plugins();
+  CHECK(std::find(loaded.begin(), loaded.end(), fs::canonical(USVTRACK_TEST_DUPLICATE_DISTURBANCE_PLUGIN).string()) ==
+        loaded.end());
+}
+
+TEST_CASE("usvtrack list and keys show a plugin's reference and vessel model under their kinds") {
+  const std::string plugins = std::string(" --plugin ") + USVTRACK_TEST_STATION_PLUGIN;
+  const CliResult list = run_cli("list" + plugins);
+  CHECK(list.status == 0);
+  const auto at = [&](const std::string& part) { return list.output.find(part); };
+  REQUIRE(at("references:\n") != std::string::npos);
+  REQUIRE(at("vessel models:\n") != std::string::npos);
+  const auto station = at("\n  station  hold a point");
+  const auto barge = at("\n  test-barge  a symmetric hull");
+  CHECK((station > at("references:\n") && station < at("vessel models:\n")));
+  CHECK((barge != std::string::npos && barge > at("vessel models:\n")));
+  const CliResult keys = run_cli("keys" + plugins);
+  CHECK(keys.status == 0);
+  CHECK(contains(keys.output, "\nreference.station_x = 1"));
+  CHECK(contains(keys.output, "\nvessel.mass = 50"));
+  // Without --plugin none of them exists.
+  const std::string plain = run_cli("list").output;
+  CHECK_FALSE(contains(plain, "\n  station  "));
+  CHECK_FALSE(contains(plain, "\n  test-barge  "));
+}
+
 TEST_CASE("usvtrack list and keys show a plugin's controller and its parameters") {
   const std::string plugin = std::string(" --plugin ") + USVTRACK_TEST_PD_PLUGIN;
   const CliResult list = run_cli("list" + plugin);
@@ -173,6 +264,8 @@ TEST_CASE("the CLI refuses a bad plugin with exit status 2, names the file and w
       {USVTRACK_TEST_WRONG_ABI_PLUGIN, "built for plugin ABI version"},
       {USVTRACK_TEST_NO_ENTRY_PLUGIN, "no entry point"},
       {USVTRACK_TEST_DUPLICATE_PLUGIN, "already registered"},
+      {USVTRACK_TEST_DUPLICATE_DISTURBANCE_PLUGIN, "already registered"},
+      {USVTRACK_TEST_DATA_ENTRY_PLUGIN, "is a data object, not a function"},
   };
   for (const auto& c : cases) {
     INFO(c.path);
