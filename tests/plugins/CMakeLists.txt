@@ -1,8 +1,11 @@
-# Plugins for tests/studies/plugin_loader_test.cpp: the example's PD plugin built in-tree, a
-# plugin of the kinds with a shared section, and libraries the loader must refuse.
+# Plugins for tests/studies/plugin_loader_test.cpp: the examples' PD and current plugins built
+# in-tree, a plugin of the kinds with a shared section, and libraries the loader must refuse.
 # MODULE libraries, loaded only through the paths below.
 add_library(usvtrack_test_pd_plugin MODULE ${PROJECT_SOURCE_DIR}/examples/plugin/pd_controller.cpp)
 target_link_libraries(usvtrack_test_pd_plugin PRIVATE usvtrack_plugin usvtrack_warnings)
+
+add_library(usvtrack_test_current_plugin MODULE ${PROJECT_SOURCE_DIR}/examples/plugin/current_disturbance.cpp)
+target_link_libraries(usvtrack_test_current_plugin PRIVATE usvtrack_plugin usvtrack_warnings)
 
 add_library(usvtrack_test_station_plugin MODULE station_and_barge_plugin.cpp)
 target_link_libraries(usvtrack_test_station_plugin PRIVATE usvtrack_plugin usvtrack_warnings)
@@ -26,12 +29,13 @@ target_link_libraries(usvtrack_test_data_entry_plugin PRIVATE usvtrack_headers u
 add_library(usvtrack_test_data_kind_entry_plugin MODULE data_kind_entry_plugin.cpp)
 target_link_libraries(usvtrack_test_data_kind_entry_plugin PRIVATE usvtrack_headers usvtrack_warnings)
 
-set(_plugins usvtrack_test_pd_plugin usvtrack_test_station_plugin
+set(_plugins usvtrack_test_pd_plugin usvtrack_test_current_plugin usvtrack_test_station_plugin
   usvtrack_test_wrong_abi_plugin usvtrack_test_no_entry_plugin usvtrack_test_duplicate_plugin
   usvtrack_test_duplicate_disturbance_plugin usvtrack_test_data_entry_plugin usvtrack_test_data_kind_entry_plugin)
 add_dependencies(usvtrack_tests ${_plugins})
 target_compile_definitions(usvtrack_tests PRIVATE
   USVTRACK_TEST_PD_PLUGIN="$<TARGET_FILE:usvtrack_test_pd_plugin>"
+  USVTRACK_TEST_CURRENT_PLUGIN="$<TARGET_FILE:usvtrack_test_current_plugin>"
   USVTRACK_TEST_STATION_PLUGIN="$<TARGET_FILE:usvtrack_test_station_plugin>"
   USVTRACK_TEST_WRONG_ABI_PLUGIN="$<TARGET_FILE:usvtrack_test_wrong_abi_plugin>"
   USVTRACK_TEST_NO_ENTRY_PLUGIN="$<TARGET_FILE:usvtrack_test_no_entry_plugin>"
@@ -41,7 +45,7 @@ target_compile_definitions(usvtrack_tests PRIVATE
   USVTRACK_TEST_DATA_KIND_ENTRY_PLUGIN="$<TARGET_FILE:usvtrack_test_data_kind_entry_plugin>")
 
 # End to end, against the installed tree: install, build examples/plugin as an outside
-# project with find_package(usvtrack), run it with the installed CLI.
+# project with find_package(usvtrack), run its plugins with the installed CLI.
 add_test(NAME "the example plugin builds against the installed package and tracks the reference"
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/run_example.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
     ${CMAKE_CXX_COMPILER} $<IF:$<BOOL:${USVTRACK_SANITIZE}>,sanitized,release>)

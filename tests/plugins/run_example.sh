@@ -1,7 +1,7 @@
 #!/bin/sh
 # End-to-end check of the plugin workflow of docs/PLUGINS.md against an installed tree:
 # install the framework to a fresh prefix, build examples/plugin as an outside project with
-# find_package(usvtrack), run its controller with the installed CLI, check the run.
+# find_package(usvtrack), run its controller and its disturbance with the installed CLI, check the runs.
 # usage: run_example.sh BUILD_DIR SOURCE_DIR [CXX_COMPILER] [sanitized]
 set -eu
 build=$1
@@ -112,4 +112,58 @@ if s["controller_parameters"].get("anti_windup") != "back_calculation": problems
 if problems:
     print("\n".join(problems)); sys.exit(1)
 print("pd plugin under saturation: the ActuatorView matches the applied force; IAE = %s" % s["metrics"]["iae"])
+PY
+
+# The second kind: the example disturbance, a uniform current (examples/plugin/current_disturbance.cpp),
+# loaded alone and run with the default controller. A current of 0.5 m/s toward +y (90 deg) on a drag
+# of 10 N s/m per axis pushes with 5 N toward +y in the earth frame; once the vessel tracks, its
+# thrusters must hold against it, so the applied force, turned into the earth frame, moves by -5 N in
+# y against the same run without the current.
+current=$work/build/libcurrent_disturbance.so
+step list_current "$prefix/bin/usvtrack" list --plugin "$current"
+grep -q "^  current " "$work/list_current.log" || { echo "usvtrack list does not show the plugin's disturbance"; cat "$work/list_current.log"; exit 1; }
+step keys_current "$prefix/bin/usvtrack" keys --plugin "$current"
+grep -q "^current.speed = " "$work/keys_current.log" || { echo "usvtrack keys does not show current.speed"; exit 1; }
+common="--config $source/configs/paper-5.1.ini --set simulation.duration=30 --set vessel.uncertainty=none"
+# shellcheck disable=SC2086 # $common is a list of words
+step calm "$prefix/bin/usvtrack" run --plugin "$current" $common --set disturbance.type=none --out "$work/calm"
+# shellcheck disable=SC2086
+step current "$prefix/bin/usvtrack" run --plugin "$current" $common --set disturbance.type=current \
+  --set current.speed=0.5 --set current.direction=90 --set current.drag=10,10,0 --out "$work/current"
+# The PD law of the other plugin has no integral action (Ki = 0): the current leaves it a steady
+# error toward +y, where without the current it tracks to within the band.
+# shellcheck disable=SC2086
+step pd_calm "$prefix/bin/usvtrack" run --plugin "$plugin" --plugin "$current" --controller pd $common \
+  --set disturbance.type=none --out "$work/pd_calm"
+# shellcheck disable=SC2086
+step pd_current "$prefix/bin/usvtrack" run --plugin "$plugin" --plugin "$current" --controller pd $common \
+  --set disturbance.type=current --set current.speed=0.5 --set current.direction=90 --set current.drag=10,10,0 \
+  --out "$work/pd_current"
+python3 - "$work" <<'PY'
+import csv, json, math, sys
+work = sys.argv[1]
+def rows(folder):
+    s = json.load(open(work + "/" + folder + "/summary.json"))
+    if s["status"] != "completed": sys.exit("%s: status %r" % (folder, s["status"]))
+    return [r for r in csv.DictReader(open(work + "/" + folder + "/timeseries.csv")) if float(r["t"]) >= 20.0]
+def mean(values): return sum(values) / len(values)
+def earth(r, prefix):  # R(psi) [X, Y] of a body-frame force
+    c, s = math.cos(float(r["psi"])), math.sin(float(r["psi"]))
+    fx, fy = float(r[prefix + "X"]), float(r[prefix + "Y"])
+    return c * fx - s * fy, s * fx + c * fy
+problems = []
+calm, current = rows("calm"), rows("current")
+load = [earth(r, "d_") for r in current]
+if max(abs(x) + abs(y - 5.0) for x, y in load) > 1e-6: problems.append("the current's load is not 5 N toward +y")
+shift = [mean([earth(r, "tau_")[i] for r in current]) - mean([earth(r, "tau_")[i] for r in calm]) for i in (0, 1)]
+if abs(shift[1] + 5.0) > 0.5 or abs(shift[0]) > 0.5:
+    problems.append("the applied force moved by (%.3f, %.3f) N, not by about (0, -5) N" % tuple(shift))
+pd_calm, pd_current = rows("pd_calm"), rows("pd_current")
+offset = mean([float(r["e_y"]) for r in pd_current]) - mean([float(r["e_y"]) for r in pd_calm])
+# A force F on a PD loop of gain Kp = 25 1/s^2 and mass about 25.8 to 33.8 kg: |e| of F / (m Kp), 6 to 8 mm.
+if not 0.004 < offset < 0.012: problems.append("the PD law's mean y error moved by %.4f m, not by 4 to 12 mm toward +y" % offset)
+if problems:
+    print("\n".join(problems)); sys.exit(1)
+print("current plugin: load 5 N toward +y, applied force moved by (%.2f, %.2f) N, PD y error moved by %.1f mm"
+      % (shift[0], shift[1], 1000 * offset))
 PY

@@ -169,6 +169,31 @@ TEST_CASE("every entry point is checked to be a function, not only the version's
   CHECK(contains(message, "entry point usvtrack_plugin_disturbances is a data object, not a function"));
 }
 
+TEST_CASE("a plugin's disturbance is registered, its keys join the schema under its name and a scenario uses it") {
+  load_plugins({USVTRACK_TEST_CURRENT_PLUGIN});
+  REQUIRE(DisturbanceRegistry::instance().find("current") != nullptr);
+  const ParameterSchema schema = scenario_schema();
+  REQUIRE(schema.find("current.speed") != nullptr);
+  CHECK(schema.find("current.speed")->default_value == "0.2");
+  const ParameterSpec* type = schema.find("disturbance.type");
+  REQUIRE(type != nullptr);
+  CHECK(std::find(type->choices.begin(), type->choices.end(), "current") != type->choices.end());
+  // A current of 0.5 m/s toward +y (90 deg) on a drag of 10 N s/m per axis: 5 N toward +y in the
+  // earth frame, whatever the heading; in the body frame of a vessel heading +y that is surge.
+  const ParameterValues values = load_scenario_values(
+      "", {"disturbance.type=current", "current.speed=0.5", "current.direction=90", "current.drag=10,10,0"});
+  const Scenario scenario(values);
+  const Vec3 heading_x = scenario.disturbance().force(3.0, Vec3(1, 2, 0.0), Vec3::Zero());
+  CHECK((heading_x - Vec3(0, 5, 0)).norm() < 1e-12);
+  const Vec3 heading_y = scenario.disturbance().force(3.0, Vec3(1, 2, pi / 2), Vec3::Zero());
+  CHECK((heading_y - Vec3(5, 0, 0)).norm() < 1e-12);
+  CHECK(scenario.disturbance().signal_names() == std::vector<std::string>{"current_u", "current_v"});
+  // Its keys act only when it is the run's disturbance.
+  const auto reason = why_unused(schema, load_scenario_values("", {}), "current.speed");
+  REQUIRE(reason);
+  CHECK(contains(*reason, "this run uses disturbance.type = sinusoid"));
+}
+
 TEST_CASE("a plugin's reference and vessel model keep their keys in the shared sections, each acting for its own type") {
   load_plugins({USVTRACK_TEST_STATION_PLUGIN});
   REQUIRE(ReferenceRegistry::instance().find("station") != nullptr);
@@ -220,25 +245,30 @@ TEST_CASE("a plugin of two kinds with one taken name is refused as a whole, regi
         loaded.end());
 }
 
-TEST_CASE("usvtrack list and keys show a plugin's reference and vessel model under their kinds") {
-  const std::string plugins = std::string(" --plugin ") + USVTRACK_TEST_STATION_PLUGIN;
+TEST_CASE("usvtrack list and keys show a plugin's disturbance, reference and vessel model under their kinds") {
+  const std::string plugins =
+      std::string(" --plugin ") + USVTRACK_TEST_CURRENT_PLUGIN + " --plugin " + USVTRACK_TEST_STATION_PLUGIN;
   const CliResult list = run_cli("list" + plugins);
   CHECK(list.status == 0);
   const auto at = [&](const std::string& part) { return list.output.find(part); };
+  REQUIRE(at("disturbances:\n") != std::string::npos);
   REQUIRE(at("references:\n") != std::string::npos);
   REQUIRE(at("vessel models:\n") != std::string::npos);
+  const auto current = at("\n  current  a uniform ocean current");
   const auto station = at("\n  station  hold a point");
   const auto barge = at("\n  test-barge  a symmetric hull");
+  CHECK((current > at("disturbances:\n") && current < at("references:\n")));
   CHECK((station > at("references:\n") && station < at("vessel models:\n")));
   CHECK((barge != std::string::npos && barge > at("vessel models:\n")));
   const CliResult keys = run_cli("keys" + plugins);
   CHECK(keys.status == 0);
+  CHECK(contains(keys.output, "\ncurrent.speed = 0.2"));
   CHECK(contains(keys.output, "\nreference.station_x = 1"));
   CHECK(contains(keys.output, "\nvessel.mass = 50"));
   // Without --plugin none of them exists.
   const std::string plain = run_cli("list").output;
+  CHECK_FALSE(contains(plain, "\n  current  "));
   CHECK_FALSE(contains(plain, "\n  station  "));
-  CHECK_FALSE(contains(plain, "\n  test-barge  "));
 }
 
 TEST_CASE("usvtrack list and keys show a plugin's controller and its parameters") {
