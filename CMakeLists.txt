@@ -121,7 +121,7 @@ install(DIRECTORY core models controllers integrators studies
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/generated/usvtrack/build_info.hpp
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/usvtrack/usvtrack)
 install(EXPORT usvtrackTargets NAMESPACE usvtrack:: DESTINATION ${USVTRACK_INSTALL_CMAKEDIR})
-# The files the tool brings with it, found from the executable (studies/data_files.hpp): installed
+# The files the tool brings with it, found from the executable (studies/storage/data_files.hpp): installed
 # under share/usvtrack, and in the build tree as links to the source tree's folders.
 install(DIRECTORY configs DESTINATION ${CMAKE_INSTALL_DATADIR}/usvtrack)
 install(FILES scripts/plot.py scripts/plot_claims.py scripts/plot_work_precision.py

@@ -11,10 +11,10 @@
 #include <string>
 #include <vector>
 
-#include "studies/run.hpp"
-#include "studies/scenario.hpp"
-#include "studies/study/grid.hpp"
-#include "studies/study/sweep.hpp"
+#include "usvtrack/studies/execution/run.hpp"
+#include "usvtrack/studies/setup/scenario.hpp"
+#include "usvtrack/studies/execution/grid.hpp"
+#include "usvtrack/studies/drivers/sweep.hpp"
 
 namespace {
 

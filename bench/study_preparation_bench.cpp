@@ -8,10 +8,10 @@
 #include <filesystem>
 #include <string>
 
-#include "core/errors.hpp"
-#include "studies/scenario.hpp"
-#include "studies/study/grid.hpp"
-#include "studies/study/sweep.hpp"
+#include "usvtrack/core/errors.hpp"
+#include "usvtrack/studies/setup/scenario.hpp"
+#include "usvtrack/studies/execution/grid.hpp"
+#include "usvtrack/studies/drivers/sweep.hpp"
 
 namespace {
 

@@ -11,9 +11,9 @@
 #include <string>
 #include <vector>
 
-#include "controllers/ftsmc.hpp"
-#include "controllers/sliding_integral_manifold.hpp"
-#include "core/controller.hpp"
+#include "usvtrack/controllers/ftsmc.hpp"
+#include "usvtrack/controllers/sliding_integral_manifold.hpp"
+#include "usvtrack/core/controller.hpp"
 
 namespace usv {
 

@@ -29,9 +29,9 @@
 #include <string>
 #include <vector>
 
-#include "core/actuator.hpp"
-#include "core/parameters.hpp"
-#include "core/types.hpp"
+#include "usvtrack/core/actuator.hpp"
+#include "usvtrack/core/parameters.hpp"
+#include "usvtrack/core/types.hpp"
 
 namespace usv {
 

@@ -2,7 +2,7 @@
 // ||M^{-1}||_2, the factor of the switching gains D_1 of eq. (32) and D1_hat of eq. (42).
 #include <limits>
 
-#include "core/types.hpp"
+#include "usvtrack/core/types.hpp"
 
 namespace usv {
 

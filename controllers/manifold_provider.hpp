@@ -2,7 +2,7 @@
 // A controller built on the predefined-time manifold of section 4.1 exposes it, so that the
 // stability claims of section 4 (Theorems 1-3) can be checked from the outside without
 // knowing the concrete law: X, X_dot, s and s_dot (eq. 29) are the manifold's.
-#include "controllers/predefined_time_manifold.hpp"
+#include "usvtrack/controllers/predefined_time_manifold.hpp"
 
 namespace usv {
 

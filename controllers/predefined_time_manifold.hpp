@@ -8,7 +8,7 @@
 #include <array>
 #include <string>
 
-#include "core/types.hpp"
+#include "usvtrack/core/types.hpp"
 
 namespace usv {
 

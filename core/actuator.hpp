@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "core/parameters.hpp"
-#include "core/types.hpp"
+#include "usvtrack/core/parameters.hpp"
+#include "usvtrack/core/types.hpp"
 
 namespace usv {
 

@@ -7,11 +7,11 @@
 #include <string>
 #include <vector>
 
-#include "core/actuator.hpp"
-#include "core/events.hpp"
-#include "core/parameters.hpp"
-#include "core/reference.hpp"
-#include "core/vessel.hpp"
+#include "usvtrack/core/actuator.hpp"
+#include "usvtrack/core/events.hpp"
+#include "usvtrack/core/parameters.hpp"
+#include "usvtrack/core/reference.hpp"
+#include "usvtrack/core/vessel.hpp"
 
 namespace usv {
 

@@ -7,15 +7,15 @@
 // (core/registry.hpp): in-tree it adds the factory to the registry at static initialization; in
 // a plugin (compiled with USVTRACK_BUILDING_PLUGIN, which the CMake target usvtrack::plugin sets)
 // it records the factory function in a list private to the plugin, which the loader
-// (studies/plugin_loader.hpp) collects through usvtrack_plugin_controllers after the ABI check.
+// (studies/setup/plugin_loader.hpp) collects through usvtrack_plugin_controllers after the ABI check.
 #include <functional>
 #include <memory>
 #include <string>
 #include <vector>
 
-#include "core/controller.hpp"
-#include "core/parameters.hpp"
-#include "core/registry.hpp"
+#include "usvtrack/core/controller.hpp"
+#include "usvtrack/core/parameters.hpp"
+#include "usvtrack/core/registry.hpp"
 
 namespace usv {
 

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "core/types.hpp"
+#include "usvtrack/core/types.hpp"
 
 namespace usv {
 

@@ -1,6 +1,6 @@
-#include "core/disturbance_registry.hpp"
+#include "usvtrack/core/disturbance_registry.hpp"
 
-#include "core/errors.hpp"
+#include "usvtrack/core/errors.hpp"
 
 namespace usv {
 

@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "core/disturbance.hpp"
-#include "core/parameters.hpp"
-#include "core/registry.hpp"
+#include "usvtrack/core/disturbance.hpp"
+#include "usvtrack/core/parameters.hpp"
+#include "usvtrack/core/registry.hpp"
 
 namespace usv {
 

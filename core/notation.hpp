@@ -1,7 +1,7 @@
 #pragma once
 // The paper's notation (section 1, "Notation"), element-wise on 3-vectors,
 // and the kinematic rotation of eq. (2).
-#include "core/types.hpp"
+#include "usvtrack/core/types.hpp"
 
 namespace usv {
 

@@ -4,7 +4,7 @@
 #include <cstddef>
 #include <vector>
 
-#include "core/events.hpp"
+#include "usvtrack/core/events.hpp"
 
 namespace usv {
 

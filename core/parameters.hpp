@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "core/text.hpp"  // trim, printable
-#include "core/types.hpp"
+#include "usvtrack/core/text.hpp"  // trim, printable
+#include "usvtrack/core/types.hpp"
 
 namespace usv {
 

@@ -1,7 +1,7 @@
 #pragma once
 // A reference trajectory eta_d(t) with analytic first and second derivatives.
 // Heading references are continuous: psi_d never jumps by 2*pi.
-#include "core/types.hpp"
+#include "usvtrack/core/types.hpp"
 
 namespace usv {
 

@@ -1,9 +1,9 @@
-#include "core/reference_registry.hpp"
+#include "usvtrack/core/reference_registry.hpp"
 
 #include <stdexcept>
 
-#include "core/errors.hpp"
-#include "core/text.hpp"
+#include "usvtrack/core/errors.hpp"
+#include "usvtrack/core/text.hpp"
 
 namespace usv {
 

@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "core/parameters.hpp"
-#include "core/reference.hpp"
-#include "core/registry.hpp"
+#include "usvtrack/core/parameters.hpp"
+#include "usvtrack/core/reference.hpp"
+#include "usvtrack/core/registry.hpp"
 
 namespace usv {
 

@@ -1,4 +1,4 @@
-#include "core/registry.hpp"
+#include "usvtrack/core/registry.hpp"
 
 namespace usv {
 

@@ -22,8 +22,8 @@
 #include <utility>
 #include <vector>
 
-#include "core/macros.hpp"
-#include "core/parameters.hpp"
+#include "usvtrack/core/macros.hpp"
+#include "usvtrack/core/parameters.hpp"
 
 namespace usv {
 
@@ -133,7 +133,7 @@ bool register_factory(Factory (*make)()) {
 
 #if defined(USVTRACK_BUILDING_PLUGIN)
 
-#include "core/plugin_abi.hpp"
+#include "usvtrack/core/plugin_abi.hpp"
 #include "usvtrack/build_info.hpp"
 
 namespace usv::plugin_detail {

@@ -11,8 +11,8 @@
 #include <optional>
 #include <string>
 
-#include "core/events.hpp"
-#include "core/types.hpp"
+#include "usvtrack/core/events.hpp"
+#include "usvtrack/core/types.hpp"
 
 namespace usv {
 

@@ -10,9 +10,9 @@
 #include <string>
 #include <vector>
 
-#include "core/parameters.hpp"
-#include "core/registry.hpp"
-#include "core/vessel.hpp"
+#include "usvtrack/core/parameters.hpp"
+#include "usvtrack/core/registry.hpp"
+#include "usvtrack/core/vessel.hpp"
 
 namespace usv {
 

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "core/ode_system.hpp"
-#include "integrators/solver_options.hpp"
+#include "usvtrack/core/ode_system.hpp"
+#include "usvtrack/integrators/solver_options.hpp"
 
 namespace usv {
 

@@ -1,4 +1,4 @@
-#include "integrators/rk4_integrator.hpp"
+#include "usvtrack/integrators/rk4_integrator.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -8,7 +8,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "core/parameters.hpp"  // format_real
+#include "usvtrack/core/parameters.hpp"  // format_real
 
 namespace usv {
 

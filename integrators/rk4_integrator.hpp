@@ -8,9 +8,9 @@
 // max_step, max_steps and max_order of SolverOptions do not apply to a fixed-step method.
 #include <vector>
 
-#include "core/ode_system.hpp"
-#include "integrators/simulator.hpp"
-#include "integrators/solver_options.hpp"
+#include "usvtrack/core/ode_system.hpp"
+#include "usvtrack/integrators/simulator.hpp"
+#include "usvtrack/integrators/solver_options.hpp"
 
 namespace usv {
 

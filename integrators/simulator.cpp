@@ -1,4 +1,4 @@
-#include "integrators/simulator.hpp"
+#include "usvtrack/integrators/simulator.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -6,8 +6,8 @@
 #include <limits>
 #include <cvodes/cvodes.h>
 
-#include "integrators/cvode_solver.hpp"
-#include "integrators/rk4_integrator.hpp"
+#include "usvtrack/integrators/cvode_solver.hpp"
+#include "usvtrack/integrators/rk4_integrator.hpp"
 
 namespace usv {
 

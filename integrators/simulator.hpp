@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
-#include "core/events.hpp"
-#include "core/ode_system.hpp"
-#include "integrators/solver_options.hpp"
+#include "usvtrack/core/events.hpp"
+#include "usvtrack/core/ode_system.hpp"
+#include "usvtrack/integrators/solver_options.hpp"
 
 namespace usv {
 

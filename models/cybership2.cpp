@@ -1,10 +1,10 @@
-#include "models/cybership2.hpp"
+#include "usvtrack/models/cybership2.hpp"
 
 #include <cmath>
 #include <memory>
 
-#include "core/types.hpp"
-#include "core/vessel_registry.hpp"
+#include "usvtrack/core/types.hpp"
+#include "usvtrack/core/vessel_registry.hpp"
 
 namespace usv {
 

@@ -1,7 +1,7 @@
 #pragma once
 // Cybership II, eqs. (1)-(5), with the parameter set of Skjetne, Fossen and Kokotovic
 // (docs/PAPER-NOTES.md) and, switchable, the time-varying parameter variations of eq. (56).
-#include "core/vessel.hpp"
+#include "usvtrack/core/vessel.hpp"
 
 namespace usv {
 

@@ -1,10 +1,10 @@
-#include "models/references.hpp"
+#include "usvtrack/models/references.hpp"
 
 #include <cmath>
 #include <memory>
 #include <stdexcept>
 
-#include "core/reference_registry.hpp"
+#include "usvtrack/core/reference_registry.hpp"
 
 namespace usv {
 

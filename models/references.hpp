@@ -1,6 +1,6 @@
 #pragma once
 // Reference trajectories with analytic derivatives and a continuous heading.
-#include "core/reference.hpp"
+#include "usvtrack/core/reference.hpp"
 
 namespace usv {
 

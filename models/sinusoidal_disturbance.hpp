@@ -1,7 +1,7 @@
 #pragma once
 // The body-frame disturbance of eq. (54):
 //   d = [A sin(w t), A (1 - cos(w t)), c t]   with A = 10, w = 0.04, c = 0.04 in the paper.
-#include "core/disturbance.hpp"
+#include "usvtrack/core/disturbance.hpp"
 
 namespace usv {
 

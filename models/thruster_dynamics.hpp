@@ -6,8 +6,8 @@
 // with sat the input saturation (or none). tau_a(0) = 0: the thrusters start idle.
 #include <optional>
 
-#include "core/actuator.hpp"
-#include "models/input_saturation.hpp"
+#include "usvtrack/core/actuator.hpp"
+#include "usvtrack/models/input_saturation.hpp"
 
 namespace usv {
 

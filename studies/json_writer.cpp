@@ -1,9 +1,9 @@
-#include "studies/json_writer.hpp"
+#include "usvtrack/studies/storage/json_writer.hpp"
 
 #include <cmath>
 #include <cstdio>
 
-#include "core/parameters.hpp"
+#include "usvtrack/core/parameters.hpp"
 
 namespace usv {
 

@@ -1,4 +1,4 @@
-#include "studies/plugin_loader.hpp"
+#include "usvtrack/studies/setup/plugin_loader.hpp"
 
 #include <dlfcn.h>
 #include <link.h>
@@ -10,14 +10,14 @@
 #include <set>
 #include <stdexcept>
 
-#include "core/controller_registry.hpp"
-#include "core/disturbance_registry.hpp"
-#include "core/errors.hpp"
-#include "core/parameters.hpp"
-#include "core/plugin_abi.hpp"
-#include "core/reference_registry.hpp"
-#include "core/vessel_registry.hpp"
-#include "studies/scenario.hpp"
+#include "usvtrack/core/controller_registry.hpp"
+#include "usvtrack/core/disturbance_registry.hpp"
+#include "usvtrack/core/errors.hpp"
+#include "usvtrack/core/parameters.hpp"
+#include "usvtrack/core/plugin_abi.hpp"
+#include "usvtrack/core/reference_registry.hpp"
+#include "usvtrack/core/vessel_registry.hpp"
+#include "usvtrack/studies/setup/scenario.hpp"
 #include "usvtrack/build_info.hpp"
 
 namespace usv {

@@ -1,4 +1,4 @@
-#include "studies/run.hpp"
+#include "usvtrack/studies/execution/run.hpp"
 
 #include <sundials/sundials_config.h>
 
@@ -8,15 +8,15 @@
 #include <optional>
 #include <sstream>
 
-#include "core/settling.hpp"
-#include "core/errors.hpp"
-#include "models/waves/wave_kernel.hpp"
-#include "studies/atomic_file.hpp"
-#include "studies/file_checksum.hpp"
-#include "studies/json_writer.hpp"
-#include "studies/result_fields.hpp"
-#include "studies/plugin_loader.hpp"
-#include "studies/study/interrupt.hpp"
+#include "usvtrack/core/settling.hpp"
+#include "usvtrack/core/errors.hpp"
+#include "usvtrack/models/waves/wave_kernel.hpp"
+#include "usvtrack/studies/storage/atomic_file.hpp"
+#include "usvtrack/studies/storage/file_checksum.hpp"
+#include "usvtrack/studies/storage/json_writer.hpp"
+#include "usvtrack/studies/execution/result_fields.hpp"
+#include "usvtrack/studies/setup/plugin_loader.hpp"
+#include "usvtrack/studies/execution/interrupt.hpp"
 #include "usvtrack/build_info.hpp"
 
 namespace usv {
@@ -146,7 +146,7 @@ void json_scalar(JsonWriter& j, const std::optional<bool>& v) { v ? j.value(*v) 
 void json_scalar(JsonWriter& j, int v) { j.value(v); }
 void json_scalar(JsonWriter& j, std::size_t v) { j.value(static_cast<long>(v)); }
 
-// summary.json's "metrics": every field of studies/result_fields.hpp, a 3-component field as an array.
+// summary.json's "metrics": every field of studies/execution/result_fields.hpp, a 3-component field as an array.
 void write_metrics_json(JsonWriter& j, const RunMetrics& m) {
   visit_run_metrics(m, [&](const FieldInfo& field, const auto& value) {
     j.key(field.name);

@@ -6,13 +6,13 @@
 #include <ostream>
 #include <string>
 
-#include "integrators/simulator.hpp"
-#include "studies/scenario.hpp"
+#include "usvtrack/integrators/simulator.hpp"
+#include "usvtrack/studies/setup/scenario.hpp"
 
 namespace usv {
 
 // The numbers of one run. Every field is listed, with its unit and meaning, by
-// visit_run_metrics (studies/result_fields.hpp), which the journal, the MPI messages, runs.csv,
+// visit_run_metrics (studies/execution/result_fields.hpp), which the journal, the MPI messages, runs.csv,
 // the statistics and summary.json all read; docs/OUTPUTS.md documents them.
 struct RunMetrics {
   double duration = 0.0;       // the simulated time these integrals cover
@@ -62,7 +62,7 @@ struct RunRecord {
 // (when output.timeseries is on) and summary.json there, each through a temporary file
 // renamed into place.
 struct RunOptions {
-  // Stop at the next step after SIGINT or SIGTERM (studies/study/interrupt.hpp): the run is
+  // Stop at the next step after SIGINT or SIGTERM (studies/execution/interrupt.hpp): the run is
   // "interrupted" and writes nothing, its temporary files removed. A study's runs do not: the
   // runs in flight finish and are journaled.
   bool stop_on_interrupt = false;

@@ -1,17 +1,17 @@
-#include "studies/scenario.hpp"
+#include "usvtrack/studies/setup/scenario.hpp"
 
 #include <algorithm>
 #include <stdexcept>
 
-#include "core/controller_registry.hpp"
-#include "core/disturbance_registry.hpp"
-#include "core/errors.hpp"
-#include "core/reference_registry.hpp"
-#include "core/text.hpp"
-#include "core/vessel_registry.hpp"
-#include "models/input_saturation.hpp"
-#include "models/thruster_dynamics.hpp"
-#include "studies/ini.hpp"
+#include "usvtrack/core/controller_registry.hpp"
+#include "usvtrack/core/disturbance_registry.hpp"
+#include "usvtrack/core/errors.hpp"
+#include "usvtrack/core/reference_registry.hpp"
+#include "usvtrack/core/text.hpp"
+#include "usvtrack/core/vessel_registry.hpp"
+#include "usvtrack/models/input_saturation.hpp"
+#include "usvtrack/models/thruster_dynamics.hpp"
+#include "usvtrack/studies/setup/ini.hpp"
 
 namespace usv {
 

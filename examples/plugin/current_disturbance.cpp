@@ -16,9 +16,9 @@
 #include <memory>
 #include <numbers>
 
-#include "core/disturbance.hpp"
-#include "core/disturbance_registry.hpp"
-#include "core/notation.hpp"
+#include "usvtrack/core/disturbance.hpp"
+#include "usvtrack/core/disturbance_registry.hpp"
+#include "usvtrack/core/notation.hpp"
 
 namespace {
 

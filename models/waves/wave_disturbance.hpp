@@ -4,10 +4,10 @@
 #include <memory>
 #include <string>
 
-#include "core/disturbance.hpp"
-#include "core/parameters.hpp"
-#include "models/waves/wave_kernel.hpp"
-#include "models/waves/wave_realization.hpp"
+#include "usvtrack/core/disturbance.hpp"
+#include "usvtrack/core/parameters.hpp"
+#include "usvtrack/models/waves/wave_kernel.hpp"
+#include "usvtrack/models/waves/wave_realization.hpp"
 
 namespace usv::waves {
 

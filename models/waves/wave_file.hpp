@@ -7,7 +7,7 @@
 // the shortest form that reads back to the same double, so export then import is exact.
 #include <string>
 
-#include "models/waves/wave_realization.hpp"
+#include "usvtrack/models/waves/wave_realization.hpp"
 
 namespace usv::waves {
 

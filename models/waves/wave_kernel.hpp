@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-#include "models/waves/wave_loads.hpp"
+#include "usvtrack/models/waves/wave_loads.hpp"
 
 namespace usv::waves {
 

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "models/waves/spectrum.hpp"
+#include "usvtrack/models/waves/spectrum.hpp"
 
 namespace usv::waves {
 

@@ -1,5 +1,5 @@
 #pragma once
-// A study command inside an MPI job (studies/study/mpi_dispatch.hpp). Rank 0 runs the command:
+// A study command inside an MPI job (studies/execution/mpi_dispatch.hpp). Rank 0 runs the command:
 // it alone reads the options, prepares the output directory and writes the study's files, and
 // it announces each study to the other ranks. Every other rank serves those studies and exits
 // with rank 0's status. Outside a job, or in a build without MPI, this is the command itself.

@@ -4,7 +4,7 @@
 
 #include <boost/program_options.hpp>
 
-#include "core/parameters.hpp"
+#include "usvtrack/core/parameters.hpp"
 
 namespace usv::cli {
 
@@ -14,7 +14,7 @@ bool parse_options(int argc, char** argv, const boost::program_options::options_
                    boost::program_options::variables_map& vm, const char* usage);
 
 // --plugin PATH (repeatable): declared by every command that builds a scenario, and loaded
-// right after parsing, before the scenario schema is built (see studies/plugin_loader.hpp).
+// right after parsing, before the scenario schema is built (see studies/setup/plugin_loader.hpp).
 void add_plugin_option(boost::program_options::options_description& desc);
 void load_plugin_options(const boost::program_options::variables_map& vm);
 

@@ -15,7 +15,7 @@ enum class InterruptScope { study, run };
 
 // Installs the handlers for SIGINT and SIGTERM (the study commands and run do, before any run).
 // A second signal ends the process at once, removing the temporary files open then
-// (remove_open_temporary_files, studies/atomic_file.hpp).
+// (remove_open_temporary_files, studies/storage/atomic_file.hpp).
 void install_interrupt_handlers(InterruptScope scope = InterruptScope::study);
 
 bool interrupt_requested();

@@ -1,4 +1,4 @@
-#include "studies/study/montecarlo.hpp"
+#include "usvtrack/studies/drivers/montecarlo.hpp"
 
 #include <algorithm>
 #include <filesystem>
@@ -6,14 +6,14 @@
 #include <limits>
 #include <type_traits>
 
-#include "core/errors.hpp"
-#include "studies/ini.hpp"
-#include "studies/result_fields.hpp"
-#include "studies/study/error_envelope.hpp"
-#include "studies/run.hpp"
-#include "studies/scenario.hpp"
-#include "studies/study/metrics_table.hpp"
-#include "studies/study/statistics.hpp"
+#include "usvtrack/core/errors.hpp"
+#include "usvtrack/studies/setup/ini.hpp"
+#include "usvtrack/studies/execution/result_fields.hpp"
+#include "usvtrack/studies/reports/error_envelope.hpp"
+#include "usvtrack/studies/execution/run.hpp"
+#include "usvtrack/studies/setup/scenario.hpp"
+#include "usvtrack/studies/reports/metrics_table.hpp"
+#include "usvtrack/studies/reports/statistics.hpp"
 
 namespace usv {
 

@@ -4,7 +4,7 @@
 // statistics.md: per DOF the settled fraction with its 95% interval, the settling times of the
 // settled runs and the Kaplan-Meier median over all runs; then the mean with its 95% interval,
 // standard deviation, quantiles and extremes of every other metric over the completed runs; and
-// envelope.csv, the error envelope over the realizations (studies/study/error_envelope.hpp), from
+// envelope.csv, the error envelope over the realizations (studies/reports/error_envelope.hpp), from
 // each run's errors.csv (output.errors, on unless the config or a --set turns it off).
 #include <array>
 #include <optional>
@@ -12,8 +12,8 @@
 #include <utility>
 #include <vector>
 
-#include "studies/study/statistics.hpp"
-#include "studies/study/sweep.hpp"
+#include "usvtrack/studies/reports/statistics.hpp"
+#include "usvtrack/studies/drivers/sweep.hpp"
 
 namespace usv {
 
@@ -35,7 +35,7 @@ std::string resolve_seed_key(const MonteCarloRequest& request);
 StudyTally run_montecarlo(const MonteCarloRequest& request);
 
 // What a Monte Carlo study keeps of its runs for its statistics: every numeric column of
-// studies/result_fields.hpp over the completed runs (exact quantiles need the whole sample, 8
+// studies/execution/result_fields.hpp over the completed runs (exact quantiles need the whole sample, 8
 // bytes per column and realization), and per DOF the settling times as observed or censored
 // (censored at t_end - settling_hold, the latest settling a run could have confirmed).
 class MetricSamples {

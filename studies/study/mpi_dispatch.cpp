@@ -1,4 +1,4 @@
-#include "studies/study/mpi_dispatch.hpp"
+#include "usvtrack/studies/execution/mpi_dispatch.hpp"
 
 #include <mpi.h>
 
@@ -14,10 +14,10 @@
 #include <string>
 #include <thread>
 
-#include "studies/plugin_loader.hpp"
-#include "studies/study/interrupt.hpp"
-#include "studies/study/mpi_communicator.hpp"
-#include "studies/study/mpi_session.hpp"
+#include "usvtrack/studies/setup/plugin_loader.hpp"
+#include "usvtrack/studies/execution/interrupt.hpp"
+#include "usvtrack/studies/execution/mpi_communicator.hpp"
+#include "usvtrack/studies/execution/mpi_session.hpp"
 
 namespace usv {
 

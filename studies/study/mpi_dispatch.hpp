@@ -11,8 +11,8 @@
 #include <cstddef>
 #include <vector>
 
-#include "studies/study/run_dispatch.hpp"
-#include "studies/study/study_messages.hpp"
+#include "usvtrack/studies/execution/run_dispatch.hpp"
+#include "usvtrack/studies/execution/messages.hpp"
 
 namespace usv {
 

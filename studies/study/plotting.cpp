@@ -1,11 +1,11 @@
-#include "studies/study/plotting.hpp"
+#include "usvtrack/studies/reports/figures.hpp"
 
 #include <sys/wait.h>
 
 #include <cstdlib>
 #include <filesystem>
 
-#include "core/text.hpp"
+#include "usvtrack/core/text.hpp"
 
 namespace usv {
 

@@ -7,10 +7,10 @@
 #include <string>
 #include <vector>
 
-#include "studies/study/comparative_claims.hpp"
-#include "studies/study/compare.hpp"
-#include "studies/study/grid.hpp"
-#include "studies/study/reproduce_plan.hpp"
+#include "usvtrack/studies/claims/comparative_claims.hpp"
+#include "usvtrack/studies/drivers/compare.hpp"
+#include "usvtrack/studies/execution/grid.hpp"
+#include "usvtrack/studies/drivers/reproduce_plan.hpp"
 
 namespace usv {
 

@@ -18,7 +18,7 @@
 //   paper.itae.CONTROLLER = x, y, psi
 //   figures = 4:trajectory, 5:errors, ...   (the paper's figure number : scripts/plot.py's name)
 //   claims.proposed = NAME                  (compare: the paper's comparative claims,
-//   claims.iae.BASELINE = x, y, psi          studies/study/comparative_claims.hpp: the proposed law's
+//   claims.iae.BASELINE = x, y, psi          studies/claims/comparative_claims.hpp: the proposed law's
 //   claims.itae.BASELINE = x, y, psi         run, the claimed reductions in percent against each
 //   claims.seeds = N                         baseline controller, and the seas of a Monte Carlo of them)
 #include <map>
@@ -26,8 +26,8 @@
 #include <utility>
 #include <vector>
 
-#include "core/types.hpp"
-#include "studies/study/comparative_claims.hpp"
+#include "usvtrack/core/types.hpp"
+#include "usvtrack/studies/claims/comparative_claims.hpp"
 
 namespace usv {
 

@@ -1,4 +1,4 @@
-#include "studies/study/study_journal.hpp"
+#include "usvtrack/studies/storage/journal.hpp"
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -13,17 +13,17 @@
 #include <optional>
 #include <sstream>
 
-#include "core/errors.hpp"
-#include "core/text.hpp"
-#include "studies/result_fields.hpp"
-#include "studies/study/interrupt.hpp"
+#include "usvtrack/core/errors.hpp"
+#include "usvtrack/core/text.hpp"
+#include "usvtrack/studies/execution/result_fields.hpp"
+#include "usvtrack/studies/execution/interrupt.hpp"
 
 namespace usv {
 
 namespace {
 
 constexpr const char* magic = "usvtrack-journal";
-constexpr const char* version = "2";  // 2: the fields of studies/result_fields.hpp
+constexpr const char* version = "2";  // 2: the fields of studies/execution/result_fields.hpp
 
 constexpr std::uint64_t fnv1a_basis = 14695981039346656037ull;
 

@@ -9,7 +9,7 @@
 // lacks its newline or its hash is torn (the process died while writing it); the last line
 // may be torn and is then dropped, any other damaged line is an error.
 //   usvtrack-journal  1  KIND  RUNS  FINGERPRINT  HASH
-//   run  INDEX  LABEL  <every field of studies/result_fields.hpp, in its order>  HASH
+//   run  INDEX  LABEL  <every field of studies/execution/result_fields.hpp, in its order>  HASH
 // Numbers are written in their shortest exact form (format_real), so they read back to the
 // same doubles; an undefined optional value is an empty field, a bool 1 or 0.
 #include <chrono>
@@ -19,9 +19,9 @@
 #include <string>
 #include <vector>
 
-#include "core/errors.hpp"
-#include "core/parameters.hpp"
-#include "studies/study/study_runner.hpp"
+#include "usvtrack/core/errors.hpp"
+#include "usvtrack/core/parameters.hpp"
+#include "usvtrack/studies/execution/study_runner.hpp"
 
 namespace usv {
 

@@ -1,4 +1,4 @@
-#include "studies/study/study_manifest.hpp"
+#include "usvtrack/studies/storage/manifest.hpp"
 
 #include <cctype>
 

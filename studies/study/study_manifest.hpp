@@ -5,9 +5,9 @@
 #include <string>
 #include <vector>
 
-#include "studies/atomic_file.hpp"
-#include "studies/json_writer.hpp"
-#include "studies/study/study_runner.hpp"
+#include "usvtrack/studies/storage/atomic_file.hpp"
+#include "usvtrack/studies/storage/json_writer.hpp"
+#include "usvtrack/studies/execution/study_runner.hpp"
 
 namespace usv {
 

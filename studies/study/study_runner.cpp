@@ -1,4 +1,4 @@
-#include "studies/study/study_runner.hpp"
+#include "usvtrack/studies/execution/study_runner.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -10,14 +10,14 @@
 #include <memory>
 #include <optional>
 
-#include "core/errors.hpp"
-#include "core/text.hpp"
-#include "studies/scenario.hpp"
-#include "studies/study/interrupt.hpp"
-#include "studies/study/mpi_dispatch.hpp"
-#include "studies/study/mpi_session.hpp"
-#include "studies/study/run_dispatch.hpp"
-#include "studies/study/study_journal.hpp"
+#include "usvtrack/core/errors.hpp"
+#include "usvtrack/core/text.hpp"
+#include "usvtrack/studies/setup/scenario.hpp"
+#include "usvtrack/studies/execution/interrupt.hpp"
+#include "usvtrack/studies/execution/mpi_dispatch.hpp"
+#include "usvtrack/studies/execution/mpi_session.hpp"
+#include "usvtrack/studies/execution/run_dispatch.hpp"
+#include "usvtrack/studies/storage/journal.hpp"
 
 namespace usv {
 

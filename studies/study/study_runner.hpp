@@ -10,9 +10,9 @@
 #include <utility>
 #include <vector>
 
-#include "studies/run.hpp"
-#include "studies/study/progress.hpp"
-#include "studies/study/study_runs.hpp"
+#include "usvtrack/studies/execution/run.hpp"
+#include "usvtrack/studies/execution/progress.hpp"
+#include "usvtrack/studies/execution/run_list.hpp"
 
 namespace usv {
 
@@ -46,14 +46,14 @@ struct StudyTally {
 };
 
 // Resolves every run's values first (config file, base overrides, the run's overrides); a
-// bad value, or an explicit override with no effect on any run (why_unused, studies/scenario.hpp),
+// bad value, or an explicit override with no effect on any run (why_unused, studies/setup/scenario.hpp),
 // throws ConfigError before anything runs. Run folders are created under out_dir.
-// Each finished run is appended to out_dir/journal (studies/study/study_journal.hpp) as it
+// Each finished run is appended to out_dir/journal (studies/storage/journal.hpp) as it
 // finishes, then handed to `rows` in run order: a run that finishes before an earlier one
 // waits (only such runs are held, not the study's results). With options.resume, the runs
 // the journal there records are taken from it (a journal of another study throws
 // JournalMismatch), the folders of the others are emptied, and only those run. After
-// SIGINT/SIGTERM (studies/study/interrupt.hpp) no new run starts; once the runs in flight are
+// SIGINT/SIGTERM (studies/execution/interrupt.hpp) no new run starts; once the runs in flight are
 // journaled, StudyInterrupted is thrown. An exception thrown by `rows` (a table that cannot be
 // written) stops the study the same way and is rethrown once the runs in flight are journaled.
 // On an MPI rank other than 0 only the runs it is handed run; `rows` is not called there.

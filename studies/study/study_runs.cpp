@@ -1,4 +1,4 @@
-#include "studies/study/study_runs.hpp"
+#include "usvtrack/studies/execution/run_list.hpp"
 
 namespace usv {
 

@@ -7,7 +7,7 @@
 #include <utility>
 #include <vector>
 
-#include "studies/study/grid.hpp"
+#include "usvtrack/studies/execution/grid.hpp"
 
 namespace usv {
 

@@ -1,12 +1,12 @@
-#include "studies/study/sweep.hpp"
+#include "usvtrack/studies/drivers/sweep.hpp"
 
-#include "core/controller_registry.hpp"
-#include "core/errors.hpp"
-#include "studies/atomic_file.hpp"
-#include "studies/run.hpp"
-#include "studies/scenario.hpp"
-#include "studies/study/metrics_table.hpp"
-#include "studies/study/study_manifest.hpp"
+#include "usvtrack/core/controller_registry.hpp"
+#include "usvtrack/core/errors.hpp"
+#include "usvtrack/studies/storage/atomic_file.hpp"
+#include "usvtrack/studies/execution/run.hpp"
+#include "usvtrack/studies/setup/scenario.hpp"
+#include "usvtrack/studies/reports/metrics_table.hpp"
+#include "usvtrack/studies/storage/manifest.hpp"
 
 namespace usv {
 

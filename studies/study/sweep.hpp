@@ -5,9 +5,9 @@
 #include <string>
 #include <vector>
 
-#include "studies/study/compare.hpp"
-#include "studies/study/study_runner.hpp"
-#include "studies/study/grid.hpp"
+#include "usvtrack/studies/drivers/compare.hpp"
+#include "usvtrack/studies/execution/study_runner.hpp"
+#include "usvtrack/studies/execution/grid.hpp"
 
 namespace usv {
 

@@ -6,7 +6,7 @@
 #include <utility>
 #include <vector>
 
-#include "studies/verify/claims.hpp"
+#include "usvtrack/studies/claims/claims.hpp"
 
 namespace usv {
 

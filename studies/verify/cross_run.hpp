@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "studies/run.hpp"
-#include "studies/verify/claims.hpp"
+#include "usvtrack/studies/execution/run.hpp"
+#include "usvtrack/studies/claims/claims.hpp"
 
 namespace usv {
 
@@ -19,7 +19,7 @@ struct RunSummary {
   std::string initial_eta;  // the scenario's initial.eta, as written
   double duration = 0.0;
   std::optional<double> convergence_time_overall;
-  std::optional<bool> converged_within_T;  // empty: the run cannot tell (studies/result_fields.hpp)
+  std::optional<bool> converged_within_T;  // empty: the run cannot tell (studies/execution/result_fields.hpp)
   std::optional<double> predefined_time;  // T
   std::optional<double> settling_time;    // T_c, when the controller reports it
 };

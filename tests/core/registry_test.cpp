@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "core/parameters.hpp"
-#include "core/registry.hpp"
+#include "usvtrack/core/parameters.hpp"
+#include "usvtrack/core/registry.hpp"
 
 using namespace usv;
 

@@ -6,9 +6,9 @@
 #include <stdexcept>
 #include <vector>
 
-#include "core/types.hpp"
-#include "integrators/rk4_integrator.hpp"
-#include "integrators/simulator.hpp"
+#include "usvtrack/core/types.hpp"
+#include "usvtrack/integrators/rk4_integrator.hpp"
+#include "usvtrack/integrators/simulator.hpp"
 
 using namespace usv;
 

@@ -1,4 +1,4 @@
-# Plugins for tests/studies/plugin_loader_test.cpp: the examples' PD and current plugins built
+# Plugins for tests/studies/setup/plugin_loader_test.cpp: the examples' PD and current plugins built
 # in-tree, a plugin of the kinds with a shared section, and libraries the loader must refuse.
 # MODULE libraries, loaded only through the paths below.
 add_library(usvtrack_test_pd_plugin MODULE ${PROJECT_SOURCE_DIR}/examples/plugin/pd_controller.cpp)

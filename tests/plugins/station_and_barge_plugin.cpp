@@ -4,8 +4,8 @@
 // nominal.
 #include <memory>
 
-#include "core/reference_registry.hpp"
-#include "core/vessel_registry.hpp"
+#include "usvtrack/core/reference_registry.hpp"
+#include "usvtrack/core/vessel_registry.hpp"
 
 namespace {
 

@@ -1,11 +1,11 @@
-// The paper's comparative claims as checks (studies/study/comparative_claims.cpp).
+// The paper's comparative claims as checks (studies/claims/comparative_claims.cpp).
 #include <catch2/catch.hpp>
 
 #include <filesystem>
 #include <fstream>
 #include <string>
 
-#include "studies/study/comparative_claims.hpp"
+#include "usvtrack/studies/claims/comparative_claims.hpp"
 #include "tests/studies/cli_test_support.hpp"
 
 using namespace usv;

@@ -10,12 +10,12 @@
 #include <string>
 #include <vector>
 
-#include "cli_test_support.hpp"
-#include "core/parameters.hpp"
-#include "studies/run.hpp"
-#include "studies/scenario.hpp"
-#include "studies/study/study_runner.hpp"
-#include "studies/json_reader.hpp"
+#include "tests/studies/cli_test_support.hpp"
+#include "usvtrack/core/parameters.hpp"
+#include "usvtrack/studies/execution/run.hpp"
+#include "usvtrack/studies/setup/scenario.hpp"
+#include "usvtrack/studies/execution/study_runner.hpp"
+#include "usvtrack/studies/storage/json_reader.hpp"
 
 using namespace usv;
 using namespace usv::testing;

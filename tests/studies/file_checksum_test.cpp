@@ -3,9 +3,9 @@
 #include <filesystem>
 #include <fstream>
 
-#include "cli_test_support.hpp"
-#include "core/errors.hpp"
-#include "studies/file_checksum.hpp"
+#include "tests/studies/cli_test_support.hpp"
+#include "usvtrack/core/errors.hpp"
+#include "usvtrack/studies/storage/file_checksum.hpp"
 
 using namespace usv;
 

@@ -5,10 +5,10 @@
 #include <utility>
 #include <vector>
 
-#include "core/errors.hpp"
-#include "studies/scenario.hpp"
-#include "studies/study/grid.hpp"
-#include "studies/study/study_runs.hpp"
+#include "usvtrack/core/errors.hpp"
+#include "usvtrack/studies/setup/scenario.hpp"
+#include "usvtrack/studies/execution/grid.hpp"
+#include "usvtrack/studies/execution/run_list.hpp"
 
 using namespace usv;
 

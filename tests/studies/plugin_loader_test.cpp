@@ -7,18 +7,18 @@
 #include <string>
 #include <vector>
 
-#include "cli_test_support.hpp"
-#include "core/controller_registry.hpp"
-#include "core/disturbance_registry.hpp"
-#include "core/errors.hpp"
-#include "core/notation.hpp"
-#include "core/plugin_abi.hpp"
-#include "core/reference_registry.hpp"
-#include "core/vessel_registry.hpp"
-#include "models/cybership2.hpp"
-#include "models/references.hpp"
-#include "studies/plugin_loader.hpp"
-#include "studies/scenario.hpp"
+#include "tests/studies/cli_test_support.hpp"
+#include "usvtrack/core/controller_registry.hpp"
+#include "usvtrack/core/disturbance_registry.hpp"
+#include "usvtrack/core/errors.hpp"
+#include "usvtrack/core/notation.hpp"
+#include "usvtrack/core/plugin_abi.hpp"
+#include "usvtrack/core/reference_registry.hpp"
+#include "usvtrack/core/vessel_registry.hpp"
+#include "usvtrack/models/cybership2.hpp"
+#include "usvtrack/models/references.hpp"
+#include "usvtrack/studies/setup/plugin_loader.hpp"
+#include "usvtrack/studies/setup/scenario.hpp"
 
 using namespace usv;
 using namespace usv::testing;

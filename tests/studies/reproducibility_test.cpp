@@ -7,7 +7,7 @@
 #include <fstream>
 #include <string>
 
-#include "cli_test_support.hpp"
+#include "tests/studies/cli_test_support.hpp"
 
 using namespace usv::testing;
 namespace fs = std::filesystem;

@@ -1,10 +1,10 @@
-// Statistics of a Monte Carlo study: sample statistics, intervals, Kaplan-Meier (studies/study/statistics.cpp).
+// Statistics of a Monte Carlo study: sample statistics, intervals, Kaplan-Meier (studies/reports/statistics.cpp).
 #include <catch2/catch.hpp>
 
 #include <cmath>
 #include <vector>
 
-#include "studies/study/statistics.hpp"
+#include "usvtrack/studies/reports/statistics.hpp"
 
 using namespace usv;
 

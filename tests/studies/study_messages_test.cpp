@@ -7,9 +7,9 @@
 #include <stdexcept>
 #include <string>
 
-#include "studies/scenario.hpp"
-#include "studies/study/grid.hpp"
-#include "studies/study/study_messages.hpp"
+#include "usvtrack/studies/setup/scenario.hpp"
+#include "usvtrack/studies/execution/grid.hpp"
+#include "usvtrack/studies/execution/messages.hpp"
 
 using namespace usv;
 

@@ -5,11 +5,11 @@
 #include <string>
 #include <vector>
 
-#include "core/errors.hpp"
-#include "studies/scenario.hpp"
-#include "studies/study/grid.hpp"
-#include "studies/study/study_journal.hpp"
-#include "studies/study/study_runner.hpp"
+#include "usvtrack/core/errors.hpp"
+#include "usvtrack/studies/setup/scenario.hpp"
+#include "usvtrack/studies/execution/grid.hpp"
+#include "usvtrack/studies/storage/journal.hpp"
+#include "usvtrack/studies/execution/study_runner.hpp"
 #include "tests/studies/cli_test_support.hpp"
 
 using namespace usv;
