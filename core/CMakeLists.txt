@@ -13,8 +13,11 @@ target_link_libraries(usvtrack_headers INTERFACE Eigen3::Eigen)
 add_library(usvtrack_core OBJECT
   notation.cpp
   parameters.cpp
+  registry.cpp
   controller_registry.cpp
   disturbance_registry.cpp
+  reference_registry.cpp
+  vessel_registry.cpp
   closed_loop.cpp
   settling.cpp
   text.cpp

@@ -18,7 +18,9 @@
 #include "usvtrack/core/controller_registry.hpp"
 #include "usvtrack/core/disturbance_registry.hpp"
 #include "usvtrack/core/errors.hpp"
+#include "usvtrack/core/reference_registry.hpp"
 #include "usvtrack/core/text.hpp"
+#include "usvtrack/core/vessel_registry.hpp"
 #include "usvtrack/studies/storage/data_files.hpp"
 #include "usvtrack/studies/storage/file_checksum.hpp"
 #include "usvtrack/studies/storage/json_reader.hpp"
@@ -230,6 +232,13 @@ int command_fields(int argc, char** argv) {
   return exit_ok;
 }
 
+// One kind of `usvtrack list`: its heading, then each name and summary, sorted by name.
+template <class Factory>
+void list_kind(const std::string& heading, const Registry<Factory>& registry) {
+  std::cout << heading << ":\n";
+  for (const auto& name : registry.names()) std::cout << "  " << name << "  " << registry.find(name)->summary << "\n";
+}
+
 int command_list(int argc, char** argv) {
   po::options_description desc("options");
   desc.add_options()("help,h", "show this help");
@@ -237,21 +246,19 @@ int command_list(int argc, char** argv) {
   add_plugin_option(desc);
   if (!parse(argc, argv, desc, vm, "usage: usvtrack list [--plugin LIB ...]")) return exit_ok;
   load_plugin_options(vm);
-  std::cout << "controllers:\n";
-  for (const auto& name : ControllerRegistry::instance().names())
-    std::cout << "  " << name << "  " << ControllerRegistry::instance().find(name)->summary << "\n";
-  std::cout << "disturbances:\n";
-  for (const auto& name : DisturbanceRegistry::instance().names())
-    std::cout << "  " << name << "  " << DisturbanceRegistry::instance().find(name)->summary << "\n";
+  list_kind("controllers", ControllerRegistry::instance());
+  list_kind("disturbances", DisturbanceRegistry::instance());
+  list_kind("references", ReferenceRegistry::instance());
+  list_kind("vessel models", VesselRegistry::instance());
   return exit_ok;
 }
 
 }  // namespace
 
-// --plugin PATH, repeatable: controller plugins to load before the schema is built.
+// --plugin PATH, repeatable: plugins to load before the schema is built.
 void add_plugin_option(po::options_description& desc) {
   desc.add_options()("plugin", po::value<std::vector<std::string>>()->composing(),
-                     "load a controller plugin (shared library; repeatable; see docs/PLUGINS.md)");
+                     "load a plugin of controllers, disturbances, references or vessel models (shared library; repeatable; see docs/PLUGINS.md)");
 }
 
 void load_plugin_options(const po::variables_map& vm) {
