@@ -16,6 +16,9 @@
 
 namespace usv {
 
+static_assert(CV_SUCCESS == step_success && CV_TSTOP_RETURN == step_stop_time && CV_ROOT_RETURN == step_root,
+              "the simulator reads CVODE's return flags as the stepper's");
+
 const char* method_name(IntegrationMethod m) {
   return m == IntegrationMethod::bdf ? "bdf" : m == IntegrationMethod::adams ? "adams" : "rk4";
 }

@@ -10,37 +10,39 @@
 #include "core/api.hpp"
 #include "core/ode_system.hpp"
 #include "integrators/solver_options.hpp"
+#include "integrators/stepper.hpp"
 
 USVTRACK_API_BEGIN
 namespace usv {
 
-class CvodeSolver {
+class CvodeSolver final : public Stepper {
  public:
   CvodeSolver(const OdeSystem& system, double t0, const std::vector<double>& y0, const SolverOptions& options);
-  ~CvodeSolver();
+  ~CvodeSolver() override;
   CvodeSolver(const CvodeSolver&) = delete;
   CvodeSolver& operator=(const CvodeSolver&) = delete;
 
   // Integrates towards tout (CV_NORMAL: steps are not shortened; the output is interpolated).
   // Returns the CVODE flag; t and y() hold where it stopped.
-  int advance(double tout, double& t);
+  int advance(double tout, double& t) override;
   // Takes one internal step towards tout (used for the first step, so that the initial step
   // size depends on the integration span rather than on the first output time).
-  int step_once(double tout, double& t);
+  int step_once(double tout, double& t) override;
   // The interpolated solution at t within the last step, into out (size() entries).
-  void interpolate(double t, double* out) const;
-  void set_stop_time(double t_stop);
+  void interpolate(double t, double* out) const override;
+  void set_stop_time(double t_stop) override;
   // Restart from (t, y()) as if from a new initial condition (after a switch in the RHS).
-  void reinit(double t);
+  void reinit(double t) override;
   // The root functions found at the last CV_ROOT_RETURN: +1 rising, -1 falling, 0 none.
-  std::vector<int> root_info() const;
+  std::vector<int> root_info() const override;
 
   // The full state [differential states, integrals] where the solver stands.
-  const double* y() const;
-  std::size_t size() const { return n_; }
-  SolverStats stats() const;
+  const double* y() const override;
+  std::size_t size() const override { return n_; }
+  SolverStats stats() const override;
   // The last message CVODE reported, and any exception raised inside a callback.
-  const std::string& last_message() const;
+  const std::string& last_message() const override;
+  std::string return_flag_name(int flag) const override { return flag_name(flag); }
 
   static std::string flag_name(int flag);
 

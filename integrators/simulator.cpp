@@ -4,10 +4,10 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
-#include <cvodes/cvodes.h>
 
 #include "integrators/cvode_solver.hpp"
 #include "integrators/rk4_integrator.hpp"
+#include "integrators/stepper.hpp"
 
 namespace usv {
 
@@ -16,7 +16,8 @@ SimulationResult simulate(const OdeSystem& system, const std::vector<double>& y0
   if (options.method == IntegrationMethod::rk4) return simulate_rk4(system, y0, span, options, observer);
   const auto wall_start = std::chrono::steady_clock::now();
   SimulationResult result;
-  CvodeSolver solver(system, span.t0, y0, options);
+  CvodeSolver cvode(system, span.t0, y0, options);
+  Stepper& solver = cvode;
 
   std::vector<TimeEvent> pending;
   for (const auto& e : system.time_events())
@@ -67,13 +68,13 @@ SimulationResult simulate(const OdeSystem& system, const std::vector<double>& y0
           ++sample_index;
           next_sample = sample_time(sample_index);
         }
-        if (flag == CV_SUCCESS && t < std::min(next_sample, stop)) continue;
-        if (flag == CV_SUCCESS) flag = solver.advance(std::min(next_sample, stop), t);
+        if (flag == step_success && t < std::min(next_sample, stop)) continue;
+        if (flag == step_success) flag = solver.advance(std::min(next_sample, stop), t);
       }
     } else {
       flag = solver.advance(tout, t);
     }
-    if (flag == CV_ROOT_RETURN) {
+    if (flag == step_root) {
       const auto info = solver.root_info();
       for (std::size_t i = 0; i < info.size(); ++i) {
         if (info[i] == 0) continue;
@@ -86,14 +87,14 @@ SimulationResult simulate(const OdeSystem& system, const std::vector<double>& y0
     if (flag < 0) {
       SimulationFailure f;
       f.code = flag;
-      f.flag_name = CvodeSolver::flag_name(flag);
+      f.flag_name = solver.return_flag_name(flag);
       f.message = solver.last_message();
       f.time = t;
       f.state.assign(solver.y(), solver.y() + solver.size());
       result.failure = std::move(f);
       break;
     }
-    // CV_SUCCESS at tout, or CV_TSTOP_RETURN at the stop time.
+    // step_success at tout, or step_stop_time at the stop time.
     if (t >= next_sample) {
       if (observer) observer->on_sample(t, solver.y());
       if (next_sample >= span.t_final) break;
