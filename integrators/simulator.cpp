@@ -103,11 +103,15 @@ SimulationResult simulate(const OdeSystem& system, const std::vector<double>& y0
     }
     if (t >= stop) {
       if (stop >= span.t_final) break;
-      EventRecord ev{pending[next_event].name, t, 0};
-      result.events.push_back(ev);
-      if (observer) observer->on_event(ev, solver.y());
-      ++next_event;
-      solver.reinit(t);  // the right-hand side switches here (Gamma of eq. 27 ends at T)
+      // Time events at one time are all taken here, with nothing integrated between them (a stop
+      // time where the integrator stands is refused).
+      do {
+        EventRecord ev{pending[next_event].name, t, 0};
+        result.events.push_back(ev);
+        if (observer) observer->on_event(ev, solver.y());
+        ++next_event;
+        solver.reinit(t);  // the right-hand side switches here (Gamma of eq. 27 ends at T)
+      } while (next_event < pending.size() && pending[next_event].time <= t);
       stop = next_event < pending.size() ? pending[next_event].time : span.t_final;
       solver.set_stop_time(stop);
     }

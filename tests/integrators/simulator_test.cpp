@@ -109,6 +109,33 @@ TEST_CASE("a time event is integrated to exactly and the solver restarts past th
   CHECK(result.y_final[0] == Approx(0.0).margin(1e-9));
 }
 
+// Two time events at one time (y' = 1 throughout).
+class TwoEventsAtOnce final : public OdeSystem {
+ public:
+  std::size_t size() const override { return 1; }
+  int rhs(double, const double*, double* ydot) const override {
+    ydot[0] = 1.0;
+    return rhs_ok;
+  }
+  std::vector<TimeEvent> time_events() const override { return {{"first", 0.5}, {"second", 0.5}}; }
+};
+
+TEST_CASE("two time events at the same time are both reported, each with its restart, and the run goes on") {
+  // A second stop time where the solver stands would be refused: both are taken at once.
+  SolverOptions opt;
+  Recorder rec;
+  const auto result = simulate(TwoEventsAtOnce{}, {0.0}, {0.0, 1.0, 0.1}, opt, &rec);
+  REQUIRE(result.completed);
+  REQUIRE(result.events.size() == 2);
+  CHECK(result.events[0].name == "first");
+  CHECK(result.events[1].name == "second");
+  CHECK(result.events[0].time == 0.5);
+  CHECK(result.events[1].time == 0.5);
+  CHECK(result.stats.restarts == 2);
+  CHECK(rec.times.size() == 11);
+  CHECK(result.y_final[0] == Approx(1.0).margin(1e-9));
+}
+
 TEST_CASE("a time event within rounding of an output time neither fails nor loses a sample") {
   // 140 * 0.01 = 1.4000000000000001 lies one rounding step past the event at 1.4.
   SolverOptions opt;
