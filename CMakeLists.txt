@@ -87,7 +87,7 @@ add_library(usvtrack_simulation SHARED
   $<TARGET_OBJECTS:usvtrack_controllers>
   $<TARGET_OBJECTS:usvtrack_integrators>)
 target_link_libraries(usvtrack_simulation PUBLIC usvtrack_headers
-  PRIVATE SUNDIALS::cvodes SUNDIALS::nvecserial SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense)
+  PRIVATE SUNDIALS::cvodes SUNDIALS::arkode SUNDIALS::nvecserial SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense)
 set_target_properties(usvtrack_simulation PROPERTIES EXPORT_NAME simulation
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 

@@ -4,20 +4,33 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <memory>
+#include <stdexcept>
 
+#include "integrators/arkode_rk4_solver.hpp"
 #include "integrators/cvode_solver.hpp"
-#include "integrators/rk4_integrator.hpp"
 #include "integrators/stepper.hpp"
 
 namespace usv {
 
+namespace {
+
+// CVODE for bdf and adams, ARKODE's fixed-step explicit RK4 for rk4: the loop below is the same.
+std::unique_ptr<Stepper> make_stepper(const OdeSystem& system, const std::vector<double>& y0,
+                                      const SimulationSpan& span, const SolverOptions& options) {
+  if (options.method != IntegrationMethod::rk4) return std::make_unique<CvodeSolver>(system, span.t0, y0, options);
+  if (!(span.t_final > span.t0)) throw std::invalid_argument("the span must end after it starts");
+  return std::make_unique<ArkodeRk4Solver>(system, span.t0, y0, options);
+}
+
+}  // namespace
+
 SimulationResult simulate(const OdeSystem& system, const std::vector<double>& y0, const SimulationSpan& span,
                           const SolverOptions& options, SimulationObserver* observer) {
-  if (options.method == IntegrationMethod::rk4) return simulate_rk4(system, y0, span, options, observer);
   const auto wall_start = std::chrono::steady_clock::now();
   SimulationResult result;
-  CvodeSolver cvode(system, span.t0, y0, options);
-  Stepper& solver = cvode;
+  const std::unique_ptr<Stepper> stepper = make_stepper(system, y0, span, options);
+  Stepper& solver = *stepper;
 
   std::vector<TimeEvent> pending;
   for (const auto& e : system.time_events())
@@ -47,7 +60,8 @@ SimulationResult simulate(const OdeSystem& system, const std::vector<double>& y0
     }
     const double tout = std::min(next_sample, stop);
     // A sample that falls within rounding of where the solver stands (a grid time next to an event
-    // time, 1.4 against 140 * 0.01) is taken here: CVODE refuses a tout that close (CV_TOO_CLOSE).
+    // time, 1.4 against 140 * 0.01) is taken here: CVODE and ARKODE refuse a tout that close
+    // (CV_TOO_CLOSE, ARK_TOO_CLOSE).
     if (next_sample <= stop && next_sample - t <= 64.0 * std::numeric_limits<double>::epsilon() * std::max(1.0, std::abs(t))) {
       if (observer) observer->on_sample(next_sample, solver.y());
       if (next_sample >= span.t_final) break;
@@ -58,7 +72,7 @@ SimulationResult simulate(const OdeSystem& system, const std::vector<double>& y0
     int flag;
     if (first_step) {
       // One internal step towards the stop time: CVODE bounds its initial step by the distance
-      // to tout, and that distance must not be the output interval.
+      // to tout, and that distance must not be the output interval (a fixed step is the same either way).
       first_step = false;
       flag = solver.step_once(stop, t);
       if (flag >= 0) {

@@ -1,7 +1,8 @@
 #pragma once
 // The simulator owns the integration loop: output samples on a fixed grid (interpolated,
 // never shortening the solver's steps), witness-function events located by rootfinding, and
-// time events integrated to exactly and followed by a clean restart.
+// time events integrated to exactly and followed by a clean restart. The same loop drives CVODE
+// (bdf, adams) and ARKODE's fixed-step RK4 (rk4) through integrators/stepper.hpp.
 #include <optional>
 #include <string>
 #include <vector>
@@ -24,9 +25,9 @@ class SimulationObserver {
 };
 
 struct SimulationFailure {
-  int code = 0;             // the CVODE return flag
-  std::string flag_name;    // e.g. CV_TOO_MUCH_WORK
-  std::string message;      // what CVODE (or the right-hand side) said
+  int code = 0;             // the integrator's return flag: CVODE's, or ARKODE's for rk4
+  std::string flag_name;    // e.g. CV_TOO_MUCH_WORK, ARK_RHSFUNC_FAIL
+  std::string message;      // what the integrator (or the right-hand side) said
   double time = 0.0;
   std::vector<double> state;
 };

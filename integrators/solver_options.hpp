@@ -7,7 +7,7 @@
 USVTRACK_API_BEGIN
 namespace usv {
 
-enum class IntegrationMethod { bdf, adams, rk4 };  // rk4: fixed-step, integrators/rk4_integrator.hpp
+enum class IntegrationMethod { bdf, adams, rk4 };  // rk4: fixed-step, integrators/arkode_rk4_solver.hpp
 
 struct SolverOptions {
   IntegrationMethod method = IntegrationMethod::bdf;

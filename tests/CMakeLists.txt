@@ -5,7 +5,7 @@ include(Catch)
 file(GLOB_RECURSE USVTRACK_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(usvtrack_tests main.cpp support/fault_injection.cpp ${USVTRACK_TEST_SOURCES})
 target_link_libraries(usvtrack_tests PRIVATE usvtrack_studies usvtrack_warnings Catch2::Catch2
-  SUNDIALS::cvodes)
+  SUNDIALS::cvodes SUNDIALS::arkode)
 target_compile_definitions(usvtrack_tests PRIVATE
   USVTRACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   USVTRACK_CLI="$<TARGET_FILE:usvtrack_cli>")

@@ -53,7 +53,7 @@ TEST_CASE("CVODE BDF and fixed-step RK4 agree on section 5.1's PT-NTSMC run: IAE
   const double iae_difference = max_relative_iae_difference(rk4, bdf);
   const double state_difference = max_state_difference(rk4, bdf);
   INFO("relative IAE difference " << iae_difference << ", final state difference " << state_difference);
-  // Measured: 1.3e-8 (IAE) and 1.2e-8 (state), the size of BDF's own error at rtol 1e-8. The bounds
+  // Measured: 1.4e-8 (IAE) and 1.2e-8 (state), the size of BDF's own error at rtol 1e-8. The bounds
   // leave two decades for other compilers and CPUs and still fail for any RK4 step that does not
   // resolve the transient (3e-4 at 1e-4 s).
   CHECK(iae_difference < 1e-6);
@@ -72,9 +72,9 @@ TEST_CASE("CVODE BDF and fixed-step RK4 agree on section 5.2's adaptive PT-NTSMC
   const double iae_difference = max_relative_iae_difference(rk4, bdf);
   const double state_difference = max_state_difference(rk4, bdf);
   INFO("relative IAE difference " << iae_difference << ", final state difference " << state_difference);
-  // Measured: 2.8e-7 (IAE of psi) and 2.5e-8 (the adaptive estimate), both BDF's side at rtol 1e-8
-  // (RK4 at 2e-3 s gives the same IAE to 3e-8). The bounds: 1e-5 for the IAE, far under the
-  // percent-level gaps between the controllers of Table 4, and 1e-6 for the state.
+  // Measured: 7.9e-8 (IAE) and 1.4e-7 (state), the same with ARKODE's RK4 as with the hand-written
+  // loop it replaced (the two end within 2.3e-13 of each other). The bounds: 1e-5 for the IAE, far
+  // under the percent-level gaps between the controllers of Table 4, and 1e-6 for the state.
   CHECK(iae_difference < 1e-5);
   CHECK(state_difference < 1e-6);
 }

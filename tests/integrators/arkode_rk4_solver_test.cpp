@@ -1,5 +1,7 @@
 #include <catch2/catch.hpp>
 
+#include <arkode/arkode.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -7,7 +9,7 @@
 #include <vector>
 
 #include "core/types.hpp"
-#include "integrators/rk4_integrator.hpp"
+#include "integrators/arkode_rk4_solver.hpp"
 #include "integrators/simulator.hpp"
 
 using namespace usv;
@@ -103,7 +105,7 @@ struct ExpSineErrors {
 
 ExpSineErrors exp_sine_errors(double step) {
   Recorder rec;
-  const auto r = simulate_rk4(ExpSine{}, {1.0}, {0.0, 10.0, 0.001}, rk4_options(step), &rec);
+  const auto r = simulate(ExpSine{}, {1.0}, {0.0, 10.0, 0.001}, rk4_options(step), &rec);
   REQUIRE(r.completed);
   // Output samples fall inside the steps (0.001 s apart), where the interpolant works.
   ExpSineErrors e{std::abs(r.y_final[0] - std::exp(std::sin(10.0))), 0.0};
@@ -128,7 +130,9 @@ TEST_CASE("RK4 is fourth order: halving the step divides the error by about 16, 
 }
 
 TEST_CASE("RK4 spends four right-hand-side evaluations per step, reusing the end slope as the next first stage") {
-  const auto r = simulate_rk4(ExpSine{}, {1.0}, {0.0, 1.0, 0.1}, rk4_options(0.01));
+  // Three would mean the end slope was copied from the last stage (ARKODE's first-same-as-last
+  // shortcut, wrong for this table: integrators/arkode_rk4_solver.cpp), and the order would be 3.
+  const auto r = simulate(ExpSine{}, {1.0}, {0.0, 1.0, 0.1}, rk4_options(0.01));
   REQUIRE(r.completed);
   CHECK(r.stats.steps == 100);
   CHECK(r.stats.rhs_evals == 4 * r.stats.steps + 1);
@@ -136,17 +140,24 @@ TEST_CASE("RK4 spends four right-hand-side evaluations per step, reusing the end
   CHECK(r.t_final == 1.0);
 }
 
-TEST_CASE("simulate() hands method rk4 to the RK4 integrator") {
-  const auto direct = simulate_rk4(ExpSine{}, {1.0}, {0.0, 2.0, 0.1}, rk4_options(0.05));
-  const auto dispatched = simulate(ExpSine{}, {1.0}, {0.0, 2.0, 0.1}, rk4_options(0.05));
-  CHECK(dispatched.stats.steps == direct.stats.steps);
-  CHECK(dispatched.y_final[0] == direct.y_final[0]);
+TEST_CASE("the ARKODE RK4 stepper stops exactly on its stop time, with only the step that crosses it shortened") {
+  const ExpSine system;
+  ArkodeRk4Solver solver(system, 0.0, {1.0}, rk4_options(0.1));
+  solver.set_stop_time(0.95);
+  double t = 0.0;
+  // The stop time comes before tout: ARKODE returns there, not at tout.
+  CHECK(solver.advance(2.0, t) == step_stop_time);
+  CHECK(t == 0.95);
+  const auto st = solver.stats();
+  CHECK(st.steps == 10);
+  CHECK(st.last_step == Approx(0.05).epsilon(1e-12));
+  CHECK(solver.y()[0] == Approx(std::exp(std::sin(0.95))).epsilon(1e-6));
 }
 
 TEST_CASE("RK4 lands exactly on a time event by shortening the one step that crosses it") {
   const double t_switch = 1.2345678;
   Recorder rec;
-  const auto r = simulate_rk4(Switched(t_switch), {0.0}, {0.0, 2 * t_switch, 0.0}, rk4_options(0.1), &rec);
+  const auto r = simulate(Switched(t_switch), {0.0}, {0.0, 2 * t_switch, 0.0}, rk4_options(0.1), &rec);
   REQUIRE(r.completed);
   REQUIRE(r.events.size() == 1);
   CHECK(r.events[0].name == "switch");
@@ -162,6 +173,22 @@ TEST_CASE("RK4 lands exactly on a time event by shortening the one step that cro
   CHECK(r.t_final == 2 * t_switch);
 }
 
+TEST_CASE("RK4 samples inside the step that ends on a time event come from the right-hand side before the switch") {
+  // Step 0.1, samples every 0.01: the samples at 1.21, 1.22 and 1.23 fall inside the shortened
+  // step [1.2, 1.2345678]. y = t there exactly if the step's end slope is the one before the switch.
+  const double t_switch = 1.2345678;
+  Recorder rec;
+  const auto r = simulate(Switched(t_switch), {0.0}, {0.0, 2 * t_switch, 0.01}, rk4_options(0.1), &rec);
+  REQUIRE(r.completed);
+  std::size_t inside = 0;
+  for (std::size_t k = 0; k < rec.times.size(); ++k) {
+    const double t = rec.times[k];
+    CHECK(rec.values[k] == Approx(t < t_switch ? t : 2 * t_switch - t).margin(1e-13));
+    if (t > 1.2 + 1e-9 && t < t_switch) ++inside;
+  }
+  CHECK(inside == 3);
+}
+
 // Two time events at one time (y' = 1 throughout): both are reported, nothing is integrated between.
 class TwoEventsAtOnce final : public OdeSystem {
  public:
@@ -174,7 +201,7 @@ class TwoEventsAtOnce final : public OdeSystem {
 };
 
 TEST_CASE("two RK4 time events at the same time are both reported and take no step between them") {
-  const auto r = simulate_rk4(TwoEventsAtOnce{}, {0.0}, {0.0, 1.0, 0.1}, rk4_options(0.1));
+  const auto r = simulate(TwoEventsAtOnce{}, {0.0}, {0.0, 1.0, 0.1}, rk4_options(0.1));
   REQUIRE(r.completed);
   REQUIRE(r.events.size() == 2);
   CHECK(r.events[0].time == 0.5);
@@ -187,7 +214,7 @@ TEST_CASE("two RK4 time events at the same time are both reported and take no st
 TEST_CASE("an RK4 time event within rounding of an output time neither fails nor loses a sample") {
   // 140 * 0.01 = 1.4000000000000001 lies one rounding step past the event at 1.4.
   Recorder rec;
-  const auto r = simulate_rk4(Switched(1.4), {0.0}, {0.0, 2.0, 0.01}, rk4_options(0.003), &rec);
+  const auto r = simulate(Switched(1.4), {0.0}, {0.0, 2.0, 0.01}, rk4_options(0.003), &rec);
   REQUIRE(r.completed);
   REQUIRE(rec.times.size() == 201);
   for (std::size_t k = 0; k < rec.times.size(); ++k) {
@@ -199,7 +226,7 @@ TEST_CASE("an RK4 time event within rounding of an output time neither fails nor
 
 TEST_CASE("RK4 locates witness crossings on the interpolant, in the requested directions, to O(h^4)") {
   auto crossings = [](double step) {
-    const auto r = simulate_rk4(Oscillator{}, {1.0, 0.0}, {0.0, 10.0, 0.0}, rk4_options(step));
+    const auto r = simulate(Oscillator{}, {1.0, 0.0}, {0.0, 10.0, 0.0}, rk4_options(step));
     REQUIRE(r.completed);
     return r.events;
   };
@@ -228,8 +255,8 @@ TEST_CASE("RK4 locates witness crossings on the interpolant, in the requested di
 
 TEST_CASE("RK4 output samples change neither the steps nor the solution") {
   Recorder dense_rec;
-  const auto coarse = simulate_rk4(Oscillator{}, {1.0, 0.0}, {0.0, 10.0, 0.0}, rk4_options(0.0137));
-  const auto dense = simulate_rk4(Oscillator{}, {1.0, 0.0}, {0.0, 10.0, 0.001}, rk4_options(0.0137), &dense_rec);
+  const auto coarse = simulate(Oscillator{}, {1.0, 0.0}, {0.0, 10.0, 0.0}, rk4_options(0.0137));
+  const auto dense = simulate(Oscillator{}, {1.0, 0.0}, {0.0, 10.0, 0.001}, rk4_options(0.0137), &dense_rec);
   CHECK(dense.stats.steps == coarse.stats.steps);
   CHECK(dense.stats.rhs_evals == coarse.stats.rhs_evals);
   CHECK(dense.y_final == coarse.y_final);
@@ -247,14 +274,17 @@ TEST_CASE("an RK4 run whose right-hand side fails ends as failed with its code, 
     int expected_code;
     const char* expected_name;
   };
-  const Case cases[] = {{rhs_recoverable, rk4_rhs_recoverable_fail, "RK4_RHS_RECOVERABLE_FAIL"},
-                        {rhs_unrecoverable, rk4_rhs_fail, "RK4_RHS_FAIL"},
-                        {rhs_ok, rk4_nonfinite_state, "RK4_NONFINITE_STATE"}};  // NaN not flagged
+  // ERKStep has no retry for a recoverable error (nor could a fixed step retry); a NaN the
+  // right-hand side does not flag is caught by the check of each step's state.
+  const Case cases[] = {{rhs_recoverable, ARK_UNREC_RHSFUNC_ERR, "ARK_UNREC_RHSFUNC_ERR"},
+                        {rhs_unrecoverable, ARK_RHSFUNC_FAIL, "ARK_RHSFUNC_FAIL"},
+                        {rhs_ok, ARK_POSTPROCESS_STEP_FAIL, "ARK_POSTPROCESS_STEP_FAIL"}};
   for (const auto& c : cases) {
     Recorder rec;
-    const auto r = simulate_rk4(NanAfterHalf(c.rhs_code), {1.0}, {0.0, 2.0, 0.1}, rk4_options(0.03), &rec);
+    const auto r = simulate(NanAfterHalf(c.rhs_code), {1.0}, {0.0, 2.0, 0.1}, rk4_options(0.03), &rec);
     CHECK_FALSE(r.completed);
     REQUIRE(r.failure);
+    INFO(r.failure->flag_name << ": " << r.failure->message);
     CHECK(r.failure->code == c.expected_code);
     CHECK(r.failure->flag_name == c.expected_name);
     CHECK(!r.failure->message.empty());
@@ -271,6 +301,6 @@ TEST_CASE("an RK4 run whose right-hand side fails ends as failed with its code, 
 }
 
 TEST_CASE("RK4 refuses a step that is not positive") {
-  CHECK_THROWS_AS(simulate_rk4(ExpSine{}, {1.0}, {0.0, 1.0, 0.1}, rk4_options(0.0)), std::invalid_argument);
-  CHECK_THROWS_AS(simulate_rk4(ExpSine{}, {1.0}, {0.0, 1.0, 0.1}, rk4_options(-0.1)), std::invalid_argument);
+  CHECK_THROWS_AS(simulate(ExpSine{}, {1.0}, {0.0, 1.0, 0.1}, rk4_options(0.0)), std::invalid_argument);
+  CHECK_THROWS_AS(simulate(ExpSine{}, {1.0}, {0.0, 1.0, 0.1}, rk4_options(-0.1)), std::invalid_argument);
 }
