@@ -4,9 +4,9 @@
 #include <string>
 #include <vector>
 
-#include "integrators/cvode_solver.hpp"
-#include "studies/execution/run.hpp"
-#include "studies/setup/scenario.hpp"
+#include "usvtrack/integrators/cvode_solver.hpp"
+#include "usvtrack/studies/execution/run.hpp"
+#include "usvtrack/studies/setup/scenario.hpp"
 
 namespace {
 

@@ -4,9 +4,9 @@
 #include <string>
 #include <vector>
 
-#include "core/closed_loop.hpp"
-#include "core/notation.hpp"
-#include "studies/setup/scenario.hpp"
+#include "usvtrack/core/closed_loop.hpp"
+#include "usvtrack/core/notation.hpp"
+#include "usvtrack/studies/setup/scenario.hpp"
 
 namespace {
 

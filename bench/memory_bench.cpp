@@ -11,10 +11,10 @@
 #include <string>
 #include <vector>
 
-#include "studies/execution/run.hpp"
-#include "studies/setup/scenario.hpp"
-#include "studies/execution/grid.hpp"
-#include "studies/drivers/sweep.hpp"
+#include "usvtrack/studies/execution/run.hpp"
+#include "usvtrack/studies/setup/scenario.hpp"
+#include "usvtrack/studies/execution/grid.hpp"
+#include "usvtrack/studies/drivers/sweep.hpp"
 
 namespace {
 

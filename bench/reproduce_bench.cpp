@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <string>
 
-#include "studies/drivers/reproduce.hpp"
+#include "usvtrack/studies/drivers/reproduce.hpp"
 
 namespace {
 

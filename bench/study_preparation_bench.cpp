@@ -8,10 +8,10 @@
 #include <filesystem>
 #include <string>
 
-#include "core/errors.hpp"
-#include "studies/setup/scenario.hpp"
-#include "studies/execution/grid.hpp"
-#include "studies/drivers/sweep.hpp"
+#include "usvtrack/core/errors.hpp"
+#include "usvtrack/studies/setup/scenario.hpp"
+#include "usvtrack/studies/execution/grid.hpp"
+#include "usvtrack/studies/drivers/sweep.hpp"
 
 namespace {
 

@@ -5,9 +5,9 @@
 
 #include <cmath>
 
-#include "models/waves/wave_kernel.hpp"
-#include "models/waves/wave_loads.hpp"
-#include "models/waves/wave_realization.hpp"
+#include "usvtrack/models/waves/wave_kernel.hpp"
+#include "usvtrack/models/waves/wave_loads.hpp"
+#include "usvtrack/models/waves/wave_realization.hpp"
 
 namespace {
 

@@ -1,9 +1,9 @@
-#include "controllers/adaptive_pt_ntsmc.hpp"
+#include "usvtrack/controllers/adaptive_pt_ntsmc.hpp"
 
 #include <cmath>
 
-#include "core/controller_registry.hpp"
-#include "core/notation.hpp"
+#include "usvtrack/core/controller_registry.hpp"
+#include "usvtrack/core/notation.hpp"
 
 namespace usv {
 

@@ -7,12 +7,12 @@
 // with tau_eq of eq. (31), H of eq. (11) and sw = sat of eq. (53) (or sign).
 // l_hat is the controller's one state, integrated with the loop; under input saturation it can be
 // kept from growing while an axis is saturated (adaptation_when_saturated, controllers/anti_windup.hpp).
-#include "controllers/anti_windup.hpp"
-#include "controllers/manifold_provider.hpp"
-#include "controllers/predefined_time_manifold.hpp"
-#include "controllers/pt_ntsmc.hpp"
-#include "core/api.hpp"
-#include "core/controller.hpp"
+#include "usvtrack/controllers/anti_windup.hpp"
+#include "usvtrack/controllers/manifold_provider.hpp"
+#include "usvtrack/controllers/predefined_time_manifold.hpp"
+#include "usvtrack/controllers/pt_ntsmc.hpp"
+#include "usvtrack/core/api.hpp"
+#include "usvtrack/core/controller.hpp"
 
 USVTRACK_API_BEGIN
 namespace usv {

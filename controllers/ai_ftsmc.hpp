@@ -11,10 +11,10 @@
 #include <string>
 #include <vector>
 
-#include "controllers/ftsmc.hpp"
-#include "controllers/sliding_integral_manifold.hpp"
-#include "core/api.hpp"
-#include "core/controller.hpp"
+#include "usvtrack/controllers/ftsmc.hpp"
+#include "usvtrack/controllers/sliding_integral_manifold.hpp"
+#include "usvtrack/core/api.hpp"
+#include "usvtrack/core/controller.hpp"
 
 USVTRACK_API_BEGIN
 namespace usv {

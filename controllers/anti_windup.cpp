@@ -1,9 +1,9 @@
-#include "controllers/anti_windup.hpp"
+#include "usvtrack/controllers/anti_windup.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-#include "core/errors.hpp"
+#include "usvtrack/core/errors.hpp"
 
 namespace usv {
 

@@ -29,10 +29,10 @@
 #include <string>
 #include <vector>
 
-#include "core/actuator.hpp"
-#include "core/api.hpp"
-#include "core/parameters.hpp"
-#include "core/types.hpp"
+#include "usvtrack/core/actuator.hpp"
+#include "usvtrack/core/api.hpp"
+#include "usvtrack/core/parameters.hpp"
+#include "usvtrack/core/types.hpp"
 
 USVTRACK_API_BEGIN
 namespace usv {

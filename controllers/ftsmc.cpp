@@ -1,6 +1,6 @@
-#include "controllers/ftsmc.hpp"
+#include "usvtrack/controllers/ftsmc.hpp"
 
-#include "core/controller_registry.hpp"
+#include "usvtrack/core/controller_registry.hpp"
 
 namespace usv {
 

@@ -10,11 +10,11 @@
 #include <string>
 #include <vector>
 
-#include "controllers/anti_windup.hpp"
-#include "controllers/sliding_integral_manifold.hpp"
-#include "core/api.hpp"
-#include "core/controller.hpp"
-#include "core/notation.hpp"
+#include "usvtrack/controllers/anti_windup.hpp"
+#include "usvtrack/controllers/sliding_integral_manifold.hpp"
+#include "usvtrack/core/api.hpp"
+#include "usvtrack/core/controller.hpp"
+#include "usvtrack/core/notation.hpp"
 
 USVTRACK_API_BEGIN
 namespace usv {

@@ -1,4 +1,4 @@
-#include "controllers/inertia_norm.hpp"
+#include "usvtrack/controllers/inertia_norm.hpp"
 
 #include <cmath>
 

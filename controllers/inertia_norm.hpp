@@ -2,8 +2,8 @@
 // ||M^{-1}||_2, the factor of the switching gains D_1 of eq. (32) and D1_hat of eq. (42).
 #include <limits>
 
-#include "core/api.hpp"
-#include "core/types.hpp"
+#include "usvtrack/core/api.hpp"
+#include "usvtrack/core/types.hpp"
 
 USVTRACK_API_BEGIN
 namespace usv {

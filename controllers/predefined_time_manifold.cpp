@@ -1,12 +1,12 @@
-#include "controllers/predefined_time_manifold.hpp"
+#include "usvtrack/controllers/predefined_time_manifold.hpp"
 
 #include <cmath>
 #include <limits>
 #include <sstream>
 #include <vector>
 
-#include "core/errors.hpp"
-#include "core/notation.hpp"
+#include "usvtrack/core/errors.hpp"
+#include "usvtrack/core/notation.hpp"
 
 namespace usv {
 

@@ -8,8 +8,8 @@
 #include <array>
 #include <string>
 
-#include "core/api.hpp"
-#include "core/types.hpp"
+#include "usvtrack/core/api.hpp"
+#include "usvtrack/core/types.hpp"
 
 USVTRACK_API_BEGIN
 namespace usv {

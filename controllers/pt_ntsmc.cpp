@@ -1,9 +1,9 @@
-#include "controllers/pt_ntsmc.hpp"
+#include "usvtrack/controllers/pt_ntsmc.hpp"
 
 #include <cmath>
 
-#include "core/controller_registry.hpp"
-#include "core/errors.hpp"
+#include "usvtrack/core/controller_registry.hpp"
+#include "usvtrack/core/errors.hpp"
 
 namespace usv {
 

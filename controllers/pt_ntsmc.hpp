@@ -5,12 +5,12 @@
 //   tau_sw = -R^T M_n (D_1 + rho) sw(s),  D_1 = ||M_n^{-1}|| l H,  H = 1 + ||eta_dot|| + ||eta_dot||^2   (32), (11)
 // with sw = sat of eq. (53) (or sign). Earth-frame matrices of eq. (6) are applied in the
 // body frame: R^T Cbar_n eta_dot = C_n nu - M_n S(r) nu.
-#include "controllers/inertia_norm.hpp"
-#include "controllers/manifold_provider.hpp"
-#include "controllers/predefined_time_manifold.hpp"
-#include "core/api.hpp"
-#include "core/controller.hpp"
-#include "core/notation.hpp"
+#include "usvtrack/controllers/inertia_norm.hpp"
+#include "usvtrack/controllers/manifold_provider.hpp"
+#include "usvtrack/controllers/predefined_time_manifold.hpp"
+#include "usvtrack/core/api.hpp"
+#include "usvtrack/core/controller.hpp"
+#include "usvtrack/core/notation.hpp"
 
 USVTRACK_API_BEGIN
 namespace usv {

@@ -1,6 +1,6 @@
-#include "controllers/sliding_integral_manifold.hpp"
+#include "usvtrack/controllers/sliding_integral_manifold.hpp"
 
-#include "core/notation.hpp"
+#include "usvtrack/core/notation.hpp"
 
 namespace usv {
 

@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "core/api.hpp"
-#include "core/parameters.hpp"
-#include "core/types.hpp"
+#include "usvtrack/core/api.hpp"
+#include "usvtrack/core/parameters.hpp"
+#include "usvtrack/core/types.hpp"
 
 USVTRACK_API_BEGIN
 namespace usv {

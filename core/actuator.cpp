@@ -1,4 +1,4 @@
-#include "core/actuator.hpp"
+#include "usvtrack/core/actuator.hpp"
 
 namespace usv {
 

@@ -1,10 +1,10 @@
-#include "core/closed_loop.hpp"
+#include "usvtrack/core/closed_loop.hpp"
 
 #include <array>
 #include <cmath>
 #include <vector>
 
-#include "core/notation.hpp"
+#include "usvtrack/core/notation.hpp"
 
 namespace usv {
 

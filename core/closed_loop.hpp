@@ -9,13 +9,13 @@
 #include <string>
 #include <vector>
 
-#include "core/actuator.hpp"
-#include "core/api.hpp"
-#include "core/controller.hpp"
-#include "core/disturbance.hpp"
-#include "core/ode_system.hpp"
-#include "core/reference.hpp"
-#include "core/vessel.hpp"
+#include "usvtrack/core/actuator.hpp"
+#include "usvtrack/core/api.hpp"
+#include "usvtrack/core/controller.hpp"
+#include "usvtrack/core/disturbance.hpp"
+#include "usvtrack/core/ode_system.hpp"
+#include "usvtrack/core/reference.hpp"
+#include "usvtrack/core/vessel.hpp"
 
 USVTRACK_API_BEGIN
 namespace usv {

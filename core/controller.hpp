@@ -7,12 +7,12 @@
 #include <string>
 #include <vector>
 
-#include "core/actuator.hpp"
-#include "core/api.hpp"
-#include "core/events.hpp"
-#include "core/parameters.hpp"
-#include "core/reference.hpp"
-#include "core/vessel.hpp"
+#include "usvtrack/core/actuator.hpp"
+#include "usvtrack/core/api.hpp"
+#include "usvtrack/core/events.hpp"
+#include "usvtrack/core/parameters.hpp"
+#include "usvtrack/core/reference.hpp"
+#include "usvtrack/core/vessel.hpp"
 
 USVTRACK_API_BEGIN
 namespace usv {

@@ -1,10 +1,10 @@
-#include "core/controller_registry.hpp"
+#include "usvtrack/core/controller_registry.hpp"
 
 #include <algorithm>
 #include <stdexcept>
 
-#include "core/errors.hpp"
-#include "core/text.hpp"
+#include "usvtrack/core/errors.hpp"
+#include "usvtrack/core/text.hpp"
 
 namespace usv {
 

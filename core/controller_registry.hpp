@@ -16,10 +16,10 @@
 #include <string>
 #include <vector>
 
-#include "core/api.hpp"
-#include "core/controller.hpp"
-#include "core/macros.hpp"
-#include "core/parameters.hpp"
+#include "usvtrack/core/api.hpp"
+#include "usvtrack/core/controller.hpp"
+#include "usvtrack/core/macros.hpp"
+#include "usvtrack/core/parameters.hpp"
 
 USVTRACK_API_BEGIN
 namespace usv {
@@ -71,7 +71,7 @@ USVTRACK_API_END
 
 #if defined(USVTRACK_BUILDING_PLUGIN)
 
-#include "core/plugin_abi.hpp"
+#include "usvtrack/core/plugin_abi.hpp"
 #include "usvtrack/build_info.hpp"
 
 namespace usv::plugin_detail {

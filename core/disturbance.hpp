@@ -4,8 +4,8 @@
 #include <string>
 #include <vector>
 
-#include "core/api.hpp"
-#include "core/types.hpp"
+#include "usvtrack/core/api.hpp"
+#include "usvtrack/core/types.hpp"
 
 USVTRACK_API_BEGIN
 namespace usv {

@@ -1,4 +1,4 @@
-#include "core/disturbance_registry.hpp"
+#include "usvtrack/core/disturbance_registry.hpp"
 
 #include <algorithm>
 #include <stdexcept>

@@ -6,10 +6,10 @@
 #include <string>
 #include <vector>
 
-#include "core/api.hpp"
-#include "core/disturbance.hpp"
-#include "core/macros.hpp"
-#include "core/parameters.hpp"
+#include "usvtrack/core/api.hpp"
+#include "usvtrack/core/disturbance.hpp"
+#include "usvtrack/core/macros.hpp"
+#include "usvtrack/core/parameters.hpp"
 
 USVTRACK_API_BEGIN
 namespace usv {

@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "core/api.hpp"
+#include "usvtrack/core/api.hpp"
 
 USVTRACK_API_BEGIN
 namespace usv {

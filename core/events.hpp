@@ -3,7 +3,7 @@
 // the integrator's rootfinding) and named time events (integrated to exactly, then restarted).
 #include <string>
 
-#include "core/api.hpp"
+#include "usvtrack/core/api.hpp"
 
 USVTRACK_API_BEGIN
 namespace usv {

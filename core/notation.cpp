@@ -1,4 +1,4 @@
-#include "core/notation.hpp"
+#include "usvtrack/core/notation.hpp"
 
 #include <cmath>
 

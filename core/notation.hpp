@@ -1,8 +1,8 @@
 #pragma once
 // The paper's notation (section 1, "Notation"), element-wise on 3-vectors,
 // and the kinematic rotation of eq. (2).
-#include "core/api.hpp"
-#include "core/types.hpp"
+#include "usvtrack/core/api.hpp"
+#include "usvtrack/core/types.hpp"
 
 USVTRACK_API_BEGIN
 namespace usv {

@@ -4,8 +4,8 @@
 #include <cstddef>
 #include <vector>
 
-#include "core/api.hpp"
-#include "core/events.hpp"
+#include "usvtrack/core/api.hpp"
+#include "usvtrack/core/events.hpp"
 
 USVTRACK_API_BEGIN
 namespace usv {

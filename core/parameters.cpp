@@ -1,4 +1,4 @@
-#include "core/parameters.hpp"
+#include "usvtrack/core/parameters.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -9,7 +9,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "core/errors.hpp"
+#include "usvtrack/core/errors.hpp"
 
 namespace usv {
 

@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "core/api.hpp"
-#include "core/text.hpp"  // trim, printable
-#include "core/types.hpp"
+#include "usvtrack/core/api.hpp"
+#include "usvtrack/core/text.hpp"  // trim, printable
+#include "usvtrack/core/types.hpp"
 
 USVTRACK_API_BEGIN
 namespace usv {

@@ -1,8 +1,8 @@
 #pragma once
 // A reference trajectory eta_d(t) with analytic first and second derivatives.
 // Heading references are continuous: psi_d never jumps by 2*pi.
-#include "core/api.hpp"
-#include "core/types.hpp"
+#include "usvtrack/core/api.hpp"
+#include "usvtrack/core/types.hpp"
 
 USVTRACK_API_BEGIN
 namespace usv {

@@ -1,4 +1,4 @@
-#include "core/settling.hpp"
+#include "usvtrack/core/settling.hpp"
 
 #include <algorithm>
 #include <cmath>

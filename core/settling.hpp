@@ -11,9 +11,9 @@
 #include <optional>
 #include <string>
 
-#include "core/api.hpp"
-#include "core/events.hpp"
-#include "core/types.hpp"
+#include "usvtrack/core/api.hpp"
+#include "usvtrack/core/events.hpp"
+#include "usvtrack/core/types.hpp"
 
 USVTRACK_API_BEGIN
 namespace usv {

@@ -1,4 +1,4 @@
-#include "core/text.hpp"
+#include "usvtrack/core/text.hpp"
 
 #include <cstdio>
 

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "core/api.hpp"
+#include "usvtrack/core/api.hpp"
 
 USVTRACK_API_BEGIN
 namespace usv {

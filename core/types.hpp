@@ -3,7 +3,7 @@
 // [u, v, r] (body frame).
 #include <Eigen/Dense>
 
-#include "core/api.hpp"
+#include "usvtrack/core/api.hpp"
 
 USVTRACK_API_BEGIN
 namespace usv {

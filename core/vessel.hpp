@@ -1,8 +1,8 @@
 #pragma once
 // A vessel's 3-DOF body-frame dynamics, eq. (1): M nu_dot + C(nu) nu + D(nu) nu = tau + d.
 // The description is const; time enters only through modelled parameter variations.
-#include "core/api.hpp"
-#include "core/types.hpp"
+#include "usvtrack/core/api.hpp"
+#include "usvtrack/core/types.hpp"
 
 USVTRACK_API_BEGIN
 namespace usv {

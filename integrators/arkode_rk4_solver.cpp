@@ -1,4 +1,4 @@
-#include "integrators/arkode_rk4_solver.hpp"
+#include "usvtrack/integrators/arkode_rk4_solver.hpp"
 
 #include <arkode/arkode_butcher.h>
 #include <arkode/arkode_erkstep.h>
@@ -11,8 +11,8 @@
 #include <exception>
 #include <stdexcept>
 
-#include "core/errors.hpp"
-#include "core/parameters.hpp"  // format_real
+#include "usvtrack/core/errors.hpp"
+#include "usvtrack/core/parameters.hpp"  // format_real
 
 namespace usv {
 

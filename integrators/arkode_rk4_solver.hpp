@@ -21,10 +21,10 @@
 #include <string>
 #include <vector>
 
-#include "core/api.hpp"
-#include "core/ode_system.hpp"
-#include "integrators/solver_options.hpp"
-#include "integrators/stepper.hpp"
+#include "usvtrack/core/api.hpp"
+#include "usvtrack/core/ode_system.hpp"
+#include "usvtrack/integrators/solver_options.hpp"
+#include "usvtrack/integrators/stepper.hpp"
 
 USVTRACK_API_BEGIN
 namespace usv {

@@ -1,4 +1,4 @@
-#include "integrators/cvode_solver.hpp"
+#include "usvtrack/integrators/cvode_solver.hpp"
 
 #include <cvodes/cvodes.h>
 #include <nvector/nvector_serial.h>
@@ -11,8 +11,8 @@
 #include <exception>
 #include <stdexcept>
 
-#include "core/errors.hpp"
-#include "core/parameters.hpp"
+#include "usvtrack/core/errors.hpp"
+#include "usvtrack/core/parameters.hpp"
 
 namespace usv {
 

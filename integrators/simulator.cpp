@@ -1,4 +1,4 @@
-#include "integrators/simulator.hpp"
+#include "usvtrack/integrators/simulator.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -7,9 +7,9 @@
 #include <memory>
 #include <stdexcept>
 
-#include "integrators/arkode_rk4_solver.hpp"
-#include "integrators/cvode_solver.hpp"
-#include "integrators/stepper.hpp"
+#include "usvtrack/integrators/arkode_rk4_solver.hpp"
+#include "usvtrack/integrators/cvode_solver.hpp"
+#include "usvtrack/integrators/stepper.hpp"
 
 namespace usv {
 

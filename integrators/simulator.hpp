@@ -7,10 +7,10 @@
 #include <string>
 #include <vector>
 
-#include "core/api.hpp"
-#include "core/events.hpp"
-#include "core/ode_system.hpp"
-#include "integrators/solver_options.hpp"
+#include "usvtrack/core/api.hpp"
+#include "usvtrack/core/events.hpp"
+#include "usvtrack/core/ode_system.hpp"
+#include "usvtrack/integrators/solver_options.hpp"
 
 USVTRACK_API_BEGIN
 namespace usv {

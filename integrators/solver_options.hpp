@@ -2,7 +2,7 @@
 // Options and statistics of an integration, independent of the integrator behind them.
 #include <string>
 
-#include "core/api.hpp"
+#include "usvtrack/core/api.hpp"
 
 USVTRACK_API_BEGIN
 namespace usv {

@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "core/api.hpp"
-#include "integrators/solver_options.hpp"
+#include "usvtrack/core/api.hpp"
+#include "usvtrack/integrators/solver_options.hpp"
 
 USVTRACK_API_BEGIN
 namespace usv {

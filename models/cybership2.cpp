@@ -1,8 +1,8 @@
-#include "models/cybership2.hpp"
+#include "usvtrack/models/cybership2.hpp"
 
 #include <cmath>
 
-#include "core/types.hpp"
+#include "usvtrack/core/types.hpp"
 
 namespace usv {
 

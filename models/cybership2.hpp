@@ -1,8 +1,8 @@
 #pragma once
 // Cybership II, eqs. (1)-(5), with the parameter set of Skjetne, Fossen and Kokotovic
 // (docs/PAPER-NOTES.md) and, switchable, the time-varying parameter variations of eq. (56).
-#include "core/api.hpp"
-#include "core/vessel.hpp"
+#include "usvtrack/core/api.hpp"
+#include "usvtrack/core/vessel.hpp"
 
 USVTRACK_API_BEGIN
 namespace usv {

@@ -1,4 +1,4 @@
-#include "models/input_saturation.hpp"
+#include "usvtrack/models/input_saturation.hpp"
 
 #include <algorithm>
 #include <cmath>

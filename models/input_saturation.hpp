@@ -1,8 +1,8 @@
 #pragma once
 // Input saturation: the smooth saturation of eq. (60), read as tau_lim,i tanh(tau_i / tau_lim,i)
 // per axis (the default), and a hard clip to [-tau_lim,i, tau_lim,i].
-#include "core/actuator.hpp"
-#include "core/api.hpp"
+#include "usvtrack/core/actuator.hpp"
+#include "usvtrack/core/api.hpp"
 
 USVTRACK_API_BEGIN
 namespace usv {

@@ -1,4 +1,4 @@
-#include "models/references.hpp"
+#include "usvtrack/models/references.hpp"
 
 #include <cmath>
 #include <stdexcept>

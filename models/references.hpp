@@ -1,7 +1,7 @@
 #pragma once
 // Reference trajectories with analytic derivatives and a continuous heading.
-#include "core/api.hpp"
-#include "core/reference.hpp"
+#include "usvtrack/core/api.hpp"
+#include "usvtrack/core/reference.hpp"
 
 USVTRACK_API_BEGIN
 namespace usv {

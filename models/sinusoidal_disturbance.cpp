@@ -1,8 +1,8 @@
-#include "models/sinusoidal_disturbance.hpp"
+#include "usvtrack/models/sinusoidal_disturbance.hpp"
 
 #include <cmath>
 
-#include "core/disturbance_registry.hpp"
+#include "usvtrack/core/disturbance_registry.hpp"
 
 namespace usv {
 

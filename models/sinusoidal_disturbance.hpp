@@ -1,8 +1,8 @@
 #pragma once
 // The body-frame disturbance of eq. (54):
 //   d = [A sin(w t), A (1 - cos(w t)), c t]   with A = 10, w = 0.04, c = 0.04 in the paper.
-#include "core/api.hpp"
-#include "core/disturbance.hpp"
+#include "usvtrack/core/api.hpp"
+#include "usvtrack/core/disturbance.hpp"
 
 USVTRACK_API_BEGIN
 namespace usv {

@@ -1,4 +1,4 @@
-#include "models/thruster_dynamics.hpp"
+#include "usvtrack/models/thruster_dynamics.hpp"
 
 #include <algorithm>
 #include <cmath>

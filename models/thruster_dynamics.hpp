@@ -6,9 +6,9 @@
 // with sat the input saturation (or none). tau_a(0) = 0: the thrusters start idle.
 #include <optional>
 
-#include "core/actuator.hpp"
-#include "core/api.hpp"
-#include "models/input_saturation.hpp"
+#include "usvtrack/core/actuator.hpp"
+#include "usvtrack/core/api.hpp"
+#include "usvtrack/models/input_saturation.hpp"
 
 USVTRACK_API_BEGIN
 namespace usv {

@@ -14,10 +14,10 @@
 // plugin ABI 2): the law asks for it and records it as the signals applied_X, applied_Y, applied_N.
 #include <memory>
 
-#include "controllers/anti_windup.hpp"
-#include "core/controller.hpp"
-#include "core/controller_registry.hpp"
-#include "core/notation.hpp"
+#include "usvtrack/controllers/anti_windup.hpp"
+#include "usvtrack/core/controller.hpp"
+#include "usvtrack/core/controller_registry.hpp"
+#include "usvtrack/core/notation.hpp"
 
 namespace {
 

@@ -1,10 +1,10 @@
-#include "models/waves/spectrum.hpp"
+#include "usvtrack/models/waves/spectrum.hpp"
 
 #include <cmath>
 
-#include "core/errors.hpp"
-#include "core/text.hpp"
-#include "core/types.hpp"
+#include "usvtrack/core/errors.hpp"
+#include "usvtrack/core/text.hpp"
+#include "usvtrack/core/types.hpp"
 
 namespace usv::waves {
 

@@ -4,7 +4,7 @@
 // are offered beside it with the same two parameters (significant height, peak period).
 #include <string>
 
-#include "core/api.hpp"
+#include "usvtrack/core/api.hpp"
 
 USVTRACK_API_BEGIN
 namespace usv::waves {

@@ -1,11 +1,11 @@
-#include "models/waves/wave_disturbance.hpp"
+#include "usvtrack/models/waves/wave_disturbance.hpp"
 
 #include <cmath>
 #include <sstream>
 
-#include "core/disturbance_registry.hpp"
-#include "core/errors.hpp"
-#include "models/waves/wave_file.hpp"
+#include "usvtrack/core/disturbance_registry.hpp"
+#include "usvtrack/core/errors.hpp"
+#include "usvtrack/models/waves/wave_file.hpp"
 
 namespace usv::waves {
 

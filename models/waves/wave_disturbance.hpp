@@ -4,11 +4,11 @@
 #include <memory>
 #include <string>
 
-#include "core/api.hpp"
-#include "core/disturbance.hpp"
-#include "core/parameters.hpp"
-#include "models/waves/wave_kernel.hpp"
-#include "models/waves/wave_realization.hpp"
+#include "usvtrack/core/api.hpp"
+#include "usvtrack/core/disturbance.hpp"
+#include "usvtrack/core/parameters.hpp"
+#include "usvtrack/models/waves/wave_kernel.hpp"
+#include "usvtrack/models/waves/wave_realization.hpp"
 
 USVTRACK_API_BEGIN
 namespace usv::waves {

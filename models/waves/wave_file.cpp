@@ -1,4 +1,4 @@
-#include "models/waves/wave_file.hpp"
+#include "usvtrack/models/waves/wave_file.hpp"
 
 #include <charconv>
 #include <cmath>
@@ -8,9 +8,9 @@
 #include <sstream>
 #include <vector>
 
-#include "core/errors.hpp"
-#include "core/parameters.hpp"
-#include "core/types.hpp"
+#include "usvtrack/core/errors.hpp"
+#include "usvtrack/core/parameters.hpp"
+#include "usvtrack/core/types.hpp"
 
 namespace usv::waves {
 

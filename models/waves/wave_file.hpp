@@ -7,8 +7,8 @@
 // the shortest form that reads back to the same double, so export then import is exact.
 #include <string>
 
-#include "core/api.hpp"
-#include "models/waves/wave_realization.hpp"
+#include "usvtrack/core/api.hpp"
+#include "usvtrack/models/waves/wave_realization.hpp"
 
 USVTRACK_API_BEGIN
 namespace usv::waves {

@@ -1,4 +1,4 @@
-#include "models/waves/wave_kernel.hpp"
+#include "usvtrack/models/waves/wave_kernel.hpp"
 
 #include <algorithm>
 #include <array>
@@ -9,8 +9,8 @@
 #include <limits>
 #include <numeric>
 
-#include "core/errors.hpp"
-#include "core/text.hpp"
+#include "usvtrack/core/errors.hpp"
+#include "usvtrack/core/text.hpp"
 
 namespace usv::waves {
 

@@ -15,8 +15,8 @@
 #include <string>
 #include <vector>
 
-#include "core/api.hpp"
-#include "models/waves/wave_loads.hpp"
+#include "usvtrack/core/api.hpp"
+#include "usvtrack/models/waves/wave_loads.hpp"
 
 USVTRACK_API_BEGIN
 namespace usv::waves {

@@ -1,9 +1,9 @@
-#include "models/waves/wave_loads.hpp"
+#include "usvtrack/models/waves/wave_loads.hpp"
 
 #include <cmath>
 #include <string>
 
-#include "core/errors.hpp"
+#include "usvtrack/core/errors.hpp"
 
 namespace usv::waves {
 

@@ -2,9 +2,9 @@
 // First-order wave loads, eqs. (15)-(17), and second-order drift loads, eqs. (18)-(23), of
 // one wave component, and their straightforward sum over a realization (the reference the
 // fast kernel is checked against). Body frame [X, Y, N].
-#include "core/api.hpp"
-#include "core/types.hpp"
-#include "models/waves/wave_realization.hpp"
+#include "usvtrack/core/api.hpp"
+#include "usvtrack/core/types.hpp"
+#include "usvtrack/models/waves/wave_realization.hpp"
 
 USVTRACK_API_BEGIN
 namespace usv::waves {

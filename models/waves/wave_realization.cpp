@@ -1,11 +1,11 @@
-#include "models/waves/wave_realization.hpp"
+#include "usvtrack/models/waves/wave_realization.hpp"
 
 #include <cmath>
 #include <sstream>
 
-#include "core/errors.hpp"
-#include "core/text.hpp"
-#include "core/types.hpp"
+#include "usvtrack/core/errors.hpp"
+#include "usvtrack/core/text.hpp"
+#include "usvtrack/core/types.hpp"
 
 namespace usv::waves {
 

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "core/api.hpp"
-#include "models/waves/spectrum.hpp"
+#include "usvtrack/core/api.hpp"
+#include "usvtrack/models/waves/spectrum.hpp"
 
 USVTRACK_API_BEGIN
 namespace usv::waves {

@@ -1,11 +1,11 @@
-#include "studies/claims/claims.hpp"
+#include "usvtrack/studies/claims/claims.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
 
-#include "core/parameters.hpp"
+#include "usvtrack/core/parameters.hpp"
 
 namespace usv {
 

@@ -13,9 +13,9 @@
 #include <utility>
 #include <vector>
 
-#include "controllers/predefined_time_manifold.hpp"
-#include "core/notation.hpp"
-#include "studies/claims/lyapunov_trace.hpp"
+#include "usvtrack/controllers/predefined_time_manifold.hpp"
+#include "usvtrack/core/notation.hpp"
+#include "usvtrack/studies/claims/lyapunov_trace.hpp"
 
 namespace usv {
 

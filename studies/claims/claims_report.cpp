@@ -1,10 +1,10 @@
-#include "studies/claims/claims_report.hpp"
+#include "usvtrack/studies/claims/claims_report.hpp"
 
 #include <cmath>
 #include <cstdio>
 
-#include "core/parameters.hpp"
-#include "studies/storage/json_writer.hpp"
+#include "usvtrack/core/parameters.hpp"
+#include "usvtrack/studies/storage/json_writer.hpp"
 
 namespace usv {
 

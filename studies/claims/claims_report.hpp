@@ -6,7 +6,7 @@
 #include <utility>
 #include <vector>
 
-#include "studies/claims/claims.hpp"
+#include "usvtrack/studies/claims/claims.hpp"
 
 namespace usv {
 

@@ -1,4 +1,4 @@
-#include "studies/claims/comparative_claims.hpp"
+#include "usvtrack/studies/claims/comparative_claims.hpp"
 
 #include <algorithm>
 #include <array>
@@ -6,8 +6,8 @@
 #include <cstdio>
 #include <map>
 
-#include "studies/drivers/controller_variant.hpp"
-#include "studies/reports/metrics_table.hpp"
+#include "usvtrack/studies/drivers/controller_variant.hpp"
+#include "usvtrack/studies/reports/metrics_table.hpp"
 
 namespace usv {
 

@@ -15,10 +15,10 @@
 #include <string>
 #include <vector>
 
-#include "core/types.hpp"
-#include "studies/reports/statistics.hpp"
-#include "studies/execution/study_runner.hpp"
-#include "studies/claims/claims.hpp"
+#include "usvtrack/core/types.hpp"
+#include "usvtrack/studies/reports/statistics.hpp"
+#include "usvtrack/studies/execution/study_runner.hpp"
+#include "usvtrack/studies/claims/claims.hpp"
 
 namespace usv {
 

@@ -1,12 +1,12 @@
-#include "studies/claims/cross_run.hpp"
+#include "usvtrack/studies/claims/cross_run.hpp"
 
 #include <algorithm>
 #include <filesystem>
 #include <limits>
 
-#include "core/errors.hpp"
-#include "core/parameters.hpp"
-#include "studies/storage/json_reader.hpp"
+#include "usvtrack/core/errors.hpp"
+#include "usvtrack/core/parameters.hpp"
+#include "usvtrack/studies/storage/json_reader.hpp"
 
 namespace usv {
 

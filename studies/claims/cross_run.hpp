@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "studies/execution/run.hpp"
-#include "studies/claims/claims.hpp"
+#include "usvtrack/studies/execution/run.hpp"
+#include "usvtrack/studies/claims/claims.hpp"
 
 namespace usv {
 

@@ -1,10 +1,10 @@
-#include "studies/claims/lyapunov_trace.hpp"
+#include "usvtrack/studies/claims/lyapunov_trace.hpp"
 
 #include <cmath>
 
-#include "controllers/pt_ntsmc.hpp"
-#include "core/notation.hpp"
-#include "studies/setup/scenario.hpp"
+#include "usvtrack/controllers/pt_ntsmc.hpp"
+#include "usvtrack/core/notation.hpp"
+#include "usvtrack/studies/setup/scenario.hpp"
 
 namespace usv {
 

@@ -10,10 +10,10 @@
 #include <string>
 #include <vector>
 
-#include "controllers/predefined_time_manifold.hpp"
-#include "core/closed_loop.hpp"
-#include "core/settling.hpp"
-#include "integrators/simulator.hpp"
+#include "usvtrack/controllers/predefined_time_manifold.hpp"
+#include "usvtrack/core/closed_loop.hpp"
+#include "usvtrack/core/settling.hpp"
+#include "usvtrack/integrators/simulator.hpp"
 
 namespace usv {
 

@@ -1,4 +1,4 @@
-#include "studies/claims/verify.hpp"
+#include "usvtrack/studies/claims/verify.hpp"
 
 #include <cmath>
 #include <cstdlib>
@@ -7,13 +7,13 @@
 
 #include <sys/wait.h>
 
-#include "controllers/manifold_provider.hpp"
-#include "core/errors.hpp"
-#include "core/text.hpp"
-#include "studies/storage/data_files.hpp"
-#include "studies/execution/run.hpp"
-#include "studies/setup/scenario.hpp"
-#include "studies/claims/claims_report.hpp"
+#include "usvtrack/controllers/manifold_provider.hpp"
+#include "usvtrack/core/errors.hpp"
+#include "usvtrack/core/text.hpp"
+#include "usvtrack/studies/storage/data_files.hpp"
+#include "usvtrack/studies/execution/run.hpp"
+#include "usvtrack/studies/setup/scenario.hpp"
+#include "usvtrack/studies/claims/claims_report.hpp"
 
 namespace usv {
 

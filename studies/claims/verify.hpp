@@ -7,10 +7,10 @@
 #include <string>
 #include <vector>
 
-#include "integrators/simulator.hpp"
-#include "studies/claims/claims.hpp"
-#include "studies/claims/cross_run.hpp"
-#include "studies/claims/lyapunov_trace.hpp"
+#include "usvtrack/integrators/simulator.hpp"
+#include "usvtrack/studies/claims/claims.hpp"
+#include "usvtrack/studies/claims/cross_run.hpp"
+#include "usvtrack/studies/claims/lyapunov_trace.hpp"
 
 namespace usv {
 

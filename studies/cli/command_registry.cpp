@@ -1,4 +1,4 @@
-#include "studies/cli/command_registry.hpp"
+#include "usvtrack/studies/cli/command_registry.hpp"
 
 #include <stdexcept>
 

@@ -7,7 +7,7 @@
 #include <map>
 #include <string>
 
-#include "core/macros.hpp"
+#include "usvtrack/core/macros.hpp"
 
 namespace usv::cli {
 

@@ -1,7 +1,7 @@
-#include "studies/cli/commands.hpp"
+#include "usvtrack/studies/cli/commands.hpp"
 
-#include "studies/cli/command_registry.hpp"
-#include "studies/cli/options.hpp"
+#include "usvtrack/studies/cli/command_registry.hpp"
+#include "usvtrack/studies/cli/options.hpp"
 
 #include <boost/program_options.hpp>
 
@@ -15,19 +15,19 @@
 #include <string>
 #include <vector>
 
-#include "core/controller_registry.hpp"
-#include "core/disturbance_registry.hpp"
-#include "core/errors.hpp"
-#include "core/text.hpp"
-#include "studies/storage/data_files.hpp"
-#include "studies/storage/file_checksum.hpp"
-#include "studies/storage/json_reader.hpp"
-#include "studies/storage/output_dir.hpp"
-#include "studies/setup/plugin_loader.hpp"
-#include "studies/execution/result_fields.hpp"
-#include "studies/execution/run.hpp"
-#include "studies/setup/scenario.hpp"
-#include "studies/execution/interrupt.hpp"
+#include "usvtrack/core/controller_registry.hpp"
+#include "usvtrack/core/disturbance_registry.hpp"
+#include "usvtrack/core/errors.hpp"
+#include "usvtrack/core/text.hpp"
+#include "usvtrack/studies/storage/data_files.hpp"
+#include "usvtrack/studies/storage/file_checksum.hpp"
+#include "usvtrack/studies/storage/json_reader.hpp"
+#include "usvtrack/studies/storage/output_dir.hpp"
+#include "usvtrack/studies/setup/plugin_loader.hpp"
+#include "usvtrack/studies/execution/result_fields.hpp"
+#include "usvtrack/studies/execution/run.hpp"
+#include "usvtrack/studies/setup/scenario.hpp"
+#include "usvtrack/studies/execution/interrupt.hpp"
 #include "usvtrack/build_info.hpp"
 
 namespace po = boost::program_options;

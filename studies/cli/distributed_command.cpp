@@ -1,12 +1,12 @@
-#include "studies/cli/distributed_command.hpp"
+#include "usvtrack/studies/cli/distributed_command.hpp"
 
 #include <iostream>
 
-#include "core/errors.hpp"
-#include "studies/storage/output_dir.hpp"
-#include "studies/cli/command_registry.hpp"
-#include "studies/execution/mpi_dispatch.hpp"
-#include "studies/execution/mpi_session.hpp"
+#include "usvtrack/core/errors.hpp"
+#include "usvtrack/studies/storage/output_dir.hpp"
+#include "usvtrack/studies/cli/command_registry.hpp"
+#include "usvtrack/studies/execution/mpi_dispatch.hpp"
+#include "usvtrack/studies/execution/mpi_session.hpp"
 
 namespace usv::cli {
 

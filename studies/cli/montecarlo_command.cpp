@@ -5,13 +5,13 @@
 
 #include <boost/program_options.hpp>
 
-#include "core/errors.hpp"
-#include "studies/cli/command_registry.hpp"
-#include "studies/cli/distributed_command.hpp"
-#include "studies/cli/options.hpp"
-#include "studies/setup/scenario.hpp"
-#include "studies/drivers/montecarlo.hpp"
-#include "studies/cli/study_options.hpp"
+#include "usvtrack/core/errors.hpp"
+#include "usvtrack/studies/cli/command_registry.hpp"
+#include "usvtrack/studies/cli/distributed_command.hpp"
+#include "usvtrack/studies/cli/options.hpp"
+#include "usvtrack/studies/setup/scenario.hpp"
+#include "usvtrack/studies/drivers/montecarlo.hpp"
+#include "usvtrack/studies/cli/study_options.hpp"
 
 namespace po = boost::program_options;
 

@@ -4,7 +4,7 @@
 
 #include <boost/program_options.hpp>
 
-#include "core/parameters.hpp"
+#include "usvtrack/core/parameters.hpp"
 
 namespace usv::cli {
 

@@ -1,17 +1,17 @@
-#include "studies/cli/study_options.hpp"
+#include "usvtrack/studies/cli/study_options.hpp"
 
 #include <csignal>
 #include <filesystem>
 #include <iostream>
 
-#include "core/errors.hpp"
-#include "core/text.hpp"
-#include "studies/cli/command_registry.hpp"
-#include "studies/cli/options.hpp"
-#include "studies/storage/data_files.hpp"
-#include "studies/storage/output_dir.hpp"
-#include "studies/reports/figures.hpp"
-#include "studies/storage/journal.hpp"
+#include "usvtrack/core/errors.hpp"
+#include "usvtrack/core/text.hpp"
+#include "usvtrack/studies/cli/command_registry.hpp"
+#include "usvtrack/studies/cli/options.hpp"
+#include "usvtrack/studies/storage/data_files.hpp"
+#include "usvtrack/studies/storage/output_dir.hpp"
+#include "usvtrack/studies/reports/figures.hpp"
+#include "usvtrack/studies/storage/journal.hpp"
 
 namespace po = boost::program_options;
 

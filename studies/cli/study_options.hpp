@@ -8,8 +8,8 @@
 
 #include <boost/program_options.hpp>
 
-#include "studies/execution/interrupt.hpp"
-#include "studies/execution/study_runner.hpp"
+#include "usvtrack/studies/execution/interrupt.hpp"
+#include "usvtrack/studies/execution/study_runner.hpp"
 
 namespace usv {
 

@@ -6,12 +6,12 @@
 #include <string>
 #include <vector>
 
-#include "core/errors.hpp"
-#include "studies/cli/command_registry.hpp"
-#include "studies/cli/options.hpp"
-#include "studies/storage/output_dir.hpp"
-#include "studies/setup/scenario.hpp"
-#include "studies/claims/verify.hpp"
+#include "usvtrack/core/errors.hpp"
+#include "usvtrack/studies/cli/command_registry.hpp"
+#include "usvtrack/studies/cli/options.hpp"
+#include "usvtrack/studies/storage/output_dir.hpp"
+#include "usvtrack/studies/setup/scenario.hpp"
+#include "usvtrack/studies/claims/verify.hpp"
 
 namespace po = boost::program_options;
 

@@ -6,13 +6,13 @@
 #include <string>
 #include <vector>
 
-#include "core/errors.hpp"
-#include "core/parameters.hpp"
-#include "models/waves/wave_disturbance.hpp"
-#include "models/waves/wave_file.hpp"
-#include "studies/cli/command_registry.hpp"
-#include "studies/cli/options.hpp"
-#include "studies/setup/scenario.hpp"
+#include "usvtrack/core/errors.hpp"
+#include "usvtrack/core/parameters.hpp"
+#include "usvtrack/models/waves/wave_disturbance.hpp"
+#include "usvtrack/models/waves/wave_file.hpp"
+#include "usvtrack/studies/cli/command_registry.hpp"
+#include "usvtrack/studies/cli/options.hpp"
+#include "usvtrack/studies/setup/scenario.hpp"
 
 namespace po = boost::program_options;
 

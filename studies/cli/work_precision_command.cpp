@@ -8,14 +8,14 @@
 
 #include <boost/program_options.hpp>
 
-#include "core/errors.hpp"
-#include "core/parameters.hpp"
-#include "studies/cli/command_registry.hpp"
-#include "studies/cli/options.hpp"
-#include "studies/storage/data_files.hpp"
-#include "studies/storage/output_dir.hpp"
-#include "studies/setup/scenario.hpp"
-#include "studies/drivers/work_precision.hpp"
+#include "usvtrack/core/errors.hpp"
+#include "usvtrack/core/parameters.hpp"
+#include "usvtrack/studies/cli/command_registry.hpp"
+#include "usvtrack/studies/cli/options.hpp"
+#include "usvtrack/studies/storage/data_files.hpp"
+#include "usvtrack/studies/storage/output_dir.hpp"
+#include "usvtrack/studies/setup/scenario.hpp"
+#include "usvtrack/studies/drivers/work_precision.hpp"
 
 namespace po = boost::program_options;
 

@@ -1,14 +1,14 @@
-#include "studies/drivers/compare.hpp"
+#include "usvtrack/studies/drivers/compare.hpp"
 
 #include <cstdio>
 #include <set>
 
-#include "core/controller_registry.hpp"
-#include "core/errors.hpp"
-#include "core/text.hpp"
-#include "studies/execution/run.hpp"
-#include "studies/reports/metrics_table.hpp"
-#include "studies/storage/manifest.hpp"
+#include "usvtrack/core/controller_registry.hpp"
+#include "usvtrack/core/errors.hpp"
+#include "usvtrack/core/text.hpp"
+#include "usvtrack/studies/execution/run.hpp"
+#include "usvtrack/studies/reports/metrics_table.hpp"
+#include "usvtrack/studies/storage/manifest.hpp"
 
 namespace usv {
 

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "studies/drivers/controller_variant.hpp"
-#include "studies/execution/study_runner.hpp"
+#include "usvtrack/studies/drivers/controller_variant.hpp"
+#include "usvtrack/studies/execution/study_runner.hpp"
 
 namespace usv {
 

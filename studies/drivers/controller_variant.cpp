@@ -1,10 +1,10 @@
-#include "studies/drivers/controller_variant.hpp"
+#include "usvtrack/studies/drivers/controller_variant.hpp"
 
 #include <cctype>
 
-#include "core/errors.hpp"
-#include "core/parameters.hpp"
-#include "studies/storage/manifest.hpp"
+#include "usvtrack/core/errors.hpp"
+#include "usvtrack/core/parameters.hpp"
+#include "usvtrack/studies/storage/manifest.hpp"
 
 namespace usv {
 

@@ -1,4 +1,4 @@
-#include "studies/drivers/montecarlo.hpp"
+#include "usvtrack/studies/drivers/montecarlo.hpp"
 
 #include <algorithm>
 #include <filesystem>
@@ -6,14 +6,14 @@
 #include <limits>
 #include <type_traits>
 
-#include "core/errors.hpp"
-#include "studies/setup/ini.hpp"
-#include "studies/execution/result_fields.hpp"
-#include "studies/reports/error_envelope.hpp"
-#include "studies/execution/run.hpp"
-#include "studies/setup/scenario.hpp"
-#include "studies/reports/metrics_table.hpp"
-#include "studies/reports/statistics.hpp"
+#include "usvtrack/core/errors.hpp"
+#include "usvtrack/studies/setup/ini.hpp"
+#include "usvtrack/studies/execution/result_fields.hpp"
+#include "usvtrack/studies/reports/error_envelope.hpp"
+#include "usvtrack/studies/execution/run.hpp"
+#include "usvtrack/studies/setup/scenario.hpp"
+#include "usvtrack/studies/reports/metrics_table.hpp"
+#include "usvtrack/studies/reports/statistics.hpp"
 
 namespace usv {
 

@@ -12,8 +12,8 @@
 #include <utility>
 #include <vector>
 
-#include "studies/reports/statistics.hpp"
-#include "studies/drivers/sweep.hpp"
+#include "usvtrack/studies/reports/statistics.hpp"
+#include "usvtrack/studies/drivers/sweep.hpp"
 
 namespace usv {
 

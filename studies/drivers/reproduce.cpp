@@ -1,4 +1,4 @@
-#include "studies/drivers/reproduce.hpp"
+#include "usvtrack/studies/drivers/reproduce.hpp"
 
 #include <chrono>
 #include <cstdio>
@@ -6,17 +6,17 @@
 #include <iostream>
 #include <sstream>
 
-#include "core/controller_registry.hpp"
-#include "core/errors.hpp"
-#include "studies/execution/run.hpp"
-#include "studies/setup/scenario.hpp"
-#include "studies/reports/metrics_table.hpp"
-#include "studies/reports/figures.hpp"
-#include "studies/execution/interrupt.hpp"
-#include "studies/storage/journal.hpp"
-#include "studies/storage/manifest.hpp"
-#include "studies/drivers/sweep.hpp"
-#include "studies/claims/claims_report.hpp"
+#include "usvtrack/core/controller_registry.hpp"
+#include "usvtrack/core/errors.hpp"
+#include "usvtrack/studies/execution/run.hpp"
+#include "usvtrack/studies/setup/scenario.hpp"
+#include "usvtrack/studies/reports/metrics_table.hpp"
+#include "usvtrack/studies/reports/figures.hpp"
+#include "usvtrack/studies/execution/interrupt.hpp"
+#include "usvtrack/studies/storage/journal.hpp"
+#include "usvtrack/studies/storage/manifest.hpp"
+#include "usvtrack/studies/drivers/sweep.hpp"
+#include "usvtrack/studies/claims/claims_report.hpp"
 #include "usvtrack/build_info.hpp"
 
 namespace usv {

@@ -7,10 +7,10 @@
 #include <string>
 #include <vector>
 
-#include "studies/claims/comparative_claims.hpp"
-#include "studies/drivers/compare.hpp"
-#include "studies/execution/grid.hpp"
-#include "studies/drivers/reproduce_plan.hpp"
+#include "usvtrack/studies/claims/comparative_claims.hpp"
+#include "usvtrack/studies/drivers/compare.hpp"
+#include "usvtrack/studies/execution/grid.hpp"
+#include "usvtrack/studies/drivers/reproduce_plan.hpp"
 
 namespace usv {
 

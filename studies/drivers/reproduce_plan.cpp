@@ -1,14 +1,14 @@
-#include "studies/drivers/reproduce_plan.hpp"
+#include "usvtrack/studies/drivers/reproduce_plan.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <set>
 
-#include "core/errors.hpp"
-#include "core/parameters.hpp"
-#include "studies/setup/ini.hpp"
-#include "studies/drivers/controller_variant.hpp"
+#include "usvtrack/core/errors.hpp"
+#include "usvtrack/core/parameters.hpp"
+#include "usvtrack/studies/setup/ini.hpp"
+#include "usvtrack/studies/drivers/controller_variant.hpp"
 
 namespace usv {
 

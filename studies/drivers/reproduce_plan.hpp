@@ -26,8 +26,8 @@
 #include <utility>
 #include <vector>
 
-#include "core/types.hpp"
-#include "studies/claims/comparative_claims.hpp"
+#include "usvtrack/core/types.hpp"
+#include "usvtrack/studies/claims/comparative_claims.hpp"
 
 namespace usv {
 

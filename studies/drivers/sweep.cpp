@@ -1,12 +1,12 @@
-#include "studies/drivers/sweep.hpp"
+#include "usvtrack/studies/drivers/sweep.hpp"
 
-#include "core/controller_registry.hpp"
-#include "core/errors.hpp"
-#include "studies/storage/atomic_file.hpp"
-#include "studies/execution/run.hpp"
-#include "studies/setup/scenario.hpp"
-#include "studies/reports/metrics_table.hpp"
-#include "studies/storage/manifest.hpp"
+#include "usvtrack/core/controller_registry.hpp"
+#include "usvtrack/core/errors.hpp"
+#include "usvtrack/studies/storage/atomic_file.hpp"
+#include "usvtrack/studies/execution/run.hpp"
+#include "usvtrack/studies/setup/scenario.hpp"
+#include "usvtrack/studies/reports/metrics_table.hpp"
+#include "usvtrack/studies/storage/manifest.hpp"
 
 namespace usv {
 

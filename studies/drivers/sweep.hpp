@@ -5,9 +5,9 @@
 #include <string>
 #include <vector>
 
-#include "studies/drivers/compare.hpp"
-#include "studies/execution/study_runner.hpp"
-#include "studies/execution/grid.hpp"
+#include "usvtrack/studies/drivers/compare.hpp"
+#include "usvtrack/studies/execution/study_runner.hpp"
+#include "usvtrack/studies/execution/grid.hpp"
 
 namespace usv {
 

@@ -1,4 +1,4 @@
-#include "studies/drivers/work_precision.hpp"
+#include "usvtrack/studies/drivers/work_precision.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,14 +7,14 @@
 #include <exception>
 #include <sstream>
 
-#include "core/errors.hpp"
-#include "core/parameters.hpp"
-#include "integrators/simulator.hpp"
-#include "studies/execution/run.hpp"
-#include "studies/setup/scenario.hpp"
-#include "studies/reports/metrics_table.hpp"
-#include "studies/reports/figures.hpp"
-#include "studies/execution/thread_pool.hpp"
+#include "usvtrack/core/errors.hpp"
+#include "usvtrack/core/parameters.hpp"
+#include "usvtrack/integrators/simulator.hpp"
+#include "usvtrack/studies/execution/run.hpp"
+#include "usvtrack/studies/setup/scenario.hpp"
+#include "usvtrack/studies/reports/metrics_table.hpp"
+#include "usvtrack/studies/reports/figures.hpp"
+#include "usvtrack/studies/execution/thread_pool.hpp"
 
 namespace usv {
 

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "core/types.hpp"
-#include "studies/execution/run.hpp"
+#include "usvtrack/core/types.hpp"
+#include "usvtrack/studies/execution/run.hpp"
 
 namespace usv {
 

@@ -1,12 +1,12 @@
-#include "studies/execution/grid.hpp"
+#include "usvtrack/studies/execution/grid.hpp"
 
 #include <algorithm>
 #include <iterator>
 #include <limits>
 #include <set>
 
-#include "core/errors.hpp"
-#include "core/text.hpp"
+#include "usvtrack/core/errors.hpp"
+#include "usvtrack/core/text.hpp"
 
 namespace usv {
 

@@ -12,7 +12,7 @@
 #include <utility>
 #include <vector>
 
-#include "core/parameters.hpp"
+#include "usvtrack/core/parameters.hpp"
 
 namespace usv {
 

@@ -1,4 +1,4 @@
-#include "studies/execution/interrupt.hpp"
+#include "usvtrack/studies/execution/interrupt.hpp"
 
 #include <unistd.h>
 
@@ -6,7 +6,7 @@
 #include <csignal>
 #include <cstring>
 
-#include "studies/storage/atomic_file.hpp"
+#include "usvtrack/studies/storage/atomic_file.hpp"
 
 namespace usv {
 

@@ -1,4 +1,4 @@
-#include "studies/execution/messages.hpp"
+#include "usvtrack/studies/execution/messages.hpp"
 
 #include <array>
 #include <cstdint>
@@ -6,7 +6,7 @@
 #include <optional>
 #include <stdexcept>
 
-#include "studies/execution/result_fields.hpp"
+#include "usvtrack/studies/execution/result_fields.hpp"
 
 namespace usv {
 

@@ -9,7 +9,7 @@
 #include <string_view>
 #include <vector>
 
-#include "studies/execution/study_runner.hpp"
+#include "usvtrack/studies/execution/study_runner.hpp"
 
 namespace usv {
 

@@ -1,4 +1,4 @@
-#include "studies/execution/mpi_dispatch.hpp"
+#include "usvtrack/studies/execution/mpi_dispatch.hpp"
 
 #include <mpi.h>
 
@@ -14,10 +14,10 @@
 #include <string>
 #include <thread>
 
-#include "studies/setup/plugin_loader.hpp"
-#include "studies/execution/interrupt.hpp"
-#include "studies/execution/mpi_communicator.hpp"
-#include "studies/execution/mpi_session.hpp"
+#include "usvtrack/studies/setup/plugin_loader.hpp"
+#include "usvtrack/studies/execution/interrupt.hpp"
+#include "usvtrack/studies/execution/mpi_communicator.hpp"
+#include "usvtrack/studies/execution/mpi_session.hpp"
 
 namespace usv {
 

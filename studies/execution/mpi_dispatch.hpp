@@ -11,8 +11,8 @@
 #include <cstddef>
 #include <vector>
 
-#include "studies/execution/run_dispatch.hpp"
-#include "studies/execution/messages.hpp"
+#include "usvtrack/studies/execution/run_dispatch.hpp"
+#include "usvtrack/studies/execution/messages.hpp"
 
 namespace usv {
 

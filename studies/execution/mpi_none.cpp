@@ -3,10 +3,10 @@
 // reached.
 #include <cstdlib>
 
-#include "core/errors.hpp"
-#include "studies/execution/mpi_dispatch.hpp"
-#include "studies/execution/mpi_session.hpp"
-#include "studies/execution/thread_pool.hpp"
+#include "usvtrack/core/errors.hpp"
+#include "usvtrack/studies/execution/mpi_dispatch.hpp"
+#include "usvtrack/studies/execution/mpi_session.hpp"
+#include "usvtrack/studies/execution/thread_pool.hpp"
 
 namespace usv {
 

@@ -1,10 +1,10 @@
-#include "studies/execution/mpi_session.hpp"
+#include "usvtrack/studies/execution/mpi_session.hpp"
 
 #include <mpi.h>
 
 #include <cstdlib>
-#include "studies/execution/mpi_communicator.hpp"
-#include "studies/execution/thread_pool.hpp"
+#include "usvtrack/studies/execution/mpi_communicator.hpp"
+#include "usvtrack/studies/execution/thread_pool.hpp"
 
 namespace usv {
 

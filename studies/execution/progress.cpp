@@ -1,4 +1,4 @@
-#include "studies/execution/progress.hpp"
+#include "usvtrack/studies/execution/progress.hpp"
 
 #include <unistd.h>
 

@@ -1,9 +1,9 @@
-#include "studies/execution/result_fields.hpp"
+#include "usvtrack/studies/execution/result_fields.hpp"
 
 #include <algorithm>
 #include <charconv>
 
-#include "core/parameters.hpp"
+#include "usvtrack/core/parameters.hpp"
 
 namespace usv {
 

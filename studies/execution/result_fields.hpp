@@ -15,7 +15,7 @@
 #include <type_traits>
 #include <vector>
 
-#include "studies/execution/study_runner.hpp"
+#include "usvtrack/studies/execution/study_runner.hpp"
 
 namespace usv {
 

@@ -1,4 +1,4 @@
-#include "studies/execution/run.hpp"
+#include "usvtrack/studies/execution/run.hpp"
 
 #include <sundials/sundials_config.h>
 
@@ -8,15 +8,15 @@
 #include <optional>
 #include <sstream>
 
-#include "core/settling.hpp"
-#include "core/errors.hpp"
-#include "models/waves/wave_kernel.hpp"
-#include "studies/storage/atomic_file.hpp"
-#include "studies/storage/file_checksum.hpp"
-#include "studies/storage/json_writer.hpp"
-#include "studies/execution/result_fields.hpp"
-#include "studies/setup/plugin_loader.hpp"
-#include "studies/execution/interrupt.hpp"
+#include "usvtrack/core/settling.hpp"
+#include "usvtrack/core/errors.hpp"
+#include "usvtrack/models/waves/wave_kernel.hpp"
+#include "usvtrack/studies/storage/atomic_file.hpp"
+#include "usvtrack/studies/storage/file_checksum.hpp"
+#include "usvtrack/studies/storage/json_writer.hpp"
+#include "usvtrack/studies/execution/result_fields.hpp"
+#include "usvtrack/studies/setup/plugin_loader.hpp"
+#include "usvtrack/studies/execution/interrupt.hpp"
 #include "usvtrack/build_info.hpp"
 
 namespace usv {

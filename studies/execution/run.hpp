@@ -6,8 +6,8 @@
 #include <ostream>
 #include <string>
 
-#include "integrators/simulator.hpp"
-#include "studies/setup/scenario.hpp"
+#include "usvtrack/integrators/simulator.hpp"
+#include "usvtrack/studies/setup/scenario.hpp"
 
 namespace usv {
 

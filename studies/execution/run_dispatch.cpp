@@ -1,8 +1,8 @@
-#include "studies/execution/run_dispatch.hpp"
+#include "usvtrack/studies/execution/run_dispatch.hpp"
 
 #include <mutex>
 
-#include "studies/execution/thread_pool.hpp"
+#include "usvtrack/studies/execution/thread_pool.hpp"
 
 namespace usv {
 

@@ -8,7 +8,7 @@
 #include <utility>
 #include <vector>
 
-#include "studies/execution/study_runner.hpp"
+#include "usvtrack/studies/execution/study_runner.hpp"
 
 namespace usv {
 

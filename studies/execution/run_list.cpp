@@ -1,4 +1,4 @@
-#include "studies/execution/run_list.hpp"
+#include "usvtrack/studies/execution/run_list.hpp"
 
 namespace usv {
 

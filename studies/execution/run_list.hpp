@@ -7,7 +7,7 @@
 #include <utility>
 #include <vector>
 
-#include "studies/execution/grid.hpp"
+#include "usvtrack/studies/execution/grid.hpp"
 
 namespace usv {
 

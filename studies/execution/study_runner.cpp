@@ -1,4 +1,4 @@
-#include "studies/execution/study_runner.hpp"
+#include "usvtrack/studies/execution/study_runner.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -10,14 +10,14 @@
 #include <memory>
 #include <optional>
 
-#include "core/errors.hpp"
-#include "core/text.hpp"
-#include "studies/setup/scenario.hpp"
-#include "studies/execution/interrupt.hpp"
-#include "studies/execution/mpi_dispatch.hpp"
-#include "studies/execution/mpi_session.hpp"
-#include "studies/execution/run_dispatch.hpp"
-#include "studies/storage/journal.hpp"
+#include "usvtrack/core/errors.hpp"
+#include "usvtrack/core/text.hpp"
+#include "usvtrack/studies/setup/scenario.hpp"
+#include "usvtrack/studies/execution/interrupt.hpp"
+#include "usvtrack/studies/execution/mpi_dispatch.hpp"
+#include "usvtrack/studies/execution/mpi_session.hpp"
+#include "usvtrack/studies/execution/run_dispatch.hpp"
+#include "usvtrack/studies/storage/journal.hpp"
 
 namespace usv {
 

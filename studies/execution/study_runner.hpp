@@ -10,9 +10,9 @@
 #include <utility>
 #include <vector>
 
-#include "studies/execution/run.hpp"
-#include "studies/execution/progress.hpp"
-#include "studies/execution/run_list.hpp"
+#include "usvtrack/studies/execution/run.hpp"
+#include "usvtrack/studies/execution/progress.hpp"
+#include "usvtrack/studies/execution/run_list.hpp"
 
 namespace usv {
 

@@ -1,4 +1,4 @@
-#include "studies/execution/thread_pool.hpp"
+#include "usvtrack/studies/execution/thread_pool.hpp"
 
 #include <algorithm>
 #include <atomic>

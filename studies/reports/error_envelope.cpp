@@ -1,12 +1,12 @@
-#include "studies/reports/error_envelope.hpp"
+#include "usvtrack/studies/reports/error_envelope.hpp"
 
 #include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <fstream>
 
-#include "core/parameters.hpp"
-#include "studies/reports/metrics_table.hpp"
+#include "usvtrack/core/parameters.hpp"
+#include "usvtrack/studies/reports/metrics_table.hpp"
 
 namespace usv {
 

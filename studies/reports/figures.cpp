@@ -1,11 +1,11 @@
-#include "studies/reports/figures.hpp"
+#include "usvtrack/studies/reports/figures.hpp"
 
 #include <sys/wait.h>
 
 #include <cstdlib>
 #include <filesystem>
 
-#include "core/text.hpp"
+#include "usvtrack/core/text.hpp"
 
 namespace usv {
 

@@ -1,10 +1,10 @@
-#include "studies/reports/metrics_table.hpp"
+#include "usvtrack/studies/reports/metrics_table.hpp"
 
 #include <cstdio>
 #include <sstream>
 #include <type_traits>
 
-#include "studies/execution/result_fields.hpp"
+#include "usvtrack/studies/execution/result_fields.hpp"
 
 namespace usv {
 

@@ -12,8 +12,8 @@
 #include <utility>
 #include <vector>
 
-#include "core/parameters.hpp"
-#include "studies/execution/study_runner.hpp"
+#include "usvtrack/core/parameters.hpp"
+#include "usvtrack/studies/execution/study_runner.hpp"
 
 namespace usv {
 

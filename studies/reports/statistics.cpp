@@ -1,4 +1,4 @@
-#include "studies/reports/statistics.hpp"
+#include "usvtrack/studies/reports/statistics.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,12 +1,12 @@
-#include "studies/setup/ini.hpp"
+#include "usvtrack/studies/setup/ini.hpp"
 
 #include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
-#include "core/errors.hpp"
-#include "core/parameters.hpp"
+#include "usvtrack/core/errors.hpp"
+#include "usvtrack/core/parameters.hpp"
 
 namespace usv {
 

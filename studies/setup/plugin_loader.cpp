@@ -1,4 +1,4 @@
-#include "studies/setup/plugin_loader.hpp"
+#include "usvtrack/studies/setup/plugin_loader.hpp"
 
 #include <dlfcn.h>
 
@@ -8,11 +8,11 @@
 #include <set>
 #include <stdexcept>
 
-#include "core/controller_registry.hpp"
-#include "core/errors.hpp"
-#include "core/parameters.hpp"
-#include "core/plugin_abi.hpp"
-#include "studies/setup/scenario.hpp"
+#include "usvtrack/core/controller_registry.hpp"
+#include "usvtrack/core/errors.hpp"
+#include "usvtrack/core/parameters.hpp"
+#include "usvtrack/core/plugin_abi.hpp"
+#include "usvtrack/studies/setup/scenario.hpp"
 #include "usvtrack/build_info.hpp"
 
 namespace usv {

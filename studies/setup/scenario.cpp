@@ -1,16 +1,16 @@
-#include "studies/setup/scenario.hpp"
+#include "usvtrack/studies/setup/scenario.hpp"
 
 #include <algorithm>
 #include <stdexcept>
 
-#include "core/controller_registry.hpp"
-#include "core/disturbance_registry.hpp"
-#include "core/errors.hpp"
-#include "core/text.hpp"
-#include "models/input_saturation.hpp"
-#include "models/thruster_dynamics.hpp"
-#include "models/references.hpp"
-#include "studies/setup/ini.hpp"
+#include "usvtrack/core/controller_registry.hpp"
+#include "usvtrack/core/disturbance_registry.hpp"
+#include "usvtrack/core/errors.hpp"
+#include "usvtrack/core/text.hpp"
+#include "usvtrack/models/input_saturation.hpp"
+#include "usvtrack/models/thruster_dynamics.hpp"
+#include "usvtrack/models/references.hpp"
+#include "usvtrack/studies/setup/ini.hpp"
 
 namespace usv {
 

@@ -7,16 +7,16 @@
 #include <string>
 #include <vector>
 
-#include "core/actuator.hpp"
-#include "core/closed_loop.hpp"
-#include "core/controller.hpp"
-#include "core/disturbance.hpp"
-#include "core/parameters.hpp"
-#include "core/reference.hpp"
-#include "core/settling.hpp"
-#include "integrators/simulator.hpp"
-#include "models/cybership2.hpp"
-#include "studies/setup/ini.hpp"
+#include "usvtrack/core/actuator.hpp"
+#include "usvtrack/core/closed_loop.hpp"
+#include "usvtrack/core/controller.hpp"
+#include "usvtrack/core/disturbance.hpp"
+#include "usvtrack/core/parameters.hpp"
+#include "usvtrack/core/reference.hpp"
+#include "usvtrack/core/settling.hpp"
+#include "usvtrack/integrators/simulator.hpp"
+#include "usvtrack/models/cybership2.hpp"
+#include "usvtrack/studies/setup/ini.hpp"
 
 namespace usv {
 

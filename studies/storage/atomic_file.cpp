@@ -1,4 +1,4 @@
-#include "studies/storage/atomic_file.hpp"
+#include "usvtrack/studies/storage/atomic_file.hpp"
 
 #include <unistd.h>
 
@@ -8,8 +8,8 @@
 #include <filesystem>
 #include <system_error>
 
-#include "core/errors.hpp"
-#include "core/text.hpp"
+#include "usvtrack/core/errors.hpp"
+#include "usvtrack/core/text.hpp"
 
 namespace usv {
 

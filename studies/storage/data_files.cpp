@@ -1,4 +1,4 @@
-#include "studies/storage/data_files.hpp"
+#include "usvtrack/studies/storage/data_files.hpp"
 
 #include <unistd.h>
 

@@ -1,4 +1,4 @@
-#include "studies/storage/file_checksum.hpp"
+#include "usvtrack/studies/storage/file_checksum.hpp"
 
 #include <openssl/evp.h>
 
@@ -6,8 +6,8 @@
 #include <fstream>
 #include <memory>
 
-#include "core/errors.hpp"
-#include "core/text.hpp"
+#include "usvtrack/core/errors.hpp"
+#include "usvtrack/core/text.hpp"
 
 namespace usv {
 

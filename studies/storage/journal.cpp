@@ -1,4 +1,4 @@
-#include "studies/storage/journal.hpp"
+#include "usvtrack/studies/storage/journal.hpp"
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -13,10 +13,10 @@
 #include <optional>
 #include <sstream>
 
-#include "core/errors.hpp"
-#include "core/text.hpp"
-#include "studies/execution/result_fields.hpp"
-#include "studies/execution/interrupt.hpp"
+#include "usvtrack/core/errors.hpp"
+#include "usvtrack/core/text.hpp"
+#include "usvtrack/studies/execution/result_fields.hpp"
+#include "usvtrack/studies/execution/interrupt.hpp"
 
 namespace usv {
 

@@ -19,9 +19,9 @@
 #include <string>
 #include <vector>
 
-#include "core/errors.hpp"
-#include "core/parameters.hpp"
-#include "studies/execution/study_runner.hpp"
+#include "usvtrack/core/errors.hpp"
+#include "usvtrack/core/parameters.hpp"
+#include "usvtrack/studies/execution/study_runner.hpp"
 
 namespace usv {
 

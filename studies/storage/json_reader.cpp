@@ -1,4 +1,4 @@
-#include "studies/storage/json_reader.hpp"
+#include "usvtrack/studies/storage/json_reader.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -6,8 +6,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "core/errors.hpp"
-#include "core/text.hpp"
+#include "usvtrack/core/errors.hpp"
+#include "usvtrack/core/text.hpp"
 
 namespace usv {
 

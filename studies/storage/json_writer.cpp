@@ -1,10 +1,10 @@
-#include "studies/storage/json_writer.hpp"
+#include "usvtrack/studies/storage/json_writer.hpp"
 
 #include <nlohmann/json.hpp>
 
 #include <cmath>
 
-#include "core/parameters.hpp"
+#include "usvtrack/core/parameters.hpp"
 
 namespace usv {
 

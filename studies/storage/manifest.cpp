@@ -1,4 +1,4 @@
-#include "studies/storage/manifest.hpp"
+#include "usvtrack/studies/storage/manifest.hpp"
 
 #include <cctype>
 

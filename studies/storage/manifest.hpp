@@ -5,9 +5,9 @@
 #include <string>
 #include <vector>
 
-#include "studies/storage/atomic_file.hpp"
-#include "studies/storage/json_writer.hpp"
-#include "studies/execution/study_runner.hpp"
+#include "usvtrack/studies/storage/atomic_file.hpp"
+#include "usvtrack/studies/storage/json_writer.hpp"
+#include "usvtrack/studies/execution/study_runner.hpp"
 
 namespace usv {
 

@@ -1,4 +1,4 @@
-#include "studies/storage/output_dir.hpp"
+#include "usvtrack/studies/storage/output_dir.hpp"
 
 #include <fcntl.h>
 #include <sys/file.h>
@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
-#include "core/errors.hpp"
-#include "core/text.hpp"
+#include "usvtrack/core/errors.hpp"
+#include "usvtrack/core/text.hpp"
 
 namespace usv {
 

@@ -22,11 +22,11 @@
 #include <string>
 #include <vector>
 
-#include "core/controller_registry.hpp"
-#include "core/disturbance_registry.hpp"
-#include "core/parameters.hpp"
-#include "studies/storage/output_dir.hpp"
-#include "studies/setup/scenario.hpp"
+#include "usvtrack/core/controller_registry.hpp"
+#include "usvtrack/core/disturbance_registry.hpp"
+#include "usvtrack/core/parameters.hpp"
+#include "usvtrack/studies/storage/output_dir.hpp"
+#include "usvtrack/studies/setup/scenario.hpp"
 
 extern char** environ;
 

@@ -6,11 +6,11 @@
 #include <string>
 #include <vector>
 
-#include "controllers/adaptive_pt_ntsmc.hpp"
-#include "core/closed_loop.hpp"
-#include "core/notation.hpp"
-#include "integrators/simulator.hpp"
-#include "studies/setup/scenario.hpp"
+#include "usvtrack/controllers/adaptive_pt_ntsmc.hpp"
+#include "usvtrack/core/closed_loop.hpp"
+#include "usvtrack/core/notation.hpp"
+#include "usvtrack/integrators/simulator.hpp"
+#include "usvtrack/studies/setup/scenario.hpp"
 
 using namespace usv;
 

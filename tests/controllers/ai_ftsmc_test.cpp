@@ -6,10 +6,10 @@
 #include <string>
 #include <vector>
 
-#include "controllers/ai_ftsmc.hpp"
-#include "core/notation.hpp"
-#include "studies/execution/run.hpp"
-#include "studies/setup/scenario.hpp"
+#include "usvtrack/controllers/ai_ftsmc.hpp"
+#include "usvtrack/core/notation.hpp"
+#include "usvtrack/studies/execution/run.hpp"
+#include "usvtrack/studies/setup/scenario.hpp"
 
 using namespace usv;
 

@@ -9,13 +9,13 @@
 #include <string>
 #include <vector>
 
-#include "controllers/anti_windup.hpp"
-#include "controllers/ftsmc.hpp"
-#include "core/errors.hpp"
-#include "core/notation.hpp"
-#include "models/input_saturation.hpp"
-#include "studies/execution/run.hpp"
-#include "studies/setup/scenario.hpp"
+#include "usvtrack/controllers/anti_windup.hpp"
+#include "usvtrack/controllers/ftsmc.hpp"
+#include "usvtrack/core/errors.hpp"
+#include "usvtrack/core/notation.hpp"
+#include "usvtrack/models/input_saturation.hpp"
+#include "usvtrack/studies/execution/run.hpp"
+#include "usvtrack/studies/setup/scenario.hpp"
 
 using namespace usv;
 

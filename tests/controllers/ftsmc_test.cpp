@@ -6,11 +6,11 @@
 #include <string>
 #include <vector>
 
-#include "controllers/ftsmc.hpp"
-#include "core/errors.hpp"
-#include "core/notation.hpp"
-#include "integrators/simulator.hpp"
-#include "studies/setup/scenario.hpp"
+#include "usvtrack/controllers/ftsmc.hpp"
+#include "usvtrack/core/errors.hpp"
+#include "usvtrack/core/notation.hpp"
+#include "usvtrack/integrators/simulator.hpp"
+#include "usvtrack/studies/setup/scenario.hpp"
 
 using namespace usv;
 

@@ -2,9 +2,9 @@
 
 #include <cmath>
 
-#include "controllers/predefined_time_manifold.hpp"
-#include "core/errors.hpp"
-#include "core/notation.hpp"
+#include "usvtrack/controllers/predefined_time_manifold.hpp"
+#include "usvtrack/core/errors.hpp"
+#include "usvtrack/core/notation.hpp"
 
 using namespace usv;
 

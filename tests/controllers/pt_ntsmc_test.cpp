@@ -3,10 +3,10 @@
 #include <cmath>
 #include <vector>
 
-#include "controllers/pt_ntsmc.hpp"
-#include "integrators/simulator.hpp"
-#include "studies/execution/run.hpp"
-#include "studies/setup/scenario.hpp"
+#include "usvtrack/controllers/pt_ntsmc.hpp"
+#include "usvtrack/integrators/simulator.hpp"
+#include "usvtrack/studies/execution/run.hpp"
+#include "usvtrack/studies/setup/scenario.hpp"
 
 using namespace usv;
 

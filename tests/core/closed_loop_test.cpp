@@ -3,9 +3,9 @@
 #include <cmath>
 #include <vector>
 
-#include "core/closed_loop.hpp"
-#include "integrators/simulator.hpp"
-#include "studies/setup/scenario.hpp"
+#include "usvtrack/core/closed_loop.hpp"
+#include "usvtrack/integrators/simulator.hpp"
+#include "usvtrack/studies/setup/scenario.hpp"
 
 using namespace usv;
 

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "core/notation.hpp"
+#include "usvtrack/core/notation.hpp"
 
 using namespace usv;
 

@@ -2,8 +2,8 @@
 
 #include <cmath>
 
-#include "core/errors.hpp"
-#include "core/parameters.hpp"
+#include "usvtrack/core/errors.hpp"
+#include "usvtrack/core/parameters.hpp"
 
 using namespace usv;
 

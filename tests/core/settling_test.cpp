@@ -1,6 +1,6 @@
 #include <catch2/catch.hpp>
 
-#include "core/settling.hpp"
+#include "usvtrack/core/settling.hpp"
 
 using namespace usv;
 

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "core/text.hpp"
+#include "usvtrack/core/text.hpp"
 
 using namespace usv;
 

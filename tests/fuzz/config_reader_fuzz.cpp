@@ -7,10 +7,10 @@
 #include <cstdlib>
 #include <string>
 
-#include "core/errors.hpp"
-#include "core/parameters.hpp"
-#include "studies/setup/ini.hpp"
-#include "studies/setup/scenario.hpp"
+#include "usvtrack/core/errors.hpp"
+#include "usvtrack/core/parameters.hpp"
+#include "usvtrack/studies/setup/ini.hpp"
+#include "usvtrack/studies/setup/scenario.hpp"
 
 namespace {
 

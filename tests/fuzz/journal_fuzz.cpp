@@ -7,8 +7,8 @@
 #include <cstdlib>
 #include <string>
 
-#include "core/errors.hpp"
-#include "studies/storage/journal.hpp"
+#include "usvtrack/core/errors.hpp"
+#include "usvtrack/studies/storage/journal.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);

@@ -5,8 +5,8 @@
 #include <cstdint>
 #include <string>
 
-#include "core/errors.hpp"
-#include "studies/storage/json_reader.hpp"
+#include "usvtrack/core/errors.hpp"
+#include "usvtrack/studies/storage/json_reader.hpp"
 
 namespace {
 std::size_t walk(const usv::JsonValue& v) {

@@ -10,7 +10,7 @@
 #include <string>
 #include <string_view>
 
-#include "studies/execution/messages.hpp"
+#include "usvtrack/studies/execution/messages.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size == 0) return 0;

@@ -7,10 +7,10 @@
 #include <cstdlib>
 #include <string>
 
-#include "core/errors.hpp"
-#include "core/types.hpp"
-#include "models/waves/wave_file.hpp"
-#include "models/waves/wave_realization.hpp"
+#include "usvtrack/core/errors.hpp"
+#include "usvtrack/core/types.hpp"
+#include "usvtrack/models/waves/wave_file.hpp"
+#include "usvtrack/models/waves/wave_realization.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);

@@ -8,9 +8,9 @@
 #include <stdexcept>
 #include <vector>
 
-#include "core/types.hpp"
-#include "integrators/arkode_rk4_solver.hpp"
-#include "integrators/simulator.hpp"
+#include "usvtrack/core/types.hpp"
+#include "usvtrack/integrators/arkode_rk4_solver.hpp"
+#include "usvtrack/integrators/simulator.hpp"
 
 using namespace usv;
 

@@ -5,9 +5,9 @@
 #include <string>
 #include <vector>
 
-#include "core/closed_loop.hpp"
-#include "studies/execution/run.hpp"
-#include "studies/setup/scenario.hpp"
+#include "usvtrack/core/closed_loop.hpp"
+#include "usvtrack/studies/execution/run.hpp"
+#include "usvtrack/studies/setup/scenario.hpp"
 
 using namespace usv;
 

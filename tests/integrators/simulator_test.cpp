@@ -4,8 +4,8 @@
 #include <limits>
 #include <vector>
 
-#include "core/types.hpp"
-#include "integrators/simulator.hpp"
+#include "usvtrack/core/types.hpp"
+#include "usvtrack/integrators/simulator.hpp"
 
 using namespace usv;
 

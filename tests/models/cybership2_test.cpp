@@ -3,7 +3,7 @@
 #include <Eigen/Eigenvalues>
 #include <cmath>
 
-#include "models/cybership2.hpp"
+#include "usvtrack/models/cybership2.hpp"
 
 using namespace usv;
 

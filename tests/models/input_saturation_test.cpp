@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "models/input_saturation.hpp"
+#include "usvtrack/models/input_saturation.hpp"
 
 using namespace usv;
 

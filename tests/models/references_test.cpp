@@ -3,7 +3,7 @@
 #include <cmath>
 #include <memory>
 
-#include "models/references.hpp"
+#include "usvtrack/models/references.hpp"
 
 using namespace usv;
 

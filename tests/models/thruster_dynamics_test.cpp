@@ -12,10 +12,10 @@
 #include <string>
 #include <vector>
 
-#include "core/errors.hpp"
-#include "models/thruster_dynamics.hpp"
-#include "studies/execution/run.hpp"
-#include "studies/setup/scenario.hpp"
+#include "usvtrack/core/errors.hpp"
+#include "usvtrack/models/thruster_dynamics.hpp"
+#include "usvtrack/studies/execution/run.hpp"
+#include "usvtrack/studies/setup/scenario.hpp"
 
 using namespace usv;
 

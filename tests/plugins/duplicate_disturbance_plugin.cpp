@@ -2,8 +2,8 @@
 // waves. The loader must refuse the plugin as a whole: the reference may not get in either.
 #include <memory>
 
-#include "core/disturbance_registry.hpp"
-#include "core/reference_registry.hpp"
+#include "usvtrack/core/disturbance_registry.hpp"
+#include "usvtrack/core/reference_registry.hpp"
 
 namespace {
 

@@ -3,8 +3,8 @@
 #include <memory>
 #include <string>
 
-#include "core/controller.hpp"
-#include "core/controller_registry.hpp"
+#include "usvtrack/core/controller.hpp"
+#include "usvtrack/core/controller_registry.hpp"
 
 namespace {
 

@@ -3,8 +3,8 @@
 // and its registration runs at load time. The loader must refuse it and register nothing.
 #include <memory>
 
-#include "core/controller.hpp"
-#include "core/controller_registry.hpp"
+#include "usvtrack/core/controller.hpp"
+#include "usvtrack/core/controller_registry.hpp"
 
 namespace {
 

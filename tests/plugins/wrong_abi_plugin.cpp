@@ -3,7 +3,7 @@
 #include <cstdlib>
 #include <vector>
 
-#include "core/plugin_abi.hpp"
+#include "usvtrack/core/plugin_abi.hpp"
 
 extern "C" {
 [[gnu::visibility("default")]] int usvtrack_plugin_abi_version() { return USVTRACK_PLUGIN_ABI_VERSION + 1; }

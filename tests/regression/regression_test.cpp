@@ -22,9 +22,9 @@
 #include <string>
 #include <vector>
 
-#include "studies/execution/run.hpp"
-#include "studies/setup/scenario.hpp"
-#include "studies/storage/json_reader.hpp"
+#include "usvtrack/studies/execution/run.hpp"
+#include "usvtrack/studies/setup/scenario.hpp"
+#include "usvtrack/studies/storage/json_reader.hpp"
 
 using namespace usv;
 

@@ -11,11 +11,11 @@
 #include <vector>
 
 #include "tests/studies/cli_test_support.hpp"
-#include "core/parameters.hpp"
-#include "studies/execution/run.hpp"
-#include "studies/setup/scenario.hpp"
-#include "studies/execution/study_runner.hpp"
-#include "studies/storage/json_reader.hpp"
+#include "usvtrack/core/parameters.hpp"
+#include "usvtrack/studies/execution/run.hpp"
+#include "usvtrack/studies/setup/scenario.hpp"
+#include "usvtrack/studies/execution/study_runner.hpp"
+#include "usvtrack/studies/storage/json_reader.hpp"
 
 using namespace usv;
 using namespace usv::testing;

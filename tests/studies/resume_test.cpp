@@ -17,7 +17,7 @@
 #include <thread>
 #include <vector>
 
-#include "studies/storage/journal.hpp"
+#include "usvtrack/studies/storage/journal.hpp"
 #include "tests/studies/child_process.hpp"
 #include "tests/studies/cli_test_support.hpp"
 

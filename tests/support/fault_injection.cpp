@@ -10,9 +10,9 @@
 #include <stdexcept>
 #include <string>
 
-#include "core/disturbance_registry.hpp"
-#include "core/parameters.hpp"
-#include "models/sinusoidal_disturbance.hpp"
+#include "usvtrack/core/disturbance_registry.hpp"
+#include "usvtrack/core/parameters.hpp"
+#include "usvtrack/models/sinusoidal_disturbance.hpp"
 
 namespace usv::testing {
 

@@ -2,9 +2,9 @@
 
 #include <cmath>
 
-#include "core/errors.hpp"
-#include "core/types.hpp"
-#include "models/waves/spectrum.hpp"
+#include "usvtrack/core/errors.hpp"
+#include "usvtrack/core/types.hpp"
+#include "usvtrack/models/waves/spectrum.hpp"
 
 using namespace usv::waves;
 

@@ -9,11 +9,11 @@
 #include <sstream>
 #include <string>
 
-#include "core/disturbance_registry.hpp"
-#include "core/errors.hpp"
-#include "models/waves/wave_disturbance.hpp"
-#include "models/waves/wave_file.hpp"
-#include "studies/setup/scenario.hpp"
+#include "usvtrack/core/disturbance_registry.hpp"
+#include "usvtrack/core/errors.hpp"
+#include "usvtrack/models/waves/wave_disturbance.hpp"
+#include "usvtrack/models/waves/wave_file.hpp"
+#include "usvtrack/studies/setup/scenario.hpp"
 
 using namespace usv::waves;
 using usv::Vec3;

@@ -5,9 +5,9 @@
 #include <fstream>
 #include <string>
 
-#include "core/errors.hpp"
-#include "models/waves/wave_file.hpp"
-#include "models/waves/wave_kernel.hpp"
+#include "usvtrack/core/errors.hpp"
+#include "usvtrack/models/waves/wave_file.hpp"
+#include "usvtrack/models/waves/wave_kernel.hpp"
 
 using namespace usv::waves;
 using usv::Vec3;

@@ -4,10 +4,10 @@
 #include <cstdlib>
 #include <random>
 
-#include "core/errors.hpp"
-#include "core/types.hpp"
-#include "models/waves/wave_kernel.hpp"
-#include "models/waves/wave_loads.hpp"
+#include "usvtrack/core/errors.hpp"
+#include "usvtrack/core/types.hpp"
+#include "usvtrack/models/waves/wave_kernel.hpp"
+#include "usvtrack/models/waves/wave_loads.hpp"
 
 using namespace usv::waves;
 using usv::Vec3;

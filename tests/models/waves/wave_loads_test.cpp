@@ -3,8 +3,8 @@
 #include <cmath>
 #include <limits>
 
-#include "core/types.hpp"
-#include "models/waves/wave_loads.hpp"
+#include "usvtrack/core/types.hpp"
+#include "usvtrack/models/waves/wave_loads.hpp"
 
 using namespace usv::waves;
 using usv::pi;

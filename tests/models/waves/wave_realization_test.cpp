@@ -4,9 +4,9 @@
 #include <cmath>
 #include <random>
 
-#include "core/errors.hpp"
-#include "core/types.hpp"
-#include "models/waves/wave_realization.hpp"
+#include "usvtrack/core/errors.hpp"
+#include "usvtrack/core/types.hpp"
+#include "usvtrack/models/waves/wave_realization.hpp"
 
 using namespace usv::waves;
 

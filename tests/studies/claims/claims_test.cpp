@@ -3,9 +3,9 @@
 #include <cmath>
 #include <vector>
 
-#include "controllers/predefined_time_manifold.hpp"
-#include "studies/claims/claims.hpp"
-#include "studies/claims/cross_run.hpp"
+#include "usvtrack/controllers/predefined_time_manifold.hpp"
+#include "usvtrack/studies/claims/claims.hpp"
+#include "usvtrack/studies/claims/cross_run.hpp"
 
 using namespace usv;
 

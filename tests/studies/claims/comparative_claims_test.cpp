@@ -5,7 +5,7 @@
 #include <fstream>
 #include <string>
 
-#include "studies/claims/comparative_claims.hpp"
+#include "usvtrack/studies/claims/comparative_claims.hpp"
 #include "tests/studies/cli_test_support.hpp"
 
 using namespace usv;

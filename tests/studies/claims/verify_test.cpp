@@ -6,13 +6,13 @@
 #include <string>
 #include <vector>
 
-#include "core/errors.hpp"
-#include "core/notation.hpp"
-#include "studies/execution/run.hpp"
-#include "studies/setup/scenario.hpp"
-#include "studies/claims/cross_run.hpp"
-#include "studies/storage/json_reader.hpp"
-#include "studies/claims/verify.hpp"
+#include "usvtrack/core/errors.hpp"
+#include "usvtrack/core/notation.hpp"
+#include "usvtrack/studies/execution/run.hpp"
+#include "usvtrack/studies/setup/scenario.hpp"
+#include "usvtrack/studies/claims/cross_run.hpp"
+#include "usvtrack/studies/storage/json_reader.hpp"
+#include "usvtrack/studies/claims/verify.hpp"
 #include "tests/studies/cli_test_support.hpp"
 
 using namespace usv;

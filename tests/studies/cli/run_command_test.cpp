@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "studies/execution/run.hpp"
-#include "studies/setup/scenario.hpp"
+#include "usvtrack/studies/execution/run.hpp"
+#include "usvtrack/studies/setup/scenario.hpp"
 #include "tests/studies/child_process.hpp"
 #include "tests/studies/cli_test_support.hpp"
 

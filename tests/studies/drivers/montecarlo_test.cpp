@@ -4,7 +4,7 @@
 #include <filesystem>
 #include <string>
 
-#include "studies/execution/progress.hpp"
+#include "usvtrack/studies/execution/progress.hpp"
 #include "tests/studies/cli_test_support.hpp"
 
 using namespace usv;

@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "core/errors.hpp"
-#include "studies/drivers/work_precision.hpp"
+#include "usvtrack/core/errors.hpp"
+#include "usvtrack/studies/drivers/work_precision.hpp"
 #include "tests/studies/cli_test_support.hpp"
 
 using namespace usv;

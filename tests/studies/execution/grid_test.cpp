@@ -5,10 +5,10 @@
 #include <utility>
 #include <vector>
 
-#include "core/errors.hpp"
-#include "studies/setup/scenario.hpp"
-#include "studies/execution/grid.hpp"
-#include "studies/execution/run_list.hpp"
+#include "usvtrack/core/errors.hpp"
+#include "usvtrack/studies/setup/scenario.hpp"
+#include "usvtrack/studies/execution/grid.hpp"
+#include "usvtrack/studies/execution/run_list.hpp"
 
 using namespace usv;
 

@@ -7,9 +7,9 @@
 #include <stdexcept>
 #include <string>
 
-#include "studies/setup/scenario.hpp"
-#include "studies/execution/grid.hpp"
-#include "studies/execution/messages.hpp"
+#include "usvtrack/studies/setup/scenario.hpp"
+#include "usvtrack/studies/execution/grid.hpp"
+#include "usvtrack/studies/execution/messages.hpp"
 
 using namespace usv;
 

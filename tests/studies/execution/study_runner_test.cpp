@@ -5,11 +5,11 @@
 #include <string>
 #include <vector>
 
-#include "core/errors.hpp"
-#include "studies/setup/scenario.hpp"
-#include "studies/execution/grid.hpp"
-#include "studies/storage/journal.hpp"
-#include "studies/execution/study_runner.hpp"
+#include "usvtrack/core/errors.hpp"
+#include "usvtrack/studies/setup/scenario.hpp"
+#include "usvtrack/studies/execution/grid.hpp"
+#include "usvtrack/studies/storage/journal.hpp"
+#include "usvtrack/studies/execution/study_runner.hpp"
 #include "tests/studies/cli_test_support.hpp"
 
 using namespace usv;

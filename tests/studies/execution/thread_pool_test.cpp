@@ -5,7 +5,7 @@
 #include <thread>
 #include <vector>
 
-#include "studies/execution/thread_pool.hpp"
+#include "usvtrack/studies/execution/thread_pool.hpp"
 
 using namespace usv;
 

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <vector>
 
-#include "studies/reports/statistics.hpp"
+#include "usvtrack/studies/reports/statistics.hpp"
 
 using namespace usv;
 

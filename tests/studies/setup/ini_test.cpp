@@ -1,7 +1,7 @@
 #include <catch2/catch.hpp>
 
-#include "core/errors.hpp"
-#include "studies/setup/ini.hpp"
+#include "usvtrack/core/errors.hpp"
+#include "usvtrack/studies/setup/ini.hpp"
 
 using namespace usv;
 

@@ -8,14 +8,14 @@
 #include <vector>
 
 #include "tests/studies/cli_test_support.hpp"
-#include "core/controller_registry.hpp"
-#include "core/errors.hpp"
-#include "core/notation.hpp"
-#include "core/plugin_abi.hpp"
-#include "models/cybership2.hpp"
-#include "models/references.hpp"
-#include "studies/setup/plugin_loader.hpp"
-#include "studies/setup/scenario.hpp"
+#include "usvtrack/core/controller_registry.hpp"
+#include "usvtrack/core/errors.hpp"
+#include "usvtrack/core/notation.hpp"
+#include "usvtrack/core/plugin_abi.hpp"
+#include "usvtrack/models/cybership2.hpp"
+#include "usvtrack/models/references.hpp"
+#include "usvtrack/studies/setup/plugin_loader.hpp"
+#include "usvtrack/studies/setup/scenario.hpp"
 
 using namespace usv;
 using namespace usv::testing;

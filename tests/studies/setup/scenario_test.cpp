@@ -4,8 +4,8 @@
 #include <filesystem>
 #include <string>
 
-#include "core/errors.hpp"
-#include "studies/setup/scenario.hpp"
+#include "usvtrack/core/errors.hpp"
+#include "usvtrack/studies/setup/scenario.hpp"
 #include "tests/studies/cli_test_support.hpp"
 
 using namespace usv;

@@ -4,8 +4,8 @@
 #include <fstream>
 
 #include "tests/studies/cli_test_support.hpp"
-#include "core/errors.hpp"
-#include "studies/storage/file_checksum.hpp"
+#include "usvtrack/core/errors.hpp"
+#include "usvtrack/studies/storage/file_checksum.hpp"
 
 using namespace usv;
 

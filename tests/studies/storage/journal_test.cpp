@@ -10,9 +10,9 @@
 #include <string>
 #include <vector>
 
-#include "core/errors.hpp"
-#include "studies/setup/scenario.hpp"
-#include "studies/storage/journal.hpp"
+#include "usvtrack/core/errors.hpp"
+#include "usvtrack/studies/setup/scenario.hpp"
+#include "usvtrack/studies/storage/journal.hpp"
 #include "tests/studies/cli_test_support.hpp"
 
 using namespace usv;

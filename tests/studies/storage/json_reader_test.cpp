@@ -6,9 +6,9 @@
 #include <utility>
 #include <vector>
 
-#include "core/errors.hpp"
-#include "studies/storage/json_writer.hpp"
-#include "studies/storage/json_reader.hpp"
+#include "usvtrack/core/errors.hpp"
+#include "usvtrack/studies/storage/json_writer.hpp"
+#include "usvtrack/studies/storage/json_reader.hpp"
 
 using namespace usv;
 

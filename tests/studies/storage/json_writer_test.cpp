@@ -3,8 +3,8 @@
 #include <sstream>
 #include <string>
 
-#include "studies/storage/json_reader.hpp"
-#include "studies/storage/json_writer.hpp"
+#include "usvtrack/studies/storage/json_reader.hpp"
+#include "usvtrack/studies/storage/json_writer.hpp"
 
 using namespace usv;
 

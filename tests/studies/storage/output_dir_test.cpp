@@ -12,8 +12,8 @@
 #include <set>
 #include <string>
 
-#include "core/errors.hpp"
-#include "studies/storage/output_dir.hpp"
+#include "usvtrack/core/errors.hpp"
+#include "usvtrack/studies/storage/output_dir.hpp"
 #include "tests/studies/child_process.hpp"
 #include "tests/studies/cli_test_support.hpp"
 
