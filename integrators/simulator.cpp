@@ -4,19 +4,33 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
-#include <cvodes/cvodes.h>
+#include <memory>
+#include <stdexcept>
 
+#include "usvtrack/integrators/arkode_rk4_solver.hpp"
 #include "usvtrack/integrators/cvode_solver.hpp"
-#include "usvtrack/integrators/rk4_integrator.hpp"
+#include "usvtrack/integrators/stepper.hpp"
 
 namespace usv {
 
+namespace {
+
+// CVODE for bdf and adams, ARKODE's fixed-step explicit RK4 for rk4: the loop below is the same.
+std::unique_ptr<Stepper> make_stepper(const OdeSystem& system, const std::vector<double>& y0,
+                                      const SimulationSpan& span, const SolverOptions& options) {
+  if (options.method != IntegrationMethod::rk4) return std::make_unique<CvodeSolver>(system, span.t0, y0, options);
+  if (!(span.t_final > span.t0)) throw std::invalid_argument("the span must end after it starts");
+  return std::make_unique<ArkodeRk4Solver>(system, span.t0, y0, options);
+}
+
+}  // namespace
+
 SimulationResult simulate(const OdeSystem& system, const std::vector<double>& y0, const SimulationSpan& span,
                           const SolverOptions& options, SimulationObserver* observer) {
-  if (options.method == IntegrationMethod::rk4) return simulate_rk4(system, y0, span, options, observer);
   const auto wall_start = std::chrono::steady_clock::now();
   SimulationResult result;
-  CvodeSolver solver(system, span.t0, y0, options);
+  const std::unique_ptr<Stepper> stepper = make_stepper(system, y0, span, options);
+  Stepper& solver = *stepper;
 
   std::vector<TimeEvent> pending;
   for (const auto& e : system.time_events())
@@ -46,7 +60,8 @@ SimulationResult simulate(const OdeSystem& system, const std::vector<double>& y0
     }
     const double tout = std::min(next_sample, stop);
     // A sample that falls within rounding of where the solver stands (a grid time next to an event
-    // time, 1.4 against 140 * 0.01) is taken here: CVODE refuses a tout that close (CV_TOO_CLOSE).
+    // time, 1.4 against 140 * 0.01) is taken here: CVODE and ARKODE refuse a tout that close
+    // (CV_TOO_CLOSE, ARK_TOO_CLOSE).
     if (next_sample <= stop && next_sample - t <= 64.0 * std::numeric_limits<double>::epsilon() * std::max(1.0, std::abs(t))) {
       if (observer) observer->on_sample(next_sample, solver.y());
       if (next_sample >= span.t_final) break;
@@ -57,7 +72,7 @@ SimulationResult simulate(const OdeSystem& system, const std::vector<double>& y0
     int flag;
     if (first_step) {
       // One internal step towards the stop time: CVODE bounds its initial step by the distance
-      // to tout, and that distance must not be the output interval.
+      // to tout, and that distance must not be the output interval (a fixed step is the same either way).
       first_step = false;
       flag = solver.step_once(stop, t);
       if (flag >= 0) {
@@ -67,13 +82,13 @@ SimulationResult simulate(const OdeSystem& system, const std::vector<double>& y0
           ++sample_index;
           next_sample = sample_time(sample_index);
         }
-        if (flag == CV_SUCCESS && t < std::min(next_sample, stop)) continue;
-        if (flag == CV_SUCCESS) flag = solver.advance(std::min(next_sample, stop), t);
+        if (flag == step_success && t < std::min(next_sample, stop)) continue;
+        if (flag == step_success) flag = solver.advance(std::min(next_sample, stop), t);
       }
     } else {
       flag = solver.advance(tout, t);
     }
-    if (flag == CV_ROOT_RETURN) {
+    if (flag == step_root) {
       const auto info = solver.root_info();
       for (std::size_t i = 0; i < info.size(); ++i) {
         if (info[i] == 0) continue;
@@ -86,14 +101,14 @@ SimulationResult simulate(const OdeSystem& system, const std::vector<double>& y0
     if (flag < 0) {
       SimulationFailure f;
       f.code = flag;
-      f.flag_name = CvodeSolver::flag_name(flag);
+      f.flag_name = solver.return_flag_name(flag);
       f.message = solver.last_message();
       f.time = t;
       f.state.assign(solver.y(), solver.y() + solver.size());
       result.failure = std::move(f);
       break;
     }
-    // CV_SUCCESS at tout, or CV_TSTOP_RETURN at the stop time.
+    // step_success at tout, or step_stop_time at the stop time.
     if (t >= next_sample) {
       if (observer) observer->on_sample(t, solver.y());
       if (next_sample >= span.t_final) break;
@@ -102,11 +117,15 @@ SimulationResult simulate(const OdeSystem& system, const std::vector<double>& y0
     }
     if (t >= stop) {
       if (stop >= span.t_final) break;
-      EventRecord ev{pending[next_event].name, t, 0};
-      result.events.push_back(ev);
-      if (observer) observer->on_event(ev, solver.y());
-      ++next_event;
-      solver.reinit(t);  // the right-hand side switches here (Gamma of eq. 27 ends at T)
+      // Time events at one time are all taken here, with nothing integrated between them (a stop
+      // time where the integrator stands is refused).
+      do {
+        EventRecord ev{pending[next_event].name, t, 0};
+        result.events.push_back(ev);
+        if (observer) observer->on_event(ev, solver.y());
+        ++next_event;
+        solver.reinit(t);  // the right-hand side switches here (Gamma of eq. 27 ends at T)
+      } while (next_event < pending.size() && pending[next_event].time <= t);
       stop = next_event < pending.size() ? pending[next_event].time : span.t_final;
       solver.set_stop_time(stop);
     }
