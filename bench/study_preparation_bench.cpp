@@ -1,4 +1,4 @@
-// The time a study takes to check and identify itself before its first run (studies/study/
+// The time a study takes to check and identify itself before its first run (studies/execution/
 // study_runner.cpp, `prepare`) against its number of runs: a grid's representative points are
 // resolved, not its runs, so the time of a range grid does not grow with N, and that of a listed
 // axis grows with the values listed (the study's input). Each study is stopped where preparation

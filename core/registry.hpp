@@ -43,7 +43,7 @@ class Registry {
   explicit Registry(KindLayout layout) : layout_(std::move(layout)) {}
 
   // Defined once per kind, in that kind's registry source (one registry per process: the CLI
-  // and the plugins share it through libusvtrack).
+  // and the plugins share it through libusvtrack_simulation).
   static Registry& instance();
 
   const KindLayout& layout() const { return layout_; }

@@ -1,7 +1,8 @@
 #!/bin/sh
 # End-to-end check of the plugin workflow of docs/PLUGINS.md against an installed tree:
-# install the framework to a fresh prefix, build examples/plugin as an outside project with
-# find_package(usvtrack), run its controller and its disturbance with the installed CLI, check the runs.
+# install the framework to a fresh prefix (and move it), build examples/plugin as an outside project with
+# find_package(usvtrack), run its controller and its disturbance with the installed CLI, check the runs;
+# build examples/embedding against the prefix and the build tree and check it against usvtrack run.
 # usage: run_example.sh BUILD_DIR SOURCE_DIR [CXX_COMPILER] [sanitized]
 set -eu
 build=$1
@@ -18,7 +19,9 @@ step() {
   "$@" > "$log" 2>&1 || { echo "failed: $*"; cat "$log"; exit 1; }
 }
 
-step install cmake --install "$build" --prefix "$prefix"
+# Installed to one folder and then moved: nothing of the package may depend on where it was installed.
+step install cmake --install "$build" --prefix "$work/staging"
+mv "$work/staging" "$prefix"
 # The installed CLI must use the installed libraries (both layers), not the build tree's.
 libraries=""
 for name in libusvtrack_simulation libusvtrack_studies; do
