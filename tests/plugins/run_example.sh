@@ -186,11 +186,14 @@ done
 # A program that embeds the simulator (examples/embedding) links the simulation library alone,
 # built against the installed package and against the build tree; the Table 2 IAE and ITAE it
 # computes from the registries are those of `usvtrack run` on configs/paper-5.1.ini.
+# A program linking sanitized libraries must be sanitized itself (the ASan runtime comes first).
+embed_flags=""
+if [ "${4:-}" = "sanitized" ]; then embed_flags="-fsanitize=address,undefined -fno-omit-frame-pointer"; fi
 step embed_configure cmake -S "$source/examples/embedding" -B "$work/embed" -DCMAKE_PREFIX_PATH="$prefix" \
-  -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER="$cxx"
+  -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER="$cxx" -DCMAKE_CXX_FLAGS="$embed_flags"
 step embed_build cmake --build "$work/embed" -j2
 step embed_tree_configure cmake -S "$source/examples/embedding" -B "$work/embed_tree" -DCMAKE_PREFIX_PATH="$build" \
-  -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER="$cxx"
+  -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER="$cxx" -DCMAKE_CXX_FLAGS="$embed_flags"
 grep -q "^usvtrack_DIR:PATH=$build" "$work/embed_tree/CMakeCache.txt" \
   || { echo "find_package(usvtrack) did not use the build tree"; grep usvtrack_DIR "$work/embed_tree/CMakeCache.txt"; exit 1; }
 step embed_tree_build cmake --build "$work/embed_tree" -j2
