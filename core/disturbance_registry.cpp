@@ -11,9 +11,7 @@ DisturbanceRegistry& DisturbanceRegistry::instance() {
 }
 
 std::unique_ptr<Disturbance> make_disturbance(const std::string& type, const ParameterValues& values) {
-  const auto* factory = DisturbanceRegistry::instance().find(type);
-  if (!factory) throw ConfigError("unknown disturbance type '" + type + "'");
-  return factory->create(ParameterView(values, type + "."));
+  return DisturbanceRegistry::instance().require(type, "disturbance type").create(ParameterView(values, type + "."));
 }
 
 }  // namespace usv

@@ -15,14 +15,9 @@ ReferenceRegistry& ReferenceRegistry::instance() {
 
 std::unique_ptr<Reference> make_reference(const std::string& type, const ParameterValues& values) {
   const auto& registry = ReferenceRegistry::instance();
-  const auto* factory = registry.find(type);
-  if (!factory) {
-    std::string known;
-    for (const auto& n : registry.names()) known += (known.empty() ? "" : ", ") + n;
-    throw ConfigError("unknown reference type '" + printable(type) + "'; registered references: " + known);
-  }
+  const auto& factory = registry.require(type, "reference type");
   try {
-    return factory->create(ParameterView(values, registry.layout().shared_section + "."));
+    return factory.create(ParameterView(values, registry.layout().shared_section + "."));
   } catch (const std::invalid_argument& e) {
     throw ConfigError(std::string("reference (type ") + type + "): " + e.what());
   }

@@ -23,8 +23,10 @@
 #include <vector>
 
 #include "usvtrack/core/api.hpp"
+#include "usvtrack/core/errors.hpp"
 #include "usvtrack/core/macros.hpp"
 #include "usvtrack/core/parameters.hpp"
+#include "usvtrack/core/text.hpp"
 
 USVTRACK_API_BEGIN
 namespace usv {
@@ -61,6 +63,15 @@ class Registry {
   const Factory* find(const std::string& name) const {
     auto it = std::find_if(factories_.begin(), factories_.end(), [&](const Factory& f) { return f.name == name; });
     return it == factories_.end() ? nullptr : &*it;
+  }
+
+  // The factory of a name the config gave, or a ConfigError naming it as `what` ("reference type")
+  // and listing the registered names: the one message of every make_<kind>().
+  const Factory& require(const std::string& name, const std::string& what) const {
+    if (const Factory* factory = find(name)) return *factory;
+    std::string known;
+    for (const auto& n : names()) known += (known.empty() ? "" : ", ") + n;
+    throw ConfigError("unknown " + what + " '" + printable(name) + "'; registered " + layout_.kind + "s: " + known);
   }
 
   // Sorted, for listings.

@@ -13,13 +13,8 @@ VesselRegistry& VesselRegistry::instance() {
 
 VesselModels make_vessel(const std::string& model, const ParameterValues& values) {
   const auto& registry = VesselRegistry::instance();
-  const auto* factory = registry.find(model);
-  if (!factory) {
-    std::string known;
-    for (const auto& n : registry.names()) known += (known.empty() ? "" : ", ") + n;
-    throw ConfigError("unknown vessel model '" + printable(model) + "'; registered vessel models: " + known);
-  }
-  VesselModels models = factory->create(ParameterView(values, registry.layout().shared_section + "."));
+  const auto& factory = registry.require(model, "vessel model");
+  VesselModels models = factory.create(ParameterView(values, registry.layout().shared_section + "."));
   if (!models.plant || !models.nominal)
     throw ConfigError("vessel model '" + model + "' made no " + (models.plant ? "nominal model" : "plant") +
                       "; a vessel factory returns both");
