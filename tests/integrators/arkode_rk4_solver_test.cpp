@@ -8,11 +8,13 @@
 #include <stdexcept>
 #include <vector>
 
+#include "tests/integrators/test_systems.hpp"
 #include "usvtrack/core/types.hpp"
 #include "usvtrack/integrators/arkode_rk4_solver.hpp"
 #include "usvtrack/integrators/simulator.hpp"
 
 using namespace usv;
+using namespace usv::test_systems;
 
 namespace {
 
@@ -45,21 +47,6 @@ class Oscillator final : public OdeSystem {
   std::vector<WitnessSpec> witnesses_{{"y_zero", Crossing::falling}, {"ydot_zero", Crossing::either}};
 };
 
-// y' = +1 before the switch time and -1 from it on: y(T) = T, y(2T) = 0.
-class Switched final : public OdeSystem {
- public:
-  explicit Switched(double t_switch) : t_switch_(t_switch) {}
-  std::size_t size() const override { return 1; }
-  int rhs(double t, const double*, double* ydot) const override {
-    ydot[0] = t < t_switch_ ? 1.0 : -1.0;
-    return rhs_ok;
-  }
-  std::vector<TimeEvent> time_events() const override { return {{"switch", t_switch_}}; }
-
- private:
-  double t_switch_;
-};
-
 // y' = -y until t passes 0.5, then NaN, flagged as the given code (or not flagged at all).
 class NanAfterHalf final : public OdeSystem {
  public:
@@ -76,19 +63,6 @@ class NanAfterHalf final : public OdeSystem {
 
  private:
   int code_;
-};
-
-class Recorder final : public SimulationObserver {
- public:
-  void on_sample(double t, const double* y) override {
-    times.push_back(t);
-    values.push_back(y[0]);
-  }
-  void on_event(const EventRecord& e, const double* y) override {
-    event_times.push_back(e.time);
-    event_values.push_back(y[0]);
-  }
-  std::vector<double> times, values, event_times, event_values;
 };
 
 SolverOptions rk4_options(double step) {
@@ -188,17 +162,6 @@ TEST_CASE("RK4 samples inside the step that ends on a time event come from the r
   }
   CHECK(inside == 3);
 }
-
-// Two time events at one time (y' = 1 throughout): both are reported, nothing is integrated between.
-class TwoEventsAtOnce final : public OdeSystem {
- public:
-  std::size_t size() const override { return 1; }
-  int rhs(double, const double*, double* ydot) const override {
-    ydot[0] = 1.0;
-    return rhs_ok;
-  }
-  std::vector<TimeEvent> time_events() const override { return {{"first", 0.5}, {"second", 0.5}}; }
-};
 
 TEST_CASE("two RK4 time events at the same time are both reported and take no step between them") {
   const auto r = simulate(TwoEventsAtOnce{}, {0.0}, {0.0, 1.0, 0.1}, rk4_options(0.1));

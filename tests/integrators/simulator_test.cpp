@@ -4,10 +4,12 @@
 #include <limits>
 #include <vector>
 
+#include "tests/integrators/test_systems.hpp"
 #include "usvtrack/core/types.hpp"
 #include "usvtrack/integrators/simulator.hpp"
 
 using namespace usv;
+using namespace usv::test_systems;
 
 namespace {
 
@@ -27,21 +29,6 @@ class Oscillator final : public OdeSystem {
   std::vector<WitnessSpec> witnesses_{{"y_zero", Crossing::falling}};
 };
 
-// y' = +1 before the switch time and -1 after it: y(T) = T, y(2T) = 0 exactly.
-class Switched final : public OdeSystem {
- public:
-  explicit Switched(double t_switch) : t_switch_(t_switch) {}
-  std::size_t size() const override { return 1; }
-  int rhs(double t, const double*, double* ydot) const override {
-    ydot[0] = t < t_switch_ ? 1.0 : -1.0;
-    return rhs_ok;
-  }
-  std::vector<TimeEvent> time_events() const override { return {{"switch", t_switch_}}; }
-
- private:
-  double t_switch_;
-};
-
 // Returns NaN once t passes a threshold.
 class Faulty final : public OdeSystem {
  public:
@@ -50,15 +37,6 @@ class Faulty final : public OdeSystem {
     ydot[0] = t > 0.5 ? std::numeric_limits<double>::quiet_NaN() : -y[0];
     return std::isfinite(ydot[0]) ? rhs_ok : rhs_recoverable;
   }
-};
-
-class Recorder final : public SimulationObserver {
- public:
-  void on_sample(double t, const double* y) override {
-    times.push_back(t);
-    values.push_back(y[0]);
-  }
-  std::vector<double> times, values;
 };
 
 }  // namespace
@@ -108,17 +86,6 @@ TEST_CASE("a time event is integrated to exactly and the solver restarts past th
   CHECK(result.stats.restarts == 1);
   CHECK(result.y_final[0] == Approx(0.0).margin(1e-9));
 }
-
-// Two time events at one time (y' = 1 throughout).
-class TwoEventsAtOnce final : public OdeSystem {
- public:
-  std::size_t size() const override { return 1; }
-  int rhs(double, const double*, double* ydot) const override {
-    ydot[0] = 1.0;
-    return rhs_ok;
-  }
-  std::vector<TimeEvent> time_events() const override { return {{"first", 0.5}, {"second", 0.5}}; }
-};
 
 TEST_CASE("two time events at the same time are both reported, each with its restart, and the run goes on") {
   // A second stop time where the solver stands would be refused: both are taken at once.
