@@ -93,6 +93,30 @@ set_target_properties(usvtrack_simulation PROPERTIES EXPORT_NAME simulation
 
 add_subdirectory(studies)
 
+# The Python module usvtrack (studies/python, docs/PYTHON.md): the same application library behind
+# a Python front end, like the executable. On when pybind11 is found for Debian's Python (the one
+# with python3-numpy; a Python first on PATH may lack it), off under the sanitizers (Python itself
+# is not instrumented).
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "the Python interpreter the module is built and tested for")
+endif()
+find_package(Python3 COMPONENTS Interpreter Development.Module QUIET)
+if(Python3_Development.Module_FOUND)
+  find_package(pybind11 2.10 CONFIG QUIET)
+endif()
+set(_python_default OFF)
+if(pybind11_FOUND AND NOT USVTRACK_SANITIZE AND NOT USVTRACK_FUZZ)
+  set(_python_default ON)
+endif()
+option(USVTRACK_PYTHON "Build the Python module usvtrack (needs pybind11-dev and python3-dev)" ${_python_default})
+if(USVTRACK_PYTHON)
+  if(NOT pybind11_FOUND)
+    message(FATAL_ERROR "USVTRACK_PYTHON is on but pybind11 was not found for ${Python3_EXECUTABLE} "
+                        "(install pybind11-dev and python3-dev, or -DUSVTRACK_PYTHON=OFF)")
+  endif()
+  add_subdirectory(studies/python)
+endif()
+
 add_executable(usvtrack_cli studies/cli/main.cpp)
 set_target_properties(usvtrack_cli PROPERTIES OUTPUT_NAME usvtrack)
 target_link_libraries(usvtrack_cli PRIVATE usvtrack_studies usvtrack_warnings)

@@ -3,6 +3,7 @@
 set -euo pipefail
 packages=(build-essential cmake git pkg-config libsundials-dev libeigen3-dev libboost-program-options-dev
           catch2 libbenchmark-dev libssl-dev nlohmann-json3-dev python3-matplotlib python3-numpy python3-pandas
+          pybind11-dev python3-dev python3-pytest
           libopenmpi-dev openmpi-bin procps
           clang-14 libclang-rt-14-dev)
 missing=()

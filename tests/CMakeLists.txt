@@ -39,3 +39,18 @@ add_test(NAME "every CSV table of a study loads with numpy.genfromtxt and pandas
 # Regression answers change only with a recorded reason (scripts/update_regression_answers.sh).
 add_test(NAME "an update of the regression answers prints each moved number and records its reason and digest"
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/regression/regression_answers_test.py ${PROJECT_SOURCE_DIR})
+
+# The Python module (studies/python, docs/PYTHON.md): each file of tests/python is one CTest entry
+# running pytest with Debian's Python on the package assembled in the build tree, beside the
+# executable it is compared with.
+if(USVTRACK_PYTHON)
+  file(GLOB USVTRACK_PYTHON_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
+  foreach(_test ${USVTRACK_PYTHON_TESTS})
+    get_filename_component(_name ${_test} NAME_WE)
+    add_test(NAME "python: ${_name}"
+             COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${_test}
+             WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    set_tests_properties("python: ${_name}" PROPERTIES LABELS python TIMEOUT 900
+      ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;USVTRACK_CLI=$<TARGET_FILE:usvtrack_cli>;USVTRACK_SOURCE_DIR=${PROJECT_SOURCE_DIR};USVTRACK_BUILD_DIR=${PROJECT_BINARY_DIR}")
+  endforeach()
+endif()

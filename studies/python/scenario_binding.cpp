@@ -1,0 +1,107 @@
+// usvtrack.Scenario: a scenario from a config file and overrides, loaded and checked by the code
+// behind `usvtrack run --config FILE --set key=value`: the same keys, values and messages (an
+// override is named "--set KEY" in them, as it is the same thing), and the same refusal of an
+// override that acts on nothing.
+#include "bindings.hpp"
+
+#include <pybind11/stl.h>
+
+#include <string>
+#include <vector>
+
+#include "scenario_spec.hpp"
+#include "usvtrack/studies/setup/scenario.hpp"
+
+namespace py = pybind11;
+
+namespace usv::python {
+
+namespace {
+
+// A Python value as the text of a --set value: numbers in their shortest exact form (Python's
+// repr), booleans as true/false, a sequence of three as "a,b,c" (initial.eta = -1,-2,-pi/6),
+// anything else as str().
+std::string override_text(const py::handle& value) {
+  if (py::isinstance<py::bool_>(value)) return value.cast<bool>() ? "true" : "false";
+  if (py::isinstance<py::float_>(value) || py::isinstance<py::int_>(value)) return py::repr(value).cast<std::string>();
+  if (py::isinstance<py::str>(value)) return value.cast<std::string>();
+  if (py::isinstance<py::list>(value) || py::isinstance<py::tuple>(value)) {
+    std::string text;
+    for (const auto& item : value) text += (text.empty() ? "" : ",") + override_text(item);
+    return text;
+  }
+  return py::str(value).cast<std::string>();
+}
+
+std::vector<std::string> override_items(const py::object& overrides) {
+  std::vector<std::string> items;
+  if (overrides.is_none()) return items;
+  for (const auto& [key, value] : overrides.cast<py::dict>())
+    items.push_back(py::str(key).cast<std::string>() + "=" + override_text(value));
+  return items;
+}
+
+// A path as text: str, pathlib.Path or any os.PathLike; None for no config file.
+std::string path_text(const py::object& path) {
+  if (path.is_none()) return "";
+  return py::module_::import("os").attr("fspath")(path).cast<std::string>();
+}
+
+// The checks of `usvtrack run` before anything is written: the values resolved against the
+// schema, every override acting on the run, the run's objects buildable (PT-NTSMC's eq. 41 has a
+// solution, a wave file reads).
+ScenarioSpec checked_spec(const std::string& config_path, const std::vector<std::string>& overrides) {
+  ScenarioSpec spec{config_path, overrides, load_scenario_values(config_path, overrides)};
+  refuse_unused_overrides(scenario_schema(), spec.values, overrides, "--set");
+  const Scenario built(spec.values);
+  return spec;
+}
+
+}  // namespace
+
+void bind_scenario(py::module_& m) {
+  py::class_<ScenarioSpec>(m, "Scenario",
+                           "One closed-loop run's values, checked as `usvtrack run` checks them. Build it with "
+                           "Scenario.from_config(path, overrides).")
+      .def_static(
+          "from_config",
+          [](const py::object& path, const py::object& overrides) {
+            const std::string config = path_text(path);
+            const std::vector<std::string> items = override_items(overrides);
+            py::gil_scoped_release release;  // a wave file may take a while to read
+            return checked_spec(config, items);
+          },
+          py::arg("path") = py::none(), py::arg("overrides") = py::none(),
+          "A scenario from a config file (None: every key at its default) and overrides {key: value}, as "
+          "`--config PATH --set key=value`. Raises ConfigError (a ValueError) naming the key, the value and what "
+          "is allowed.")
+      .def(
+          "with_overrides",
+          [](const ScenarioSpec& self, const py::object& overrides) {
+            std::vector<std::string> items = self.overrides;
+            for (const auto& item : override_items(overrides)) {
+              // A key given again replaces its earlier value (the command line refuses a key twice).
+              const std::string key = override_key(item);
+              std::erase_if(items, [&](const std::string& old) { return override_key(old) == key; });
+              items.push_back(item);
+            }
+            py::gil_scoped_release release;
+            return checked_spec(self.config_path, items);
+          },
+          py::arg("overrides"), "This scenario with more overrides {key: value}; a key given again takes the new value.")
+      .def_property_readonly("config_path", [](const ScenarioSpec& self) { return self.config_path; })
+      .def_property_readonly("overrides", [](const ScenarioSpec& self) { return self.overrides; },
+                             "The overrides as the command line would take them: [\"key=value\", ...].")
+      .def_property_readonly("values", [](const ScenarioSpec& self) { return self.values.all(); },
+                             "Every key's resolved value as text (what summary.json records under \"scenario\").")
+      .def_property_readonly("controller", [](const ScenarioSpec& self) { return self.values.text("controller.name"); })
+      .def_property_readonly("config_note", [](const ScenarioSpec& self) { return config_source_note(self.values); },
+                             "The command line's note when no config file sets a key (empty otherwise).")
+      .def("__repr__", [](const ScenarioSpec& self) {
+        std::string text = "usvtrack.Scenario(" + (self.config_path.empty() ? std::string("None") : "'" + self.config_path + "'");
+        for (const auto& item : self.overrides) text += ", " + item;
+        return text + ")";
+      });
+}
+
+}  // namespace usv::python

@@ -1,0 +1,45 @@
+"""The installed package holds the module: installed to one prefix and moved, it imports from
+there with the libraries installed beside it, and runs as the build tree's does."""
+import os
+import shutil
+import subprocess
+import sys
+
+import pytest
+
+from conftest import SOURCE_DIR
+
+BUILD_DIR = os.environ.get("USVTRACK_BUILD_DIR", os.path.join(SOURCE_DIR, "build"))
+
+CHECK = """
+import usvtrack, usvtrack._core as core
+r = usvtrack.run(usvtrack.Scenario.from_config(CONFIG, overrides={"simulation.duration": 2}))
+print(core.__file__)
+for line in open("/proc/self/maps"):
+    if "libusvtrack_" in line:
+        print(line.split()[-1])
+print(r.metrics["iae"])
+"""
+
+
+def test_the_moved_install_imports_and_runs_with_its_own_libraries(tmp_path):
+    if not os.path.exists(os.path.join(BUILD_DIR, "cmake_install.cmake")):
+        pytest.skip(f"no build tree at {BUILD_DIR}")
+    done = subprocess.run(["cmake", "--install", BUILD_DIR, "--prefix", str(tmp_path / "staging")],
+                          capture_output=True, text=True)
+    assert done.returncode == 0, done.stdout + done.stderr
+    prefix = tmp_path / "prefix"
+    shutil.move(tmp_path / "staging", prefix)
+    packages = [p for p in prefix.glob("**/dist-packages") if (p / "usvtrack" / "__init__.py").exists()]
+    assert len(packages) == 1, list(prefix.glob("**/usvtrack"))
+    config = prefix / "share" / "usvtrack" / "configs" / "paper-5.1.ini"
+    env = dict(os.environ, PYTHONPATH=str(packages[0]))
+    done = subprocess.run([sys.executable, "-c", CHECK.replace("CONFIG", repr(str(config)))],
+                          capture_output=True, text=True, env=env, cwd=tmp_path)
+    assert done.returncode == 0, done.stderr
+    *paths, iae = done.stdout.strip().splitlines()
+    real_prefix = os.path.realpath(prefix)
+    assert all(os.path.realpath(p).startswith(real_prefix + os.sep) for p in paths), paths
+    assert {os.path.basename(p).split(".so")[0] for p in paths[1:]} == {"libusvtrack_simulation",
+                                                                       "libusvtrack_studies"}
+    assert iae.startswith("[") and iae.count(",") == 2
