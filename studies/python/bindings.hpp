@@ -10,5 +10,6 @@ void bind_errors(pybind11::module_& m);    // ConfigError (a ValueError), IoErro
 void bind_catalog(pybind11::module_& m);   // controllers(), disturbances(), keys(), load_plugins()
 void bind_scenario(pybind11::module_& m);  // Scenario.from_config(path, overrides)
 void bind_run(pybind11::module_& m);       // run_scenario(scenario, folder, mode)
+void bind_controller(pybind11::module_& m);  // ControlInput, _register_controller (Python controllers)
 
 }  // namespace usv::python

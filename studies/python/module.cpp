@@ -11,4 +11,5 @@ PYBIND11_MODULE(_core, m) {
   usv::python::bind_catalog(m);
   usv::python::bind_scenario(m);
   usv::python::bind_run(m);
+  usv::python::bind_controller(m);
 }

@@ -14,9 +14,10 @@ def read_timeseries(path):
     """
     with open(path, newline="") as f:
         header = next(csv.reader(f))
-    table = numpy.genfromtxt(path, delimiter=",", skip_header=1, dtype=numpy.float64, ndmin=2)
-    if table.size == 0:
-        table = numpy.empty((0, len(header)))
+        has_rows = f.readline() != ""
+    # A run that failed at its start writes the header alone.
+    table = (numpy.genfromtxt(path, delimiter=",", skip_header=1, dtype=numpy.float64, ndmin=2) if has_rows
+             else numpy.empty((0, len(header))))
     return {name: numpy.ascontiguousarray(table[:, i]) for i, name in enumerate(header)}
 
 

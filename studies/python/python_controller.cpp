@@ -1,0 +1,159 @@
+#include "python_controller.hpp"
+
+#include <pybind11/eigen.h>
+#include <pybind11/stl.h>
+
+#include <stdexcept>
+
+#include "usvtrack/core/controller_registry.hpp"
+#include "usvtrack/core/errors.hpp"
+#include "usvtrack/studies/setup/scenario.hpp"
+
+namespace py = pybind11;
+
+namespace usv::python {
+
+namespace {
+
+Vec3 vec3_of(const py::handle& value, const char* what) {
+  const auto items = py::cast<std::vector<double>>(value);
+  if (items.size() != 3) throw std::runtime_error(std::string(what) + " must have 3 components");
+  return Vec3(items[0], items[1], items[2]);
+}
+
+// A Python error, as text, while the GIL is held: the solver records it as the run's failure
+// ("exception in the right-hand side: ..."), and the Python error object never leaves the GIL.
+[[noreturn]] void rethrow_as_text(const py::error_already_set& e, const std::string& where) {
+  throw std::runtime_error(where + ": " + e.what());
+}
+
+class PythonController final : public Controller {
+ public:
+  PythonController(py::object instance, const ControllerSetup& setup)
+      : instance_(std::move(instance)), nominal_(setup.nominal) {
+    if (py::hasattr(instance_, "states"))
+      for (const auto& n : instance_.attr("states")) state_names_.push_back(py::str(n).cast<std::string>());
+    initial_.assign(state_names_.size(), 0.0);
+    if (!state_names_.empty() && py::hasattr(instance_, "initial_state")) {
+      const auto initial = py::cast<std::vector<double>>(instance_.attr("initial_state")());
+      if (initial.size() != state_names_.size())
+        throw ConfigError("Python controller: initial_state() gave " + std::to_string(initial.size()) +
+                          " values for " + std::to_string(state_names_.size()) + " states");
+      initial_ = initial;
+    }
+  }
+  ~PythonController() override {
+    py::gil_scoped_acquire gil;
+    instance_ = py::object();
+  }
+
+  std::size_t state_size() const override { return state_names_.size(); }
+  std::vector<std::string> state_names() const override { return state_names_; }
+  void initial_state(double* state) const override { std::copy(initial_.begin(), initial_.end(), state); }
+
+  void compute(const ControlInput& in, ControlOutput& out) const override {
+    py::gil_scoped_acquire gil;
+    try {
+      py::object input = py::cast(PythonControlInput{in.t, in.eta, in.nu, in.eta_dot, in.ref.position,
+                                                     in.ref.velocity, in.ref.acceleration,
+                                                     std::vector<double>(in.state, in.state + state_size()),
+                                                     &nominal_, &actuator_of(in)});
+      const py::object result = instance_.attr("compute")(input);
+      auto& held = input.cast<PythonControlInput&>();  // the model and actuators end with the call
+      held.nominal = nullptr;
+      held.actuator = nullptr;
+      read_output(result, out);
+    } catch (const py::error_already_set& e) {
+      rethrow_as_text(e, "Python controller compute()");
+    }
+  }
+
+  ParameterReport parameters() const override { return {}; }
+
+ private:
+  // tau, or (tau, state_derivative) for a controller with states.
+  void read_output(const py::object& result, ControlOutput& out) const {
+    const bool pair = py::isinstance<py::tuple>(result) && py::len(result) == 2;
+    out.tau = vec3_of(pair ? result[py::int_(0)] : result, "compute()'s tau");
+    out.sliding.setZero();
+    if (state_size() == 0) return;
+    if (!pair) throw std::runtime_error("compute() must return (tau, state_derivative) for a controller with states");
+    const auto derivative = py::cast<std::vector<double>>(result[py::int_(1)]);
+    if (derivative.size() != state_size())
+      throw std::runtime_error("compute()'s state_derivative has " + std::to_string(derivative.size()) +
+                               " values for " + std::to_string(state_size()) + " states");
+    std::copy(derivative.begin(), derivative.end(), out.state_derivative);
+  }
+
+  py::object instance_;
+  const VesselModel& nominal_;
+  std::vector<std::string> state_names_;
+  std::vector<double> initial_;
+};
+
+ParameterSpec spec_of(const PythonParameter& p) {
+  if (p.kind == "real") return real_param(p.name, p.default_value, p.description, p.unit);
+  if (p.kind == "vec3") return vec3_param(p.name, p.default_value, p.description, p.unit);
+  if (p.kind == "int") return int_param(p.name, p.default_value, p.description);
+  if (p.kind == "bool") return bool_param(p.name, p.default_value, p.description);
+  if (p.kind == "text") return text_param(p.name, p.default_value, p.description);
+  throw ConfigError("parameter '" + p.name + "' of kind '" + p.kind + "'; allowed: real, vec3, int, bool, text");
+}
+
+// The checked values of the controller's section, as Python numbers, lists and text.
+py::dict parameter_values(const std::vector<PythonParameter>& parameters, const ParameterView& view) {
+  py::dict out;
+  for (const auto& p : parameters) {
+    if (p.kind == "real") out[py::str(p.name)] = view.real(p.name);
+    else if (p.kind == "vec3") {
+      const Vec3 v = view.vec3(p.name);
+      out[py::str(p.name)] = std::vector<double>{v[0], v[1], v[2]};
+    }
+    else if (p.kind == "int") out[py::str(p.name)] = view.integer(p.name);
+    else if (p.kind == "bool") out[py::str(p.name)] = view.boolean(p.name);
+    else out[py::str(p.name)] = view.text(p.name);
+  }
+  return out;
+}
+
+py::dict setup_dict(const ControllerSetup& setup) {
+  py::dict out;
+  out["t0"] = setup.t0;
+  out["eta0"] = setup.eta0;
+  out["nu0"] = setup.nu0;
+  return out;
+}
+
+}  // namespace
+
+void register_python_controller(const std::string& name, const std::string& summary,
+                                const std::vector<PythonParameter>& parameters, py::object cls) {
+  if (ControllerRegistry::instance().find(name))
+    throw ConfigError("a controller named '" + name + "' is already registered; allowed: a new name");
+  // Its keys live in the section of its name, which must be no other section of the config.
+  const ParameterSchema schema = scenario_schema();
+  for (const auto& spec : schema.specs())
+    if (spec.key.rfind(name + ".", 0) == 0)
+      throw ConfigError("a controller cannot be named '" + name + "': it is a section of the config (" + spec.key +
+                        "); allowed: a new name");
+  ControllerFactory factory;
+  factory.name = name;
+  factory.summary = summary;
+  for (const auto& p : parameters) factory.parameters.push_back(spec_of(p));
+  // The registry lives as long as the process, past the interpreter: the class is kept by a
+  // reference it never gives back, so that nothing of Python is released after Python ends.
+  PyObject* held = cls.release().ptr();
+  factory.create = [held, parameters](const ControllerSetup& setup,
+                                      const ParameterView& view) -> std::unique_ptr<Controller> {
+    py::gil_scoped_acquire gil;
+    try {
+      py::object instance = py::reinterpret_borrow<py::object>(held)(setup_dict(setup), parameter_values(parameters, view));
+      return std::make_unique<PythonController>(std::move(instance), setup);
+    } catch (const py::error_already_set& e) {
+      throw ConfigError(std::string("Python controller: ") + e.what());
+    }
+  };
+  ControllerRegistry::instance().add(std::move(factory));
+}
+
+}  // namespace usv::python

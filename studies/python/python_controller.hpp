@@ -1,0 +1,37 @@
+#pragma once
+// Controllers written in Python (docs/PYTHON.md): a usv::Controller whose law is the compute()
+// of a Python object, registered in the ControllerRegistry like any other controller, so that
+// every driver, config key and output treats it as one. Its compute() takes the GIL for the call
+// (a study of it runs on threads, one at a time in Python); nothing else of the run does.
+#include <pybind11/pybind11.h>
+
+#include <string>
+#include <vector>
+
+#include "usvtrack/core/actuator.hpp"
+#include "usvtrack/core/controller.hpp"
+
+namespace usv::python {
+
+// What compute(input) receives: the measurements of usv::ControlInput, copied, and the nominal
+// model and the actuators for the time of the call only (after it, they raise).
+struct PythonControlInput {
+  double t = 0.0;
+  Vec3 eta, nu, eta_dot, eta_d, eta_d_dot, eta_d_ddot;
+  std::vector<double> state;
+  const VesselModel* nominal = nullptr;
+  const ActuatorView* actuator = nullptr;
+};
+
+// One parameter of a Python controller, as a ParameterSpec relative to its section.
+struct PythonParameter {
+  std::string name, kind, default_value, description, unit;  // kind: real, vec3, int, bool, text
+};
+
+// Registers the Python class under name: each scenario that names it makes one instance,
+// cls(setup, parameters), whose compute(input) is the law. Throws ConfigError for a name that is
+// taken or malformed, or a parameter of an unknown kind.
+void register_python_controller(const std::string& name, const std::string& summary,
+                                const std::vector<PythonParameter>& parameters, pybind11::object cls);
+
+}  // namespace usv::python
