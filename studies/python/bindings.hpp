@@ -11,5 +11,6 @@ void bind_catalog(pybind11::module_& m);   // controllers(), disturbances(), key
 void bind_scenario(pybind11::module_& m);  // Scenario.from_config(path, overrides)
 void bind_run(pybind11::module_& m);       // run_scenario(scenario, folder, mode)
 void bind_controller(pybind11::module_& m);  // ControlInput, _register_controller (Python controllers)
+void bind_studies(pybind11::module_& m);     // run_sweep(scenario, grids, folder, mode, jobs)
 
 }  // namespace usv::python

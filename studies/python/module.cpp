@@ -12,4 +12,5 @@ PYBIND11_MODULE(_core, m) {
   usv::python::bind_scenario(m);
   usv::python::bind_run(m);
   usv::python::bind_controller(m);
+  usv::python::bind_studies(m);
 }

@@ -124,3 +124,14 @@ def test_an_error_in_compute_fails_the_run_with_the_python_message():
                                                    overrides={**SHORT, "controller.name": "py-failing"}))
     assert r.status == "failed"
     assert "ArithmeticError: no law here" in r.reason
+
+
+def test_a_python_pd_runs_in_a_sweep_on_threads():
+    study = usvtrack.sweep(usvtrack.Scenario.from_config(config("paper-5.1.ini"),
+                                                         overrides={**SHORT, "controller.name": "py-pd"}),
+                           grid={"py-pd.kp": [[16, 16, 16], [25, 25, 25]]}, jobs=2)
+    assert study.count == 2 and study.failed == 0
+    assert list(study.runs["status"]) == ["completed", "completed"]
+    single = usvtrack.run(usvtrack.Scenario.from_config(config("paper-5.1.ini"),
+                                                        overrides={**SHORT, "controller.name": "py-pd"}))
+    assert study.runs["iae_x"][1] == single.metrics["iae"][0]

@@ -1,0 +1,77 @@
+"""The study drivers from Python: the same studies, files and numbers as the command line's."""
+import csv
+import os
+import tempfile
+
+import numpy
+
+from . import _core
+
+
+def _grid_item(key, values):
+    """A grid axis as `--grid` takes it: a string as written ("1:0.5:3"), else the values
+    joined, vectors by ';' and their components by ','."""
+    if isinstance(values, str):
+        return f"{key}={values}"
+    texts = []
+    vectors = any(isinstance(v, (list, tuple)) for v in values)
+    for v in values:
+        if isinstance(v, (list, tuple)):
+            texts.append(",".join(_number_text(c) for c in v))
+        else:
+            texts.append(_number_text(v))
+    return f"{key}={(';' if vectors else ',').join(texts)}"
+
+
+def _number_text(value):
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    return repr(value) if isinstance(value, (int, float)) else str(value)
+
+
+def read_table(path):
+    """A CSV table of a study (runs.csv) as {column: numpy array}: float64 where every field of the
+    column is a number or empty (NaN), else text."""
+    with open(path, newline="") as f:
+        rows = list(csv.reader(f))
+    header, body = rows[0], rows[1:]
+    table = {}
+    for i, name in enumerate(header):
+        fields = [row[i] for row in body]
+        try:
+            table[name] = numpy.array([float(v) if v != "" else numpy.nan for v in fields], dtype=numpy.float64)
+        except ValueError:
+            table[name] = numpy.array(fields, dtype=str)
+    return table
+
+
+class Study:
+    """A finished study: runs (its rows of runs.csv as {column: array}), the number of runs and of
+    failed runs, and folder (None when it ran in a temporary folder)."""
+
+    def __init__(self, tally, runs, folder):
+        self.count = tally["runs"]
+        self.failed = tally["failed"]
+        self.runs = runs
+        self.folder = folder
+
+    def to_pandas(self):
+        import pandas
+        return pandas.DataFrame(self.runs)
+
+    def __repr__(self):
+        return f"<usvtrack.Study {self.count} runs, {self.failed} failed>"
+
+
+def sweep(scenario, grid, out=None, force=False, jobs=0, quiet=True):
+    """`usvtrack sweep` of the scenario over grid {key: values} (the Cartesian product, as
+    repeated --grid options; values a list, or a string in --grid's syntax). jobs: threads (0:
+    every core). out: the study's folder (None: a temporary one, removed once runs.csv is read)."""
+    grids = [_grid_item(key, values) for key, values in grid.items()]
+    if out is None:
+        with tempfile.TemporaryDirectory(prefix="usvtrack-sweep-") as folder:
+            tally = _core.run_sweep(scenario, grids, folder, "owned", jobs, quiet)
+            return Study(tally, read_table(os.path.join(folder, "runs.csv")), None)
+    folder = os.fspath(out)
+    tally = _core.run_sweep(scenario, grids, folder, "replace" if force else "fresh", jobs, quiet)
+    return Study(tally, read_table(os.path.join(folder, "runs.csv")), folder)
