@@ -8,8 +8,8 @@ from ._core import (ConfigError, ControlInput, IoError, Scenario, SolverError, _
 from .controller import Controller, register_controller
 from .result import Result
 from .runs import run
-from .studies import Study, sweep
+from .studies import Study, compare, sweep
 
 __all__ = ["ConfigError", "ControlInput", "Controller", "IoError", "Result", "Scenario", "SolverError", "controllers",
            "disturbances", "git_revision", "keys", "load_plugins", "loaded_plugins", "references",
-           "register_controller", "run", "Study", "sweep", "vessel_models"]
+           "register_controller", "run", "Study", "compare", "sweep", "vessel_models"]

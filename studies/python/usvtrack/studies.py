@@ -46,8 +46,9 @@ def read_table(path):
 
 
 class Study:
-    """A finished study: runs (its rows of runs.csv as {column: array}), the number of runs and of
-    failed runs, and folder (None when it ran in a temporary folder)."""
+    """A finished study: runs (its rows of runs.csv, or of metrics.csv for a comparison, as
+    {column: array}), the number of runs and of failed runs, and folder (None when it ran in a
+    temporary folder)."""
 
     def __init__(self, tally, runs, folder):
         self.count = tally["runs"]
@@ -63,15 +64,30 @@ class Study:
         return f"<usvtrack.Study {self.count} runs, {self.failed} failed>"
 
 
+def _study(run, table, out, force, prefix):
+    """Runs a driver into out (None: a temporary folder) and reads its table back."""
+    if out is None:
+        with tempfile.TemporaryDirectory(prefix=prefix) as folder:
+            tally = run(folder, "owned")
+            return Study(tally, read_table(os.path.join(folder, table)), None)
+    folder = os.fspath(out)
+    tally = run(folder, "replace" if force else "fresh")
+    return Study(tally, read_table(os.path.join(folder, table)), folder)
+
+
+def compare(scenario, controllers, out=None, force=False, jobs=0, quiet=True):
+    """`usvtrack compare` of the scenario for each of controllers (names, or "name[key=value,...]"
+    variants, as --controllers lists them): the same disturbance and initial state for each. Its
+    rows are those of metrics.csv; table.md and one run folder per controller are in the folder."""
+    controllers = list(controllers)
+    return _study(lambda folder, mode: _core.run_compare(scenario, controllers, folder, mode, jobs, quiet),
+                  "metrics.csv", out, force, "usvtrack-compare-")
+
+
 def sweep(scenario, grid, out=None, force=False, jobs=0, quiet=True):
     """`usvtrack sweep` of the scenario over grid {key: values} (the Cartesian product, as
     repeated --grid options; values a list, or a string in --grid's syntax). jobs: threads (0:
     every core). out: the study's folder (None: a temporary one, removed once runs.csv is read)."""
     grids = [_grid_item(key, values) for key, values in grid.items()]
-    if out is None:
-        with tempfile.TemporaryDirectory(prefix="usvtrack-sweep-") as folder:
-            tally = _core.run_sweep(scenario, grids, folder, "owned", jobs, quiet)
-            return Study(tally, read_table(os.path.join(folder, "runs.csv")), None)
-    folder = os.fspath(out)
-    tally = _core.run_sweep(scenario, grids, folder, "replace" if force else "fresh", jobs, quiet)
-    return Study(tally, read_table(os.path.join(folder, "runs.csv")), folder)
+    return _study(lambda folder, mode: _core.run_sweep(scenario, grids, folder, mode, jobs, quiet),
+                  "runs.csv", out, force, "usvtrack-sweep-")
