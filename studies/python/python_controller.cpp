@@ -29,8 +29,8 @@ Vec3 vec3_of(const py::handle& value, const char* what) {
 
 class PythonController final : public Controller {
  public:
-  PythonController(py::object instance, const ControllerSetup& setup)
-      : instance_(std::move(instance)), nominal_(setup.nominal) {
+  PythonController(py::object instance, const ControllerSetup& setup, ParameterReport report)
+      : instance_(std::move(instance)), nominal_(setup.nominal), report_(std::move(report)) {
     if (py::hasattr(instance_, "states"))
       for (const auto& n : instance_.attr("states")) state_names_.push_back(py::str(n).cast<std::string>());
     initial_.assign(state_names_.size(), 0.0);
@@ -68,7 +68,7 @@ class PythonController final : public Controller {
     }
   }
 
-  ParameterReport parameters() const override { return {}; }
+  ParameterReport parameters() const override { return report_; }
 
  private:
   // tau, or (tau, state_derivative) for a controller with states.
@@ -89,6 +89,7 @@ class PythonController final : public Controller {
   const VesselModel& nominal_;
   std::vector<std::string> state_names_;
   std::vector<double> initial_;
+  ParameterReport report_;  // its section's values, for summary.json's controller_parameters
 };
 
 ParameterSpec spec_of(const PythonParameter& p) {
@@ -114,6 +115,23 @@ py::dict parameter_values(const std::vector<PythonParameter>& parameters, const 
     else out[py::str(p.name)] = view.text(p.name);
   }
   return out;
+}
+
+// The same values for summary.json, as the C++ controllers report theirs.
+ParameterReport parameter_report(const std::vector<PythonParameter>& parameters, const ParameterView& view) {
+  ParameterReport report;
+  for (const auto& p : parameters) {
+    ReportValue value{p.name, {}, "", p.description};
+    if (p.kind == "real") value.numbers = {view.real(p.name)};
+    else if (p.kind == "vec3") {
+      const Vec3 v = view.vec3(p.name);
+      value.numbers = {v[0], v[1], v[2]};
+    } else if (p.kind == "int") value.numbers = {static_cast<double>(view.integer(p.name))};
+    else if (p.kind == "bool") value.text = view.boolean(p.name) ? "true" : "false";
+    else value.text = view.text(p.name);
+    report.push_back(std::move(value));
+  }
+  return report;
 }
 
 py::dict setup_dict(const ControllerSetup& setup) {
@@ -148,7 +166,7 @@ void register_python_controller(const std::string& name, const std::string& summ
     py::gil_scoped_acquire gil;
     try {
       py::object instance = py::reinterpret_borrow<py::object>(held)(setup_dict(setup), parameter_values(parameters, view));
-      return std::make_unique<PythonController>(std::move(instance), setup);
+      return std::make_unique<PythonController>(std::move(instance), setup, parameter_report(parameters, view));
     } catch (const py::error_already_set& e) {
       throw ConfigError(std::string("Python controller: ") + e.what());
     }

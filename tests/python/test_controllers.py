@@ -108,6 +108,12 @@ def test_the_python_pd_runs_the_law_of_the_cpp_pd():
         assert python.metrics["iae"] == pytest.approx(cpp.metrics["iae"], rel=1e-4)
 
 
+def test_summary_json_reports_its_parameters_as_the_cpp_controllers_do():
+    r = usvtrack.run(usvtrack.Scenario.from_config(config("paper-5.1.ini"), overrides={
+        **SHORT, "controller.name": "py-pd", "py-pd.kp": [16, 16, 9]}))
+    assert r.summary["controller_parameters"] == {"kp": [16.0, 16.0, 9.0], "kd": [10.0, 10.0, 10.0]}
+
+
 def test_states_of_a_python_controller_are_integrated_and_recorded():
     r = usvtrack.run(usvtrack.Scenario.from_config(config("paper-5.1.ini"),
                                                    overrides={**SHORT, "controller.name": "py-pd-integral"}))
