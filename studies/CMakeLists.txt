@@ -19,6 +19,7 @@ add_library(usvtrack_studies SHARED
   storage/json_writer.cpp
   storage/manifest.cpp
   storage/output_dir.cpp
+  storage/study_folder.cpp
   execution/grid.cpp
   execution/interrupt.cpp
   execution/messages.cpp
@@ -69,3 +70,10 @@ if(USVTRACK_MPI)
 else()
   target_sources(usvtrack_studies PRIVATE execution/mpi_none.cpp)
 endif()
+
+# The data folder relative to the installed library (studies/storage/data_files.cpp): a relative
+# path, so that the installed prefix can be moved.
+file(RELATIVE_PATH _library_to_data ${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR}
+     ${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_DATADIR}/usvtrack)
+set_source_files_properties(storage/data_files.cpp PROPERTIES
+  COMPILE_DEFINITIONS "USVTRACK_LIBRARY_TO_DATA=\"${_library_to_data}\"")

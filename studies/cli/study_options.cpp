@@ -1,7 +1,6 @@
 #include "usvtrack/studies/cli/study_options.hpp"
 
 #include <csignal>
-#include <filesystem>
 #include <iostream>
 
 #include "usvtrack/core/errors.hpp"
@@ -12,14 +11,13 @@
 #include "usvtrack/studies/storage/output_dir.hpp"
 #include "usvtrack/studies/reports/figures.hpp"
 #include "usvtrack/studies/storage/journal.hpp"
+#include "usvtrack/studies/storage/study_folder.hpp"
 
 namespace po = boost::program_options;
 
 namespace usv {
 
 namespace {
-
-namespace fs = std::filesystem;
 
 // Whether a switch (--quiet, --force, ...) was given; the switches are bool_switch values.
 bool switched(const po::variables_map& vm, const char* name) {
@@ -29,15 +27,6 @@ bool switched(const po::variables_map& vm, const char* name) {
 }
 
 bool resuming(const po::variables_map& vm) { return switched(vm, "resume"); }
-
-bool holds_journal(const std::string& dir, bool nested) {
-  std::error_code ec;
-  if (fs::exists(journal_path(dir), ec)) return true;
-  if (!nested || !fs::is_directory(dir, ec)) return false;
-  for (const auto& entry : fs::directory_iterator(dir, ec))
-    if (entry.is_directory(ec) && fs::exists(journal_path(entry.path().string()), ec)) return true;
-  return false;
-}
 
 }  // namespace
 
@@ -66,30 +55,19 @@ StudyOptions study_options_from(const po::variables_map& vm, const std::string& 
 
 void prepare_study_output(const po::variables_map& vm, const std::string& out_dir, bool nested_studies) {
   const bool force = switched(vm, "force");
-  if (!resuming(vm)) {
-    std::error_code ec;
-    if (!force && holds_journal(out_dir, nested_studies) && !fs::is_empty(out_dir, ec))
-      throw ConfigError("--out '" + printable(out_dir, 400) +
-                        "' holds a study (its journal is there): continue it with --resume, or start afresh with "
-                        "--force");
-    prepare_output_dir(out_dir, force);
-    return;
-  }
-  if (force)
+  if (resuming(vm) && force)
     throw ConfigError("--resume and --force exclude each other: --resume continues the study in --out, --force "
                       "starts it afresh");
-  if (!holds_journal(out_dir, nested_studies))
-    throw ConfigError("--resume: '" + printable(out_dir, 400) + "' holds no study journal (" +
-                      printable(nested_studies ? out_dir + "/*/journal" : journal_path(out_dir), 400) +
-                      "), so there is nothing to resume; run without --resume to start the study");
-  prepare_output_dir(out_dir, OutputMode::resume);  // checks that it is still a writable folder, and locks it
+  prepare_study_folder(out_dir,
+                       resuming(vm) ? StudyFolderMode::resume : force ? StudyFolderMode::replace : StudyFolderMode::fresh,
+                       nested_studies);
 }
 
 int report_interruption(const StudyInterrupted& interruption, const std::string& out_dir, bool nested_studies, int argc,
                         char** argv) {
   const char* name = interruption.signal == SIGTERM ? "SIGTERM" : interruption.signal == SIGINT ? "SIGINT" : "a signal";
   const int status = interrupt_exit_status(interruption.signal == 0 ? SIGINT : interruption.signal);
-  if (!holds_journal(out_dir, nested_studies)) {
+  if (!holds_study_journal(out_dir, nested_studies)) {
     discard_created_output_dirs();
     // Stopped while it was being prepared: no journal, so --resume would have nothing to go on.
     std::cerr << "usvtrack: " << name << ": the study stopped before its first run; nothing was run or kept, so "

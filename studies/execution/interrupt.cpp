@@ -44,14 +44,31 @@ extern "C" void on_interrupt(int signal) {
 
 }  // namespace
 
-void install_interrupt_handlers(InterruptScope scope) {
+namespace {
+
+void install(InterruptScope scope, struct sigaction* saved_interrupt, struct sigaction* saved_terminate) {
   scope_of_handlers.store(static_cast<int>(scope));
   struct sigaction action {};
   action.sa_handler = on_interrupt;
   sigemptyset(&action.sa_mask);
   action.sa_flags = SA_RESTART;  // the workers' file writes go on undisturbed
-  sigaction(SIGINT, &action, nullptr);
-  sigaction(SIGTERM, &action, nullptr);
+  sigaction(SIGINT, &action, saved_interrupt);
+  sigaction(SIGTERM, &action, saved_terminate);
+}
+
+}  // namespace
+
+void install_interrupt_handlers(InterruptScope scope) { install(scope, nullptr, nullptr); }
+
+ScopedInterruptHandlers::ScopedInterruptHandlers(InterruptScope scope) {
+  first_signal.store(0);
+  install(scope, &saved_interrupt_, &saved_terminate_);
+}
+
+ScopedInterruptHandlers::~ScopedInterruptHandlers() {
+  sigaction(SIGINT, &saved_interrupt_, nullptr);
+  sigaction(SIGTERM, &saved_terminate_, nullptr);
+  first_signal.store(0);
 }
 
 bool interrupt_requested() { return first_signal.load() != 0; }

@@ -3,6 +3,8 @@
 // signal handler): the study hands out no new run, lets the runs in flight finish and
 // journal themselves, and stops with StudyInterrupted. A second signal ends the process at
 // once: the runs in flight are discarded (never journaled) and --resume runs them again.
+#include <signal.h>
+
 #include <cstddef>
 #include <stdexcept>
 #include <string>
@@ -17,6 +19,22 @@ enum class InterruptScope { study, run };
 // A second signal ends the process at once, removing the temporary files open then
 // (remove_open_temporary_files, studies/storage/atomic_file.hpp).
 void install_interrupt_handlers(InterruptScope scope = InterruptScope::study);
+
+// For a process that outlives its studies (the Python module): installs the handlers for one
+// call and puts back the ones it found when it ends, with the signal of that call forgotten, so
+// the next call starts with none. A second signal during the call ends the process at once, as
+// on the command line.
+class ScopedInterruptHandlers {
+ public:
+  explicit ScopedInterruptHandlers(InterruptScope scope);
+  ~ScopedInterruptHandlers();
+  ScopedInterruptHandlers(const ScopedInterruptHandlers&) = delete;
+  ScopedInterruptHandlers& operator=(const ScopedInterruptHandlers&) = delete;
+
+ private:
+  struct sigaction saved_interrupt_ {};  // the handlers found, put back at the end
+  struct sigaction saved_terminate_ {};
+};
 
 bool interrupt_requested();
 int interrupt_signal();  // the first signal received; 0 when none

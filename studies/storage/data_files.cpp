@@ -1,5 +1,6 @@
 #include "usvtrack/studies/storage/data_files.hpp"
 
+#include <dlfcn.h>
 #include <unistd.h>
 
 #include <array>
@@ -18,12 +19,30 @@ fs::path executable_folder() {
   return fs::path(std::string(buffer.data(), static_cast<std::size_t>(n))).parent_path();
 }
 
+// The folder of this library (libusvtrack_studies), for a program that is not usvtrack's executable
+// but loads the library: the Python module, an embedding program.
+fs::path library_folder() {
+  Dl_info info{};
+  if (::dladdr(reinterpret_cast<void*>(&data_directories), &info) == 0 || info.dli_fname == nullptr) return {};
+  std::error_code ec;
+  const fs::path library = fs::canonical(info.dli_fname, ec);
+  return ec ? fs::path() : library.parent_path();
+}
+
 }  // namespace
 
 std::vector<std::string> data_directories() {
   const fs::path exe = executable_folder();
-  return {(exe.parent_path() / "share" / "usvtrack").lexically_normal().string(),
-          (exe / "share" / "usvtrack").lexically_normal().string()};
+  std::vector<std::string> folders{(exe.parent_path() / "share" / "usvtrack").lexically_normal().string(),
+                                   (exe / "share" / "usvtrack").lexically_normal().string()};
+  const fs::path library = library_folder();
+  if (!library.empty()) {
+    // Installed: the library folder to the data folder, as the install layout puts them; in the
+    // build tree the library is in studies/ and the data in share/usvtrack beside it.
+    folders.push_back((library / USVTRACK_LIBRARY_TO_DATA).lexically_normal().string());
+    folders.push_back((library.parent_path() / "share" / "usvtrack").lexically_normal().string());
+  }
+  return folders;
 }
 
 std::string data_file(const std::string& relative) {

@@ -169,4 +169,15 @@ void discard_created_output_dirs() {
   created.clear();
 }
 
+void release_output_dirs() {
+  const std::lock_guard<std::mutex> lock(state_mutex);
+  std::error_code ec;
+  for (auto& h : held) {
+    if (!h.aside.empty()) fs::remove_all(h.aside, ec);
+    if (h.fd >= 0) ::close(h.fd);  // the flock goes with the descriptor
+  }
+  held.clear();
+  created.clear();
+}
+
 }  // namespace usv

@@ -24,6 +24,11 @@ inline void prepare_output_dir(const std::string& path, bool force) {
 // while they hold no file, and puts back what --force had moved aside, so that nothing is lost.
 void discard_created_output_dirs();
 
+// What the end of the process does, for a process that outlives its commands (the Python module
+// calls it at the end of each call): removes what --force moved aside, unlocks the folders this
+// process holds and forgets them, so that a later call may write the same folder again.
+void release_output_dirs();
+
 // The file that marks and locks an output folder.
 inline constexpr const char* output_lock_name = ".usvtrack";
 

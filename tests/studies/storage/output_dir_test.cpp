@@ -143,3 +143,25 @@ TEST_CASE("what --force set aside goes back when the command it made way for is 
   CHECK(read_text(out / "runs.csv") == runs);
   CHECK(names_in(out) == std::set<std::string>{output_lock_name, "journal", "runs", "runs.csv", "study.json", "timings.csv"});
 }
+
+TEST_CASE("a released output folder is unlocked, its replaced contents are gone, and the same process may write it again") {
+  const fs::path out = scratch_path("released");
+  fs::remove_all(out);
+  prepare_output_dir(out.string(), OutputMode::fresh);
+  { std::ofstream(out / "summary.json") << "{}\n"; }
+  // While held, a second preparation by this process is refused like any other writer's.
+  CHECK_THROWS_AS(prepare_output_dir(out.string(), OutputMode::replace), ConfigError);
+  release_output_dirs();
+  prepare_output_dir(out.string(), OutputMode::replace);
+  std::set<std::string> aside;
+  for (const auto& name : names_in(out))
+    if (name.rfind(".replaced-", 0) == 0) aside.insert(name);
+  CHECK(aside.size() == 1);  // the previous summary.json, set aside while the new output is written
+  release_output_dirs();
+  CHECK(names_in(out) == std::set<std::string>{output_lock_name});
+  // Unlocked: another process can take the lock now.
+  const int fd = ::open((out / output_lock_name).c_str(), O_RDWR);
+  REQUIRE(fd >= 0);
+  CHECK(::flock(fd, LOCK_EX | LOCK_NB) == 0);
+  ::close(fd);
+}
