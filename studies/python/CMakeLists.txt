@@ -9,13 +9,15 @@ set(USVTRACK_PYTHON_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/python3/dist-packages CA
 pybind11_add_module(usvtrack_python_module
   module.cpp
   errors_binding.cpp
+  interruption.cpp
   catalog_binding.cpp
   scenario_binding.cpp
   metrics_conversion.cpp
   run_binding.cpp
   python_controller.cpp
   controller_binding.cpp
-  study_binding.cpp)
+  study_binding.cpp
+  claims_binding.cpp)
 target_link_libraries(usvtrack_python_module PRIVATE usvtrack_studies usvtrack_warnings)
 target_include_directories(usvtrack_python_module PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 file(RELATIVE_PATH _python_to_lib ${CMAKE_INSTALL_PREFIX}/${USVTRACK_PYTHON_INSTALL_DIR}/usvtrack
@@ -25,7 +27,7 @@ set_target_properties(usvtrack_python_module PROPERTIES OUTPUT_NAME _core
   INSTALL_RPATH "$ORIGIN/${_python_to_lib}")
 
 # The Python part of the package, copied beside the compiled one (again whenever a file changes).
-set(USVTRACK_PYTHON_SOURCES __init__.py result.py runs.py controller.py studies.py)
+set(USVTRACK_PYTHON_SOURCES __init__.py result.py runs.py controller.py studies.py claims.py)
 foreach(_file ${USVTRACK_PYTHON_SOURCES})
   configure_file(usvtrack/${_file} ${USVTRACK_PYTHON_PACKAGE_DIR}/${_file} COPYONLY)
 endforeach()

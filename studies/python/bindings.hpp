@@ -11,6 +11,7 @@ void bind_catalog(pybind11::module_& m);   // controllers(), disturbances(), key
 void bind_scenario(pybind11::module_& m);  // Scenario.from_config(path, overrides)
 void bind_run(pybind11::module_& m);       // run_scenario(scenario, folder, mode)
 void bind_controller(pybind11::module_& m);  // ControlInput, _register_controller (Python controllers)
-void bind_studies(pybind11::module_& m);     // run_sweep(scenario, grids, folder, mode, jobs)
+void bind_studies(pybind11::module_& m);     // run_sweep, run_compare, run_montecarlo, draw_figures
+void bind_claims(pybind11::module_& m);      // verify_run, verify_sweep
 
 }  // namespace usv::python

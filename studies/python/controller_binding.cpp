@@ -2,6 +2,8 @@
 // the ControllerRegistry (usvtrack/controller.py is the Python side).
 #include "bindings.hpp"
 
+#include <limits>
+
 #include <pybind11/eigen.h>
 #include <pybind11/stl.h>
 
@@ -51,8 +53,16 @@ void bind_controller(py::module_& m) {
           py::arg("tau"), "What the actuators deliver now for the command tau.");
 
   py::class_<PythonParameter>(m, "_Parameter")
-      .def(py::init<std::string, std::string, std::string, std::string, std::string>(), py::arg("name"),
-           py::arg("kind"), py::arg("default"), py::arg("description"), py::arg("unit") = "");
+      .def(py::init([](std::string name, std::string kind, std::string default_value, std::string description,
+                       std::string unit, double lower, double upper, bool lower_open, bool upper_open,
+                       std::vector<std::string> choices) {
+             return PythonParameter{std::move(name), std::move(kind), std::move(default_value), std::move(description),
+                                    std::move(unit), lower, upper, lower_open, upper_open, std::move(choices)};
+           }),
+           py::arg("name"), py::arg("kind"), py::arg("default"), py::arg("description"), py::arg("unit") = "",
+           py::arg("lower") = -std::numeric_limits<double>::infinity(),
+           py::arg("upper") = std::numeric_limits<double>::infinity(), py::arg("lower_open") = false,
+           py::arg("upper_open") = false, py::arg("choices") = std::vector<std::string>{});
   m.def("_register_controller", &register_python_controller, py::arg("name"), py::arg("summary"),
         py::arg("parameters"), py::arg("cls"));
 }

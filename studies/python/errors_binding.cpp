@@ -2,6 +2,7 @@
 // that Python reports bad input with the words the command line prints after "usvtrack: ".
 #include "bindings.hpp"
 
+#include "interruption.hpp"
 #include "usvtrack/core/errors.hpp"
 
 namespace py = pybind11;
@@ -14,6 +15,8 @@ void bind_errors(py::module_& m) {
   // The system failed input that was fine (a full disk, a folder that went away): exit status 4.
   py::register_exception<IoError>(m, "IoError", PyExc_OSError);
   py::register_exception<SolverError>(m, "SolverError", PyExc_RuntimeError);
+  // Ctrl-C or SIGTERM during a run or a study (interruption.hpp): a KeyboardInterrupt.
+  bind_interrupted(m);
 }
 
 }  // namespace usv::python

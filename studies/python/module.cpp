@@ -13,4 +13,5 @@ PYBIND11_MODULE(_core, m) {
   usv::python::bind_run(m);
   usv::python::bind_controller(m);
   usv::python::bind_studies(m);
+  usv::python::bind_claims(m);
 }

@@ -3,6 +3,7 @@
 #include <pybind11/eigen.h>
 #include <pybind11/stl.h>
 
+#include <cmath>
 #include <stdexcept>
 
 #include "usvtrack/core/controller_registry.hpp"
@@ -92,13 +93,39 @@ class PythonController final : public Controller {
   ParameterReport report_;  // its section's values, for summary.json's controller_parameters
 };
 
-ParameterSpec spec_of(const PythonParameter& p) {
+ParameterSpec unbounded_spec_of(const PythonParameter& p) {
   if (p.kind == "real") return real_param(p.name, p.default_value, p.description, p.unit);
   if (p.kind == "vec3") return vec3_param(p.name, p.default_value, p.description, p.unit);
   if (p.kind == "int") return int_param(p.name, p.default_value, p.description);
   if (p.kind == "bool") return bool_param(p.name, p.default_value, p.description);
   if (p.kind == "text") return text_param(p.name, p.default_value, p.description);
-  throw ConfigError("parameter '" + p.name + "' of kind '" + p.kind + "'; allowed: real, vec3, int, bool, text");
+  if (p.kind == "choice") {
+    if (p.choices.empty()) throw ConfigError("parameter '" + p.name + "': a choice needs at least one value");
+    return choice_param(p.name, p.default_value, p.choices, p.description);
+  }
+  throw ConfigError("parameter '" + p.name + "' of kind '" + p.kind + "'; allowed: real, vec3, int, bool, text, choice");
+}
+
+// The spec with its bounds; the default must lie within them, as every built-in key's does.
+ParameterSpec spec_of(const PythonParameter& p) {
+  ParameterSpec spec = unbounded_spec_of(p);
+  const bool bounded = std::isfinite(p.lower) || std::isfinite(p.upper);
+  if (bounded && p.kind != "real" && p.kind != "vec3" && p.kind != "int")
+    throw ConfigError("parameter '" + p.name + "' of kind " + p.kind + " has bounds; allowed: bounds on a real, int or vec3");
+  if (p.lower > p.upper || (p.lower == p.upper && (p.lower_open || p.upper_open)))
+    throw ConfigError("parameter '" + p.name + "': its bounds admit no value (lower " + format_real(p.lower) +
+                      ", upper " + format_real(p.upper) + ")");
+  if (std::isfinite(p.lower)) above(spec, p.lower, p.lower_open);
+  if (std::isfinite(p.upper)) below(spec, p.upper, p.upper_open);
+  ParameterSchema schema;
+  schema.add(spec);
+  try {
+    (void)ParameterValues::resolve(schema, {{p.name, p.default_value}});
+  } catch (const ConfigError&) {
+    throw ConfigError("parameter '" + p.name + "': its default " + p.default_value + " is not allowed (" +
+                      spec.allowed() + ")");
+  }
+  return spec;
 }
 
 // The checked values of the controller's section, as Python numbers, lists and text.

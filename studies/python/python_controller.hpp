@@ -5,6 +5,7 @@
 // (a study of it runs on threads, one at a time in Python); nothing else of the run does.
 #include <pybind11/pybind11.h>
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -24,8 +25,13 @@ struct PythonControlInput {
 };
 
 // One parameter of a Python controller, as a ParameterSpec relative to its section.
+// A real, int or vec3 (each component) may be bounded; a choice lists its values.
 struct PythonParameter {
-  std::string name, kind, default_value, description, unit;  // kind: real, vec3, int, bool, text
+  std::string name, kind, default_value, description, unit;  // kind: real, vec3, int, bool, text, choice
+  double lower = -std::numeric_limits<double>::infinity();
+  double upper = std::numeric_limits<double>::infinity();
+  bool lower_open = false, upper_open = false;
+  std::vector<std::string> choices;
 };
 
 // Registers the Python class under name: each scenario that names it makes one instance,

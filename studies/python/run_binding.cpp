@@ -2,12 +2,17 @@
 // before anything is written, the same files (summary.json, timeseries.csv) in the folder, and
 // the numbers of the run handed to Python as they are in memory. The GIL is released while the
 // scenario is built and integrated: no Python is called on that path, so other Python threads run.
+// Ctrl-C stops the run at its next step, as it stops `usvtrack run` (interruption.hpp).
 #include "bindings.hpp"
 
 #include <pybind11/stl.h>
 
 #include <string>
 
+#include <csignal>
+
+#include "interruption.hpp"
+#include "output_session.hpp"
 #include "metrics_conversion.hpp"
 #include "scenario_spec.hpp"
 #include "usvtrack/core/errors.hpp"
@@ -78,11 +83,22 @@ py::dict run_scenario(const ScenarioSpec& spec, const std::string& folder, const
   std::string controller;
   {
     py::gil_scoped_release release;
-    const Scenario scenario(spec.values);
-    controller = scenario.controller_name();
-    // As `usvtrack run`: the folder is touched only once the run's objects are built.
-    if (mode != FolderMode::owned) prepare_output_dir(folder, mode == FolderMode::replace);
-    record = execute_run(scenario, folder);
+    record = in_output_session([&] {
+      const Scenario scenario(spec.values);
+      controller = scenario.controller_name();
+      // As `usvtrack run`: the folder is touched only once the run's objects are built.
+      if (mode != FolderMode::owned) prepare_output_dir(folder, mode == FolderMode::replace);
+      // As `usvtrack run`: a signal stops the run at its next step, and it writes nothing.
+      ScopedInterruptHandlers handlers(InterruptScope::run);
+      RunOptions options;
+      options.stop_on_interrupt = true;
+      RunRecord done = execute_run(scenario, folder, options);
+      if (done.status == RunStatus::interrupted) {
+        const int signal = interrupt_signal();
+        throw_run_interrupted(signal == 0 ? SIGINT : signal, done.simulation.t_final);
+      }
+      return done;
+    });
   }
   return record_dict(controller, record);
 }

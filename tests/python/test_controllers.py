@@ -141,3 +141,54 @@ def test_a_python_pd_runs_in_a_sweep_on_threads():
     single = usvtrack.run(usvtrack.Scenario.from_config(config("paper-5.1.ini"),
                                                         overrides={**SHORT, "controller.name": "py-pd"}))
     assert study.runs["iae_x"][1] == single.metrics["iae"][0]
+
+
+class Bounded(usvtrack.Controller):
+    """A PD law whose gains must be positive (for the checks of bounded parameters)."""
+    name = "py-bounded"
+    parameters = {"kp": usvtrack.Parameter([25.0, 25.0, 25.0], "proportional gains", unit="1/s^2", above=0),
+                  "kd": usvtrack.Parameter(10.0, "derivative gain", minimum=0, maximum=100),
+                  "frame": usvtrack.Parameter("earth", "the frame of the errors", choices=["earth", "body"])}
+
+    def compute(self, input):
+        return [0.0, 0.0, 0.0]
+
+
+def test_bounded_parameters_are_checked_as_the_framework_checks_its_own_keys():
+    usvtrack.register_controller(Bounded)
+    keys = {k["key"]: k for k in usvtrack.keys()}
+    assert keys["py-bounded.kp"]["allowed"] == "three comma-separated real numbers, each 0 < value"
+    assert keys["py-bounded.kp"]["unit"] == "1/s^2"
+    assert keys["py-bounded.kd"]["allowed"].endswith("0 <= value <= 100")
+    assert keys["py-bounded.frame"]["allowed"] == "one of: earth, body"
+    base = {"controller.name": "py-bounded"}
+    for key, value, says in [("py-bounded.kp", [1, 0, 1], "each 0 < value"),
+                             ("py-bounded.kd", 100.5, "0 <= value <= 100"),
+                             ("py-bounded.frame", "ship", "one of: earth, body")]:
+        with pytest.raises(usvtrack.ConfigError, match=f"--set {key}: .*{says}"):
+            usvtrack.Scenario.from_config(config("paper-5.1.ini"), overrides={**base, key: value})
+    # Values on the bounds that are allowed are taken.
+    scenario = usvtrack.Scenario.from_config(config("paper-5.1.ini"),
+                                             overrides={**base, "py-bounded.kd": 100, "py-bounded.frame": "body"})
+    assert scenario.values["py-bounded.kd"] == "100"
+
+
+@pytest.mark.parametrize("parameter, says", [
+    (usvtrack.Parameter(-1.0, minimum=0), "its default -1.0 is not allowed"),
+    (usvtrack.Parameter(1.0, minimum=2, maximum=1), "its bounds admit no value"),
+    (usvtrack.Parameter(True, minimum=0), "has bounds; allowed: bounds on a real, int or vec3"),
+    (usvtrack.Parameter("c", choices=["a", "b"]), "its default c is not allowed"),
+])
+def test_a_parameter_whose_default_or_bounds_cannot_hold_is_refused_at_registration(parameter, says):
+    class Broken(usvtrack.Controller):
+        name = "py-broken"
+        parameters = {"gain": parameter}
+
+        def compute(self, input):
+            return [0.0, 0.0, 0.0]
+
+    with pytest.raises(usvtrack.ConfigError, match=says):
+        usvtrack.register_controller(Broken)
+    assert "py-broken" not in usvtrack.controllers()
+    with pytest.raises(usvtrack.ConfigError, match="minimum or above, not both"):
+        usvtrack.Parameter(1.0, minimum=0, above=0)

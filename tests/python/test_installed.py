@@ -12,12 +12,15 @@ from conftest import SOURCE_DIR
 BUILD_DIR = os.environ.get("USVTRACK_BUILD_DIR", os.path.join(SOURCE_DIR, "build"))
 
 CHECK = """
-import usvtrack, usvtrack._core as core
+import os, usvtrack, usvtrack._core as core
 r = usvtrack.run(usvtrack.Scenario.from_config(CONFIG, overrides={"simulation.duration": 2}))
 print(core.__file__)
 for line in open("/proc/self/maps"):
     if "libusvtrack_" in line:
         print(line.split()[-1])
+out = os.path.join(FOLDER, "run")
+usvtrack.run(usvtrack.Scenario.from_config(CONFIG, overrides={"simulation.duration": 2}), out=out)
+print(usvtrack.draw_figures(out)[0])
 print(r.metrics["iae"])
 """
 
@@ -34,10 +37,13 @@ def test_the_moved_install_imports_and_runs_with_its_own_libraries(tmp_path):
     assert len(packages) == 1, list(prefix.glob("**/usvtrack"))
     config = prefix / "share" / "usvtrack" / "configs" / "paper-5.1.ini"
     env = dict(os.environ, PYTHONPATH=str(packages[0]))
-    done = subprocess.run([sys.executable, "-c", CHECK.replace("CONFIG", repr(str(config)))],
+    check = CHECK.replace("CONFIG", repr(str(config))).replace("FOLDER", repr(str(tmp_path)))
+    done = subprocess.run([sys.executable, "-c", check],
                           capture_output=True, text=True, env=env, cwd=tmp_path)
     assert done.returncode == 0, done.stderr
-    *paths, iae = done.stdout.strip().splitlines()
+    *paths, figure, iae = done.stdout.strip().splitlines()
+    # The plotting script is found in the moved prefix's share/usvtrack, from the library's place.
+    assert figure.startswith(str(tmp_path / "run" / "figures")) and os.path.getsize(figure) > 0
     real_prefix = os.path.realpath(prefix)
     assert all(os.path.realpath(p).startswith(real_prefix + os.sep) for p in paths), paths
     assert {os.path.basename(p).split(".so")[0] for p in paths[1:]} == {"libusvtrack_simulation",

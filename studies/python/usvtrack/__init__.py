@@ -3,13 +3,16 @@
 The compiled part (usvtrack._core) is the application library the `usvtrack` executable runs, so a
 scenario is loaded and checked, and a run integrated and written, by the same code (docs/PYTHON.md).
 """
-from ._core import (ConfigError, ControlInput, IoError, Scenario, SolverError, __version__, controllers,
-                    disturbances, git_revision, keys, load_plugins, loaded_plugins, references, vessel_models)
-from .controller import Controller, register_controller
+from ._core import (ConfigError, ControlInput, Interrupted, IoError, Scenario, SolverError, __version__,
+                    controllers, disturbances, git_revision, keys, load_plugins, loaded_plugins, references,
+                    vessel_models)
+from .claims import Verification, verify, verify_sweep
+from .controller import Controller, Parameter, register_controller
 from .result import Result
 from .runs import run
-from .studies import Study, compare, sweep
+from .studies import Study, compare, draw_figures, montecarlo, sweep
 
-__all__ = ["ConfigError", "ControlInput", "Controller", "IoError", "Result", "Scenario", "SolverError", "controllers",
-           "disturbances", "git_revision", "keys", "load_plugins", "loaded_plugins", "references",
-           "register_controller", "run", "Study", "compare", "sweep", "vessel_models"]
+__all__ = ["ConfigError", "ControlInput", "Controller", "Interrupted", "IoError", "Parameter", "Result", "Scenario",
+           "SolverError", "Study", "Verification", "compare", "controllers", "disturbances", "draw_figures",
+           "git_revision", "keys", "load_plugins", "loaded_plugins", "montecarlo", "references",
+           "register_controller", "run", "sweep", "verify", "verify_sweep", "vessel_models"]

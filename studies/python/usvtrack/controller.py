@@ -13,9 +13,9 @@ class Controller:
 
     name: the registered name, also the config section of its parameters;
     summary: one line for usvtrack.controllers();
-    parameters: {name: default} or {name: (default, description)}, where the default's type gives
-        the key's kind: float or int for a real, a list or tuple of three for a vector (x, y, psi),
-        bool, or str for text;
+    parameters: {name: default}, {name: (default, description)} or {name: usvtrack.Parameter(...)}
+        (with bounds, a unit or choices), where the default's type gives the key's kind: float or
+        int for a real, a list or tuple of three for a vector (x, y, psi), bool, or str for text;
     states: names of its own states (integrals, estimates), integrated with the plant;
 
     and defines compute(input), which returns tau (3 numbers, body frame: X, Y, N), or, with states,
@@ -41,6 +41,50 @@ class Controller:
 
     def compute(self, input):
         raise NotImplementedError(f"{type(self).__name__}.compute(input) returns tau")
+
+
+class Parameter:
+    """A parameter of a Python controller with what the framework checks of it, as it checks its
+    own keys: minimum/maximum (inclusive) or above/below (exclusive) bound a real or each
+    component of a vector; choices makes a str parameter one of the listed words; unit is shown by
+    usvtrack.keys(). A value outside is refused naming the key and what is allowed."""
+
+    def __init__(self, default, description="", unit="", minimum=None, maximum=None, above=None, below=None,
+                 choices=None):
+        if minimum is not None and above is not None:
+            raise _config_error("a parameter takes minimum or above, not both")
+        if maximum is not None and below is not None:
+            raise _config_error("a parameter takes maximum or below, not both")
+        self.default = default
+        self.description = description
+        self.unit = unit
+        self.lower = minimum if minimum is not None else above
+        self.upper = maximum if maximum is not None else below
+        self.lower_open = above is not None
+        self.upper_open = below is not None
+        self.choices = None if choices is None else [str(c) for c in choices]
+        if self.choices is not None and not isinstance(default, str):
+            raise _config_error("a parameter with choices has a str default, one of them")
+
+
+def _parameter_of(key, value):
+    """The _core._Parameter of one entry of a controller's parameters."""
+    if not isinstance(value, Parameter):
+        default, description = value if isinstance(value, tuple) and len(value) == 2 and isinstance(
+            value[1], str) else (value, "")
+        value = Parameter(default, description)
+    kind, text = _kind_and_text(value.default)
+    if value.choices is not None:
+        kind = "choice"
+    bounds = {}
+    for side in ("lower", "upper"):
+        bound = getattr(value, side)
+        if bound is not None:
+            if isinstance(bound, bool) or not isinstance(bound, (int, float)):
+                raise _config_error(f"parameter '{key}': its {side} bound {bound!r} is not a number")
+            bounds[side] = float(bound)
+    return _core._Parameter(key, kind, text, value.description or key, value.unit, lower_open=value.lower_open,
+                            upper_open=value.upper_open, choices=value.choices or [], **bounds)
 
 
 def _kind_and_text(default):
@@ -69,12 +113,7 @@ def register_controller(cls):
         raise TypeError("register_controller takes a subclass of usvtrack.Controller")
     if not cls.name:
         raise _config_error(f"{cls.__name__} has no name; allowed: a class attribute name = '...'")
-    specs = []
-    for key, value in cls.parameters.items():
-        default, description = value if isinstance(value, tuple) and len(value) == 2 and isinstance(
-            value[1], str) else (value, "")
-        kind, text = _kind_and_text(default)
-        specs.append(_core._Parameter(key, kind, text, description or key))
+    specs = [_parameter_of(key, value) for key, value in cls.parameters.items()]
     summary = cls.summary or ((cls.__doc__ or "").strip().splitlines() or [cls.name])[0]
     _core._register_controller(cls.name, summary, specs, cls)
     return cls

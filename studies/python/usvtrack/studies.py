@@ -47,14 +47,16 @@ def read_table(path):
 
 class Study:
     """A finished study: runs (its rows of runs.csv, or of metrics.csv for a comparison, as
-    {column: array}), the number of runs and of failed runs, and folder (None when it ran in a
-    temporary folder)."""
+    {column: array}), the number of runs and of failed runs, folder (None when it ran in a
+    temporary folder) and tables, the study's other tables by file name (a Monte Carlo study's
+    statistics.csv and envelope.csv)."""
 
-    def __init__(self, tally, runs, folder):
+    def __init__(self, tally, runs, folder, tables=None):
         self.count = tally["runs"]
         self.failed = tally["failed"]
         self.runs = runs
         self.folder = folder
+        self.tables = tables or {}
 
     def to_pandas(self):
         import pandas
@@ -64,30 +66,88 @@ class Study:
         return f"<usvtrack.Study {self.count} runs, {self.failed} failed>"
 
 
-def _study(run, table, out, force, prefix):
-    """Runs a driver into out (None: a temporary folder) and reads its table back."""
+def _folder_mode(force, resume):
+    if force and resume:
+        raise _core.ConfigError("resume=True and force=True exclude each other: resume continues the study in "
+                                "out, force starts it afresh")
+    return "resume" if resume else "replace" if force else "fresh"
+
+
+def _read_study(tally, folder, table, other_tables, keep):
+    tables = {name: read_table(os.path.join(folder, name)) for name in other_tables
+              if os.path.exists(os.path.join(folder, name))}
+    return Study(tally, read_table(os.path.join(folder, table)), os.fspath(folder) if keep else None, tables)
+
+
+def _study(run, table, out, force, resume, figures, prefix, other_tables=()):
+    """Runs a driver into out (None: a temporary folder) and reads its tables back; with figures,
+    draws them into out/figures/ as the command draws them."""
     if out is None:
+        if resume:
+            raise _core.ConfigError("resume=True: a study resumes from its folder; allowed: out=DIR of the "
+                                    "interrupted study")
+        if figures:
+            raise _core.ConfigError("figures=True: the figures are drawn into the study's folder; allowed: "
+                                    "out=DIR, or draw your own from the returned arrays")
         with tempfile.TemporaryDirectory(prefix=prefix) as folder:
             tally = run(folder, "owned")
-            return Study(tally, read_table(os.path.join(folder, table)), None)
+            return _read_study(tally, folder, table, other_tables, keep=False)
     folder = os.fspath(out)
-    tally = run(folder, "replace" if force else "fresh")
-    return Study(tally, read_table(os.path.join(folder, table)), folder)
+    tally = run(folder, _folder_mode(force, resume))
+    if figures:
+        draw_figures(folder)
+    return _read_study(tally, folder, table, other_tables, keep=True)
 
 
-def compare(scenario, controllers, out=None, force=False, jobs=0, quiet=True):
+def draw_figures(folder, script=None):
+    """Draws the figures of a study's or a run's folder into folder/figures/ (PNG and SVG) with
+    scripts/plot.py, as the commands do. Returns the files drawn; raises usvtrack.IoError when the
+    script fails (its log is folder/figures/plot.log) and RuntimeError when no Python with
+    matplotlib and numpy is found."""
+    folder = os.fspath(folder)
+    reason = _core.draw_figures(folder, "" if script is None else os.fspath(script))
+    if reason is not None:
+        raise RuntimeError(f"figures of {folder} not drawn: {reason}")
+    figures = os.path.join(folder, "figures")
+    return sorted(os.path.join(figures, f) for f in os.listdir(figures) if f.endswith((".png", ".svg")))
+
+
+def compare(scenario, controllers, out=None, force=False, resume=False, jobs=0, quiet=True, figures=False):
     """`usvtrack compare` of the scenario for each of controllers (names, or "name[key=value,...]"
     variants, as --controllers lists them): the same disturbance and initial state for each. Its
-    rows are those of metrics.csv; table.md and one run folder per controller are in the folder."""
+    rows are those of metrics.csv; table.md and one run folder per controller are in the folder.
+    The other arguments are sweep()'s."""
     controllers = list(controllers)
     return _study(lambda folder, mode: _core.run_compare(scenario, controllers, folder, mode, jobs, quiet),
-                  "metrics.csv", out, force, "usvtrack-compare-")
+                  "metrics.csv", out, force, resume, figures, "usvtrack-compare-")
 
 
-def sweep(scenario, grid, out=None, force=False, jobs=0, quiet=True):
+def sweep(scenario, grid, out=None, force=False, resume=False, jobs=0, quiet=True, figures=False):
     """`usvtrack sweep` of the scenario over grid {key: values} (the Cartesian product, as
     repeated --grid options; values a list, or a string in --grid's syntax). jobs: threads (0:
-    every core). out: the study's folder (None: a temporary one, removed once runs.csv is read)."""
+    every core). out: the study's folder (None: a temporary one, removed once runs.csv is read);
+    force=True replaces what a usvtrack study wrote there; resume=True runs only the runs the
+    journal of an interrupted study in out lacks (usvtrack.Interrupted says when). figures=True
+    draws the command's figures into out/figures/."""
     grids = [_grid_item(key, values) for key, values in grid.items()]
     return _study(lambda folder, mode: _core.run_sweep(scenario, grids, folder, mode, jobs, quiet),
-                  "runs.csv", out, force, "usvtrack-sweep-")
+                  "runs.csv", out, force, resume, figures, "usvtrack-sweep-")
+
+
+def montecarlo(scenario, seeds, first_seed=1, seed_key=None, out=None, force=False, resume=False, jobs=0,
+               quiet=True, figures=False):
+    """`usvtrack montecarlo`: seeds realizations of the scenario's disturbance, seeds first_seed ..
+    first_seed + seeds - 1 of seed_key (None: <disturbance.type>.seed). Its runs are those of
+    runs.csv; tables["statistics.csv"] holds the statistics of every metric (the settled fraction
+    with its 95% interval, the Kaplan-Meier median settling time, means with 95% intervals,
+    quantiles) and tables["envelope.csv"] the error envelope over the realizations. The other
+    arguments are sweep()'s."""
+    if isinstance(seeds, bool) or not isinstance(seeds, int):
+        raise _core.ConfigError(f"seeds = {seeds!r}: allowed: a whole number of realizations, at least 1")
+    if isinstance(first_seed, bool) or not isinstance(first_seed, int):
+        raise _core.ConfigError(f"first_seed = {first_seed!r}: allowed: a whole number")
+    key = "" if seed_key is None else str(seed_key)
+    return _study(lambda folder, mode: _core.run_montecarlo(scenario, seeds, first_seed, key, folder, mode, jobs,
+                                                            quiet),
+                  "runs.csv", out, force, resume, figures, "usvtrack-montecarlo-",
+                  other_tables=("statistics.csv", "envelope.csv"))

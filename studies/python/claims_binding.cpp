@@ -1,0 +1,117 @@
+// The claim checks from Python: verify_run and verify_sweep, the code behind `usvtrack verify`,
+// with the same checks of the scenario (a controller without the predefined-time manifold is
+// refused), the same files (claims.json, claims.md, timeseries.csv with the Lyapunov signals) and
+// the claims handed back as records. The GIL is released while the run is integrated and checked.
+#include "bindings.hpp"
+
+#include <pybind11/stl.h>
+
+#include <string>
+
+#include "output_session.hpp"
+#include "scenario_spec.hpp"
+#include "usvtrack/core/errors.hpp"
+#include "usvtrack/studies/claims/verify.hpp"
+#include "usvtrack/studies/setup/scenario.hpp"
+#include "usvtrack/studies/storage/output_dir.hpp"
+
+namespace py = pybind11;
+
+namespace usv::python {
+
+namespace {
+
+py::dict named_numbers(const std::vector<std::pair<std::string, double>>& items) {
+  py::dict out;
+  for (const auto& [name, value] : items) out[py::str(name)] = value;
+  return out;
+}
+
+// One claim as claims.json records it.
+py::dict claim_record(const ClaimResult& claim) {
+  py::dict out;
+  out["name"] = claim.name;
+  out["statement"] = claim.statement;
+  out["inequality"] = claim.inequality;
+  out["equations"] = claim.equations;
+  out["verdict"] = verdict_name(claim.verdict);
+  out["holds"] = verdict_holds(claim.verdict);
+  out["measured"] = named_numbers(claim.measured);
+  out["bound"] = named_numbers(claim.bound);
+  out["margin"] = claim.margin;
+  out["margin_unit"] = claim.margin_unit;
+  out["time"] = claim.time ? py::object(py::float_(*claim.time)) : py::object(py::none());
+  out["tolerance"] = claim.tolerance;
+  out["note"] = claim.note;
+  return out;
+}
+
+// mode as run_scenario's (run_binding.cpp): owned, fresh or replace.
+py::dict verify(const ScenarioSpec& spec, const std::string& folder, const std::string& mode, bool figures,
+                double s_tolerance) {
+  if (!(s_tolerance > 0.0))
+    throw ConfigError("s_tolerance = " + format_real(s_tolerance) + "; allowed: a value > 0");
+  if (mode != "owned" && mode != "fresh" && mode != "replace")
+    throw ConfigError("folder mode '" + mode + "'; allowed: owned, fresh, replace");
+  VerifyOptions options;
+  options.config_path = spec.config_path;
+  options.figures = figures;
+  options.sign_s_tolerance = s_tolerance;
+  VerifyRunResult result;
+  std::string controller;
+  {
+    py::gil_scoped_release release;
+    result = in_output_session([&] {
+      const Scenario scenario(spec.values);
+      (void)claim_context(scenario, options);  // refuses a controller without the manifold, before any file
+      controller = scenario.controller_name();
+      if (mode != "owned") prepare_output_dir(folder, mode == "replace");
+      return verify_run(scenario, folder, options);
+    });
+  }
+  py::list claims;
+  for (const auto& claim : result.claims) claims.append(claim_record(claim));
+  py::dict out;
+  out["controller"] = controller;
+  out["completed"] = result.simulation.completed;
+  out["t_final"] = result.simulation.t_final;
+  if (const auto& f = result.simulation.failure) {
+    py::dict failure;
+    failure["t"] = f->time;
+    failure["flag"] = f->flag_name;
+    failure["code"] = f->code;
+    failure["message"] = f->message;
+    out["failure"] = failure;
+  } else {
+    out["failure"] = py::none();
+  }
+  out["claims"] = claims;
+  out["figures"] = result.figures_status;
+  return out;
+}
+
+py::dict verify_runs(const std::string& sweep_folder, const std::string& out, const std::string& mode) {
+  ClaimResult claim;
+  {
+    py::gil_scoped_release release;
+    if (mode != "in-place" && mode != "fresh" && mode != "replace")
+      throw ConfigError("folder mode '" + mode + "'; allowed: in-place, fresh, replace");
+    claim = in_output_session([&] {
+      if (mode != "in-place") prepare_output_dir(out, mode == "replace");
+      return verify_sweep(sweep_folder, out);
+    });
+  }
+  return claim_record(claim);
+}
+
+}  // namespace
+
+void bind_claims(py::module_& m) {
+  m.def("verify_run", &verify, py::arg("scenario"), py::arg("folder"), py::arg("mode"), py::arg("figures") = false,
+        py::arg("s_tolerance") = 1e-6, "Checks the claims of section 4 on a run as `usvtrack verify`; "
+        "usvtrack.verify() wraps it.");
+  m.def("verify_sweep", &verify_runs, py::arg("folder"), py::arg("out"), py::arg("mode"),
+        "The cross-run claims of the runs of a sweep folder, as `usvtrack verify --sweep`.");
+}
+
+}  // namespace usv::python

@@ -1,0 +1,71 @@
+"""usvtrack.verify is `usvtrack verify`: the same claims, verdicts and margins as claims.json, and
+the same refusals."""
+import json
+
+import numpy
+import pytest
+
+import usvtrack
+from conftest import cli, cli_error, config
+
+BASE = {"simulation.duration": 6}
+
+
+@pytest.fixture(scope="module")
+def cli_verify(tmp_path_factory):
+    folder = tmp_path_factory.mktemp("cli-verify") / "claims"
+    done = cli("verify", "--config", config("paper-5.1.ini"), "--set", "simulation.duration=6", "--no-figures",
+               "--out", str(folder))
+    assert done.returncode == 0, done.stderr
+    with open(folder / "claims.json") as f:
+        return folder, json.load(f)
+
+
+def test_the_claims_are_those_of_claims_json(tmp_path, cli_verify):
+    folder, report = cli_verify
+    v = usvtrack.verify(usvtrack.Scenario.from_config(config("paper-5.1.ini"), overrides=BASE), out=tmp_path / "v")
+    assert v.completed and v.failure is None
+    expected = report["claims"]
+    assert [c["name"] for c in v.claims] == [c["name"] for c in expected]
+    for mine, theirs in zip(v.claims, expected):
+        assert mine["verdict"] == theirs["verdict"], mine["name"]
+        if theirs.get("margin") is not None:
+            assert mine["margin"] == theirs["margin"], mine["name"]
+    assert (tmp_path / "v" / "claims.json").read_bytes() == (folder / "claims.json").read_bytes()
+    assert (tmp_path / "v" / "timeseries.csv").read_bytes() == (folder / "timeseries.csv").read_bytes()
+
+
+def test_the_trace_holds_the_lyapunov_function_of_eq_33(cli_verify):
+    v = usvtrack.verify(usvtrack.Scenario.from_config(config("paper-5.1.ini"), overrides=BASE))
+    assert v.folder is None
+    # V1 = s^T s / 2 (eq. 33), from the recorded sliding variables.
+    s = numpy.stack([v.trace[f"s_{d}"] for d in ("x", "y", "psi")])
+    assert numpy.allclose(v.trace["V1"], 0.5 * numpy.sum(s * s, axis=0), rtol=1e-12, atol=1e-300)
+    held = [c for c in v.claims if c["holds"]]
+    assert all(c["verdict"] in ("holds", "holds within tolerance", "holds vacuously") for c in held)
+    assert v["theorem1.sliding_mode"]["name"] == "theorem1.sliding_mode"
+    with pytest.raises(KeyError, match="no claim named"):
+        v["no.such.claim"]
+
+
+def test_a_controller_without_the_manifold_is_refused_with_the_cli_message(tmp_path):
+    scenario = usvtrack.Scenario.from_config(config("paper-5.1.ini"), overrides={"controller.name": "ftsmc"})
+    with pytest.raises(usvtrack.ConfigError) as raised:
+        usvtrack.verify(scenario, out=tmp_path / "v")
+    assert str(raised.value) == cli_error("verify", "--config", config("paper-5.1.ini"), "--controller", "ftsmc",
+                                          "--out", str(tmp_path / "cli"))
+    assert not (tmp_path / "v").exists()
+    with pytest.raises(usvtrack.ConfigError, match="s_tolerance"):
+        usvtrack.verify(usvtrack.Scenario.from_config(config("paper-5.1.ini")), s_tolerance=0)
+
+
+def test_the_cross_run_claim_of_a_sweep_is_the_cli_one(tmp_path):
+    scenario = usvtrack.Scenario.from_config(config("paper-5.1.ini"), overrides=BASE)
+    study = usvtrack.sweep(scenario, {"pt-ntsmc.predefined_time": [2, 3]}, out=tmp_path / "sweep")
+    assert study.failed == 0
+    claim = usvtrack.verify_sweep(tmp_path / "sweep", out=tmp_path / "claims")
+    done = cli("verify", "--sweep", str(tmp_path / "sweep"), "--out", str(tmp_path / "cli"))
+    assert done.returncode == 0, done.stderr
+    with open(tmp_path / "cli" / "claims.json") as f:
+        theirs = json.load(f)["claims"][0]
+    assert (claim["name"], claim["verdict"]) == (theirs["name"], theirs["verdict"])
