@@ -8,6 +8,7 @@
 
 #include <string>
 
+#include "metrics_conversion.hpp"
 #include "output_session.hpp"
 #include "scenario_spec.hpp"
 #include "usvtrack/core/errors.hpp"
@@ -75,16 +76,7 @@ py::dict verify(const ScenarioSpec& spec, const std::string& folder, const std::
   out["controller"] = controller;
   out["completed"] = result.simulation.completed;
   out["t_final"] = result.simulation.t_final;
-  if (const auto& f = result.simulation.failure) {
-    py::dict failure;
-    failure["t"] = f->time;
-    failure["flag"] = f->flag_name;
-    failure["code"] = f->code;
-    failure["message"] = f->message;
-    out["failure"] = failure;
-  } else {
-    out["failure"] = py::none();
-  }
+  out["failure"] = failure_dict(result.simulation);
   out["claims"] = claims;
   out["figures"] = result.figures_status;
   return out;

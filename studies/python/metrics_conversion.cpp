@@ -35,4 +35,15 @@ py::dict metrics_dict(const RunMetrics& metrics) {
   return out;
 }
 
+py::object failure_dict(const SimulationResult& simulation) {
+  if (!simulation.failure) return py::none();
+  const auto& f = *simulation.failure;
+  py::dict failure;
+  failure["t"] = f.time;
+  failure["flag"] = f.flag_name;
+  failure["code"] = f.code;
+  failure["message"] = f.message;
+  return failure;
+}
+
 }  // namespace usv::python

@@ -49,17 +49,6 @@ py::list events_list(const SimulationResult& simulation) {
   return events;
 }
 
-py::object failure_dict(const SimulationResult& simulation) {
-  if (!simulation.failure) return py::none();
-  const auto& f = *simulation.failure;
-  py::dict failure;
-  failure["t"] = f.time;
-  failure["flag"] = f.flag_name;
-  failure["code"] = f.code;
-  failure["message"] = f.message;
-  return failure;
-}
-
 py::dict record_dict(const std::string& controller, const RunRecord& record) {
   const SolverStats& stats = record.simulation.stats;
   py::dict out;
