@@ -66,6 +66,10 @@ if(NOT _git_rc EQUAL 0 OR USVTRACK_GIT_REVISION STREQUAL "")
 endif()
 configure_file(core/build_info.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/usvtrack/build_info.hpp @ONLY)
 
+# The install layout (lib/, share/, ...) before any folder: the Python package's place and the
+# library's path to its data files are derived from it.
+include(GNUInstallDirs)
+
 # One concept per folder; dependencies point one way:
 # core <- models, controllers, integrators <- studies.
 # Three layers, each a target the next links: the simulation library (core, models, controllers,
@@ -134,7 +138,6 @@ set_target_properties(usvtrack_plugin PROPERTIES EXPORT_NAME plugin)
 
 # Install: headers under include/usvtrack/ with their source layout (#include <usvtrack/core/...>), the library, the CLI and
 # a package config, so that an outside project's find_package(usvtrack) works (docs/PLUGINS.md).
-include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 set(USVTRACK_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/usvtrack)
 set_target_properties(usvtrack_cli PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
@@ -146,7 +149,8 @@ install(TARGETS usvtrack_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY core models controllers integrators studies
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/usvtrack
   FILES_MATCHING PATTERN "*.hpp"
-  PATTERN "cli" EXCLUDE PATTERN "mpi_communicator.hpp" EXCLUDE)  # the executable's own and MPI's
+  PATTERN "cli" EXCLUDE PATTERN "python" EXCLUDE
+  PATTERN "mpi_communicator.hpp" EXCLUDE)  # the executable's, the Python module's own and MPI's
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/generated/usvtrack/build_info.hpp
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/usvtrack)
 install(EXPORT usvtrackTargets NAMESPACE usvtrack:: DESTINATION ${USVTRACK_INSTALL_CMAKEDIR})
