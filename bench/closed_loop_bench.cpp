@@ -34,21 +34,26 @@ BENCHMARK(BM_rhs_paper51_pt_ntsmc);
 void BM_rhs_paper52_adaptive(benchmark::State& state) { rhs_benchmark(state, scenario_values("paper-5.2.ini", {})); }
 BENCHMARK(BM_rhs_paper52_adaptive);
 
-// A whole run; counters: the solver's steps and RHS evaluations (the integrals included).
+// A whole run; counters: the solver's steps, RHS evaluations (the integrals included), error-test and
+// nonlinear-solver failures.
 void run_benchmark(benchmark::State& state, const usv::ParameterValues& values) {
   const usv::Scenario scenario(values);
-  long steps = 0, rhs = 0;
+  long steps = 0, rhs = 0, error_test_failures = 0, nonlinear_failures = 0;
   std::string status;
   for (auto _ : state) {
     const auto record = usv::execute_run(scenario);
     steps = record.simulation.stats.steps;
     rhs = record.simulation.stats.rhs_evals;
+    error_test_failures = record.simulation.stats.error_test_failures;
+    nonlinear_failures = record.simulation.stats.nonlinear_failures;
     status = usv::to_string(record.status);
     benchmark::DoNotOptimize(record.metrics.iae.data());
   }
   if (status != "completed") state.SkipWithError(("the run " + status).c_str());
   state.counters["steps"] = static_cast<double>(steps);
   state.counters["rhs_evals"] = static_cast<double>(rhs);
+  state.counters["err_fails"] = static_cast<double>(error_test_failures);
+  state.counters["nl_fails"] = static_cast<double>(nonlinear_failures);
 }
 
 void BM_run_paper51_pt_ntsmc(benchmark::State& state) { run_benchmark(state, scenario_values("paper-5.1.ini", {})); }
@@ -58,6 +63,22 @@ void BM_run_paper52_adaptive_40s(benchmark::State& state) {
   run_benchmark(state, scenario_values("paper-5.2.ini", {"simulation.duration=40"}));
 }
 BENCHMARK(BM_run_paper52_adaptive_40s)->Unit(benchmark::kMillisecond);
+
+// The same run with CVODE's fixed-point iteration instead of Newton's method (no difference-quotient
+// Jacobian, no linear solve); the argument is the Anderson acceleration depth.
+void BM_run_paper52_adaptive_40s_fixed_point(benchmark::State& state) {
+  run_benchmark(state, scenario_values("paper-5.2.ini", {"simulation.duration=40", "solver.nonlinear_solver=fixed_point",
+                                                         "solver.anderson_depth=" + std::to_string(state.range(0))}));
+}
+BENCHMARK(BM_run_paper52_adaptive_40s_fixed_point)->Arg(0)->Arg(2)->Unit(benchmark::kMillisecond);
+
+// paper-5.1 with Adams and either iteration: its first 0.5 s are stiff (docs/PERFORMANCE.md), which
+// is what keeps it on BDF with Newton.
+void BM_run_paper51_pt_ntsmc_adams(benchmark::State& state) {
+  run_benchmark(state, scenario_values("paper-5.1.ini", {"solver.method=adams", state.range(0) ? "solver.nonlinear_solver=fixed_point"
+                                                                                                : "solver.nonlinear_solver=newton"}));
+}
+BENCHMARK(BM_run_paper51_pt_ntsmc_adams)->ArgName("fixed_point")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 // Building a run: the scenario (wave realization and kernel tables, eq. 41's solve).
 void build_benchmark(benchmark::State& state, const usv::ParameterValues& values) {

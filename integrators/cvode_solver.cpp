@@ -4,6 +4,7 @@
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
 #include <sunlinsol/sunlinsol_dense.h>
+#include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
 #include <algorithm>
@@ -23,6 +24,8 @@ const char* method_name(IntegrationMethod m) {
   return m == IntegrationMethod::bdf ? "bdf" : m == IntegrationMethod::adams ? "adams" : "rk4";
 }
 
+const char* nonlinear_solver_name(NonlinearSolver s) { return s == NonlinearSolver::newton ? "newton" : "fixed_point"; }
+
 struct CvodeSolver::Impl {
   const OdeSystem* system = nullptr;
   SUNContext ctx = nullptr;
@@ -34,6 +37,7 @@ struct CvodeSolver::Impl {
   std::vector<double> scratch_y, scratch_ydot;  // the full vectors the system's rhs() sees
   SUNMatrix A = nullptr;
   SUNLinearSolver LS = nullptr;
+  SUNNonlinearSolver NLS = nullptr;  // fixed_point only; Newton is CVODE's own default
   void* mem = nullptr;
   std::string message;  // what went wrong in the last call: a callback's exception, then CVODE's text
   long recoverable_returns = 0;  // the right-hand side's recoverable errors (a non-finite derivative)
@@ -44,6 +48,7 @@ struct CvodeSolver::Impl {
 
   ~Impl() {
     if (mem) CVodeFree(&mem);
+    if (NLS) SUNNonlinSolFree(NLS);
     if (LS) SUNLinSolFree(LS);
     if (A) SUNMatDestroy(A);
     if (q) N_VDestroy(q);
@@ -169,12 +174,22 @@ CvodeSolver::CvodeSolver(const OdeSystem& system, double t0, const std::vector<d
       check(CVodeQuadSStolerances(s.mem, options.rtol, options.atol), "CVodeQuadSStolerances");
     }
   }
-  const auto ns = static_cast<sunindextype>(s.n_states);
-  s.A = SUNDenseMatrix(ns, ns, s.ctx);
-  if (!s.A) throw SolverError("SUNDenseMatrix failed");
-  s.LS = SUNLinSol_Dense(s.y, s.A, s.ctx);
-  if (!s.LS) throw SolverError("SUNLinSol_Dense failed");
-  check(CVodeSetLinearSolver(s.mem, s.LS, s.A), "CVodeSetLinearSolver");
+  if (options.nonlinear_solver == NonlinearSolver::fixed_point) {
+    if (options.anderson_depth < 0)
+      throw std::invalid_argument("anderson_depth = " + std::to_string(options.anderson_depth) +
+                                  "; allowed: 0 (no acceleration) or more");
+    // No Jacobian and no linear solve: each iteration is one right-hand side.
+    s.NLS = SUNNonlinSol_FixedPoint(s.y, options.anderson_depth, s.ctx);
+    if (!s.NLS) throw SolverError("SUNNonlinSol_FixedPoint failed");
+    check(CVodeSetNonlinearSolver(s.mem, s.NLS), "CVodeSetNonlinearSolver");
+  } else {
+    const auto ns = static_cast<sunindextype>(s.n_states);
+    s.A = SUNDenseMatrix(ns, ns, s.ctx);
+    if (!s.A) throw SolverError("SUNDenseMatrix failed");
+    s.LS = SUNLinSol_Dense(s.y, s.A, s.ctx);
+    if (!s.LS) throw SolverError("SUNLinSol_Dense failed");
+    check(CVodeSetLinearSolver(s.mem, s.LS, s.A), "CVodeSetLinearSolver");
+  }
   check(CVodeSetMaxNumSteps(s.mem, options.max_steps), "CVodeSetMaxNumSteps");
   if (options.max_step > 0.0) check(CVodeSetMaxStep(s.mem, options.max_step), "CVodeSetMaxStep");
   if (options.initial_step > 0.0) check(CVodeSetInitStep(s.mem, options.initial_step), "CVodeSetInitStep");
@@ -277,8 +292,10 @@ SolverStats CvodeSolver::stats() const {
   long steps = 0, nfe = 0, nfels = 0, nje = 0, netf = 0, nni = 0, nncf = 0, nge = 0;
   CVodeGetNumSteps(mem, &steps);
   CVodeGetNumRhsEvals(mem, &nfe);
-  CVodeGetNumLinRhsEvals(mem, &nfels);
-  CVodeGetNumJacEvals(mem, &nje);
+  if (impl_->LS) {  // the linear solver's counters exist only with Newton
+    CVodeGetNumLinRhsEvals(mem, &nfels);
+    CVodeGetNumJacEvals(mem, &nje);
+  }
   CVodeGetNumErrTestFails(mem, &netf);
   CVodeGetNumNonlinSolvIters(mem, &nni);
   CVodeGetNumNonlinSolvConvFails(mem, &nncf);

@@ -9,6 +9,11 @@ namespace usv {
 
 enum class IntegrationMethod { bdf, adams, rk4 };  // rk4: fixed-step, integrators/arkode_rk4_solver.hpp
 
+// How CVODE solves the implicit equation of each step: Newton's method with a dense
+// difference-quotient Jacobian, or functional (fixed-point) iteration, which needs no Jacobian and
+// suits Adams on a non-stiff problem (SUNNonlinSol_FixedPoint, optionally with Anderson acceleration).
+enum class NonlinearSolver { newton, fixed_point };
+
 struct SolverOptions {
   IntegrationMethod method = IntegrationMethod::bdf;
   double rtol = 1e-7;
@@ -23,6 +28,8 @@ struct SolverOptions {
   int max_nonlinear_iterations = 3;   // Newton iterations per attempt (CVodeSetMaxNonlinIters)
   int max_convergence_failures = 10;  // Newton failures per step (CVodeSetMaxConvFails)
   int max_error_test_failures = 7;    // error-test failures per step (CVodeSetMaxErrTestFails)
+  NonlinearSolver nonlinear_solver = NonlinearSolver::newton;
+  int anderson_depth = 0;  // fixed_point only: iterates kept by Anderson acceleration (0: plain iteration)
 };
 
 struct SolverStats {
@@ -40,6 +47,7 @@ struct SolverStats {
 };
 
 const char* method_name(IntegrationMethod m);
+const char* nonlinear_solver_name(NonlinearSolver s);
 
 }  // namespace usv
 USVTRACK_API_END

@@ -456,6 +456,7 @@ void write_summary_json(std::ostream& out, const Scenario& scenario, const RunRe
   j.key("rtol").value(opt.rtol);
   j.key("atol").value(opt.atol);
   j.key("max_step").value(opt.max_step);
+  if (opt.method != IntegrationMethod::rk4) j.key("nonlinear_solver").value(nonlinear_solver_name(opt.nonlinear_solver));
   j.key("steps").value(st.steps);
   j.key("rhs_evals").value(st.rhs_evals);
   j.key("jacobian_rhs_evals").value(st.jacobian_rhs_evals);

@@ -51,6 +51,8 @@ std::vector<ParameterSpec> base_specs() {
                                   "most Newton failures in one step before CV_CONV_FAILURE");
   auto max_err_fails = int_param("solver.max_error_test_failures", "7",
                                  "most error-test failures in one step before CV_ERR_FAILURE");
+  auto anderson = int_param("solver.anderson_depth", "0",
+                            "fixed_point only: iterates kept by Anderson acceleration (0: plain fixed-point iteration)");
   auto limits = vec3_param("saturation.limits", "50,50,30", "tau_lim of eq. (60), per axis", "N, N, N m");
   auto lag = real_param("actuator.time_constant", "0",
                         "T_a of the thruster lag d tau_a/dt = (sat(tau_cmd) - tau_a) / T_a (0: no lag, tau_applied = "
@@ -81,6 +83,10 @@ std::vector<ParameterSpec> base_specs() {
       below(above(max_err_fails, 1.0, false), 1000.0, false),
       bool_param("solver.quadrature_error_control", "false",
                  "whether the integrals (IAE, ITAE, control energy) take part in CVODE's error test"),
+      choice_param("solver.nonlinear_solver", "newton", {"newton", "fixed_point"},
+                   "CVODE's iteration for each step: newton (dense difference-quotient Jacobian) or fixed_point "
+                   "(no Jacobian; for adams on a non-stiff problem; measured no faster on the paper's scenarios)"),
+      used_when(below(above(anderson, 0.0, false), 20.0, false), "nonlinear_solver", {"fixed_point"}),
       vec3_param("initial.eta", "-1,-2,-pi/6", "eta(0) = [x, y, psi]", "m, m, rad"),
       nu0,
   };
@@ -118,7 +124,7 @@ std::vector<ParameterSpec> base_specs() {
       {{"solver.step"}, {"method", {"rk4"}}},
       {{"solver.rtol", "solver.atol", "solver.max_step", "solver.max_steps", "solver.max_order",
         "solver.max_nonlinear_iterations", "solver.max_convergence_failures", "solver.max_error_test_failures",
-        "solver.quadrature_error_control"},
+        "solver.quadrature_error_control", "solver.nonlinear_solver"},
        {"method", cvode}},
   };
   for (auto& spec : specs)
@@ -312,6 +318,9 @@ Scenario::Scenario(const ParameterValues& values) : values_(values) {
   solver_.max_nonlinear_iterations = static_cast<int>(v.integer("solver.max_nonlinear_iterations"));
   solver_.max_convergence_failures = static_cast<int>(v.integer("solver.max_convergence_failures"));
   solver_.max_error_test_failures = static_cast<int>(v.integer("solver.max_error_test_failures"));
+  solver_.nonlinear_solver =
+      v.text("solver.nonlinear_solver") == "fixed_point" ? NonlinearSolver::fixed_point : NonlinearSolver::newton;
+  solver_.anderson_depth = static_cast<int>(v.integer("solver.anderson_depth"));
 
   VesselModels vessel = make_vessel(v.text("vessel.model"), v);
   plant_ = std::move(vessel.plant);
