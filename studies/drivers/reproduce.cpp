@@ -41,7 +41,8 @@ const std::map<std::string, std::string>& figure_captions() {
 }
 
 // The comparison of a compare study repeated on `seeds` seas (seed_key = 1 .. seeds) in dir/seas,
-// one realization per seed, each run labelled "seed K: LABEL"; dir/seas/runs.csv lists them.
+// one realization per seed, each run labelled "seed K: LABEL" and written without its time series;
+// dir/seas/runs.csv lists them.
 std::vector<ComparisonRuns> run_seas(const PlannedStudy& plan, const std::vector<std::string>& variants,
                                      const std::string& dir, const StudyOptions& base, StudyReport& report) {
   std::string key = plan.claims.seed_key;
@@ -58,7 +59,10 @@ std::vector<ComparisonRuns> run_seas(const PlannedStudy& plan, const std::vector
       StudyRunSpec spec;
       spec.label = "seed " + std::to_string(seed) + ": " + v.label;
       spec.parameters = {{key, std::to_string(seed)}, {"controller.name", v.controller}};
-      spec.overrides = {"controller.name=" + v.controller, key + "=" + std::to_string(seed)};
+      // The claims read each run's metrics, never its time series: without them an adaptive or
+      // anti-windup run costs about a fifth less CPU (no loads re-evaluated and formatted at the
+      // 5001 samples) and the 90 runs of the paper's plan write 330 MB less.
+      spec.overrides = {"controller.name=" + v.controller, key + "=" + std::to_string(seed), "output.timeseries=false"};
       spec.overrides.insert(spec.overrides.end(), v.overrides.begin(), v.overrides.end());
       spec.subdir = std::to_string(seed) + "/" + v.folder;
       specs.push_back(spec);

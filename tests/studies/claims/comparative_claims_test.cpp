@@ -100,6 +100,9 @@ TEST_CASE("reproduce judges a plan's comparative claims for every variant on its
   CHECK_THAT(report, Catch::Contains("| FTSMC [anti_windup=back_calculation] | 2.5965 |"));
   CHECK(fs::exists(work / "out" / "waves" / "reduction_claims.json"));
   CHECK(fs::exists(work / "out" / "waves" / "seas" / "2" / "ftsmc_anti_windup-back_calculation" / "summary.json"));
+  // The claims read the seas runs' metrics only: those runs write no time series, the comparison's do.
+  CHECK_FALSE(fs::exists(work / "out" / "waves" / "seas" / "2" / "ftsmc_anti_windup-back_calculation" / "timeseries.csv"));
+  CHECK(fs::exists(work / "out" / "waves" / "ftsmc" / "timeseries.csv"));
   const CsvTable seas_runs = read_csv_table(work / "out" / "waves" / "seas" / "runs.csv");
   REQUIRE(seas_runs.rows.size() == 6);  // 3 controllers on 2 seas
   CHECK(seas_runs.cell(5, "seed") == "2");
