@@ -1,11 +1,17 @@
 #!/usr/bin/python3
 """Figures of a usvtrack run or study folder.
 
-usage: scripts/plot.py FOLDER [--out DIR] [--formats png,svg] [--zoom SECONDS]
+usage: scripts/plot.py FOLDER [FOLDER ...] [--out DIR] [--formats png,svg] [--zoom SECONDS] [--log NAME]
+                      [--jobs N]
 
-FOLDER is a run folder (timeseries.csv, summary.json, as `usvtrack run` writes it) or a study
+Each FOLDER is a run folder (timeseries.csv, summary.json, as `usvtrack run` writes it) or a study
 folder (study.json, from compare, sweep or montecarlo). Figures go to FOLDER/figures/NAME.{png,svg}
-(or --out):
+(or --out, with one FOLDER). Several folders are drawn by one process, which imports matplotlib
+once: that import costs 0.6-0.8 s of CPU, a third of a small study's figures. With --log NAME, each
+folder's output (the files written, or why it could not be drawn) goes to FOLDER/figures/NAME and
+ends with the line "plot.py: done" when every figure of it was written; a folder that fails does
+not stop the others, and the exit status is 1 if any failed. --jobs N (with --log) draws up to N
+folders at once, in processes forked after the import.
 
 - a run, a comparison or a sweep, from each run's timeseries.csv, every run on the same axes:
   trajectory, errors, sliding, inputs, velocity; wave_loads when the runs are under waves;
@@ -25,6 +31,7 @@ import json
 import math
 import os
 import sys
+import traceback
 
 import matplotlib
 
@@ -413,34 +420,102 @@ def montecarlo_figures(folder):
     return figures
 
 
-def main(argv):
-    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("folder")
-    parser.add_argument("--out", help="figure folder (default FOLDER/figures)")
-    parser.add_argument("--formats", default="png,svg")
-    parser.add_argument("--zoom", type=float, default=None,
-                        help="time span of the error and sliding figures (default: 10 s or 2.5 T, whichever is larger)")
-    args = parser.parse_args(argv)
-
-    runs, kind, study = load_runs(args.folder)
+def draw_folder(folder, out, formats, zoom, log):
+    """Writes the figures of one folder; prints each path to log."""
+    runs, kind, study = load_runs(folder)
     figures = {}
     if kind == "montecarlo":
-        figures.update(montecarlo_figures(args.folder))
+        figures.update(montecarlo_figures(folder))
     elif runs:
-        figures.update(time_series_figures(runs, study, args.zoom))
+        figures.update(time_series_figures(runs, study, zoom))
     if kind == "sweep":
-        figures.update(sweep_figures(args.folder, study))
+        figures.update(sweep_figures(folder, study))
     if not figures:
-        raise SystemExit("plot.py: nothing to draw in %s (no completed run with a timeseries.csv)" % args.folder)
-    out = args.out or os.path.join(args.folder, "figures")
+        raise SystemExit("plot.py: nothing to draw in %s (no completed run with a timeseries.csv)" % folder)
     os.makedirs(out, exist_ok=True)
-    formats = [f.strip() for f in args.formats.split(",") if f.strip()]
     for name, fig in figures.items():
         for fmt in formats:
             path = os.path.join(out, "%s.%s" % (name, fmt))
             fig.savefig(path, dpi=120)
-            print(path)
+            print(path, file=log)
         plt.close(fig)
+
+
+def draw_logged(folder, formats, zoom, name):
+    """draw_folder with its output in FOLDER/figures/NAME; True when every figure was written."""
+    out = os.path.join(folder, "figures")
+    os.makedirs(out, exist_ok=True)
+    with open(os.path.join(out, name), "w") as log:
+        try:
+            draw_folder(folder, out, formats, zoom, log)
+        except SystemExit as e:
+            print(e, file=log)
+            return False
+        except Exception:  # one folder's failure goes to its log; the others are still drawn
+            traceback.print_exc(file=log)
+            return False
+        finally:
+            plt.close("all")
+        print("plot.py: done", file=log)
+    return True
+
+
+def folder_size(folder):
+    """Bytes of the time series a folder's figures read: the order in which the workers take them."""
+    total = 0
+    for root, _, files in os.walk(folder):
+        total += sum(os.path.getsize(os.path.join(root, f)) for f in files if f == "timeseries.csv")
+    return total
+
+
+def draw_all(folders, formats, zoom, log, jobs):
+    """draw_logged for each folder, by up to `jobs` processes forked from this one (matplotlib is
+    imported once); the largest folders go first. A figure is drawn by the same code either way."""
+    jobs = max(1, min(jobs, len(folders)))
+    if jobs == 1:
+        return [draw_logged(f, formats, zoom, log) for f in folders]
+    import multiprocessing
+    order = sorted(range(len(folders)), key=lambda i: -folder_size(folders[i]))
+    with multiprocessing.get_context("fork").Pool(jobs) as pool:
+        drawn = pool.starmap(draw_logged, [(folders[i], formats, zoom, log) for i in order], chunksize=1)
+    result = [False] * len(folders)
+    for i, ok in zip(order, drawn):
+        result[i] = ok
+    return result
+
+
+def main(argv):
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("folders", nargs="+", metavar="FOLDER")
+    parser.add_argument("--out", help="figure folder (default FOLDER/figures; only with one FOLDER)")
+    parser.add_argument("--formats", default="png,svg")
+    parser.add_argument("--zoom", type=float, default=None,
+                        help="time span of the error and sliding figures (default: 10 s or 2.5 T, whichever is larger)")
+    parser.add_argument("--log", metavar="NAME",
+                        help="write each folder's output to FOLDER/figures/NAME and go on past a folder that fails")
+    parser.add_argument("--jobs", type=int, default=1,
+                        help="folders drawn at once, by worker processes forked after the import (with --log)")
+    args = parser.parse_args(argv)
+    if args.out and len(args.folders) > 1:
+        parser.error("--out takes one FOLDER (%d given); without it each folder's figures go to FOLDER/figures"
+                     % len(args.folders))
+    if args.log and (os.sep in args.log or args.log in ("", ".", "..")):
+        parser.error("--log takes a file name (no folder), e.g. plot.log; got %r" % args.log)
+    formats = [f.strip() for f in args.formats.split(",") if f.strip()]
+
+    if args.jobs < 1:
+        parser.error("--jobs takes a whole number of 1 or more; got %d" % args.jobs)
+    if args.jobs > 1 and not args.log:
+        parser.error("--jobs needs --log (the folders are drawn at once, each with its own log)")
+    if args.log:
+        drawn = draw_all(args.folders, formats, args.zoom, args.log, args.jobs)
+        failed = [f for f, ok in zip(args.folders, drawn) if not ok]
+        for folder in failed:
+            print("plot.py: %s not drawn; see %s" % (folder, os.path.join(folder, "figures", args.log)),
+                  file=sys.stderr)
+        return 1 if failed else 0
+    for folder in args.folders:
+        draw_folder(folder, args.out or os.path.join(folder, "figures"), formats, args.zoom, sys.stdout)
     return 0
 
 

@@ -13,6 +13,7 @@
 #include "usvtrack/studies/reports/metrics_table.hpp"
 #include "usvtrack/studies/reports/figures.hpp"
 #include "usvtrack/studies/execution/interrupt.hpp"
+#include "usvtrack/studies/execution/thread_pool.hpp"
 #include "usvtrack/studies/storage/journal.hpp"
 #include "usvtrack/studies/storage/manifest.hpp"
 #include "usvtrack/studies/drivers/sweep.hpp"
@@ -361,6 +362,7 @@ ReproduceOutcome run_reproduce(const ReproduceRequest& request) {
   o.plan = read_reproduce_plan(request.plan_path);
   o.studies.resize(o.plan.studies.size());
   const PlottingTool tool = request.figures ? find_plotting_tool(request.plot_script) : PlottingTool{};
+  std::vector<StudyReport*> to_draw;
   for (std::size_t i = 0; i < o.plan.studies.size(); ++i) {
     auto& s = o.studies[i];
     run_study(o.plan.studies[i], request, s);
@@ -370,19 +372,23 @@ ReproduceOutcome run_reproduce(const ReproduceRequest& request) {
       continue;
     }
     o.failed_runs += count_failed(s.outcome.results);
-    if (!request.figures) {
-      s.figures_note = "--no-figures";
-    } else if (!tool.available) {
-      s.figures_note = tool.reason;
-    } else {
-      const PlotResult plotted = plot_folder(tool, (fs::path(request.out_dir) / s.plan->name).string());
-      s.figures_drawn = plotted.ok;
-      if (!plotted.ok) {
-        s.figures_note = plotted.message;
-        o.figure_failure = true;
-        std::cerr << "usvtrack reproduce: figures of " << s.plan->name << ": " << plotted.message << "\n";
-      }
-    }
+    if (!request.figures) s.figures_note = "--no-figures";
+    else if (!tool.available) s.figures_note = tool.reason;
+    else to_draw.push_back(&s);
+  }
+  // Every study's figures in one run of the script (starting Python and importing matplotlib cost
+  // about a third of drawing a study's figures), the studies drawn at once on --jobs cores.
+  std::vector<std::string> folders;
+  for (const StudyReport* s : to_draw) folders.push_back((fs::path(request.out_dir) / s->plan->name).string());
+  const std::vector<PlotResult> plotted = plot_folders(tool, folders, (fs::path(request.out_dir) / "plot.log").string(),
+                                                       resolve_jobs(request.options.jobs));
+  for (std::size_t i = 0; i < to_draw.size(); ++i) {
+    StudyReport& s = *to_draw[i];
+    s.figures_drawn = plotted[i].ok;
+    if (plotted[i].ok) continue;
+    s.figures_note = plotted[i].message;
+    o.figure_failure = true;
+    std::cerr << "usvtrack reproduce: figures of " << s.plan->name << ": " << plotted[i].message << "\n";
   }
   // A signal while the last figures were drawn: REPORT.md waits for --resume.
   if (interrupt_requested() && !o.studies.empty()) {

@@ -2,8 +2,10 @@
 
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 
 #include "usvtrack/core/text.hpp"
 
@@ -15,6 +17,15 @@ int run_shell(const std::string& command) {
   const int status = std::system(command.c_str());
   if (status == -1) return -1;
   return WIFEXITED(status) ? WEXITSTATUS(status) : 128;
+}
+
+// Whether the script finished this folder: its log ends with the line plot.py writes last.
+bool folder_done(const std::string& log) {
+  std::ifstream in(log);
+  std::string line, last;
+  while (std::getline(in, line))
+    if (!line.empty()) last = line;
+  return last == "plot.py: done";
 }
 
 }  // namespace
@@ -50,6 +61,37 @@ PlotResult plot_folder(const PlottingTool& tool, const std::string& folder) {
   result.ok = code == 0;
   if (!result.ok) result.message = "scripts/plot.py exited with status " + std::to_string(code) + "; see " + log;
   return result;
+}
+
+std::vector<PlotResult> plot_folders(const PlottingTool& tool, const std::vector<std::string>& folders,
+                                     const std::string& process_log, unsigned jobs) {
+  std::vector<PlotResult> results(folders.size());
+  if (folders.empty()) return results;
+  if (!tool.available) {
+    for (auto& r : results) r.message = tool.reason;
+    return results;
+  }
+  std::string command = shell_word(tool.python) + " " + shell_word(tool.script) + " --log plot.log --jobs " +
+                        std::to_string(std::max(1u, jobs));
+  for (const auto& folder : folders) {
+    std::error_code ec;
+    std::filesystem::create_directories(folder + "/figures", ec);
+    // A log left by an earlier run must not pass for this one's.
+    std::filesystem::remove(folder + "/figures/plot.log", ec);
+    command += " " + shell_word(folder);
+  }
+  const int code = run_shell(command + " >" + shell_word(process_log) + " 2>&1");
+  for (std::size_t i = 0; i < folders.size(); ++i) {
+    const std::string log = folders[i] + "/figures/plot.log";
+    results[i].ok = folder_done(log);
+    if (results[i].ok) continue;
+    std::error_code ec;
+    results[i].message = std::filesystem::exists(log, ec)
+                             ? "scripts/plot.py could not draw this folder; see " + log
+                             : "scripts/plot.py exited with status " + std::to_string(code) +
+                                   " before this folder; see " + process_log;
+  }
+  return results;
 }
 
 }  // namespace usv

@@ -2,6 +2,7 @@
 // Runs scripts/plot.py (Python 3 with matplotlib and numpy, Debian's python3-matplotlib) on a
 // run or study folder; it writes the folder's figures/ (PNG and SVG).
 #include <string>
+#include <vector>
 
 namespace usv {
 
@@ -23,5 +24,13 @@ struct PlotResult {
 
 // Draws the figures of folder; the script's output goes to folder/figures/plot.log.
 PlotResult plot_folder(const PlottingTool& tool, const std::string& folder);
+
+// Draws the figures of every folder with one run of the script (one interpreter, one import of
+// matplotlib for all), up to `jobs` folders at once in processes it forks after the import, each
+// folder's output in its figures/plot.log as with plot_folder; what the interpreter prints beyond
+// that goes to process_log. One result per folder, in order: a folder that fails does not stop the
+// others.
+std::vector<PlotResult> plot_folders(const PlottingTool& tool, const std::vector<std::string>& folders,
+                                     const std::string& process_log, unsigned jobs = 1);
 
 }  // namespace usv

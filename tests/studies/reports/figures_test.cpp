@@ -5,6 +5,7 @@
 #include <string>
 
 #include "tests/studies/cli_test_support.hpp"
+#include "usvtrack/studies/reports/figures.hpp"
 
 using namespace usv::testing;
 namespace fs = std::filesystem;
@@ -96,4 +97,71 @@ TEST_CASE("reproduce draws the figures its plan names and links them from REPORT
   REQUIRE(r.status == 0);
   require_figures(out / "one", {"trajectory", "inputs"});
   CHECK_THAT(read_text(out / "REPORT.md"), Catch::Contains("Fig. 4 (trajectories in the plane): [one/figures/trajectory.png]"));
+}
+
+TEST_CASE("one run of plot.py draws several folders, each into its own figures/, and goes on past one it cannot draw") {
+  const auto work = scratch_path("plot-several");
+  const fs::path first = work / "first", empty = work / "empty", second = work / "second";
+  for (const auto& [dir, T] : {std::pair{first, "1"}, std::pair{second, "2"}}) {
+    const auto r = run_cli("run --config " + std::string(USVTRACK_SOURCE_DIR) + "/configs/paper-5.1.ini --set pt-ntsmc.predefined_time=" +
+                           T + " --set simulation.duration=2 --out " + dir.string());
+    INFO(r.output);
+    REQUIRE(r.status == 0);
+  }
+  fs::create_directories(empty);  // neither study.json nor timeseries.csv
+  const usv::PlottingTool tool = usv::find_plotting_tool(std::string(USVTRACK_SOURCE_DIR) + "/scripts/plot.py");
+  REQUIRE(tool.available);
+  // Two worker processes: the results still come back in the order of the folders.
+  const auto results =
+      usv::plot_folders(tool, {first.string(), empty.string(), second.string()}, (work / "plot.log").string(), 2);
+  REQUIRE(results.size() == 3);
+  CHECK(results[0].ok);
+  CHECK_FALSE(results[1].ok);
+  CHECK_THAT(results[1].message, Catch::Contains((empty / "figures" / "plot.log").string()));
+  CHECK_THAT(read_text(empty / "figures" / "plot.log"), Catch::Contains("holds neither study.json nor timeseries.csv"));
+  CHECK(results[2].ok);
+  require_figures(first, {"trajectory", "errors", "sliding", "inputs", "velocity"});
+  require_figures(second, {"trajectory", "errors", "sliding", "inputs", "velocity"});
+  // Each folder's figures are its own: T = 1 s and T = 2 s mark their own predefined time.
+  CHECK_THAT(read_text(first / "figures" / "errors.svg"), Catch::Contains("T=1") && !Catch::Contains("T=2"));
+  CHECK_THAT(read_text(second / "figures" / "errors.svg"), Catch::Contains("T=2") && !Catch::Contains("T=1"));
+  CHECK_THAT(read_text(first / "figures" / "plot.log"), Catch::EndsWith("plot.py: done\n"));
+}
+
+TEST_CASE("plot.py draws the same PNG of a folder alone as among several folders drawn by two workers") {
+  const auto work = scratch_path("plot-same");
+  const fs::path run = work / "run";
+  REQUIRE(run_cli("run --config " + std::string(USVTRACK_SOURCE_DIR) + "/configs/paper-5.1.ini --set simulation.duration=2 --out " +
+                  run.string())
+              .status == 0);
+  const auto copy = work / "copy";
+  fs::copy(run, copy, fs::copy_options::recursive);
+  REQUIRE(run_plot(run) == 0);
+  const usv::PlottingTool tool = usv::find_plotting_tool(std::string(USVTRACK_SOURCE_DIR) + "/scripts/plot.py");
+  const fs::path other = work / "other";
+  REQUIRE(run_cli("run --config " + std::string(USVTRACK_SOURCE_DIR) + "/configs/paper-5.2.ini --set simulation.duration=1 --out " +
+                  other.string())
+              .status == 0);
+  const auto results = usv::plot_folders(tool, {other.string(), copy.string()}, (work / "plot.log").string(), 2);
+  REQUIRE(results.size() == 2);
+  REQUIRE(results[1].ok);
+  for (const char* name : {"trajectory", "errors", "sliding", "inputs", "velocity"}) {
+    INFO(name);
+    CHECK(read_text(run / "figures" / (std::string(name) + ".png")) == read_text(copy / "figures" / (std::string(name) + ".png")));
+  }
+}
+
+TEST_CASE("plot.py refuses --out with several folders, a --log that is not a file name and a --jobs below 1 or without --log") {
+  const auto work = scratch_path("plot-bad-args");
+  fs::create_directories(work);
+  const std::string script = std::string("/usr/bin/python3 ") + USVTRACK_SOURCE_DIR + "/scripts/plot.py ";
+  const std::string log = (work / "out.log").string();
+  CHECK(std::system((script + "--out " + work.string() + " a b > '" + log + "' 2>&1").c_str()) != 0);
+  CHECK_THAT(read_text(log), Catch::Contains("--out takes one FOLDER (2 given)"));
+  CHECK(std::system((script + "--log sub/plot.log a > '" + log + "' 2>&1").c_str()) != 0);
+  CHECK_THAT(read_text(log), Catch::Contains("--log takes a file name"));
+  CHECK(std::system((script + "--jobs 2 a b > '" + log + "' 2>&1").c_str()) != 0);
+  CHECK_THAT(read_text(log), Catch::Contains("--jobs needs --log"));
+  CHECK(std::system((script + "--log plot.log --jobs 0 a > '" + log + "' 2>&1").c_str()) != 0);
+  CHECK_THAT(read_text(log), Catch::Contains("--jobs takes a whole number of 1 or more; got 0"));
 }
