@@ -28,24 +28,8 @@ class ExpSine final : public OdeSystem {
   }
 };
 
-// y'' = -y: y = cos t. Witness y (falling zeros at pi/2 + 2 k pi) and y' (either direction).
-class Oscillator final : public OdeSystem {
- public:
-  std::size_t size() const override { return 2; }
-  int rhs(double, const double* y, double* ydot) const override {
-    ydot[0] = y[1];
-    ydot[1] = -y[0];
-    return rhs_ok;
-  }
-  const std::vector<WitnessSpec>& witnesses() const override { return witnesses_; }
-  void witness_values(double, const double* y, double* g) const override {
-    g[0] = y[0];
-    g[1] = y[1];
-  }
-
- private:
-  std::vector<WitnessSpec> witnesses_{{"y_zero", Crossing::falling}, {"ydot_zero", Crossing::either}};
-};
+// Witness y (falling zeros at pi/2 + 2 k pi) and y' (either direction).
+const Oscillator oscillator({{"y_zero", Crossing::falling}, {"ydot_zero", Crossing::either}});
 
 // y' = -y until t passes 0.5, then NaN, flagged as the given code (or not flagged at all).
 class NanAfterHalf final : public OdeSystem {
@@ -189,7 +173,7 @@ TEST_CASE("an RK4 time event within rounding of an output time neither fails nor
 
 TEST_CASE("RK4 locates witness crossings on the interpolant, in the requested directions, to O(h^4)") {
   auto crossings = [](double step) {
-    const auto r = simulate(Oscillator{}, {1.0, 0.0}, {0.0, 10.0, 0.0}, rk4_options(step));
+    const auto r = simulate(oscillator, {1.0, 0.0}, {0.0, 10.0, 0.0}, rk4_options(step));
     REQUIRE(r.completed);
     return r.events;
   };
@@ -218,8 +202,8 @@ TEST_CASE("RK4 locates witness crossings on the interpolant, in the requested di
 
 TEST_CASE("RK4 output samples change neither the steps nor the solution") {
   Recorder dense_rec;
-  const auto coarse = simulate(Oscillator{}, {1.0, 0.0}, {0.0, 10.0, 0.0}, rk4_options(0.0137));
-  const auto dense = simulate(Oscillator{}, {1.0, 0.0}, {0.0, 10.0, 0.001}, rk4_options(0.0137), &dense_rec);
+  const auto coarse = simulate(oscillator, {1.0, 0.0}, {0.0, 10.0, 0.0}, rk4_options(0.0137));
+  const auto dense = simulate(oscillator, {1.0, 0.0}, {0.0, 10.0, 0.001}, rk4_options(0.0137), &dense_rec);
   CHECK(dense.stats.steps == coarse.stats.steps);
   CHECK(dense.stats.rhs_evals == coarse.stats.rhs_evals);
   CHECK(dense.y_final == coarse.y_final);

@@ -17,17 +17,6 @@ using namespace usv::test_systems;
 
 namespace {
 
-// y'' = -y from y = 1, y' = 0: y = cos t.
-class Oscillator final : public OdeSystem {
- public:
-  std::size_t size() const override { return 2; }
-  int rhs(double, const double* y, double* ydot) const override {
-    ydot[0] = y[1];
-    ydot[1] = -y[0];
-    return rhs_ok;
-  }
-};
-
 RunRecord run_config(const std::string& config, const std::vector<std::string>& overrides) {
   const Scenario scenario(load_scenario_values(std::string(USVTRACK_SOURCE_DIR) + "/configs/" + config, overrides));
   RunRecord record = execute_run(scenario, "");

@@ -13,21 +13,8 @@ using namespace usv::test_systems;
 
 namespace {
 
-// y'' = -y: y = cos t, y' = -sin t. One witness function: y itself (zero at pi/2 + k pi).
-class Oscillator final : public OdeSystem {
- public:
-  std::size_t size() const override { return 2; }
-  int rhs(double, const double* y, double* ydot) const override {
-    ydot[0] = y[1];
-    ydot[1] = -y[0];
-    return rhs_ok;
-  }
-  const std::vector<WitnessSpec>& witnesses() const override { return witnesses_; }
-  void witness_values(double, const double* y, double* g) const override { g[0] = y[0]; }
-
- private:
-  std::vector<WitnessSpec> witnesses_{{"y_zero", Crossing::falling}};
-};
+// One witness function: y itself (falling zeros at pi/2 + 2 k pi).
+const Oscillator oscillator({{"y_zero", Crossing::falling}});
 
 // Returns NaN once t passes a threshold.
 class Faulty final : public OdeSystem {
@@ -48,7 +35,7 @@ TEST_CASE("CVODE reproduces a known solution within its tolerance, with BDF and 
     opt.rtol = 1e-10;
     opt.atol = 1e-12;
     Recorder rec;
-    const auto result = simulate(Oscillator{}, {1.0, 0.0}, {0.0, 10.0, 0.5}, opt, &rec);
+    const auto result = simulate(oscillator, {1.0, 0.0}, {0.0, 10.0, 0.5}, opt, &rec);
     REQUIRE(result.completed);
     REQUIRE(rec.times.size() == 21);
     for (std::size_t k = 0; k < rec.times.size(); ++k) {
@@ -64,7 +51,7 @@ TEST_CASE("witness functions are located by rootfinding in the requested directi
   SolverOptions opt;
   opt.rtol = 1e-10;
   opt.atol = 1e-12;
-  const auto result = simulate(Oscillator{}, {1.0, 0.0}, {0.0, 10.0, 0.0}, opt);
+  const auto result = simulate(oscillator, {1.0, 0.0}, {0.0, 10.0, 0.0}, opt);
   // cos t falls through zero at pi/2 and 5 pi/2 only (rises at 3 pi/2, which is not asked for)
   REQUIRE(result.events.size() == 2);
   CHECK(result.events[0].time == Approx(pi / 2).margin(1e-8));
@@ -117,8 +104,8 @@ TEST_CASE("output samples do not shorten the solver's steps") {
   SolverOptions opt;
   opt.rtol = 1e-8;
   opt.atol = 1e-10;
-  const auto coarse = simulate(Oscillator{}, {1.0, 0.0}, {0.0, 10.0, 0.0}, opt);
-  const auto dense = simulate(Oscillator{}, {1.0, 0.0}, {0.0, 10.0, 0.001}, opt);
+  const auto coarse = simulate(oscillator, {1.0, 0.0}, {0.0, 10.0, 0.0}, opt);
+  const auto dense = simulate(oscillator, {1.0, 0.0}, {0.0, 10.0, 0.001}, opt);
   CHECK(dense.stats.steps == coarse.stats.steps);
 }
 
@@ -139,7 +126,7 @@ TEST_CASE("too little work allowed is reported as CV_TOO_MUCH_WORK") {
   opt.max_steps = 3;
   opt.rtol = 1e-12;
   opt.atol = 1e-14;
-  const auto result = simulate(Oscillator{}, {1.0, 0.0}, {0.0, 100.0, 0.0}, opt);
+  const auto result = simulate(oscillator, {1.0, 0.0}, {0.0, 100.0, 0.0}, opt);
   REQUIRE(result.failure);
   CHECK(result.failure->flag_name == "CV_TOO_MUCH_WORK");
 }
