@@ -50,14 +50,11 @@ int command_compare(int argc, char** argv) {
   CompareRequest request;
   request.config = vm["config"].as<std::string>();
   if (vm.count("set")) request.overrides = vm["set"].as<std::vector<std::string>>();
-  if (const std::string* item = find_override(request.overrides, "controller.name"))
-    throw ConfigError("command line: '--set " + *item +
-                      "' would be replaced by each controller of the comparison; allowed: --controllers a,b,c");
   request.controllers = split_controller_list(vm["controllers"].as<std::string>());
   request.out_dir = vm["out"].as<std::string>();
   request.options = study_options_from(vm, "compare");
   // The config is checked before the output directory is touched.
-  check_controller_list(request.controllers);
+  check_compare_request(request);
   note_config_source(load_scenario_values(request.config, request.overrides), "compare");
   prepare_study_output(vm, request.out_dir);
 

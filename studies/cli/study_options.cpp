@@ -41,9 +41,7 @@ void add_study_options(po::options_description& desc) {
 
 StudyOptions study_options_from(const po::variables_map& vm, const std::string& label) {
   StudyOptions options;
-  const int jobs = vm["jobs"].as<int>();
-  if (jobs < 0 || jobs > 4096) throw ConfigError("--jobs " + std::to_string(jobs) + ": allowed 0 (every core) to 4096");
-  options.jobs = static_cast<unsigned>(jobs);
+  options.jobs = study_jobs(vm["jobs"].as<int>(), "--jobs");
   if (switched(vm, "quiet") && switched(vm, "progress"))
     throw ConfigError("--quiet and --progress exclude each other; allowed: one of them, or neither");
   options.progress.quiet = switched(vm, "quiet");

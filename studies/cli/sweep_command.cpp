@@ -53,10 +53,7 @@ int command_sweep(int argc, char** argv) {
   std::vector<std::string> grids;
   if (vm.count("grid")) grids = vm["grid"].as<std::vector<std::string>>();
   request.axes = parse_grids(grids, scenario_schema());
-  for (const auto& axis : request.axes)
-    if (const std::string* item = find_override(request.overrides, axis.key))
-      throw ConfigError("command line: config key '" + axis.key + "' is given by --grid and by '--set " + *item +
-                        "'; allowed: one of them");
+  check_sweep_request(request);
   request.out_dir = vm["out"].as<std::string>();
   request.options = study_options_from(vm, "sweep");
   note_config_source(load_scenario_values(request.config, request.overrides), "sweep");

@@ -9,6 +9,7 @@
 #include <boost/program_options.hpp>
 
 #include "usvtrack/core/errors.hpp"
+#include "usvtrack/studies/execution/study_runner.hpp"
 #include "usvtrack/core/parameters.hpp"
 #include "usvtrack/studies/cli/command_registry.hpp"
 #include "usvtrack/studies/cli/options.hpp"
@@ -78,9 +79,7 @@ int command_work_precision(int argc, char** argv) {
   request.config = vm["config"].as<std::string>();
   if (vm.count("set")) request.overrides = vm["set"].as<std::vector<std::string>>();
   request.out_dir = vm["out"].as<std::string>();
-  const int jobs = vm["jobs"].as<int>();
-  if (jobs < 0 || jobs > 4096) throw ConfigError("--jobs " + std::to_string(jobs) + ": allowed 0 (every core) to 4096");
-  request.jobs = static_cast<unsigned>(jobs);
+  request.jobs = study_jobs(vm["jobs"].as<int>(), "--jobs");
   request.tolerances = parse_real_list("tolerances", vm["tolerances"].as<std::string>());
   request.rk4_steps = parse_real_list("steps", vm["steps"].as<std::string>());
   request.atol_ratio = vm["atol-ratio"].as<double>();

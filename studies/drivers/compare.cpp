@@ -136,6 +136,13 @@ std::vector<ControllerVariant> check_controller_list(const std::vector<std::stri
   return variants;
 }
 
+void check_compare_request(const CompareRequest& request) {
+  if (const std::string* item = find_override(request.overrides, "controller.name"))
+    throw ConfigError("command line: '--set " + *item +
+                      "' would be replaced by each controller of the comparison; allowed: --controllers a,b,c");
+  check_controller_list(request.controllers);
+}
+
 StudyOutcome run_compare(const CompareRequest& request) {
   std::vector<StudyRunSpec> runs;
   for (const auto& v : check_controller_list(request.controllers)) {

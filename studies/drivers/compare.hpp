@@ -23,6 +23,10 @@ struct CompareRequest {
 // unknown controller or a label given twice.
 std::vector<ControllerVariant> check_controller_list(const std::vector<std::string>& controllers);
 
+// Checks the request before anything is prepared: its list (check_controller_list), and that no
+// override sets controller.name, which each entry of the list replaces. Throws ConfigError.
+void check_compare_request(const CompareRequest& request);
+
 // Throws ConfigError for a bad list or a bad config, before any run.
 StudyOutcome run_compare(const CompareRequest& request);
 

@@ -10,6 +10,13 @@
 
 namespace usv {
 
+void check_sweep_request(const SweepRequest& request) {
+  for (const auto& axis : request.axes)
+    if (const std::string* item = find_override(request.overrides, axis.key))
+      throw ConfigError("command line: config key '" + axis.key + "' is given by --grid and by '--set " + *item +
+                        "'; allowed: one of them");
+}
+
 namespace {
 
 std::string runs_header(const std::vector<GridAxis>& axes, const ParameterSchema& schema) {

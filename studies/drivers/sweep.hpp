@@ -21,6 +21,10 @@ struct SweepRequest {
   StudyOptions options;
 };
 
+// Throws ConfigError when a key is both an axis and an override (the command line's --grid and
+// --set), before anything is prepared.
+void check_sweep_request(const SweepRequest& request);
+
 // Runs the sweep, streaming runs.csv, timings.csv and study.json row by row as the runs come in
 // (in run order), so that its memory does not grow with its number of runs; each file appears,
 // whole, when the study has finished. `rows`, when given, receives every run as well.

@@ -21,6 +21,12 @@
 
 namespace usv {
 
+unsigned study_jobs(int requested, const std::string& what) {
+  if (requested < 0 || requested > 4096)
+    throw ConfigError(what + " " + std::to_string(requested) + ": allowed 0 (every core) to 4096");
+  return static_cast<unsigned>(requested);
+}
+
 namespace {
 
 void run_one(const ParameterValues& values, const StudyRunSpec& spec, const std::string& out_dir,

@@ -27,6 +27,10 @@ struct StudyRunResult {
   double wall_s = 0.0;  // kept apart from the deterministic outputs (timings.csv)
 };
 
+// A requested number of worker threads, checked: 0 (every core) to 4096. Throws ConfigError naming
+// it as `what` ("--jobs", "jobs =").
+unsigned study_jobs(int requested, const std::string& what);
+
 struct StudyOptions {
   unsigned jobs = 0;  // 0: every core
   ProgressMode progress;

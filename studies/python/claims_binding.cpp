@@ -52,8 +52,7 @@ py::dict verify(const ScenarioSpec& spec, const std::string& folder, const std::
                 double s_tolerance) {
   if (!(s_tolerance > 0.0))
     throw ConfigError("s_tolerance = " + format_real(s_tolerance) + "; allowed: a value > 0");
-  if (mode != "owned" && mode != "fresh" && mode != "replace")
-    throw ConfigError("folder mode '" + mode + "'; allowed: owned, fresh, replace");
+  const FolderMode folder_mode = folder_mode_named(mode, false);
   VerifyOptions options;
   options.config_path = spec.config_path;
   options.figures = figures;
@@ -66,7 +65,7 @@ py::dict verify(const ScenarioSpec& spec, const std::string& folder, const std::
       const Scenario scenario(spec.values);
       (void)claim_context(scenario, options);  // refuses a controller without the manifold, before any file
       controller = scenario.controller_name();
-      if (mode != "owned") prepare_output_dir(folder, mode == "replace");
+      prepare_call_folder(folder, folder_mode);
       return verify_run(scenario, folder, options);
     });
   }
@@ -86,10 +85,9 @@ py::dict verify_runs(const std::string& sweep_folder, const std::string& out, co
   ClaimResult claim;
   {
     py::gil_scoped_release release;
-    if (mode != "in-place" && mode != "fresh" && mode != "replace")
-      throw ConfigError("folder mode '" + mode + "'; allowed: in-place, fresh, replace");
+    const FolderMode folder_mode = folder_mode_named(mode, false);
     claim = in_output_session([&] {
-      if (mode != "in-place") prepare_output_dir(out, mode == "replace");
+      prepare_call_folder(out, folder_mode);
       return verify_sweep(sweep_folder, out);
     });
   }

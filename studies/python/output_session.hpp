@@ -4,12 +4,32 @@
 // the call; at its end what the end of the process does for a command is done
 // (release_output_dirs, studies/storage/output_dir.hpp), and bad input found after the folder was
 // made ready removes what the call created and puts back what it moved aside, as the command does.
+#include <string>
 #include <utility>
 
 #include "usvtrack/core/errors.hpp"
 #include "usvtrack/studies/storage/output_dir.hpp"
 
 namespace usv::python {
+
+// How a call's folder is made ready, as the Python side names it: "owned" (a folder the caller
+// made for this call alone, such as a temporary one: used as it is), "fresh" (new or empty, as
+// --out DIR), "replace" (force=True, as --force) or, for a study, "resume" (resume=True: the journal
+// of an interrupted study is there, and only the runs it lacks are run).
+enum class FolderMode { owned, fresh, replace, resume };
+
+inline FolderMode folder_mode_named(const std::string& word, bool study) {
+  if (word == "owned") return FolderMode::owned;
+  if (word == "fresh") return FolderMode::fresh;
+  if (word == "replace") return FolderMode::replace;
+  if (study && word == "resume") return FolderMode::resume;
+  throw ConfigError("folder mode '" + word + "'; allowed: owned, fresh, replace" + (study ? ", resume" : ""));
+}
+
+// The folder of a run or of a check that writes files: made ready unless owned.
+inline void prepare_call_folder(const std::string& folder, FolderMode mode) {
+  if (mode != FolderMode::owned) prepare_output_dir(folder, mode == FolderMode::replace);
+}
 
 template <class Call>
 auto in_output_session(Call&& call) {

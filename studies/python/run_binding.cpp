@@ -25,18 +25,6 @@ namespace usv::python {
 
 namespace {
 
-// How the run's folder is made ready: "owned" (a folder the caller made for this run alone, such
-// as a temporary one: used as it is), "fresh" (as `usvtrack run --out DIR`: new or empty, locked
-// for the life of the process) or "replace" (as with --force).
-enum class FolderMode { owned, fresh, replace };
-
-FolderMode folder_mode_named(const std::string& word) {
-  if (word == "owned") return FolderMode::owned;
-  if (word == "fresh") return FolderMode::fresh;
-  if (word == "replace") return FolderMode::replace;
-  throw ConfigError("folder mode '" + word + "'; allowed: owned, fresh, replace");
-}
-
 py::list events_list(const SimulationResult& simulation) {
   py::list events;
   for (const auto& e : simulation.events) {
@@ -66,7 +54,7 @@ py::dict record_dict(const std::string& controller, const RunRecord& record) {
 }
 
 py::dict run_scenario(const ScenarioSpec& spec, const std::string& folder, const std::string& mode_word) {
-  const FolderMode mode = folder_mode_named(mode_word);
+  const FolderMode mode = folder_mode_named(mode_word, false);
   check_output_size(spec.values, estimated_run_output(spec.values), "the run");
   RunRecord record;
   std::string controller;
@@ -76,7 +64,7 @@ py::dict run_scenario(const ScenarioSpec& spec, const std::string& folder, const
       const Scenario scenario(spec.values);
       controller = scenario.controller_name();
       // As `usvtrack run`: the folder is touched only once the run's objects are built.
-      if (mode != FolderMode::owned) prepare_output_dir(folder, mode == FolderMode::replace);
+      prepare_call_folder(folder, mode);
       // As `usvtrack run`: a signal stops the run at its next step, and it writes nothing.
       ScopedInterruptHandlers handlers(InterruptScope::run);
       RunOptions options;

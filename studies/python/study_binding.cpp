@@ -30,17 +30,14 @@ namespace {
 
 // The options of a study as `--jobs N [--quiet]` gives them.
 StudyOptions study_options(const std::string& label, int jobs, bool quiet) {
-  if (jobs < 0 || jobs > 4096) throw ConfigError("jobs = " + std::to_string(jobs) + ": allowed 0 (every core) to 4096");
   StudyOptions options;
-  options.jobs = static_cast<unsigned>(jobs);
+  options.jobs = study_jobs(jobs, "jobs =");
   options.progress.quiet = quiet;
   options.label = label;
   return options;
 }
 
-// How the study's folder is made ready: "owned" (a temporary folder the caller made for this study:
-// used as it is), "fresh" (new or empty), "replace" (force=True) or "resume" (resume=True: the
-// journal of an interrupted study is there, and only the runs it lacks are run).
+// The study's folder and how it is made ready (output_session.hpp).
 struct StudyFolder {
   std::string path;
   bool owned = false;
@@ -48,11 +45,13 @@ struct StudyFolder {
 };
 
 StudyFolder study_folder(const std::string& path, const std::string& word) {
-  if (word == "owned") return {path, true, StudyFolderMode::fresh};
-  if (word == "fresh") return {path, false, StudyFolderMode::fresh};
-  if (word == "replace") return {path, false, StudyFolderMode::replace};
-  if (word == "resume") return {path, false, StudyFolderMode::resume};
-  throw ConfigError("folder mode '" + word + "'; allowed: owned, fresh, replace, resume");
+  switch (folder_mode_named(word, true)) {
+    case FolderMode::owned: return {path, true, StudyFolderMode::fresh};
+    case FolderMode::fresh: return {path, false, StudyFolderMode::fresh};
+    case FolderMode::replace: return {path, false, StudyFolderMode::replace};
+    case FolderMode::resume: break;
+  }
+  return {path, false, StudyFolderMode::resume};
 }
 
 // Runs a driver with the GIL released, as one command (output_session.hpp), with the study's signal
@@ -87,10 +86,7 @@ py::dict sweep(const ScenarioSpec& spec, const std::vector<std::string>& grids, 
   request.config = spec.config_path;
   request.overrides = spec.overrides;
   request.axes = parse_grids(grids, scenario_schema());
-  for (const auto& axis : request.axes)
-    if (const std::string* item = find_override(request.overrides, axis.key))
-      throw ConfigError("command line: config key '" + axis.key + "' is given by --grid and by '--set " + *item +
-                        "'; allowed: one of them");
+  check_sweep_request(request);
   request.out_dir = path;
   request.options = study_options("sweep", jobs, quiet);
   const StudyTally tally = run_study(study_folder(path, mode), request.options, [&] { return run_sweep(request); });
@@ -103,13 +99,10 @@ py::dict compare(const ScenarioSpec& spec, const std::vector<std::string>& contr
   CompareRequest request;
   request.config = spec.config_path;
   request.overrides = spec.overrides;
-  if (const std::string* item = find_override(request.overrides, "controller.name"))
-    throw ConfigError("command line: '--set " + *item +
-                      "' would be replaced by each controller of the comparison; allowed: --controllers a,b,c");
   request.controllers = controllers;
   request.out_dir = path;
   request.options = study_options("compare", jobs, quiet);
-  check_controller_list(request.controllers);
+  check_compare_request(request);
   const StudyOutcome outcome =
       run_study(study_folder(path, mode), request.options, [&] { return run_compare(request); });
   return tally_dict(outcome.results.size(), count_failed(outcome.results));
@@ -136,16 +129,14 @@ py::dict montecarlo(const ScenarioSpec& spec, long seeds, long first_seed, const
 // them. Returns None when drawn, else why not (no Python with matplotlib); a script that ran and
 // failed raises.
 py::object draw_figures(const std::string& folder, const std::string& script) {
+  PlottingTool tool;
   PlotResult plotted;
   {
-    py::gil_scoped_release release;
-    const PlottingTool tool = find_plotting_tool(script.empty() ? data_file("scripts/plot.py") : script);
-    if (!tool.available) {
-      py::gil_scoped_acquire gil;
-      return py::str(tool.reason);
-    }
-    plotted = plot_folder(tool, folder);
+    py::gil_scoped_release release;  // both start a Python process of their own
+    tool = find_plotting_tool(script.empty() ? data_file("scripts/plot.py") : script);
+    if (tool.available) plotted = plot_folder(tool, folder);
   }
+  if (!tool.available) return py::str(tool.reason);
   if (!plotted.ok) throw IoError("figures of " + folder + ": " + plotted.message);
   return py::none();
 }

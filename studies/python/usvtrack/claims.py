@@ -71,5 +71,5 @@ def verify_sweep(folder, out=None, force=False):
     out (None: into the sweep's folder). Returns the claim's record."""
     folder = os.fspath(folder)
     if out is None:
-        return _core.verify_sweep(folder, folder, "in-place")
+        return _core.verify_sweep(folder, folder, "owned")
     return _core.verify_sweep(folder, os.fspath(out), "replace" if force else "fresh")
