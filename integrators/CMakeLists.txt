@@ -1,6 +1,7 @@
 add_library(usvtrack_integrators OBJECT
   cvode_solver.cpp
-  arkode_rk4_solver.cpp
-  simulator.cpp)
+  arkode_erk_solver.cpp
+  simulator.cpp
+  solver_options.cpp)
 target_link_libraries(usvtrack_integrators PRIVATE usvtrack_headers usvtrack_warnings
   SUNDIALS::cvodes SUNDIALS::arkode SUNDIALS::nvecserial SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense)

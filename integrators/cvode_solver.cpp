@@ -20,12 +20,6 @@ namespace usv {
 static_assert(CV_SUCCESS == step_success && CV_TSTOP_RETURN == step_stop_time && CV_ROOT_RETURN == step_root,
               "the simulator reads CVODE's return flags as the stepper's");
 
-const char* method_name(IntegrationMethod m) {
-  return m == IntegrationMethod::bdf ? "bdf" : m == IntegrationMethod::adams ? "adams" : "rk4";
-}
-
-const char* nonlinear_solver_name(NonlinearSolver s) { return s == NonlinearSolver::newton ? "newton" : "fixed_point"; }
-
 struct CvodeSolver::Impl {
   const OdeSystem* system = nullptr;
   SUNContext ctx = nullptr;
@@ -289,7 +283,7 @@ const std::string& CvodeSolver::last_message() const {
 
 SolverStats CvodeSolver::stats() const {
   void* mem = impl_->mem;
-  long steps = 0, nfe = 0, nfels = 0, nje = 0, netf = 0, nni = 0, nncf = 0, nge = 0;
+  long steps = 0, nfe = 0, nfels = 0, nje = 0, netf = 0, nni = 0, nncf = 0, nge = 0, quadrature_evals = 0;
   CVodeGetNumSteps(mem, &steps);
   CVodeGetNumRhsEvals(mem, &nfe);
   if (impl_->LS) {  // the linear solver's counters exist only with Newton
@@ -303,12 +297,14 @@ SolverStats CvodeSolver::stats() const {
   if (impl_->q) {
     long nfq = 0;
     CVodeGetQuadNumRhsEvals(mem, &nfq);
-    nfe += nfq;  // each is a full right-hand side of the system
+    nfe += nfq;  // counted as right-hand sides, though the system may evaluate them for less
+    quadrature_evals = nfq;
   }
   SolverStats st = impl_->carried;
   st.steps += steps;
   st.rhs_evals += nfe + nfels;
   st.jacobian_rhs_evals += nfels;
+  st.quadrature_rhs_evals += quadrature_evals;
   st.jacobian_evals += nje;
   st.error_test_failures += netf;
   st.nonlinear_iterations += nni;

@@ -7,7 +7,7 @@
 #include <memory>
 #include <stdexcept>
 
-#include "usvtrack/integrators/arkode_rk4_solver.hpp"
+#include "usvtrack/integrators/arkode_erk_solver.hpp"
 #include "usvtrack/integrators/cvode_solver.hpp"
 #include "usvtrack/integrators/stepper.hpp"
 
@@ -15,12 +15,13 @@ namespace usv {
 
 namespace {
 
-// CVODE for bdf and adams, ARKODE's fixed-step explicit RK4 for rk4: the loop below is the same.
+// CVODE for bdf and adams, ARKODE's explicit Runge-Kutta for rk4 and erk: the loop below is the same.
 std::unique_ptr<Stepper> make_stepper(const OdeSystem& system, const std::vector<double>& y0,
                                       const SimulationSpan& span, const SolverOptions& options) {
-  if (options.method != IntegrationMethod::rk4) return std::make_unique<CvodeSolver>(system, span.t0, y0, options);
+  if (options.method == IntegrationMethod::bdf || options.method == IntegrationMethod::adams)
+    return std::make_unique<CvodeSolver>(system, span.t0, y0, options);
   if (!(span.t_final > span.t0)) throw std::invalid_argument("the span must end after it starts");
-  return std::make_unique<ArkodeRk4Solver>(system, span.t0, y0, options);
+  return std::make_unique<ArkodeErkSolver>(system, span.t0, y0, options);
 }
 
 }  // namespace

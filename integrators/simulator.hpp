@@ -2,7 +2,7 @@
 // The simulator owns the integration loop: output samples on a fixed grid (interpolated,
 // never shortening the solver's steps), witness-function events located by rootfinding, and
 // time events integrated to exactly and followed by a clean restart. The same loop drives CVODE
-// (bdf, adams) and ARKODE's fixed-step RK4 (rk4) through integrators/stepper.hpp.
+// (bdf, adams) and ARKODE's explicit Runge-Kutta (rk4 at a fixed step, erk adaptive) through integrators/stepper.hpp.
 #include <optional>
 #include <string>
 #include <vector>
@@ -25,7 +25,7 @@ class SimulationObserver {
 };
 
 struct SimulationFailure {
-  int code = 0;             // the integrator's return flag: CVODE's, or ARKODE's for rk4
+  int code = 0;             // the integrator's return flag: CVODE's, or ARKODE's for rk4 and erk
   std::string flag_name;    // e.g. CV_TOO_MUCH_WORK, ARK_RHSFUNC_FAIL
   std::string message;      // what the integrator (or the right-hand side) said
   double time = 0.0;

@@ -1,13 +1,23 @@
 #pragma once
 // Options and statistics of an integration, independent of the integrator behind them.
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "usvtrack/core/api.hpp"
 
 USVTRACK_API_BEGIN
 namespace usv {
 
-enum class IntegrationMethod { bdf, adams, rk4 };  // rk4: fixed-step, integrators/arkode_rk4_solver.hpp
+// bdf, adams: CVODE (integrators/cvode_solver.hpp); rk4: the classical Runge-Kutta 4 at a fixed step,
+// erk: an adaptive explicit Runge-Kutta pair, both ARKODE's ERKStep (integrators/arkode_erk_solver.hpp).
+enum class IntegrationMethod { bdf, adams, rk4, erk };
+
+// The embedded pairs of ARKODE that method erk offers, named by the order of the step (the
+// embedding is one order lower): Bogacki-Shampine 3(2), Dormand-Prince 5(4), Fehlberg 8(7). The
+// error estimate is the difference of the two. SUNDIALS 6.4's Verner 6(5) (ARKODE_VERNER_8_5_6)
+// is left out: at a fixed step it converges at order 3 on y' = y cos t (docs/PERFORMANCE.md).
+enum class ExplicitPair { bogacki_shampine_3, dormand_prince_5, fehlberg_8 };
 
 // How CVODE solves the implicit equation of each step: Newton's method with a dense
 // difference-quotient Jacobian, or functional (fixed-point) iteration, which needs no Jacobian and
@@ -22,12 +32,13 @@ struct SolverOptions {
   double initial_step = 0.0;  // 0: the solver's estimate
   long max_steps = 100000;    // per output interval
   int max_order = 0;          // 0: the method's maximum (5 for BDF, 12 for Adams)
-  double fixed_step = 0.001;  // the step of rk4 (s); the CVODE methods ignore it
+  double fixed_step = 0.001;  // the step of rk4 (s); the other methods ignore it
+  ExplicitPair explicit_pair = ExplicitPair::dormand_prince_5;  // erk only
   bool quadrature_error_control = false;  // whether the integrals (IAE, ITAE, energy) limit the step
   // CVODE's limits within one step; beyond them a step fails with CV_CONV_FAILURE or CV_ERR_FAILURE.
   int max_nonlinear_iterations = 3;   // Newton iterations per attempt (CVodeSetMaxNonlinIters)
   int max_convergence_failures = 10;  // Newton failures per step (CVodeSetMaxConvFails)
-  int max_error_test_failures = 7;    // error-test failures per step (CVodeSetMaxErrTestFails)
+  int max_error_test_failures = 7;    // error-test failures per step (CVODE's and erk's)
   NonlinearSolver nonlinear_solver = NonlinearSolver::newton;
   int anderson_depth = 0;  // fixed_point only: iterates kept by Anderson acceleration (0: plain iteration)
 };
@@ -36,6 +47,7 @@ struct SolverStats {
   long steps = 0;
   long rhs_evals = 0;          // including those spent on difference-quotient Jacobians
   long jacobian_rhs_evals = 0;
+  long quadrature_rhs_evals = 0;  // CVODE's evaluations of the integrals alone (OdeSystem::quadrature_rhs), in rhs_evals
   long jacobian_evals = 0;
   long error_test_failures = 0;
   long nonlinear_iterations = 0;
@@ -47,6 +59,9 @@ struct SolverStats {
 };
 
 const char* method_name(IntegrationMethod m);
+const char* explicit_pair_name(ExplicitPair p);  // "dormand_prince_5", as solver.erk_pair spells it
+std::vector<std::string> explicit_pair_names();  // every pair, in order of the step's order
+std::optional<ExplicitPair> explicit_pair_from_name(const std::string& name);
 const char* nonlinear_solver_name(NonlinearSolver s);
 
 }  // namespace usv

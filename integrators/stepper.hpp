@@ -2,7 +2,7 @@
 // What the simulator's loop (integrators/simulator.cpp) asks of an integrator: advance towards an
 // output time with dense output, stop at witness roots and at a stop time, restart cleanly after
 // a time event. CVODE (integrators/cvode_solver.hpp) and ARKODE's explicit RK4
-// (integrators/arkode_rk4_solver.hpp) implement it, so the output grid and the event policy
+// (integrators/arkode_erk_solver.hpp) implement it, so the output grid and the event policy
 // exist once.
 #include <cstddef>
 #include <string>

@@ -16,6 +16,7 @@
 #include "usvtrack/studies/storage/data_files.hpp"
 #include "usvtrack/studies/storage/output_dir.hpp"
 #include "usvtrack/studies/setup/scenario.hpp"
+#include "usvtrack/core/text.hpp"
 #include "usvtrack/studies/drivers/work_precision.hpp"
 
 namespace po = boost::program_options;
@@ -46,6 +47,21 @@ std::vector<double> parse_real_list(const std::string& option, const std::string
   return values;
 }
 
+// "bdf, adams" -> {"bdf", "adams"}; the names are checked by check_work_precision_request.
+std::vector<std::string> parse_name_list(const std::string& text) {
+  std::vector<std::string> names;
+  std::string item;
+  for (char c : text + ",") {
+    if (c != ',') {
+      item += c;
+      continue;
+    }
+    if (!trim(item).empty()) names.push_back(trim(item));
+    item.clear();
+  }
+  return names;
+}
+
 int command_work_precision(int argc, char** argv) {
   WorkPrecisionRequest request;
   po::options_description desc("options");
@@ -55,7 +71,11 @@ int command_work_precision(int argc, char** argv) {
       "force", po::bool_switch(), "write into an existing, non-empty output directory")(
       "jobs,j", po::value<int>()->default_value(0), "runs executed at once (0: every core); wall times are cleaner with 1")(
       "tolerances", po::value<std::string>()->default_value("1e-4,1e-5,1e-6,1e-7,1e-8,1e-9,1e-10"),
-      "rtol values of CVODE BDF and Adams, comma-separated")(
+      "rtol values of the adaptive methods, comma-separated")(
+      "methods", po::value<std::string>()->default_value("bdf,adams,erk"),
+      "the adaptive methods run at each tolerance: bdf, adams (CVODE), erk (ARKODE's explicit Runge-Kutta pairs)")(
+      "erk-pairs", po::value<std::string>()->default_value("dormand_prince_5"),
+      "the pairs erk runs: bogacki_shampine_3, dormand_prince_5, fehlberg_8, comma-separated")(
       "atol-ratio", po::value<double>()->default_value(request.atol_ratio), "atol = rtol * this")(
       "steps", po::value<std::string>()->default_value("1e-2,5e-3,2e-3,1e-3,5e-4,2e-4,1e-4"),
       "RK4 steps in seconds, comma-separated")(
@@ -66,10 +86,11 @@ int command_work_precision(int argc, char** argv) {
   if (!parse_options(argc, argv, desc, vm,
                      "usage: usvtrack work-precision --config FILE --out DIR [--set key=value ...] [--jobs N]\n"
                      "Integrates the scenario with CVODE BDF at rtol 1e-12, atol 1e-14 as the reference, then with\n"
-                     "CVODE BDF and Adams at each --tolerances value (atol = rtol * --atol-ratio) and with fixed-step\n"
+                     "each of --methods (CVODE BDF and Adams, ARKODE's adaptive explicit Runge-Kutta with each of\n"
+                     "--erk-pairs) at each --tolerances value (atol = rtol * --atol-ratio) and with fixed-step\n"
                      "RK4 at each --steps value. Writes DIR/work_precision.csv: per setting the error against the\n"
                      "reference (max over the output grid and over x, y, psi of |eta - eta_ref|; the largest\n"
-                     "relative error of the three IAE), the steps, RHS evaluations and wall time; and, with python3\n"
+                     "relative error of the three IAE), the steps, RHS evaluations, CPU and wall time; and, with python3\n"
                      "and matplotlib, DIR/figures/work_precision.{png,svg} (error against RHS evaluations). A setting\n"
                      "that fails (an RK4 step beyond its stability limit, say) is a result: its row says why. Exit\n"
                      "status 1 when the reference fails."))
@@ -81,6 +102,8 @@ int command_work_precision(int argc, char** argv) {
   request.out_dir = vm["out"].as<std::string>();
   request.jobs = study_jobs(vm["jobs"].as<int>(), "--jobs");
   request.tolerances = parse_real_list("tolerances", vm["tolerances"].as<std::string>());
+  request.methods = parse_name_list(vm["methods"].as<std::string>());
+  request.erk_pairs = parse_name_list(vm["erk-pairs"].as<std::string>());
   request.rk4_steps = parse_real_list("steps", vm["steps"].as<std::string>());
   request.atol_ratio = vm["atol-ratio"].as<double>();
   request.figures = !vm["no-figures"].as<bool>();
@@ -95,14 +118,15 @@ int command_work_precision(int argc, char** argv) {
   std::size_t failed = 0;
   std::cout << "work-precision: reference " << outcome.reference.steps << " steps, " << outcome.reference.rhs_evals
             << " RHS evaluations, " << outcome.samples << " output samples\n";
-  std::cout << std::left << std::setw(7) << "method" << std::setw(10) << "setting" << std::setw(14) << "max|eta-ref|"
+  std::cout << std::left << std::setw(23) << "method" << std::setw(10) << "setting" << std::setw(14) << "max|eta-ref|"
             << std::setw(14) << "IAE rel.err" << std::setw(10) << "steps" << std::setw(12) << "RHS evals"
-            << "wall s\n";
+            << std::setw(10) << "CPU s" << "wall s\n";
   for (const auto& p : outcome.points) {
-    std::cout << std::setw(7) << p.method << std::setw(10) << format_real(p.method == "rk4" ? p.step : p.rtol);
+    std::cout << std::setw(23) << (p.erk_pair.empty() ? p.method : p.method + " " + p.erk_pair) << std::setw(10) << format_real(p.method == "rk4" ? p.step : p.rtol);
     if (p.status == RunStatus::completed) {
       std::cout << std::setw(14) << std::setprecision(3) << p.max_eta_error << std::setw(14) << p.iae_relative_error
-                << std::setw(10) << p.steps << std::setw(12) << p.rhs_evals << std::setprecision(3) << p.wall_s << "\n";
+                << std::setw(10) << p.steps << std::setw(12) << p.rhs_evals << std::setw(10) << p.cpu_s << p.wall_s
+                << "\n";
     } else {
       ++failed;
       std::cout << "failed: " << p.reason << "\n";
@@ -119,7 +143,7 @@ int command_work_precision(int argc, char** argv) {
 }  // namespace
 
 USVTRACK_REGISTER_COMMAND(work-precision,
-                          "error against a tight reference versus cost for BDF, Adams and RK4: --config FILE --out DIR",
+                          "error against a tight reference versus cost for BDF, Adams, explicit RK pairs and RK4: --config FILE --out DIR",
                           command_work_precision)
 
 }  // namespace usv::cli

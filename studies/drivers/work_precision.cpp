@@ -4,11 +4,13 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <exception>
 #include <sstream>
 
 #include "usvtrack/core/errors.hpp"
 #include "usvtrack/core/parameters.hpp"
+#include "usvtrack/core/text.hpp"
 #include "usvtrack/integrators/simulator.hpp"
 #include "usvtrack/studies/execution/run.hpp"
 #include "usvtrack/studies/setup/scenario.hpp"
@@ -36,13 +38,23 @@ struct Setting {
   std::vector<std::string> overrides;
 };
 
-Setting cvode_setting(const std::string& method, double rtol, double atol) {
+const std::vector<std::string> adaptive_methods{"bdf", "adams", "erk"};
+
+std::string joined_names(const std::vector<std::string>& names) {
+  std::string out;
+  for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
+  return out;
+}
+
+Setting tolerance_setting(const std::string& method, double rtol, double atol, const std::string& erk_pair = "") {
   Setting s;
   s.point.method = method;
   s.point.rtol = rtol;
   s.point.atol = atol;
+  s.point.erk_pair = erk_pair;
   s.overrides = {"solver.method=" + std::string(method == "reference" ? "bdf" : method),
                  "solver.rtol=" + format_real(rtol), "solver.atol=" + format_real(atol)};
+  if (!erk_pair.empty()) s.overrides.push_back("solver.erk_pair=" + erk_pair);
   // The reference holds its integrals (IAE) to its tolerances too, which CVODE does not by default.
   if (method == "reference") s.overrides.push_back("solver.quadrature_error_control=true");
   return s;
@@ -73,11 +85,29 @@ void check_work_precision_request(const WorkPrecisionRequest& r) {
       throw ConfigError("work-precision RK4 step " + format_real(step) + ": allowed a positive step in seconds");
   if (!(r.atol_ratio > 0.0) || !std::isfinite(r.atol_ratio))
     throw ConfigError("work-precision atol ratio " + format_real(r.atol_ratio) + ": allowed a positive number");
-  if (r.tolerances.empty() && r.rk4_steps.empty())
-    throw ConfigError("work-precision: no tolerance and no RK4 step given; allowed: at least one of them");
+  for (const auto& m : r.methods)
+    if (std::find(adaptive_methods.begin(), adaptive_methods.end(), m) == adaptive_methods.end())
+      throw ConfigError("work-precision method '" + printable(m) + "': allowed " + joined_names(adaptive_methods) +
+                        " (rk4 runs at the --steps)");
+  for (const auto& p : r.erk_pairs)
+    if (!explicit_pair_from_name(p))
+      throw ConfigError("work-precision erk pair '" + printable(p) + "': allowed " + joined_names(explicit_pair_names()));
+  const bool erk = std::find(r.methods.begin(), r.methods.end(), "erk") != r.methods.end();
+  if (erk && r.erk_pairs.empty())
+    throw ConfigError("work-precision: the method erk needs at least one erk pair; allowed " + joined_names(explicit_pair_names()));
+  if ((r.tolerances.empty() || r.methods.empty()) && r.rk4_steps.empty())
+    throw ConfigError(
+        "work-precision: no setting to run (no tolerance or no method, and no RK4 step); allowed: at least one "
+        "method with one tolerance, or one RK4 step");
 }
 
 namespace {
+
+double thread_cpu_seconds() {
+  timespec now{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
+  return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
+}
 
 // Runs one setting into point and trace; failures are recorded, not thrown.
 void run_setting(const WorkPrecisionRequest& request, const Setting& setting, WorkPrecisionPoint& point,
@@ -86,10 +116,13 @@ void run_setting(const WorkPrecisionRequest& request, const Setting& setting, Wo
   try {
     const Scenario scenario(load_scenario_values(request.config, joined(request.overrides, setting.overrides)));
     const auto& loop = scenario.loop();
+    const double cpu_start = thread_cpu_seconds();
     const SimulationResult sim =
         simulate(loop, scenario.initial_state(), scenario.span(), scenario.solver_options(), &trace);
+    point.cpu_s = thread_cpu_seconds() - cpu_start;
     point.steps = sim.stats.steps;
     point.rhs_evals = sim.stats.rhs_evals;
+    point.quadrature_rhs_evals = sim.stats.quadrature_rhs_evals;
     point.wall_s = sim.stats.wall_s;
     for (int i = 0; i < 3; ++i) point.iae[i] = sim.y_final[loop.iae_offset() + i];
     if (sim.failure) {
@@ -142,9 +175,13 @@ WorkPrecisionOutcome run_work_precision(const WorkPrecisionRequest& request) {
   load_scenario_values(request.config, request.overrides);
 
   std::vector<Setting> settings;
-  settings.push_back(cvode_setting("reference", request.reference_rtol, request.reference_atol));
-  for (const char* method : {"bdf", "adams"})
-    for (double rtol : request.tolerances) settings.push_back(cvode_setting(method, rtol, rounded(rtol * request.atol_ratio)));
+  settings.push_back(tolerance_setting("reference", request.reference_rtol, request.reference_atol));
+  for (const auto& method : request.methods) {
+    const std::vector<std::string> pairs = method == "erk" ? request.erk_pairs : std::vector<std::string>{""};
+    for (const auto& pair : pairs)
+      for (double rtol : request.tolerances)
+        settings.push_back(tolerance_setting(method, rtol, rounded(rtol * request.atol_ratio), pair));
+  }
   for (double step : request.rk4_steps) settings.push_back(rk4_setting(step));
   for (const auto& s : settings) load_scenario_values(request.config, joined(request.overrides, s.overrides));
 
@@ -184,15 +221,16 @@ WorkPrecisionOutcome run_work_precision(const WorkPrecisionRequest& request) {
 
 std::string work_precision_csv(const WorkPrecisionOutcome& outcome) {
   std::ostringstream o;
-  o << "method,rtol,atol,step,status,reason,max_eta_error,iae_relative_error,iae_x,iae_y,iae_psi,steps,rhs_evals,"
-       "wall_s\n";
+  o << "method,rtol,atol,step,erk_pair,status,reason,max_eta_error,iae_relative_error,iae_x,iae_y,iae_psi,steps,"
+       "rhs_evals,quadrature_rhs_evals,wall_s,cpu_s\n";
   auto row = [&](const WorkPrecisionPoint& p) {
     const bool measured = p.status == RunStatus::completed;
     o << p.method << ',' << setting_field(p.rtol) << ',' << setting_field(p.atol) << ',' << setting_field(p.step)
-      << ',' << to_string(p.status) << ',' << csv_text(p.reason) << ',' << (measured ? format_real(p.max_eta_error) : "") << ','
+      << ',' << p.erk_pair << ',' << to_string(p.status) << ',' << csv_text(p.reason) << ',' << (measured ? format_real(p.max_eta_error) : "") << ','
       << (measured ? format_real(p.iae_relative_error) : "");
     for (int i = 0; i < 3; ++i) o << ',' << (measured ? format_real(p.iae[i]) : "");
-    o << ',' << p.steps << ',' << p.rhs_evals << ',' << format_real(p.wall_s) << '\n';
+    o << ',' << p.steps << ',' << p.rhs_evals << ',' << p.quadrature_rhs_evals << ',' << format_real(p.wall_s) << ','
+      << format_real(p.cpu_s) << '\n';
   };
   row(outcome.reference);
   for (const auto& p : outcome.points) row(p);

@@ -40,12 +40,12 @@ std::vector<ParameterSpec> base_specs() {
                            "controller's predefined time T (none for a controller without T)",
                            "s");
   steady.optional = true;
-  auto rtol = real_param("solver.rtol", "1e-7", "CVODE relative tolerance");
-  auto atol = real_param("solver.atol", "1e-9", "CVODE absolute tolerance");
+  auto rtol = real_param("solver.rtol", "1e-7", "relative tolerance (bdf, adams, erk)");
+  auto atol = real_param("solver.atol", "1e-9", "absolute tolerance (bdf, adams, erk)");
   auto max_step = real_param("solver.max_step", "0", "largest step (0: no limit)", "s");
   auto max_steps = int_param("solver.max_steps", "100000", "most steps between two outputs");
   auto max_order = int_param("solver.max_order", "0", "largest method order (0: the method's own)");
-  auto rk4_step = real_param("solver.step", "0.001", "the rk4 step (ignored by bdf and adams)", "s");
+  auto rk4_step = real_param("solver.step", "0.001", "the rk4 step (the adaptive methods ignore it)", "s");
   auto max_nonlin = int_param("solver.max_nonlinear_iterations", "3", "most Newton iterations per step attempt");
   auto max_conv_fails = int_param("solver.max_convergence_failures", "10",
                                   "most Newton failures in one step before CV_CONV_FAILURE");
@@ -70,8 +70,12 @@ std::vector<ParameterSpec> base_specs() {
       above(tol, 0.0),
       above(hold, 0.0, false),
       above(steady, 0.0, false),
-      choice_param("solver.method", "bdf", {"bdf", "adams", "rk4"},
-                   "CVODE linear multistep method (bdf, adams) or fixed-step Runge-Kutta 4 (rk4)"),
+      choice_param("solver.method", "bdf", {"bdf", "adams", "rk4", "erk"},
+                   "CVODE linear multistep method (bdf, adams), fixed-step Runge-Kutta 4 (rk4) or ARKODE's adaptive "
+                   "explicit Runge-Kutta pair solver.erk_pair (erk)"),
+      choice_param("solver.erk_pair", "dormand_prince_5", explicit_pair_names(),
+                   "the embedded pair of erk, by the order of its step: Bogacki-Shampine 3(2), Dormand-Prince 5(4), "
+                   "Fehlberg 8(7)"),
       above(rk4_step, 0.0),
       below(above(rtol, 0.0), 1.0),
       above(atol, 0.0),
@@ -119,12 +123,16 @@ std::vector<ParameterSpec> base_specs() {
   for (auto& spec : rest) specs.push_back(std::move(spec));
   // Keys that have an effect only with some value of another key of their section.
   const std::vector<std::string> cvode{"bdf", "adams"};
+  const std::vector<std::string> adaptive{"bdf", "adams", "erk"};
   const std::vector<std::pair<std::vector<std::string>, std::pair<std::string, std::vector<std::string>>>> conditions{
       {{"saturation.limits", "saturation.model"}, {"enabled", {"true"}}},
       {{"solver.step"}, {"method", {"rk4"}}},
-      {{"solver.rtol", "solver.atol", "solver.max_step", "solver.max_steps", "solver.max_order",
-        "solver.max_nonlinear_iterations", "solver.max_convergence_failures", "solver.max_error_test_failures",
-        "solver.quadrature_error_control", "solver.nonlinear_solver"},
+      {{"solver.erk_pair"}, {"method", {"erk"}}},
+      {{"solver.rtol", "solver.atol", "solver.max_step", "solver.max_steps", "solver.max_error_test_failures",
+        "solver.quadrature_error_control"},
+       {"method", adaptive}},
+      {{"solver.max_order", "solver.max_nonlinear_iterations", "solver.max_convergence_failures",
+        "solver.nonlinear_solver"},
        {"method", cvode}},
   };
   for (auto& spec : specs)
@@ -306,8 +314,12 @@ Scenario::Scenario(const ParameterValues& values) : values_(values) {
   span_.t0 = 0.0;
   span_.t_final = v.real("simulation.duration");
   span_.output_interval = v.real("simulation.output_interval");
-  solver_.method = v.text("solver.method") == "adams" ? IntegrationMethod::adams : IntegrationMethod::bdf;
-  if (v.text("solver.method") == "rk4") solver_.method = IntegrationMethod::rk4;
+  const std::string& method = v.text("solver.method");
+  solver_.method = method == "adams" ? IntegrationMethod::adams
+                   : method == "rk4" ? IntegrationMethod::rk4
+                   : method == "erk" ? IntegrationMethod::erk
+                                     : IntegrationMethod::bdf;
+  solver_.explicit_pair = explicit_pair_from_name(v.text("solver.erk_pair")).value();  // a checked choice
   solver_.fixed_step = v.real("solver.step");
   solver_.rtol = v.real("solver.rtol");
   solver_.atol = v.real("solver.atol");

@@ -78,3 +78,19 @@ TEST_CASE("CVODE BDF and fixed-step RK4 agree on section 5.2's adaptive PT-NTSMC
   CHECK(iae_difference < 1e-5);
   CHECK(state_difference < 1e-6);
 }
+
+TEST_CASE("CVODE BDF and ARKODE's adaptive Dormand-Prince pair agree on section 5.2's run under waves and saturation") {
+  // The same 10 s and BDF reference as above; erk at the same tolerances, set through the config keys.
+  const std::vector<std::string> span{"simulation.duration=10", "solver.method=bdf", "solver.rtol=1e-8",
+                                      "solver.atol=1e-10"};
+  const auto bdf = run_config("paper-5.2.ini", span);
+  const auto erk = run_config("paper-5.2.ini", {"simulation.duration=10", "solver.method=erk",
+                                                "solver.erk_pair=dormand_prince_5", "solver.rtol=1e-8",
+                                                "solver.atol=1e-10"});
+  const double iae_difference = max_relative_iae_difference(erk, bdf);
+  const double state_difference = max_state_difference(erk, bdf);
+  INFO("relative IAE difference " << iae_difference << ", final state difference " << state_difference);
+  // Both are held to 1e-8; the bounds are those of the RK4 check above.
+  CHECK(iae_difference < 1e-5);
+  CHECK(state_difference < 1e-6);
+}

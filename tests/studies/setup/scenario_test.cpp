@@ -41,6 +41,12 @@ TEST_CASE("a key that acts only with another value of a key of its section has n
   CHECK_FALSE(unused(paper52, {}, "saturation.limits"));
   CHECK(unused(paper51, {}, "solver.step"));  // bdf
   CHECK(unused(paper51, {"solver.method=rk4"}, "solver.rtol"));
+  CHECK(unused(paper51, {}, "solver.erk_pair"));  // bdf
+  CHECK_FALSE(unused(paper51, {"solver.method=erk"}, "solver.erk_pair"));
+  CHECK_FALSE(unused(paper51, {"solver.method=erk"}, "solver.rtol"));  // erk is adaptive
+  CHECK_FALSE(unused(paper51, {"solver.method=erk"}, "solver.quadrature_error_control"));
+  CHECK(unused(paper51, {"solver.method=erk"}, "solver.max_order"));  // and explicit: no order or Newton settings
+  CHECK(unused(paper51, {"solver.method=erk"}, "solver.nonlinear_solver"));
   CHECK(unused(paper51, {"pt-ntsmc.switching=sign"}, "pt-ntsmc.boundary_layer"));
   CHECK(unused(paper52, {"controller.name=ftsmc"}, "ftsmc.anti_windup_gain"));
   CHECK_FALSE(unused(paper52, {"controller.name=ftsmc", "ftsmc.anti_windup=back_calculation"}, "ftsmc.anti_windup_gain"));

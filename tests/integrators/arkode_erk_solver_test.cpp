@@ -10,7 +10,7 @@
 
 #include "tests/integrators/test_systems.hpp"
 #include "usvtrack/core/types.hpp"
-#include "usvtrack/integrators/arkode_rk4_solver.hpp"
+#include "usvtrack/integrators/arkode_erk_solver.hpp"
 #include "usvtrack/integrators/simulator.hpp"
 
 using namespace usv;
@@ -89,7 +89,7 @@ TEST_CASE("RK4 is fourth order: halving the step divides the error by about 16, 
 
 TEST_CASE("RK4 spends four right-hand-side evaluations per step, reusing the end slope as the next first stage") {
   // Three would mean the end slope was copied from the last stage (ARKODE's first-same-as-last
-  // shortcut, wrong for this table: integrators/arkode_rk4_solver.cpp), and the order would be 3.
+  // shortcut, wrong for this table: integrators/arkode_erk_solver.cpp), and the order would be 3.
   const auto r = simulate(ExpSine{}, {1.0}, {0.0, 1.0, 0.1}, rk4_options(0.01));
   REQUIRE(r.completed);
   CHECK(r.stats.steps == 100);
@@ -100,7 +100,7 @@ TEST_CASE("RK4 spends four right-hand-side evaluations per step, reusing the end
 
 TEST_CASE("the ARKODE RK4 stepper stops exactly on its stop time, with only the step that crosses it shortened") {
   const ExpSine system;
-  ArkodeRk4Solver solver(system, 0.0, {1.0}, rk4_options(0.1));
+  ArkodeErkSolver solver(system, 0.0, {1.0}, rk4_options(0.1));
   solver.set_stop_time(0.95);
   double t = 0.0;
   // The stop time comes before tout: ARKODE returns there, not at tout.
@@ -250,4 +250,177 @@ TEST_CASE("an RK4 run whose right-hand side fails ends as failed with its code, 
 TEST_CASE("RK4 refuses a step that is not positive") {
   CHECK_THROWS_AS(simulate(ExpSine{}, {1.0}, {0.0, 1.0, 0.1}, rk4_options(0.0)), std::invalid_argument);
   CHECK_THROWS_AS(simulate(ExpSine{}, {1.0}, {0.0, 1.0, 0.1}, rk4_options(-0.1)), std::invalid_argument);
+}
+
+// ---- erk: ARKODE's adaptive explicit pairs ----
+
+namespace {
+
+SolverOptions erk_options(ExplicitPair pair, double rtol, double atol) {
+  SolverOptions o;
+  o.method = IntegrationMethod::erk;
+  o.explicit_pair = pair;
+  o.rtol = rtol;
+  o.atol = atol;
+  return o;
+}
+
+const ExplicitPair every_pair[] = {ExplicitPair::bogacki_shampine_3, ExplicitPair::dormand_prince_5,
+                                   ExplicitPair::fehlberg_8};
+
+// y' = -y with its integral q' = cos(200 t): the integral varies far faster than the state and
+// feeds nothing back, like IAE in the closed loop.
+class DecayWithFastIntegral final : public OdeSystem {
+ public:
+  std::size_t size() const override { return 2; }
+  std::size_t quadrature_size() const override { return 1; }
+  int rhs(double t, const double* y, double* ydot) const override {
+    ydot[0] = -y[0];
+    ydot[1] = std::cos(200.0 * t);
+    return rhs_ok;
+  }
+};
+
+}  // namespace
+
+TEST_CASE("every erk pair meets its tolerance on y' = y cos t, and a tighter tolerance costs more and errs less") {
+  for (ExplicitPair pair : every_pair) {
+    INFO(explicit_pair_name(pair));
+    double previous_error = HUGE_VAL, previous_grid_error = HUGE_VAL;
+    long previous_evals = 0;
+    for (double rtol : {1e-4, 1e-7, 1e-10}) {
+      const SolverOptions options = erk_options(pair, rtol, rtol * 1e-2);
+      const auto r = simulate(ExpSine{}, {1.0}, {0.0, 10.0, 0.0}, options);
+      Recorder rec;
+      const auto sampled = simulate(ExpSine{}, {1.0}, {0.0, 10.0, 0.01}, options, &rec);
+      REQUIRE(r.completed);
+      REQUIRE(sampled.completed);
+      const double error = std::abs(r.y_final[0] - std::exp(std::sin(10.0)));
+      double grid_error = 0.0;
+      for (std::size_t k = 0; k < rec.times.size(); ++k)
+        grid_error = std::max(grid_error, std::abs(rec.values[k] - std::exp(std::sin(rec.times[k]))));
+      INFO("rtol " << rtol << ": error " << error << " at the end, " << grid_error << " on the grid, "
+                   << r.stats.rhs_evals << " evaluations");
+      // A local error control keeps the global error within a modest multiple of the tolerance
+      // (|y| <= e here).
+      CHECK(error < 100.0 * rtol);
+      CHECK(error < previous_error);
+      CHECK(grid_error < previous_grid_error);
+      CHECK(r.stats.rhs_evals > previous_evals);
+      // The cubic Hermite interpolant costs no evaluation: samples change neither the steps nor the end.
+      CHECK(sampled.stats.rhs_evals == r.stats.rhs_evals);
+      CHECK(sampled.y_final[0] == r.y_final[0]);
+      previous_error = error;
+      previous_grid_error = grid_error;
+      previous_evals = r.stats.rhs_evals;
+    }
+  }
+}
+
+TEST_CASE("a higher-order erk pair needs fewer steps at a tight tolerance") {
+  long previous_steps = std::numeric_limits<long>::max();
+  for (ExplicitPair pair : every_pair) {
+    const auto r = simulate(ExpSine{}, {1.0}, {0.0, 10.0, 0.0}, erk_options(pair, 1e-10, 1e-12));
+    REQUIRE(r.completed);
+    INFO(explicit_pair_name(pair) << ": " << r.stats.steps << " steps");
+    CHECK(r.stats.steps < previous_steps);
+    previous_steps = r.stats.steps;
+  }
+}
+
+TEST_CASE("Dormand-Prince reuses its last stage: six evaluations per step attempt, not seven") {
+  const auto r = simulate(ExpSine{}, {1.0}, {0.0, 10.0, 0.0}, erk_options(ExplicitPair::dormand_prince_5, 1e-8, 1e-10));
+  REQUIRE(r.completed);
+  const long attempts = r.stats.steps + r.stats.error_test_failures;
+  INFO(r.stats.steps << " steps, " << r.stats.error_test_failures << " rejected, " << r.stats.rhs_evals << " evaluations");
+  // Six new stages per attempt and a few for the first step's size estimate and the start.
+  CHECK(r.stats.rhs_evals >= 6 * attempts);
+  CHECK(r.stats.rhs_evals <= 6 * attempts + 6);
+}
+
+TEST_CASE("erk leaves the integrals out of its error test unless quadrature_error_control asks") {
+  auto options = erk_options(ExplicitPair::dormand_prince_5, 1e-8, 1e-10);
+  const auto free_run = simulate(DecayWithFastIntegral{}, {1.0, 0.0}, {0.0, 5.0, 0.0}, options);
+  options.quadrature_error_control = true;
+  const auto controlled = simulate(DecayWithFastIntegral{}, {1.0, 0.0}, {0.0, 5.0, 0.0}, options);
+  REQUIRE(free_run.completed);
+  REQUIRE(controlled.completed);
+  INFO(free_run.stats.steps << " steps without, " << controlled.stats.steps << " with the integral in the test");
+  // The fast integrand sets the step only when it is in the test.
+  CHECK(controlled.stats.steps > 5 * free_run.stats.steps);
+  // The state is held to its tolerance either way; the integral only when asked.
+  CHECK(free_run.y_final[0] == Approx(std::exp(-5.0)).epsilon(1e-6));
+  CHECK(controlled.y_final[0] == Approx(std::exp(-5.0)).epsilon(1e-6));
+  const double exact_integral = std::sin(1000.0) / 200.0;
+  CHECK(std::abs(controlled.y_final[1] - exact_integral) < 1e-7);
+}
+
+TEST_CASE("erk lands exactly on a time event and takes the right-hand side before the switch up to it") {
+  const double t_switch = 1.2345678;
+  Recorder rec;
+  const auto r = simulate(Switched(t_switch), {0.0}, {0.0, 2 * t_switch, 0.01},
+                          erk_options(ExplicitPair::dormand_prince_5, 1e-8, 1e-10), &rec);
+  REQUIRE(r.completed);
+  REQUIRE(r.events.size() == 1);
+  CHECK(r.events[0].time == t_switch);
+  CHECK(r.stats.restarts == 1);
+  // y' is piecewise constant: exact when no step straddles the switch.
+  for (std::size_t k = 0; k < rec.times.size(); ++k) {
+    const double t = rec.times[k];
+    CHECK(rec.values[k] == Approx(t < t_switch ? t : 2 * t_switch - t).margin(1e-12));
+  }
+  CHECK(r.y_final[0] == Approx(0.0).margin(1e-12));
+}
+
+TEST_CASE("erk locates witness crossings in the requested directions to its tolerance") {
+  const auto r = simulate(oscillator, {1.0, 0.0}, {0.0, 10.0, 0.0}, erk_options(ExplicitPair::fehlberg_8, 1e-10, 1e-12));
+  REQUIRE(r.completed);
+  std::vector<EventRecord> y_zero, ydot_zero;
+  for (const auto& e : r.events) (e.name == "y_zero" ? y_zero : ydot_zero).push_back(e);
+  REQUIRE(y_zero.size() == 2);
+  CHECK(y_zero[0].direction == -1);
+  CHECK(y_zero[0].time == Approx(pi / 2).margin(1e-8));
+  CHECK(y_zero[1].time == Approx(5 * pi / 2).margin(1e-8));
+  REQUIRE(ydot_zero.size() == 3);
+  for (int k = 0; k < 3; ++k) {
+    CHECK(ydot_zero[k].direction == (k % 2 == 0 ? 1 : -1));
+    CHECK(ydot_zero[k].time == Approx((k + 1) * pi).margin(1e-8));
+  }
+}
+
+TEST_CASE("an erk run whose right-hand side fails ends as failed with its code, a time it reached and that time's state") {
+  struct Case {
+    int rhs_code;
+    const char* expected_name;
+  };
+  // A recoverable error is not retried by ERKStep; a NaN that the right-hand side does not flag
+  // is taken for an unrecoverable error (an error test would only shrink the step).
+  const Case cases[] = {{rhs_recoverable, "ARK_UNREC_RHSFUNC_ERR"},
+                        {rhs_unrecoverable, "ARK_RHSFUNC_FAIL"},
+                        {rhs_ok, "ARK_RHSFUNC_FAIL"}};
+  for (const auto& c : cases) {
+    Recorder rec;
+    const auto r = simulate(NanAfterHalf(c.rhs_code), {1.0}, {0.0, 2.0, 0.1},
+                            erk_options(ExplicitPair::dormand_prince_5, 1e-8, 1e-10), &rec);
+    CHECK_FALSE(r.completed);
+    REQUIRE(r.failure);
+    INFO(r.failure->flag_name << " at " << r.failure->time << ": " << r.failure->message);
+    CHECK(r.failure->flag_name == c.expected_name);
+    CHECK(!r.failure->message.empty());
+    // The last accepted step ends before the right-hand side fails, and the state is that step's.
+    CHECK(r.failure->time <= 0.5);
+    CHECK(r.failure->time > 0.3);
+    REQUIRE(r.failure->state.size() == 1);
+    CHECK(r.failure->state[0] == Approx(std::exp(-r.failure->time)).epsilon(1e-6));
+    CHECK(r.t_final == r.failure->time);
+    REQUIRE(!rec.times.empty());
+    CHECK(rec.times.back() <= r.failure->time);
+  }
+}
+
+TEST_CASE("ARKODE's explicit stepper refuses a CVODE method") {
+  const ExpSine system;
+  SolverOptions bdf;
+  bdf.method = IntegrationMethod::bdf;
+  CHECK_THROWS_AS(ArkodeErkSolver(system, 0.0, {1.0}, bdf), std::invalid_argument);
 }

@@ -1,4 +1,4 @@
-#include "usvtrack/integrators/arkode_rk4_solver.hpp"
+#include "usvtrack/integrators/arkode_erk_solver.hpp"
 
 #include <arkode/arkode_butcher.h>
 #include <arkode/arkode_erkstep.h>
@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <exception>
 #include <stdexcept>
+#include <type_traits>
 
 #include "usvtrack/core/errors.hpp"
 #include "usvtrack/core/parameters.hpp"  // format_real
@@ -19,9 +20,10 @@ namespace usv {
 static_assert(ARK_SUCCESS == step_success && ARK_TSTOP_RETURN == step_stop_time && ARK_ROOT_RETURN == step_root,
               "the simulator reads ARKODE's return flags as the stepper's");
 
-struct ArkodeRk4Solver::Impl {
+struct ArkodeErkSolver::Impl {
   const OdeSystem* system = nullptr;
   std::size_t n = 0;
+  bool adaptive = false;  // erk: an embedded pair under tolerances; rk4: the fixed step
   SUNContext ctx = nullptr;
   N_Vector y = nullptr;  // the full state [states, integrals] where the solver stands
   void* mem = nullptr;
@@ -49,17 +51,42 @@ struct ArkodeRk4Solver::Impl {
     accepted_time = t;
     completing = false;
     stop_set = false;  // ERKStepReset clears ARKODE's stop time as well
+    if (mem) ERKStepGetNumSteps(mem, &seen_steps);
+  }
+
+  // erk: ARKODE reports a failed step at the time of its failing stage, beside the last accepted
+  // state, so the accepted time is followed here. After a call that did not fail it is ARKODE's
+  // internal time; within a call, each stage evaluation after an accepted step adds that step
+  // (ERKStepGetLastStep), clamped to the stop time as ARKODE clamps it. Every step evaluates at
+  // least one stage, so no step goes unseen.
+  long seen_steps = 0;
+  void note_accepted_time() {
+    sunrealtype internal = accepted_time;
+    ERKStepGetCurrentTime(mem, &internal);
+    accepted_time = internal;
+    ERKStepGetNumSteps(mem, &seen_steps);
+  }
+  void follow_accepted_steps() {
+    long steps = seen_steps;
+    ERKStepGetNumSteps(mem, &steps);
+    if (steps == seen_steps) return;
+    sunrealtype last = 0.0;
+    ERKStepGetLastStep(mem, &last);
+    accepted_time += last;
+    if (stop_set && accepted_time > stop) accepted_time = stop;
+    seen_steps = steps;
   }
 };
 
 namespace {
 
 void check(int flag, const char* call) {
-  if (flag < 0) throw SolverError(std::string(call) + " failed: " + ArkodeRk4Solver::flag_name(flag));
+  if (flag < 0) throw SolverError(std::string(call) + " failed: " + ArkodeErkSolver::flag_name(flag));
 }
 
 int rhs_callback(sunrealtype t, N_Vector y, N_Vector ydot, void* user_data) {
-  auto& s = *static_cast<ArkodeRk4Solver::Impl*>(user_data);
+  auto& s = *static_cast<ArkodeErkSolver::Impl*>(user_data);
+  if (s.adaptive) s.follow_accepted_steps();
   const double t_eval = s.stop_set && t >= s.stop ? s.before_stop : t;
   int flag = rhs_unrecoverable;
   try {
@@ -68,15 +95,25 @@ int rhs_callback(sunrealtype t, N_Vector y, N_Vector ydot, void* user_data) {
     s.message = std::string("exception in the right-hand side: ") + e.what();
     return rhs_unrecoverable;
   }
-  if (flag == rhs_ok) {
+  if (flag == rhs_ok && s.adaptive) {
+    // An error test would only shrink the step on a NaN until it vanished.
+    const double* v = N_VGetArrayPointer(ydot);
+    if (!std::all_of(v, v + s.n, [](double x) { return std::isfinite(x); })) {
+      s.message = "the right-hand side returned a non-finite derivative at t = " + format_real(t_eval);
+      return rhs_unrecoverable;
+    }
+  } else if (flag == rhs_ok) {
     if (s.completing) {
       s.accepted_time = s.completing_time;
       s.completing = false;
     }
   } else if (flag > 0) {
-    // ERKStep does not retry a step (ARK_UNREC_RHSFUNC_ERR); with a fixed step there is nothing to retry with.
+    // ERKStep does not retry a step after a recoverable error (ARK_UNREC_RHSFUNC_ERR), at a fixed
+    // step or an adaptive one.
     s.message = "the right-hand side reported a recoverable error at t = " + format_real(t_eval) +
-                "; a fixed-step method has no smaller step to retry with (try a smaller solver.step)";
+                (s.adaptive ? "; ARKODE's explicit Runge-Kutta does not retry the step (try a smaller solver.max_step "
+                              "or a CVODE method)"
+                            : "; a fixed-step method has no smaller step to retry with (try a smaller solver.step)");
   } else {
     s.message = "the right-hand side reported an unrecoverable error at t = " + format_real(t_eval);
   }
@@ -86,7 +123,7 @@ int rhs_callback(sunrealtype t, N_Vector y, N_Vector ydot, void* user_data) {
 // Called by ARKODE on each computed step before it is accepted: a fixed step has no error
 // test, so a non-finite state would otherwise run on silently.
 int step_check_callback(sunrealtype t, N_Vector y, void* user_data) {
-  auto& s = *static_cast<ArkodeRk4Solver::Impl*>(user_data);
+  auto& s = *static_cast<ArkodeErkSolver::Impl*>(user_data);
   const double* v = N_VGetArrayPointer(y);
   if (!std::all_of(v, v + s.n, [](double x) { return std::isfinite(x); })) {
     s.message = "the RK4 step from t = " + format_real(s.accepted_time) + " to t = " + format_real(t) +
@@ -99,7 +136,7 @@ int step_check_callback(sunrealtype t, N_Vector y, void* user_data) {
 }
 
 int root_callback(sunrealtype t, N_Vector y, sunrealtype* g, void* user_data) {
-  auto& s = *static_cast<ArkodeRk4Solver::Impl*>(user_data);
+  auto& s = *static_cast<ArkodeErkSolver::Impl*>(user_data);
   try {
     s.system->witness_values(t, N_VGetArrayPointer(y), g);
     return 0;
@@ -110,7 +147,7 @@ int root_callback(sunrealtype t, N_Vector y, sunrealtype* g, void* user_data) {
 }
 
 void error_handler(int /*code*/, const char* module, const char* function, char* msg, void* data) {
-  auto& s = *static_cast<ArkodeRk4Solver::Impl*>(data);
+  auto& s = *static_cast<ArkodeErkSolver::Impl*>(data);
   // A callback's own explanation comes first; ARKODE's follows.
   const std::string arkode_text = std::string(module) + "." + function + ": " + msg;
   s.message = s.message.empty() ? arkode_text : s.message + "; " + arkode_text;
@@ -131,24 +168,65 @@ void set_classical_rk4_table(void* mem) {
   check(ERKStepSetTable(mem, table.get()), "ERKStepSetTable");
 }
 
+ARKODE_ERKTableID table_of(ExplicitPair pair) {
+  switch (pair) {
+    case ExplicitPair::bogacki_shampine_3: return ARKODE_BOGACKI_SHAMPINE_4_2_3;
+    case ExplicitPair::dormand_prince_5: return ARKODE_DORMAND_PRINCE_7_4_5;
+    case ExplicitPair::fehlberg_8: return ARKODE_FEHLBERG_13_7_8;
+  }
+  throw std::invalid_argument("unknown explicit Runge-Kutta pair");
+}
+
+// The adaptive step of erk: the pair, the tolerances (the integrals out of the error test unless
+// asked: an absolute tolerance of 1e300 gives them a weight of 1e-300) and the step limits.
+void set_adaptive_step(void* mem, const SolverOptions& options, const OdeSystem& system, SUNContext ctx) {
+  check(ERKStepSetTableNum(mem, table_of(options.explicit_pair)), "ERKStepSetTableNum");
+  const std::size_t n = system.size();
+  const std::size_t integrals = system.quadrature_size();
+  if (options.quadrature_error_control || integrals == 0) {
+    check(ERKStepSStolerances(mem, options.rtol, options.atol), "ERKStepSStolerances");
+  } else {
+    const std::unique_ptr<std::remove_pointer_t<N_Vector>, void (*)(N_Vector)> atol(
+        N_VNew_Serial(static_cast<sunindextype>(n), ctx), N_VDestroy);
+    if (!atol) throw SolverError("N_VNew_Serial failed");
+    double* a = N_VGetArrayPointer(atol.get());
+    std::fill(a, a + (n - integrals), options.atol);
+    std::fill(a + (n - integrals), a + n, 1e300);
+    check(ERKStepSVtolerances(mem, options.rtol, atol.get()), "ERKStepSVtolerances");  // copies atol
+  }
+  if (options.max_step > 0.0) check(ERKStepSetMaxStep(mem, options.max_step), "ERKStepSetMaxStep");
+  if (options.initial_step > 0.0) check(ERKStepSetInitStep(mem, options.initial_step), "ERKStepSetInitStep");
+  check(ERKStepSetMaxNumSteps(mem, options.max_steps), "ERKStepSetMaxNumSteps");
+  // The cubic Hermite interpolant (the values and slopes at the step's ends) costs no evaluation;
+  // ARKODE's default for these pairs, degree 4 or 5, evaluates the right-hand side again for
+  // every output step.
+  check(ERKStepSetInterpolantDegree(mem, 3), "ERKStepSetInterpolantDegree");
+  check(ERKStepSetMaxErrTestFails(mem, options.max_error_test_failures), "ERKStepSetMaxErrTestFails");
+}
+
 }  // namespace
 
-std::string ArkodeRk4Solver::flag_name(int flag) {
+std::string ArkodeErkSolver::flag_name(int flag) {
   char* name = ERKStepGetReturnFlagName(flag);
   std::string out = name ? name : "UNKNOWN";
   std::free(name);
   return out;
 }
 
-ArkodeRk4Solver::ArkodeRk4Solver(const OdeSystem& system, double t0, const std::vector<double>& y0,
+ArkodeErkSolver::ArkodeErkSolver(const OdeSystem& system, double t0, const std::vector<double>& y0,
                                  const SolverOptions& options)
     : impl_(std::make_unique<Impl>()), n_(system.size()) {
-  if (!(options.fixed_step > 0.0) || !std::isfinite(options.fixed_step))
+  if (options.method != IntegrationMethod::rk4 && options.method != IntegrationMethod::erk)
+    throw std::invalid_argument(std::string("ARKODE's explicit stepper runs rk4 and erk, not ") +
+                                method_name(options.method));
+  const bool adaptive = options.method == IntegrationMethod::erk;
+  if (!adaptive && (!(options.fixed_step > 0.0) || !std::isfinite(options.fixed_step)))
     throw std::invalid_argument("the RK4 step must be positive and finite, got " + format_real(options.fixed_step));
   if (y0.size() != n_) throw std::invalid_argument("initial state has the wrong size");
   Impl& s = *impl_;
   s.system = &system;
   s.n = n_;
+  s.adaptive = adaptive;
   s.restart_at(t0);
   check(SUNContext_Create(nullptr, &s.ctx), "SUNContext_Create");
   s.y = N_VNew_Serial(static_cast<sunindextype>(n_), s.ctx);
@@ -160,13 +238,19 @@ ArkodeRk4Solver::ArkodeRk4Solver(const OdeSystem& system, double t0, const std::
   check(ERKStepSetErrHandlerFn(s.mem, error_handler, &s), "ERKStepSetErrHandlerFn");
   // Before the post-processing and root functions: ARKODE hands them the user data set at the time.
   check(ERKStepSetUserData(s.mem, &s), "ERKStepSetUserData");
-  set_classical_rk4_table(s.mem);
-  check(ERKStepSetFixedStep(s.mem, options.fixed_step), "ERKStepSetFixedStep");
-  check(ERKStepSetMaxNumSteps(s.mem, -1), "ERKStepSetMaxNumSteps");  // the step, not a budget, sets the work
-  // A post-processing function also makes ARKODE evaluate each step's end slope afresh rather
-  // than copy the last stage's (SUNDIALS 6.4 takes c_4 = 1 for first-same-as-last, which the
-  // classical table is not: its last stage is not at the new state).
-  check(ERKStepSetPostprocessStepFn(s.mem, step_check_callback), "ERKStepSetPostprocessStepFn");
+  if (adaptive) {
+    // No post-processing here: it would cost the first-same-as-last pairs (Bogacki-Shampine,
+    // Dormand-Prince) one evaluation per step, and the error test rejects a non-finite step.
+    set_adaptive_step(s.mem, options, system, s.ctx);
+  } else {
+    set_classical_rk4_table(s.mem);
+    check(ERKStepSetFixedStep(s.mem, options.fixed_step), "ERKStepSetFixedStep");
+    check(ERKStepSetMaxNumSteps(s.mem, -1), "ERKStepSetMaxNumSteps");  // the step, not a budget, sets the work
+    // A post-processing function also makes ARKODE evaluate each step's end slope afresh rather
+    // than copy the last stage's (SUNDIALS 6.4 takes c_4 = 1 for first-same-as-last, which the
+    // classical table is not: its last stage is not at the new state).
+    check(ERKStepSetPostprocessStepFn(s.mem, step_check_callback), "ERKStepSetPostprocessStepFn");
+  }
 
   const auto& witnesses = system.witnesses();
   if (!witnesses.empty()) {
@@ -178,23 +262,28 @@ ArkodeRk4Solver::ArkodeRk4Solver(const OdeSystem& system, double t0, const std::
   }
 }
 
-ArkodeRk4Solver::~ArkodeRk4Solver() = default;
+ArkodeErkSolver::~ArkodeErkSolver() = default;
 
-int ArkodeRk4Solver::evolve(double tout, double& t, int task) {
+int ArkodeErkSolver::evolve(double tout, double& t, int task) {
   Impl& s = *impl_;
   s.message.clear();
   sunrealtype tret = t;
   const int flag = ERKStepEvolve(s.mem, tout, s.y, &tret, task);
   // On failure y holds the last accepted state (ARKODE copies it out); t is its time.
-  t = flag < 0 ? s.accepted_time : tret;
+  if (flag < 0) {
+    t = s.accepted_time;
+  } else {
+    t = tret;
+    if (s.adaptive) s.note_accepted_time();
+  }
   return flag;
 }
 
-int ArkodeRk4Solver::advance(double tout, double& t) { return evolve(tout, t, ARK_NORMAL); }
+int ArkodeErkSolver::advance(double tout, double& t) { return evolve(tout, t, ARK_NORMAL); }
 
-int ArkodeRk4Solver::step_once(double tout, double& t) { return evolve(tout, t, ARK_ONE_STEP); }
+int ArkodeErkSolver::step_once(double tout, double& t) { return evolve(tout, t, ARK_ONE_STEP); }
 
-void ArkodeRk4Solver::interpolate(double t, double* out) const {
+void ArkodeErkSolver::interpolate(double t, double* out) const {
   const Impl& s = *impl_;
   N_Vector v = N_VMake_Serial(static_cast<sunindextype>(s.n), out, s.ctx);
   if (!v) throw SolverError("N_VMake_Serial failed");
@@ -203,7 +292,7 @@ void ArkodeRk4Solver::interpolate(double t, double* out) const {
   check(flag, "ERKStepGetDky");
 }
 
-void ArkodeRk4Solver::set_stop_time(double t_stop) {
+void ArkodeErkSolver::set_stop_time(double t_stop) {
   Impl& s = *impl_;
   check(ERKStepSetStopTime(s.mem, t_stop), "ERKStepSetStopTime");
   s.stop_set = true;
@@ -211,7 +300,7 @@ void ArkodeRk4Solver::set_stop_time(double t_stop) {
   s.before_stop = std::nextafter(t_stop, -HUGE_VAL);
 }
 
-void ArkodeRk4Solver::reinit(double t) {
+void ArkodeErkSolver::reinit(double t) {
   Impl& s = *impl_;
   ++s.restarts;
   check(ERKStepReset(s.mem, t, s.y), "ERKStepReset");
@@ -220,17 +309,17 @@ void ArkodeRk4Solver::reinit(double t) {
     check(ERKStepSetRootDirection(s.mem, s.root_directions.data()), "ERKStepSetRootDirection");
 }
 
-std::vector<int> ArkodeRk4Solver::root_info() const {
+std::vector<int> ArkodeErkSolver::root_info() const {
   std::vector<int> info(impl_->system->witnesses().size(), 0);
   if (!info.empty()) check(ERKStepGetRootInfo(impl_->mem, info.data()), "ERKStepGetRootInfo");
   return info;
 }
 
-const double* ArkodeRk4Solver::y() const { return N_VGetArrayPointer(impl_->y); }
+const double* ArkodeErkSolver::y() const { return N_VGetArrayPointer(impl_->y); }
 
-const std::string& ArkodeRk4Solver::last_message() const { return impl_->message; }
+const std::string& ArkodeErkSolver::last_message() const { return impl_->message; }
 
-SolverStats ArkodeRk4Solver::stats() const {
+SolverStats ArkodeErkSolver::stats() const {
   void* mem = impl_->mem;
   SolverStats st;
   // ERKStepReset keeps the counters: they cover the whole run.
@@ -238,6 +327,7 @@ SolverStats ArkodeRk4Solver::stats() const {
   ERKStepGetNumRhsEvals(mem, &st.rhs_evals);
   if (!impl_->root_directions.empty()) ERKStepGetNumGEvals(mem, &st.root_function_evals);
   ERKStepGetLastStep(mem, &st.last_step);
+  if (impl_->adaptive) ERKStepGetNumErrTestFails(mem, &st.error_test_failures);
   st.restarts = impl_->restarts;
   return st;
 }

@@ -1,0 +1,44 @@
+#include "usvtrack/integrators/solver_options.hpp"
+
+namespace usv {
+
+const char* method_name(IntegrationMethod m) {
+  switch (m) {
+    case IntegrationMethod::bdf: return "bdf";
+    case IntegrationMethod::adams: return "adams";
+    case IntegrationMethod::rk4: return "rk4";
+    case IntegrationMethod::erk: return "erk";
+  }
+  return "unknown";
+}
+
+const char* explicit_pair_name(ExplicitPair p) {
+  switch (p) {
+    case ExplicitPair::bogacki_shampine_3: return "bogacki_shampine_3";
+    case ExplicitPair::dormand_prince_5: return "dormand_prince_5";
+    case ExplicitPair::fehlberg_8: return "fehlberg_8";
+  }
+  return "unknown";
+}
+
+namespace {
+constexpr ExplicitPair every_pair[] = {ExplicitPair::bogacki_shampine_3, ExplicitPair::dormand_prince_5,
+                                       ExplicitPair::fehlberg_8};
+}  // namespace
+
+std::vector<std::string> explicit_pair_names() {
+  std::vector<std::string> names;
+  for (ExplicitPair p : every_pair)
+    names.emplace_back(explicit_pair_name(p));
+  return names;
+}
+
+std::optional<ExplicitPair> explicit_pair_from_name(const std::string& name) {
+  for (ExplicitPair p : every_pair)
+    if (name == explicit_pair_name(p)) return p;
+  return std::nullopt;
+}
+
+const char* nonlinear_solver_name(NonlinearSolver s) { return s == NonlinearSolver::newton ? "newton" : "fixed_point"; }
+
+}  // namespace usv
