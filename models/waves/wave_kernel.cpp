@@ -98,6 +98,94 @@ inline __attribute__((always_inline)) v8d load(const double* p) {
   return v;
 }
 
+// Single precision: 16 floats per vector (one AVX-512 register), the phase half in 8-double
+// vectors. Float unit roundoff u = 2^-24; the error bounds of these functions are used by
+// single_rounding_bound() below.
+typedef float v16f __attribute__((vector_size(64)));
+typedef int v16i __attribute__((vector_size(64)));
+typedef float v8f __attribute__((vector_size(32)));
+
+inline __attribute__((always_inline)) v16f loadf(const float* p) {
+  v16f v;
+  __builtin_memcpy(&v, p, sizeof v);
+  return v;
+}
+inline __attribute__((always_inline)) v16f join(v8f lo, v8f hi) {
+  return __builtin_shufflevector(lo, hi, 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
+}
+inline __attribute__((always_inline)) v8d low_to_double(v16f x) {
+  return __builtin_convertvector(__builtin_shufflevector(x, x, 0, 1, 2, 3, 4, 5, 6, 7), v8d);
+}
+inline __attribute__((always_inline)) v8d high_to_double(v16f x) {
+  return __builtin_convertvector(__builtin_shufflevector(x, x, 8, 9, 10, 11, 12, 13, 14, 15), v8d);
+}
+
+// Masks and selects by integer arithmetic and bit operations: GCC 12 turns a comparison or a ?:
+// of these 64-byte vectors into a loop over the lanes where the instruction set has no 64-byte
+// registers (the avx2 and x86-64 variants); these stay vector code on every variant.
+// below(a, c): all ones where the non-negative a < c (non-negative floats order as their bits).
+inline __attribute__((always_inline)) v16i below(v16f a, float c) {
+  return (reinterpret_cast<v16i>(a) - __builtin_bit_cast(int, c)) >> 31;
+}
+inline __attribute__((always_inline)) v16f select(v16i mask, v16f a, v16f b) {
+  return reinterpret_cast<v16f>((mask & reinterpret_cast<v16i>(a)) | (~mask & reinterpret_cast<v16i>(b)));
+}
+inline __attribute__((always_inline)) v16f abs16(v16f x) {
+  return reinterpret_cast<v16f>(reinterpret_cast<v16i>(x) & 0x7fffffff);
+}
+
+struct SinCos16 {
+  v16f s, c, sin_poly, cos_poly;
+};
+
+// sin and cos of the reduced argument r, |r| <= pi/4 (+ rounding), in the quadrant q. sin r =
+// r + r z S(z), S of degree 2, cos r = 1 + z C(z), C of degree 3 (z = r^2): least-squares fits on
+// Chebyshev nodes of z in [0, 0.6170], each coefficient rounded to float before the next is fitted.
+// With exact arithmetic they are within 1.9e-9 (0.03 u) of sin r and 1.1e-10 of cos r; evaluated
+// in float, within 1.4 u of sin and cos at the float r.
+inline __attribute__((always_inline)) SinCos16 sincos16_reduced(v16f r, v16i q) {
+  const v16f z = r * r;
+  const v16f sin_poly = -0x1.55554p-3f + z * (0x1.1105bcp-7f + z * -0x1.98dc3p-13f);
+  const v16f cos_poly = -0.5f + z * (0x1.55554ap-5f + z * (-0x1.6c0c2ep-10f + z * 0x1.99eaccp-16f));
+  const v16f sin_r = r + (r * z) * sin_poly;
+  const v16f cos_r = 1.0f + z * cos_poly;
+  const v16i odd = -(q & 1);
+  const v16f s = select(odd, cos_r, sin_r);
+  const v16f c = select(odd, sin_r, cos_r);
+  const v16i sin_sign = (q & 2) << 30;        // negative in quadrants 2, 3
+  const v16i cos_sign = ((q + 1) & 2) << 30;  // negative in quadrants 1, 2
+  return {reinterpret_cast<v16f>(reinterpret_cast<v16i>(s) ^ sin_sign),
+          reinterpret_cast<v16f>(reinterpret_cast<v16i>(c) ^ cos_sign), sin_poly, cos_poly};
+}
+
+// Float Cody-Waite with pi/2 (or pi) in two parts, the first of 13 significant bits: n * part is
+// exact for |n| < 2^11, x - n * part is then exact (a multiple of the smaller of the two last
+// bits, below 1 in size), and the rest of pi/2 leaves an error below 2^-42 |n|. Valid for
+// |x| < 3000 (the constructor checks k L / 2 and k B / 2 against this).
+constexpr float single_reduction_limit = 3000.0f;
+constexpr float float_shifter = 0x1.8p23f;  // adding it rounds to an integer, held in the low mantissa bits
+
+inline __attribute__((always_inline)) SinCos16 sincos16(v16f x) {
+  const float two_over_pi = 0x1.45f306p-1f, p1 = 0x1.922p+0f, p2 = -0x1.2aeef4p-18f;  // p1 + p2 = pi/2 to 2^-42
+  const v16f shifted = x * two_over_pi + float_shifter;
+  const v16f n = shifted - float_shifter;
+  const v16f r = (x - n * p1) - n * p2;
+  return sincos16_reduced(r, reinterpret_cast<v16i>(shifted) & 3);
+}
+
+// sin x alone (F): x = n pi + r, |r| <= pi/2, sin x = (-1)^n sin r, S of degree 3 fitted as above
+// on z in [0, 2.4677]: within 4.9e-9 (0.08 u) of sin r, evaluated in float within 1.7 u.
+inline __attribute__((always_inline)) v16f sin16(v16f x) {
+  const float inv_pi = 0x1.45f306p-2f, p1 = 0x1.922p+1f, p2 = -0x1.2aeef4p-17f;
+  const v16f shifted = x * inv_pi + float_shifter;
+  const v16f n = shifted - float_shifter;
+  const v16f r = (x - n * p1) - n * p2;
+  const v16f z = r * r;
+  const v16f poly = -0x1.55548p-3f + z * (0x1.110e5cp-7f + z * (-0x1.9f5dep-13f + z * 0x1.5ce096p-19f));
+  const v16f s = r + (r * z) * poly;
+  return reinterpret_cast<v16f>(reinterpret_cast<v16i>(s) ^ (reinterpret_cast<v16i>(shifted) << 31));
+}
+
 }  // namespace
 
 // The inputs of one evaluation of eqs. (15)-(17) (declared in the header for the kernel's pointer
@@ -108,6 +196,9 @@ struct KernelInput {
   // E = e_c k cos(theta) + e_s k sin(theta) and F = f_c k cos(theta) + f_s k sin(theta): the
   // angle sums for cos / sin (psi - theta), scaled by L/2 and B/2.
   double e_c, e_s, f_c, f_s, t, q_cos, q_sin;
+  // Single precision: float copies of k cos/sin theta and of the amplitude factors, and of e_c..f_s.
+  const float *k_cos_theta_f, *k_sin_theta_f, *a_x_f, *a_y_f, *a_n_f;
+  float e_cf, e_sf, f_cf, f_sf;
 };
 
 namespace {
@@ -173,6 +264,93 @@ inline __attribute__((always_inline)) void first_order_sums_body(const KernelInp
   }
 }
 
+// Single precision. The phase argument of 8 components in double (it reaches 1.6e6 rad, where a
+// float's spacing is 0.125 rad), reduced by pi/2 as in sincos8: r and n are then small and go to
+// float exactly enough (r to 2^-24 relative, n exactly, |n| < 2^22).
+inline __attribute__((always_inline)) void reduced_phase8(const KernelInput& in, std::size_t c, v8f& r_f, v8f& n_f) {
+  const double two_over_pi = 0x1.45f306dc9c883p-1;
+  const double p1 = 0x1.921fb54400000p+0, p2 = 0x1.0b4611a600000p-34, p3 = 0x1.3198a2e037073p-69;
+  const double shifter = 0x1.8p52;
+  const v8d kq = in.q_cos * load(in.k_cos_theta + c) + in.q_sin * load(in.k_sin_theta + c);  // k q
+  const v8d arg = (load(in.omega + c) * in.t - kq) - load(in.eps + c);
+  const v8d n = (arg * two_over_pi + shifter) - shifter;
+  // Two parts suffice here: the rest of pi/2 leaves |n| 2^-86 < 1e-19 rad, far below the float
+  // rounding of r.
+  const v8d r = (arg - n * p1) - n * (p2 + p3);
+  r_f = __builtin_convertvector(r, v8f);
+  n_f = __builtin_convertvector(n, v8f);
+}
+
+struct Terms16 {
+  v16f x, y, n;
+};
+
+// The terms of eqs. (15)-(17) of the 16 components at c, in float: as add_block, with E and F
+// formed in float from float k cos/sin theta (|E|, |F| < 3000) and reduced in float.
+inline __attribute__((always_inline)) Terms16 block_terms16(const KernelInput& in, std::size_t c) {
+  v8f r_lo, n_lo, r_hi, n_hi;
+  reduced_phase8(in, c, r_lo, n_lo);
+  reduced_phase8(in, c + 8, r_hi, n_hi);
+  const v16f n_phase = join(n_lo, n_hi) + float_shifter;  // the quadrant in the low bits
+  const SinCos16 sp = sincos16_reduced(join(r_lo, r_hi), reinterpret_cast<v16i>(n_phase) & 3);
+
+  const v16f kc = loadf(in.k_cos_theta_f + c), ks = loadf(in.k_sin_theta_f + c);
+  const v16f e_raw = in.e_cf * kc + in.e_sf * ks;  // E_ij = k L/2 cos(psi - theta_j)
+  const v16f f_raw = in.f_cf * kc + in.f_sf * ks;  // F_ij = k B/2 sin(psi - theta_j)
+  // |E|, |F| below 2^-60 (zero at beam, head and following seas, and the padding) become 2^-60,
+  // whose sin the polynomial returns exactly: sin(x) / x is the sinc limit 1, and E F >= 2^-120
+  // stays a normal float (1 / (E F) <= 2^120 does not overflow).
+  const float tiny = 0x1p-60f;
+  const v16f abs_e = abs16(e_raw);
+  const v16f e = select(below(abs_e, tiny), v16f{} + tiny, e_raw);
+  const v16f f = select(below(abs16(f_raw), tiny), v16f{} + tiny, f_raw);
+  const SinCos16 se = sincos16(e);
+  const v16f sin_f = sin16(f);
+  const v16f inv_ef = 1.0f / (e * f);
+  const v16f inv_e = f * inv_ef, inv_f = e * inv_ef;
+  const v16f sinc_e = se.s * inv_e, sinc_f = sin_f * inv_f;
+  // (sin E / E - cos E) / E, for |E| < 1/2 as E (S - C) (see add_block).
+  const v16f yaw = select(below(abs_e, 0.5f), e * (se.sin_poly - se.cos_poly), (sinc_e - se.c) * inv_e);
+  return {loadf(in.a_x_f + c) * se.s * sinc_f * sp.s,   // eq. (15)
+          loadf(in.a_y_f + c) * sinc_e * sin_f * sp.s,  // eq. (16)
+          loadf(in.a_n_f + c) * sinc_f * yaw * sp.c};   // eq. (17)
+}
+
+inline __attribute__((always_inline)) void add_to(Sums& sums, const Terms16& t) {
+  sums.x += low_to_double(t.x) + high_to_double(t.x);
+  sums.y += low_to_double(t.y) + high_to_double(t.y);
+  sums.n += low_to_double(t.n) + high_to_double(t.n);
+}
+
+
+// Blocks of 16. The terms of 8 consecutive blocks are summed in float (at most 7 u of their
+// absolute sum), then added to double sums, so the long sums lose nothing to float. Converting
+// every block's terms to double measured 3.8 us per evaluation of the paper's sea, every 2nd
+// block's 3.0 us, every 8th 2.5 us, every 16th 2.4 us (AVX-512).
+inline __attribute__((always_inline)) void first_order_sums_single_body(const KernelInput& in, double* out) {
+  constexpr std::size_t block = 16, chunk = 8;
+  Sums a = {};
+  std::size_t c = 0;
+  for (; c + chunk * block <= in.padded;) {
+    Terms16 t = block_terms16(in, c);
+    c += block;
+    for (std::size_t b = 1; b < chunk; ++b, c += block) {
+      const Terms16 next = block_terms16(in, c);
+      t.x += next.x;
+      t.y += next.y;
+      t.n += next.n;
+    }
+    add_to(a, t);
+  }
+  for (; c < in.padded; c += block) add_to(a, block_terms16(in, c));
+  out[0] = out[1] = out[2] = 0.0;
+  for (std::size_t l = 0; l < lanes; ++l) {
+    out[0] += a.x[l];
+    out[1] += a.y[l];
+    out[2] += a.n[l];
+  }
+}
+
 // The same sums compiled for each instruction set (the vector type is 8 doubles wide in each: one
 // AVX-512 register, two AVX2 ones, four SSE2 ones). The kernel picks one when it is built
 // (WaveKernel::variant_in_use): the best the machine has, or the one USVTRACK_WAVE_KERNEL names.
@@ -183,8 +361,15 @@ __attribute__((target("avx512f"))) void first_order_sums_avx512f(const KernelInp
 __attribute__((target("avx2"))) void first_order_sums_avx2(const KernelInput& in, double* out) {
   first_order_sums_body(in, out);
 }
+__attribute__((target("avx512f"))) void first_order_sums_single_avx512f(const KernelInput& in, double* out) {
+  first_order_sums_single_body(in, out);
+}
+__attribute__((target("avx2"))) void first_order_sums_single_avx2(const KernelInput& in, double* out) {
+  first_order_sums_single_body(in, out);
+}
 #endif
 void first_order_sums_x86_64(const KernelInput& in, double* out) { first_order_sums_body(in, out); }
+void first_order_sums_single_x86_64(const KernelInput& in, double* out) { first_order_sums_single_body(in, out); }
 
 // The most |sinc(F) (sin E / E - cos E) / E| reaches over all chi, with E = a cos(chi) and
 // F = b sin(chi) (a = k L / 2, b = k B / 2). On each of 512 pieces of [0, pi/2] (the other
@@ -226,15 +411,48 @@ double yaw_product_bound(double a, double b) {
   return worst * (1.0 + 1e-12);  // covers the rounding of sin / cos above
 }
 
+// The most the single-precision terms of one component can differ from exact arithmetic, per
+// DOF, at any state (u = 2^-24; a = k L / 2 and b = k B / 2 bound |E| and |F|):
+// - E and F are formed from four float roundings of inputs and products: |dE| <= 4.1 u a,
+//   |dF| <= 4.1 u b (|cos psi cos theta| + |sin psi sin theta| <= 1).
+// - Reduction and polynomials (see sincos16, sin16): sin and cos of E and of the phase within
+//   2.5 u, sin F within 3 u; sinc E and sinc F (with the three roundings of 1 / E and 1 / F and
+//   one of the product) within 7.5 u, plus 0.437 |dE| (|sinc'| <= 0.437); the yaw factor
+//   g(E) = (sin E - E cos E) / E^2 within 22.5 u (its worst case, at |E| = 1/2:
+//   (7.5 u + 2.5 u) / |E| + 2.5 u), plus |dE| / 3 (|g'| <= 1/3).
+// - The amplitude factor's rounding, three products and the float sum of 8 blocks: 10.5 u of
+//   the term's bound.
+// Each term is a product of three factors bounded by 1 or by min(1, a), min(1, b),
+// min(1/2, a/3); the error of the product is at most the sum of each factor's error times the
+// others' bounds (first order; the 1% covers the products of errors).
+Vec3 single_rounding_bound(double a, double b, double ax, double ay, double an) {
+  const double u = 0x1p-24;
+  const double m_e = std::min(1.0, a), m_f = std::min(1.0, b), m_yaw = std::min(0.5, a / 3.0);
+  const double d_sin_e = 4.1 * a + 2.5, d_sin_f = 4.1 * b + 3.0, d_phase = 2.5;
+  const double d_sinc_e = 1.8 * a + 7.5, d_sinc_f = 1.8 * b + 7.5, d_yaw = 1.37 * a + 22.5, d_product = 10.5;
+  const double x = d_sin_e + m_e * (d_sinc_f + d_phase + d_product);             // eq. (15)
+  const double y = d_sin_f + m_f * (d_sinc_e + d_phase + d_product);             // eq. (16)
+  const double n = d_yaw + m_yaw * (d_sinc_f + d_phase + d_product);             // eq. (17)
+  return 1.01 * u * Vec3(std::abs(ax) * x, std::abs(ay) * y, std::abs(an) * n);
+}
+
 }  // namespace
 
-WaveKernel::WaveKernel(const WaveRealization& r, const VesselDimensions& d, double skip_tolerance) {
+WaveKernel::WaveKernel(const WaveRealization& r, const VesselDimensions& d, double skip_tolerance,
+                       KernelPrecision precision)
+    : precision_(precision) {
   check_dimensions(d);
   variant_ = variant_in_use();
+  const bool single = precision == KernelPrecision::single_precision;
 #if USVTRACK_WAVE_VARIANTS
-  sums_ = variant_ == "avx512f" ? first_order_sums_avx512f : variant_ == "avx2" ? first_order_sums_avx2 : first_order_sums_x86_64;
+  if (single)
+    sums_ = variant_ == "avx512f" ? first_order_sums_single_avx512f
+            : variant_ == "avx2"  ? first_order_sums_single_avx2
+                                  : first_order_sums_single_x86_64;
+  else
+    sums_ = variant_ == "avx512f" ? first_order_sums_avx512f : variant_ == "avx2" ? first_order_sums_avx2 : first_order_sums_x86_64;
 #else
-  sums_ = first_order_sums_x86_64;
+  sums_ = single ? first_order_sums_single_x86_64 : first_order_sums_x86_64;
 #endif
   if (!(skip_tolerance >= 0.0 && skip_tolerance < 1.0))
     throw ConfigError("waves: skip_tolerance must lie in [0, 1), got " + std::to_string(skip_tolerance));
@@ -311,9 +529,24 @@ WaveKernel::WaveKernel(const WaveRealization& r, const VesselDimensions& d, doub
     }
   }
 
-  for (std::size_t c = 0; c < n; ++c) active_ += keep[c] ? 1 : 0;
-  padded_ = (active_ + lanes - 1) / lanes * lanes;
+  for (std::size_t c = 0; c < n; ++c) {
+    if (!keep[c]) continue;
+    ++active_;
+    if (!single) continue;
+    const double a = k[c] * half_length_, b = k[c] * half_breadth_;
+    if (!(a < single_reduction_limit && b < single_reduction_limit))
+      throw ConfigError("waves: kernel_precision = single needs k L/2 and k B/2 below " +
+                        std::to_string(static_cast<int>(single_reduction_limit)) + " rad (the range of its float "
+                        "reduction); component " + std::to_string(c) + " (omega = " + std::to_string(r.omega[c]) +
+                        " rad/s) has k L/2 = " + std::to_string(a) + ", k B/2 = " + std::to_string(b) +
+                        "; use kernel_precision = double");
+    rounding_bound_ += single_rounding_bound(a, b, ax[c], ay[c], an[c]);
+  }
+  const std::size_t block = single ? 16 : lanes;
+  padded_ = (active_ + block - 1) / block * block;
   for (auto* v : {&k_cos_theta_, &k_sin_theta_, &omega_, &eps_, &a_x_, &a_y_, &a_n_}) v->assign(padded_, 0.0);
+  if (single)
+    for (auto* v : {&k_cos_theta_f_, &k_sin_theta_f_, &a_x_f_, &a_y_f_, &a_n_f_}) v->assign(padded_, 0.0f);
   std::size_t slot = 0;
   for (std::size_t c = 0; c < n; ++c) {
     if (!keep[c]) continue;
@@ -324,6 +557,13 @@ WaveKernel::WaveKernel(const WaveRealization& r, const VesselDimensions& d, doub
     a_x_[slot] = ax[c];
     a_y_[slot] = ay[c];
     a_n_[slot] = an[c];
+    if (single) {
+      k_cos_theta_f_[slot] = static_cast<float>(k_cos_theta_[slot]);
+      k_sin_theta_f_[slot] = static_cast<float>(k_sin_theta_[slot]);
+      a_x_f_[slot] = static_cast<float>(ax[c]);
+      a_y_f_[slot] = static_cast<float>(ay[c]);
+      a_n_f_[slot] = static_cast<float>(an[c]);
+    }
     ++slot;
   }
 }
@@ -333,7 +573,12 @@ WaveLoads WaveKernel::evaluate(WavePhase phase, double t, const Vec3& eta, const
   // cos(psi - theta) = cos psi cos theta + sin psi sin theta, sin(psi - theta) = sin psi cos theta - cos psi sin theta.
   KernelInput in{k_cos_theta_.data(), k_sin_theta_.data(), omega_.data(), eps_.data(), a_x_.data(), a_y_.data(),
                  a_n_.data(), padded_, half_length_ * cos_psi, half_length_ * sin_psi, half_breadth_ * sin_psi,
-                 -half_breadth_ * cos_psi, t, 0.0, 0.0};
+                 -half_breadth_ * cos_psi, t, 0.0, 0.0, k_cos_theta_f_.data(), k_sin_theta_f_.data(),
+                 a_x_f_.data(), a_y_f_.data(), a_n_f_.data(), 0.0f, 0.0f, 0.0f, 0.0f};
+  in.e_cf = static_cast<float>(in.e_c);
+  in.e_sf = static_cast<float>(in.e_s);
+  in.f_cf = static_cast<float>(in.f_c);
+  in.f_sf = static_cast<float>(in.f_s);
   if (phase == WavePhase::spatial) {
     in.q_cos = eta.x();
     in.q_sin = eta.y();

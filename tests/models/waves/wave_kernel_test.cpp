@@ -238,3 +238,117 @@ TEST_CASE("every variant of the kernel this machine runs agrees with the scalar 
   CHECK_THROWS_AS(WaveKernel(r, d), usv::ConfigError);
   ::unsetenv("USVTRACK_WAVE_KERNEL");
 }
+
+namespace {
+
+// The states of sample_states and, at the largest times the argument reduction allows
+// (phase arguments below 1.6e6 rad: omega t < 1.6e6 at 14 pi rad/s for t = 3.5e4 s at rest),
+// a few at rest and slowly moving.
+std::vector<State> single_precision_states(int n) {
+  std::vector<State> states = sample_states(n);
+  for (double psi : {0.0, 0.5 * usv::pi, 2.1})
+    for (double t : {3.0e4, 3.5e4}) states.push_back({t, {0.5, -0.3, psi}, {0.0, 0.0, 0.0}});
+  states.push_back({3.0e4, {2.0, 1.0, 0.4}, {0.02, 0.01, 0.0}});
+  return states;
+}
+
+}  // namespace
+
+TEST_CASE("the single-precision kernel stays within its rounding bound of the double kernel and the scalar loop on every variant", "[waves]") {
+  // rounding_bound() adds up, per component, the float errors of E, F, the reductions, the
+  // polynomials, the sinc and yaw factors and the products (wave_kernel.cpp); it holds at every
+  // state, so it must cover the distance at head, beam and following seas (E or F exactly zero)
+  // and at the largest times as well.
+  const WaveRealization r = make_realization(RealizationSettings{});
+  const VesselDimensions d;
+  const WaveKernel dbl(r, d);
+  CHECK(dbl.rounding_bound() == Vec3::Zero());
+  int checked = 0;
+  for (const auto& variant : WaveKernel::variants()) {
+    if (!WaveKernel::variant_supported(variant)) {
+      WARN("this machine does not run the " << variant << " variant: not checked here");
+      continue;
+    }
+    INFO(variant);
+    ::setenv("USVTRACK_WAVE_KERNEL", variant.c_str(), 1);
+    const WaveKernel single(r, d, 0.0, KernelPrecision::single_precision);
+    ::unsetenv("USVTRACK_WAVE_KERNEL");
+    REQUIRE(single.variant() == variant);
+    CHECK(single.precision() == KernelPrecision::single_precision);
+    CHECK(single.active_components() == dbl.active_components());
+    for (int a = 0; a < 3; ++a) {
+      // The stated bound (help text of waves.kernel_precision, docs/PERFORMANCE.md).
+      CHECK(single.rounding_bound()[a] > 0.0);
+      CHECK(single.rounding_bound()[a] <= 2e-5 * dbl.largest_load()[a]);
+    }
+    for (auto phase : {WavePhase::encounter, WavePhase::spatial})
+      for (const auto& s : single_precision_states(30)) {
+        const WaveLoads fast = single.evaluate(phase, s.t, s.eta, s.nu);
+        const WaveLoads exact = dbl.evaluate(phase, s.t, s.eta, s.nu);
+        const WaveLoads ref = reference_wave_loads(r, d, phase, s.t, s.eta, s.nu);
+        const WaveLoads scale = absolute_sums(r, d, phase, s.t, s.eta, s.nu);
+        REQUIRE(fast.first_order.allFinite());
+        for (int a = 0; a < 3; ++a) {
+          // The double kernel is within 1e-12 of the sum of |terms| of exact arithmetic.
+          CHECK(std::abs(fast.first_order[a] - exact.first_order[a]) <= single.rounding_bound()[a] + 1e-12 * scale.first_order[a]);
+          CHECK(std::abs(fast.first_order[a] - ref.first_order[a]) <= single.rounding_bound()[a] + 1e-12 * scale.first_order[a]);
+        }
+        CHECK(fast.drift == exact.drift);  // the drift part is computed alike in both
+      }
+    ++checked;
+  }
+  CHECK(checked >= 1);
+}
+
+TEST_CASE("at head and following seas the single-precision kernel takes the sinc limit within its bound", "[waves]") {
+  WaveRealization r;
+  r.push(0, 0, 3.0, 0.0, 0.01, 0.4);
+  r.push(1, 0, 5.5, 0.0, 0.004, 2.1);
+  r.push(2, 0, 9.0, 0.0, 0.001, 5.0);
+  r.push(3, 0, 0.0, 1.0, 0.0, 0.5);  // zero frequency: k = 0, E = F = 0, no amplitude
+  const VesselDimensions d;
+  const WaveKernel single(r, d, 0.0, KernelPrecision::single_precision);
+  for (double psi : {0.0, usv::pi, 0.5 * usv::pi})
+    for (double t : {0.7, 31.0}) {
+      const Vec3 eta(0.0, 0.0, psi), nu(0.6, 0.0, 0.0);
+      const WaveLoads l = single.evaluate(WavePhase::encounter, t, eta, nu);
+      REQUIRE(l.total().allFinite());
+      const WaveLoads ref = reference_wave_loads(r, d, WavePhase::encounter, t, eta, nu);
+      const WaveLoads scale = absolute_sums(r, d, WavePhase::encounter, t, eta, nu);
+      for (int a = 0; a < 3; ++a)
+        CHECK(std::abs(l.first_order[a] - ref.first_order[a]) <= single.rounding_bound()[a] + 1e-12 * scale.first_order[a]);
+    }
+}
+
+TEST_CASE("skipping weak components works in single precision: both bounds add", "[waves]") {
+  const WaveRealization r = make_realization(RealizationSettings{});
+  const VesselDimensions d;
+  const WaveKernel full(r, d);
+  for (double tol : {1e-4, 1e-2}) {
+    const WaveKernel single(r, d, tol, KernelPrecision::single_precision), skipping(r, d, tol);
+    // The same components are left out; the rounding bound sums over the kept ones only.
+    CHECK(single.active_components() == skipping.active_components());
+    CHECK(single.skip_bound() == skipping.skip_bound());
+    const WaveKernel single_full(r, d, 0.0, KernelPrecision::single_precision);
+    for (int a = 0; a < 3; ++a) CHECK(single.rounding_bound()[a] < single_full.rounding_bound()[a]);
+    for (const auto& s : sample_states(20)) {
+      const WaveLoads a = single.evaluate(WavePhase::encounter, s.t, s.eta, s.nu);
+      const WaveLoads b = full.evaluate(WavePhase::encounter, s.t, s.eta, s.nu);
+      const WaveLoads scale = absolute_sums(r, d, WavePhase::encounter, s.t, s.eta, s.nu);
+      for (int i = 0; i < 3; ++i)
+        CHECK(std::abs(a.first_order[i] - b.first_order[i]) <=
+              single.skip_bound()[i] + single.rounding_bound()[i] + 1e-12 * scale.first_order[i]);
+    }
+  }
+}
+
+TEST_CASE("the single-precision kernel refuses a sea beyond the range of its float reduction, naming the key", "[waves]") {
+  // omega = 250 rad/s: k L / 2 = 250^2 / 9.8 * 0.6125 = 3906 rad > 3000.
+  WaveRealization r;
+  r.push(0, 0, 3.0, 0.5, 0.01, 0.4);
+  r.push(1, 0, 250.0, 0.5, 1e-6, 1.0);
+  const VesselDimensions d;
+  CHECK_NOTHROW(WaveKernel(r, d));
+  CHECK_THROWS_WITH(WaveKernel(r, d, 0.0, KernelPrecision::single_precision),
+                    Catch::Contains("kernel_precision") && Catch::Contains("3000") && Catch::Contains("double"));
+}
