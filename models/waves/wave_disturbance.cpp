@@ -84,6 +84,11 @@ std::vector<ParameterSpec> wave_parameter_specs() {
       above(density, 0.0),
       above(gravity, 0.0),
       below(above(skip, 0.0, false), 1.0),
+      choice_param("kernel_precision", "double", {"double", "single"},
+                   "arithmetic of the first-order loads (15)-(17): double, or single (float, 16 components per "
+                   "AVX-512 vector; the phase reduced in double, the sums in double), within a bound of the double "
+                   "loads that holds at every state: on the paper's sea 4e-6 (X), 3.1e-6 (Y), 1.8e-5 (N) of the "
+                   "largest possible load, measured below 1e-6 of the sum of |terms| (docs/PERFORMANCE.md)"),
   };
 }
 
@@ -112,6 +117,7 @@ WaveModelSettings wave_settings_from(const ParameterView& p) {
                                    : WaveLoadParts::both;
   s.phase = p.text("phase") == "spatial" ? WavePhase::spatial : WavePhase::encounter;
   s.skip_tolerance = p.real("skip_tolerance");
+  s.precision = p.text("kernel_precision") == "single" ? KernelPrecision::single_precision : KernelPrecision::double_precision;
   return s;
 }
 
@@ -145,7 +151,7 @@ std::string describe(const WaveModelSettings& s) {
 
 WaveDisturbance::WaveDisturbance(const WaveRealization& realization, const WaveModelSettings& settings)
     : realization_(realization), settings_(settings),
-      kernel_(realization_, settings.dimensions, settings.skip_tolerance) {}
+      kernel_(realization_, settings.dimensions, settings.skip_tolerance, settings.precision) {}
 
 WaveLoads WaveDisturbance::loads(double t, const Vec3& eta, const Vec3& nu) const {
   WaveLoads l = kernel_.evaluate(settings_.phase, t, eta, nu);

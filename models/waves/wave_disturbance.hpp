@@ -20,6 +20,7 @@ struct WaveModelSettings {
   WavePhase phase = WavePhase::encounter;
   WaveLoadParts loads = WaveLoadParts::both;
   double skip_tolerance = 0.0;
+  KernelPrecision precision = KernelPrecision::double_precision;
 };
 
 // The [waves] keys (relative names) and their reading; angles in the config are degrees.

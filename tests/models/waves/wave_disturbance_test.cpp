@@ -116,3 +116,45 @@ TEST_CASE("usvtrack run of paper-5.2 with pt-ntsmc runs through waves and satura
   CHECK(std::count(series.begin(), series.end(), '\n') > 300);
   std::filesystem::remove_all(dir);
 }
+
+TEST_CASE("waves.kernel_precision = single reaches the kernel and moves the loads by at most its bound, double by nothing", "[waves]") {
+  const auto plain = make_waves({}), dbl = make_waves({"waves.kernel_precision=double"}),
+             single = make_waves({"waves.kernel_precision=single"});
+  const auto& kd = dynamic_cast<const WaveDisturbance&>(*dbl).kernel();
+  const auto& ks = dynamic_cast<const WaveDisturbance&>(*single).kernel();
+  CHECK(kd.precision() == KernelPrecision::double_precision);
+  CHECK(dynamic_cast<const WaveDisturbance&>(*plain).kernel().precision() == KernelPrecision::double_precision);
+  CHECK(ks.precision() == KernelPrecision::single_precision);
+  int moved = 0;
+  for (double t : {0.0, 0.5, 7.25, 40.0}) {
+    const Vec3 eta(0.3 * t, -1.0, 0.1 * t), nu(0.4, 0.05, 0.02);
+    CHECK(plain->force(t, eta, nu) == dbl->force(t, eta, nu));
+    const Vec3 a = single->force(t, eta, nu), b = dbl->force(t, eta, nu);
+    for (int i = 0; i < 3; ++i) CHECK(std::abs(a[i] - b[i]) <= ks.rounding_bound()[i] + 1e-12 * kd.largest_load()[i]);
+    moved += a != b ? 1 : 0;
+  }
+  CHECK(moved > 0);  // the key is not ignored
+  using Catch::Contains;
+  CHECK_THROWS_WITH(make_waves({"waves.kernel_precision=half"}), Contains("waves.kernel_precision") && Contains("single"));
+}
+
+TEST_CASE("usvtrack run records waves.kernel_precision, and double gives the same metrics as no setting", "[waves]") {
+  const std::string dir = temp_dir("precision");
+  const std::string base = "run --config " + paper_52 + " --set simulation.duration=1 --set output.timeseries=false";
+  REQUIRE(run_cli(base + " --out " + dir + "/plain") == 0);
+  REQUIRE(run_cli(base + " --set waves.kernel_precision=double --out " + dir + "/double") == 0);
+  REQUIRE(run_cli(base + " --set waves.kernel_precision=single --out " + dir + "/single") == 0);
+  // From the metrics to the solver's counts; the timing after them differs from run to run.
+  auto metrics = [](const std::string& summary) {
+    const std::size_t from = summary.find("\"metrics\""), to = summary.find("\"timing\"");
+    REQUIRE(from < to);
+    REQUIRE(to != std::string::npos);
+    return summary.substr(from, to - from);
+  };
+  const std::string plain = read_all(dir + "/plain/summary.json"), dbl = read_all(dir + "/double/summary.json"),
+                    single = read_all(dir + "/single/summary.json");
+  CHECK(metrics(plain) == metrics(dbl));
+  CHECK(dbl.find("\"waves.kernel_precision\": \"double\"") != std::string::npos);
+  CHECK(single.find("\"waves.kernel_precision\": \"single\"") != std::string::npos);
+  std::filesystem::remove_all(dir);
+}
