@@ -72,6 +72,17 @@ void BM_run_paper52_adaptive_40s_fixed_point(benchmark::State& state) {
 }
 BENCHMARK(BM_run_paper52_adaptive_40s_fixed_point)->Arg(0)->Arg(2)->Unit(benchmark::kMillisecond);
 
+// The same run with the single-precision wave kernel (waves.kernel_precision = single).
+void BM_run_paper52_adaptive_40s_single(benchmark::State& state) {
+  run_benchmark(state, scenario_values("paper-5.2.ini", {"simulation.duration=40", "waves.kernel_precision=single"}));
+}
+BENCHMARK(BM_run_paper52_adaptive_40s_single)->Unit(benchmark::kMillisecond);
+
+void BM_rhs_paper52_adaptive_single(benchmark::State& state) {
+  rhs_benchmark(state, scenario_values("paper-5.2.ini", {"waves.kernel_precision=single"}));
+}
+BENCHMARK(BM_rhs_paper52_adaptive_single);
+
 // paper-5.1 with Adams and either iteration: its first 0.5 s are stiff (docs/PERFORMANCE.md), which
 // is what keeps it on BDF with Newton.
 void BM_run_paper51_pt_ntsmc_adams(benchmark::State& state) {
