@@ -46,7 +46,7 @@ void kernel_bench(benchmark::State& state, double tolerance,
     benchmark::DoNotOptimize(l);
   }
   state.counters["active"] = static_cast<double>(kernel.active_components());
-  state.SetLabel(kernel.instruction_set());
+  state.SetLabel(kernel.variant());
 }
 
 // Argument p: skip_tolerance = 10^-p (p = 0: every component evaluated).
