@@ -13,10 +13,12 @@
 // (skip_tolerance, below).
 // A single-precision variant (KernelPrecision::single_precision, waves.kernel_precision =
 // single) runs 16 components per vector: the phase argument (up to 1.6e6 rad) is formed and
-// reduced by pi/2 in double, the reduced argument and its quadrant go to float, and E, F, their
-// sines, the sinc and yaw factors and the products are float; the sums are kept in double. Its
-// distance from the double kernel is at most rounding_bound(), a state-independent bound per DOF
-// built from per-component bounds like the skipping bound (see the .cpp).
+// reduced by pi/2 in double, the reduced argument and its quadrant go to float, and E, F (|E|,
+// |F| < 3000 rad), their sines, the sinc and yaw factors and the products are float; the terms
+// of 128 components are summed in float, the rest in double. Its first-order loads are within
+// rounding_bound() of exact arithmetic (so within that plus 1e-12 of the sum of |terms| of the
+// double kernel), a bound per DOF that holds at every state, built from per-component bounds
+// like the skipping bound (see the .cpp; on the paper's sea 4e-6, 3e-6, 2e-5 of largest_load()).
 #include <cstddef>
 #include <string>
 #include <vector>
