@@ -33,10 +33,12 @@ StudyOptions quiet_options(unsigned jobs) {
 }  // namespace
 
 TEST_CASE("a study hands its rows over in run order when a later run finishes first") {
-  // Run 0 simulates 100 s, the other eight 0.1 s: on two workers they all finish before it.
+  // Run 0 simulates 1000 s (about 0.6 s of CPU), the other eight 0.1 s (a few ms each): on two
+  // workers they all finish before it, with a margin that a loaded machine does not erase (with
+  // 100 s, 60 ms against about 20 ms, the order flipped once under a parallel build).
   const fs::path dir = scratch_path("runner-order");
   fs::create_directories(dir);
-  const StudyRuns runs = StudyRuns::grid(parse_grids({"simulation.duration=100,0.1,0.1,0.1,0.1,0.1,0.1,0.1,0.1"},
+  const StudyRuns runs = StudyRuns::grid(parse_grids({"simulation.duration=1000,0.1,0.1,0.1,0.1,0.1,0.1,0.1,0.1"},
                                                      scenario_schema()));
   std::vector<std::size_t> order;
   std::vector<std::string> labels;
@@ -46,7 +48,7 @@ TEST_CASE("a study hands its rows over in run order when a later run finishes fi
                       order.push_back(i);
                       labels.push_back(spec.label);
                       CHECK(result.status == RunStatus::completed);
-                      CHECK(result.t_final == (i == 0 ? 100.0 : 0.1));
+                      CHECK(result.t_final == (i == 0 ? 1000.0 : 0.1));
                     });
   CHECK(tally.runs == 9);
   CHECK(tally.failed == 0);
