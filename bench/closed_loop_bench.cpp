@@ -83,6 +83,12 @@ void BM_rhs_paper52_adaptive_single(benchmark::State& state) {
 }
 BENCHMARK(BM_rhs_paper52_adaptive_single);
 
+// The same run with ARKODE's adaptive Dormand-Prince pair at the config's tolerances (solver.method = erk).
+void BM_run_paper52_adaptive_40s_erk(benchmark::State& state) {
+  run_benchmark(state, scenario_values("paper-5.2.ini", {"simulation.duration=40", "solver.method=erk"}));
+}
+BENCHMARK(BM_run_paper52_adaptive_40s_erk)->Unit(benchmark::kMillisecond);
+
 // paper-5.1 with Adams and either iteration: its first 0.5 s are stiff (docs/PERFORMANCE.md), which
 // is what keeps it on BDF with Newton.
 void BM_run_paper51_pt_ntsmc_adams(benchmark::State& state) {

@@ -35,8 +35,9 @@ struct ArkodeErkSolver::Impl {
   double stop = 0.0;
   double before_stop = 0.0;
   // The time of the last accepted step, which is what a failure reports (ARKODE reports the
-  // time of the stage that failed, beside the last accepted state). A step is accepted once its
-  // end slope is evaluated: the first right-hand side after the step's post-processing.
+  // time of the stage that failed, beside the last accepted state). rk4: a step is accepted once
+  // its end slope is evaluated, the first right-hand side after the step's post-processing; erk:
+  // see follow_accepted_steps().
   double accepted_time = 0.0;
   bool completing = false;
   double completing_time = 0.0;
