@@ -18,11 +18,55 @@ namespace {
 
 constexpr std::size_t lanes = 8;
 
-// Every operation below is an IEEE +, -, *, / or a bit operation in a fixed order; the compiler
-// may fuse multiply-adds where the instruction set has FMA, so the AVX-512 clone and the
-// others can differ in the last bits (each stays within the tested 1e-12 bound).
+// Every operation below is an IEEE +, -, *, / or an integer or bit operation on the bit patterns,
+// in a fixed order; the compiler may fuse multiply-adds where the instruction set has FMA, so the
+// AVX-512 clone and the others can differ in the last bits (each stays within the tested 1e-12
+// bound).
 typedef double v8d __attribute__((vector_size(64)));
 typedef long long v8l __attribute__((vector_size(64)));
+typedef unsigned long long v8u __attribute__((vector_size(64)));
+
+// Masks and selects by integer arithmetic and bit operations: GCC 12 turns a comparison or a ?:
+// of these 64-byte vectors into a loop over the lanes where the instruction set has no 64-byte
+// registers (the avx2 and x86-64 variants); these stay vector code on every variant.
+// below(a, c): all ones where the non-negative a < c (non-negative doubles, NaN included, order as
+// their bits, so this is a < c exactly). The sign bit of the difference is shifted down and
+// negated: SSE2 and AVX2 have no 64-bit arithmetic shift.
+inline __attribute__((always_inline)) v8l below(v8d a, double c) {
+  return reinterpret_cast<v8l>(-((reinterpret_cast<v8u>(a) - __builtin_bit_cast(unsigned long long, c)) >> 63));
+}
+inline __attribute__((always_inline)) v8d select(v8l mask, v8d a, v8d b) {
+  return reinterpret_cast<v8d>((mask & reinterpret_cast<v8l>(a)) | (~mask & reinterpret_cast<v8l>(b)));
+}
+inline __attribute__((always_inline)) v8d abs8(v8d x) {
+  return reinterpret_cast<v8d>(reinterpret_cast<v8l>(x) & 0x7fffffffffffffffLL);
+}
+
+// The masks and selects of the double kernel, in either form. AVX-512 compares into its mask
+// registers and blends with one instruction each, and there the integer form measured 3% slower,
+// so its clone keeps the comparisons; the others use the integer form. Both give the same bits:
+// the masks agree on every input (NaN included), and a select is exact.
+enum class Masks { compare, integer };
+
+template <Masks form>
+struct Lanes {
+  static inline __attribute__((always_inline)) v8l odd(v8l q) {
+    if constexpr (form == Masks::compare) return (q & 1) != 0;
+    else return -(q & 1);
+  }
+  static inline __attribute__((always_inline)) v8l zero(v8d x) {  // x == 0, either sign
+    if constexpr (form == Masks::compare) return x == 0.0;
+    else return below(abs8(x), std::numeric_limits<double>::denorm_min());  // |x| below the least subnormal
+  }
+  static inline __attribute__((always_inline)) v8l less(v8d a, double c) {  // a < c, for a with its sign bit clear
+    if constexpr (form == Masks::compare) return a < c;
+    else return below(a, c);
+  }
+  static inline __attribute__((always_inline)) v8d select(v8l mask, v8d a, v8d b) {
+    if constexpr (form == Masks::compare) return mask ? a : b;
+    else return waves::select(mask, a, b);
+  }
+};
 
 struct SinCos {
   v8d s, c;
@@ -32,7 +76,7 @@ struct SinCos {
 // sin and cos of x, |x| < 1.6e6: x = n pi/2 + r with pi/2 split into three parts (the first
 // two of 33 bits, so n * part is exact for |n| < 2^20), then polynomials on |r| <= pi/4 and
 // the quadrant n mod 4.
-template <bool wide_range>
+template <bool wide_range, Masks form>
 inline __attribute__((always_inline)) SinCos sincos8(v8d x) {
   const double two_over_pi = 0x1.45f306dc9c883p-1;
   const double p1 = 0x1.921fb54400000p+0, p2 = 0x1.0b4611a600000p-34, p3 = 0x1.3198a2e037073p-69;
@@ -60,9 +104,9 @@ inline __attribute__((always_inline)) SinCos sincos8(v8d x) {
            z * (-0x1.6c16c1691d879p-10 +
                 z * (0x1.a019fc7b3df0ep-16 + z * (-0x1.27e0f56d92181p-22 + z * 0x1.1c0642e626177p-29))));
   const v8d cos_r = 1.0 + z * cos_poly;
-  const v8l odd = (quadrant & 1) != 0;
-  const v8d s = odd ? cos_r : sin_r;
-  const v8d c = odd ? sin_r : cos_r;
+  const v8l odd = Lanes<form>::odd(quadrant);
+  const v8d s = Lanes<form>::select(odd, cos_r, sin_r);
+  const v8d c = Lanes<form>::select(odd, sin_r, cos_r);
   const v8l sin_sign = (quadrant & 2) << 62;        // negative in quadrants 2, 3
   const v8l cos_sign = ((quadrant + 1) & 2) << 62;  // negative in quadrants 1, 2
   return {reinterpret_cast<v8d>(reinterpret_cast<v8l>(s) ^ sin_sign),
@@ -120,10 +164,8 @@ inline __attribute__((always_inline)) v8d high_to_double(v16f x) {
   return __builtin_convertvector(__builtin_shufflevector(x, x, 8, 9, 10, 11, 12, 13, 14, 15), v8d);
 }
 
-// Masks and selects by integer arithmetic and bit operations: GCC 12 turns a comparison or a ?:
-// of these 64-byte vectors into a loop over the lanes where the instruction set has no 64-byte
-// registers (the avx2 and x86-64 variants); these stay vector code on every variant.
-// below(a, c): all ones where the non-negative a < c (non-negative floats order as their bits).
+// The masks and selects of the double kernel (see below(v8d, double)) for floats, whose 32-bit
+// lanes have an arithmetic shift on every variant.
 inline __attribute__((always_inline)) v16i below(v16f a, float c) {
   return (reinterpret_cast<v16i>(a) - __builtin_bit_cast(int, c)) >> 31;
 }
@@ -214,7 +256,9 @@ struct Sums {
 };
 
 // Adds the 8 components at c to sums.
+template <Masks form>
 inline __attribute__((always_inline)) void add_block(const KernelInput& in, std::size_t c, Sums& sums) {
+  using L = Lanes<form>;
   const v8d kc = load(in.k_cos_theta + c), ks = load(in.k_sin_theta + c);
   // An exact zero (E at beam seas, F at head and following seas) becomes 2^-500: its sin is then
   // exactly 2^-500 and sin(x) * (1/x) the sinc limit 1, with no further selects. Otherwise
@@ -223,10 +267,10 @@ inline __attribute__((always_inline)) void add_block(const KernelInput& in, std:
   const v8d tiny = v8d{} + 0x1p-500;
   const v8d e_raw = in.e_c * kc + in.e_s * ks;  // E_ij = k L/2 cos(psi - theta_j)
   const v8d f_raw = in.f_c * kc + in.f_s * ks;  // F_ij = k B/2 sin(psi - theta_j)
-  const v8d e = e_raw == 0.0 ? tiny : e_raw, f = f_raw == 0.0 ? tiny : f_raw;
+  const v8d e = L::select(L::zero(e_raw), tiny, e_raw), f = L::select(L::zero(f_raw), tiny, f_raw);
   const v8d kq = in.q_cos * kc + in.q_sin * ks;  // k q
   const v8d arg = (load(in.omega + c) * in.t - kq) - load(in.eps + c);
-  const SinCos se = sincos8<false>(e), sp = sincos8<true>(arg);
+  const SinCos se = sincos8<false, form>(e), sp = sincos8<true, form>(arg);
   const v8d sin_f = sin8(f);
   // One division for 1/E and 1/F (divisions dominate the cost otherwise).
   const v8d inv_ef = 1.0 / (e * f);
@@ -235,8 +279,7 @@ inline __attribute__((always_inline)) void add_block(const KernelInput& in, std:
   // (sin E / E - cos E) / E. For |E| < 1/2 the quadrant is 0 and r = E exactly, and with
   // sin r = r + r z S, cos r = 1 + z C: sin r - r cos r = r z (S - C), free of the
   // cancellation of the direct form (S - C = 1/3 - z/30 + ...). The factor is then E (S - C).
-  const v8d abs_e = reinterpret_cast<v8d>(reinterpret_cast<v8l>(e) & 0x7fffffffffffffffLL);
-  const v8d yaw = abs_e < 0.5 ? e * (se.sin_poly - se.cos_poly) : (sinc_e - se.c) * inv_e;
+  const v8d yaw = L::select(L::less(abs8(e), 0.5), e * (se.sin_poly - se.cos_poly), (sinc_e - se.c) * inv_e);
   sums.x += load(in.a_x + c) * se.s * sinc_f * sp.s;  // eq. (15)
   sums.y += load(in.a_y + c) * sinc_e * sin_f * sp.s;  // eq. (16)
   sums.n += load(in.a_n + c) * sinc_f * yaw * sp.c;   // eq. (17)
@@ -247,14 +290,15 @@ inline __attribute__((always_inline)) void add_block(const KernelInput& in, std:
 // k V t cos(chi) for the encounter phase, k (x cos(theta) + y sin(theta)) for the spatial one.
 // Two blocks per step, each with its own sums (measured 2% faster than one), and a last single
 // block when the number of blocks is odd.
+template <Masks form>
 inline __attribute__((always_inline)) void first_order_sums_body(const KernelInput& in, double* out) {
   Sums a = {}, b = {};
   std::size_t c = 0;
   for (; c + 2 * lanes <= in.padded; c += 2 * lanes) {
-    add_block(in, c, a);
-    add_block(in, c + lanes, b);
+    add_block<form>(in, c, a);
+    add_block<form>(in, c + lanes, b);
   }
-  if (c < in.padded) add_block(in, c, a);
+  if (c < in.padded) add_block<form>(in, c, a);
   const v8d x = a.x + b.x, y = a.y + b.y, n = a.n + b.n;
   out[0] = out[1] = out[2] = 0.0;
   for (std::size_t l = 0; l < lanes; ++l) {
@@ -356,10 +400,10 @@ inline __attribute__((always_inline)) void first_order_sums_single_body(const Ke
 // (WaveKernel::variant_in_use): the best the machine has, or the one USVTRACK_WAVE_KERNEL names.
 #if USVTRACK_WAVE_VARIANTS
 __attribute__((target("avx512f"))) void first_order_sums_avx512f(const KernelInput& in, double* out) {
-  first_order_sums_body(in, out);
+  first_order_sums_body<Masks::compare>(in, out);
 }
 __attribute__((target("avx2"))) void first_order_sums_avx2(const KernelInput& in, double* out) {
-  first_order_sums_body(in, out);
+  first_order_sums_body<Masks::integer>(in, out);
 }
 __attribute__((target("avx512f"))) void first_order_sums_single_avx512f(const KernelInput& in, double* out) {
   first_order_sums_single_body(in, out);
@@ -368,7 +412,7 @@ __attribute__((target("avx2"))) void first_order_sums_single_avx2(const KernelIn
   first_order_sums_single_body(in, out);
 }
 #endif
-void first_order_sums_x86_64(const KernelInput& in, double* out) { first_order_sums_body(in, out); }
+void first_order_sums_x86_64(const KernelInput& in, double* out) { first_order_sums_body<Masks::integer>(in, out); }
 void first_order_sums_single_x86_64(const KernelInput& in, double* out) { first_order_sums_single_body(in, out); }
 
 // The most |sinc(F) (sin E / E - cos E) / E| reaches over all chi, with E = a cos(chi) and
