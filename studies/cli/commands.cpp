@@ -170,10 +170,11 @@ int command_run(int argc, char** argv) {
   const Scenario scenario(values);
   check_output_size(values, estimated_run_output(values), "the run");
   const std::string out = vm["out"].as<std::string>();
-  prepare_output_dir(out, vm.count("force") > 0);
-
   // SIGINT or SIGTERM stops the run at its next step; it writes nothing and its temporary files go.
+  // The handlers come before the folder: a signal while it is made must not end the process and
+  // leave it behind, locked (the run then stops at its first step and the folder is discarded).
   install_interrupt_handlers(InterruptScope::run);
+  prepare_output_dir(out, vm.count("force") > 0);
   RunOptions run_options;
   run_options.stop_on_interrupt = true;
   const RunRecord record = execute_run(scenario, out, run_options);

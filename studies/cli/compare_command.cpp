@@ -56,9 +56,9 @@ int command_compare(int argc, char** argv) {
   // The config is checked before the output directory is touched.
   check_compare_request(request);
   note_config_source(load_scenario_values(request.config, request.overrides), "compare");
-  prepare_study_output(vm, request.out_dir);
-
+  // Before the folder is made: a signal then stops the study before its first run and discards it.
   install_interrupt_handlers();
+  prepare_study_output(vm, request.out_dir);
   StudyOutcome outcome;
   try {
     outcome = run_compare(request);

@@ -60,9 +60,9 @@ int command_montecarlo(int argc, char** argv) {
   if (request.seeds < 1) throw ConfigError("--seeds: the number of realizations must be at least 1");
   note_config_source(load_scenario_values(request.config, request.overrides), "montecarlo");
   resolve_seed_key(request);
-  prepare_study_output(vm, request.out_dir);
-
+  // Before the folder is made: a signal then stops the study before its first run and discards it.
   install_interrupt_handlers();
+  prepare_study_output(vm, request.out_dir);
   StudyTally tally;
   try {
     tally = run_montecarlo(request);

@@ -46,9 +46,9 @@ int command_reproduce(int argc, char** argv) {
   request.out_dir = vm["out"].as<std::string>();
   request.options = study_options_from(vm, "reproduce");
   read_reproduce_plan(request.plan_path);  // a bad plan is refused before the output directory is touched
-  prepare_study_output(vm, request.out_dir, true);
-
+  // Before the folder is made: a signal then stops the study before its first run and discards it.
   install_interrupt_handlers();
+  prepare_study_output(vm, request.out_dir, true);
   ReproduceOutcome outcome;
   try {
     outcome = run_reproduce(request);

@@ -63,10 +63,11 @@ py::dict run_scenario(const ScenarioSpec& spec, const std::string& folder, const
     record = in_output_session([&] {
       const Scenario scenario(spec.values);
       controller = scenario.controller_name();
+      // As `usvtrack run`: a signal stops the run at its next step, and it writes nothing; the
+      // handlers come first, so that a SIGTERM while the folder is made does not leave it behind.
+      ScopedInterruptHandlers handlers(InterruptScope::run);
       // As `usvtrack run`: the folder is touched only once the run's objects are built.
       prepare_call_folder(folder, mode);
-      // As `usvtrack run`: a signal stops the run at its next step, and it writes nothing.
-      ScopedInterruptHandlers handlers(InterruptScope::run);
       RunOptions options;
       options.stop_on_interrupt = true;
       RunRecord done = execute_run(scenario, folder, options);

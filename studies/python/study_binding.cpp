@@ -61,10 +61,10 @@ auto run_study(const StudyFolder& folder, StudyOptions& options, Driver&& driver
   options.resume = folder.mode == StudyFolderMode::resume;
   py::gil_scoped_release release;
   return in_output_session([&] {
-    if (!folder.owned)
-      prepare_study_folder(folder.path, folder.mode, false, StudyFolderWords{"force=True", "resume=True", "out"});
-    ScopedInterruptHandlers handlers(InterruptScope::study);
+    ScopedInterruptHandlers handlers(InterruptScope::study);  // before the folder, as on the command line
     try {
+      if (!folder.owned)
+        prepare_study_folder(folder.path, folder.mode, false, StudyFolderWords{"force=True", "resume=True", "out"});
       return driver();
     } catch (const StudyInterrupted& e) {
       throw_study_interrupted(e, folder.path, folder.owned);

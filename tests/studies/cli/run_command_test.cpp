@@ -286,6 +286,26 @@ TEST_CASE("SIGINT or SIGTERM stops a run at its next step: it writes nothing and
   }
 }
 
+TEST_CASE("a signal the moment a run's folder appears stops the run at its first step and takes the folder away") {
+  // The handlers are installed before the folder is made: a signal while it is being made must
+  // not end the process by its default action and leave the folder behind, locked.
+  for (int round = 0; round < 3; ++round) {
+    const fs::path out = scratch_path("signal-at-folder-" + std::to_string(round));
+    const fs::path log = scratch_path("signal-at-folder-" + std::to_string(round) + ".log");
+    const pid_t pid = spawn_cli({"run", "--config", paper_51, "--set", "simulation.duration=100000", "--set",
+                                 "output.max_bytes=1e12", "--out", out.string()}, log);
+    REQUIRE(pid > 0);
+    REQUIRE(wait_for_path(pid, out));
+    ::kill(pid, SIGTERM);
+    const Ended e = wait_for(pid, log);
+    INFO(e.output);
+    REQUIRE(e.exited);
+    CHECK(e.status == 143);
+    CHECK(e.output.find("nothing was written") != std::string::npos);
+    CHECK_FALSE(fs::exists(out));
+  }
+}
+
 TEST_CASE("a run stopped over an output it was to replace with --force leaves that output as it was") {
   const fs::path out = scratch_path("interrupted-force");
   REQUIRE(run_cli("run " + config + " --set simulation.duration=0.5 --out " + out.string()).status == 0);
