@@ -85,6 +85,11 @@ void check(int flag, const char* call) {
   if (flag < 0) throw SolverError(std::string(call) + " failed: " + ArkodeErkSolver::flag_name(flag));
 }
 
+bool all_finite(N_Vector v, std::size_t n) {
+  const double* x = N_VGetArrayPointer(v);
+  return std::all_of(x, x + n, [](double e) { return std::isfinite(e); });
+}
+
 int rhs_callback(sunrealtype t, N_Vector y, N_Vector ydot, void* user_data) {
   auto& s = *static_cast<ArkodeErkSolver::Impl*>(user_data);
   if (s.adaptive) s.follow_accepted_steps();
@@ -98,8 +103,7 @@ int rhs_callback(sunrealtype t, N_Vector y, N_Vector ydot, void* user_data) {
   }
   if (flag == rhs_ok && s.adaptive) {
     // An error test would only shrink the step on a NaN until it vanished.
-    const double* v = N_VGetArrayPointer(ydot);
-    if (!std::all_of(v, v + s.n, [](double x) { return std::isfinite(x); })) {
+    if (!all_finite(ydot, s.n)) {
       s.message = "the right-hand side returned a non-finite derivative at t = " + format_real(t_eval);
       return rhs_unrecoverable;
     }
@@ -125,8 +129,7 @@ int rhs_callback(sunrealtype t, N_Vector y, N_Vector ydot, void* user_data) {
 // test, so a non-finite state would otherwise run on silently.
 int step_check_callback(sunrealtype t, N_Vector y, void* user_data) {
   auto& s = *static_cast<ArkodeErkSolver::Impl*>(user_data);
-  const double* v = N_VGetArrayPointer(y);
-  if (!std::all_of(v, v + s.n, [](double x) { return std::isfinite(x); })) {
+  if (!all_finite(y, s.n)) {
     s.message = "the RK4 step from t = " + format_real(s.accepted_time) + " to t = " + format_real(t) +
                 " produced a non-finite state (try a smaller solver.step)";
     return -1;
@@ -241,7 +244,7 @@ ArkodeErkSolver::ArkodeErkSolver(const OdeSystem& system, double t0, const std::
   check(ERKStepSetUserData(s.mem, &s), "ERKStepSetUserData");
   if (adaptive) {
     // No post-processing here: it would cost the first-same-as-last pairs (Bogacki-Shampine,
-    // Dormand-Prince) one evaluation per step, and the error test rejects a non-finite step.
+    // Dormand-Prince) one evaluation per step; a non-finite derivative is caught in rhs_callback.
     set_adaptive_step(s.mem, options, system, s.ctx);
   } else {
     set_classical_rk4_table(s.mem);

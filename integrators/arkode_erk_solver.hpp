@@ -12,15 +12,17 @@
 // (their absolute tolerance is then so large that their weight is nil), as CVODE's do.
 //
 // What the simulator relies on (integrators/simulator.cpp), and what ARKODE gives:
-// - the output is ARKODE's Hermite interpolant of each step, and witness roots are located on it
-//   by ARKODE's rootfinding;
+// - the output is ARKODE's cubic Hermite interpolant of each step (its default for RK4, set for
+//   erk, whose default degree would cost evaluations), and witness roots are located on it by
+//   ARKODE's rootfinding;
 // - the one step that would cross the stop time is shortened to end on it;
 // - the right-hand side between a restart and the stop time is the one that holds before the
 //   stop: an evaluation that rounding puts at the stop time itself (the last stage, the end
 //   slope of the last step) is taken just before it, so that a switch at a time event (Gamma of
 //   eq. 27 ends at T) never leaks into the step that ends there;
 // - an RK4 step that produces a non-finite state fails (ARK_POSTPROCESS_STEP_FAIL): a fixed step
-//   has no error test that would catch it; under erk the error test rejects such a step.
+//   has no error test that would catch it; under erk a non-finite derivative is an unrecoverable
+//   right-hand-side error (ARK_RHSFUNC_FAIL), since the error test would only shrink the step.
 // A failure reports the last accepted step's time and state, like CVODE.
 #include <memory>
 #include <string>

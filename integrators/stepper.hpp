@@ -1,9 +1,9 @@
 #pragma once
 // What the simulator's loop (integrators/simulator.cpp) asks of an integrator: advance towards an
 // output time with dense output, stop at witness roots and at a stop time, restart cleanly after
-// a time event. CVODE (integrators/cvode_solver.hpp) and ARKODE's explicit RK4
-// (integrators/arkode_erk_solver.hpp) implement it, so the output grid and the event policy
-// exist once.
+// a time event. CVODE (integrators/cvode_solver.hpp) and ARKODE's explicit Runge-Kutta, RK4 and
+// the adaptive pairs (integrators/arkode_erk_solver.hpp), implement it, so the output grid and the
+// event policy exist once.
 #include <cstddef>
 #include <string>
 #include <vector>
