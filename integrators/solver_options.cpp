@@ -22,9 +22,30 @@ const char* explicit_pair_name(ExplicitPair p) {
 }
 
 namespace {
+constexpr IntegrationMethod every_method[] = {IntegrationMethod::bdf, IntegrationMethod::adams, IntegrationMethod::rk4,
+                                              IntegrationMethod::erk};
 constexpr ExplicitPair every_pair[] = {ExplicitPair::bogacki_shampine_3, ExplicitPair::dormand_prince_5,
                                        ExplicitPair::fehlberg_8};
 }  // namespace
+
+std::vector<std::string> method_names() {
+  std::vector<std::string> names;
+  for (IntegrationMethod m : every_method) names.emplace_back(method_name(m));
+  return names;
+}
+
+std::vector<std::string> adaptive_method_names() {
+  std::vector<std::string> names;
+  for (IntegrationMethod m : every_method)
+    if (m != IntegrationMethod::rk4) names.emplace_back(method_name(m));
+  return names;
+}
+
+std::optional<IntegrationMethod> method_from_name(const std::string& name) {
+  for (IntegrationMethod m : every_method)
+    if (name == method_name(m)) return m;
+  return std::nullopt;
+}
 
 std::vector<std::string> explicit_pair_names() {
   std::vector<std::string> names;

@@ -58,7 +58,10 @@ struct SolverStats {
   double wall_s = 0.0;
 };
 
-const char* method_name(IntegrationMethod m);
+const char* method_name(IntegrationMethod m);      // "bdf", as solver.method spells it
+std::vector<std::string> method_names();           // every method, in the order of the enum
+std::vector<std::string> adaptive_method_names();  // those under rtol and atol: all but rk4
+std::optional<IntegrationMethod> method_from_name(const std::string& name);
 const char* explicit_pair_name(ExplicitPair p);  // "dormand_prince_5", as solver.erk_pair spells it
 std::vector<std::string> explicit_pair_names();  // every pair, in order of the step's order
 std::optional<ExplicitPair> explicit_pair_from_name(const std::string& name);

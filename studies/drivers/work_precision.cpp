@@ -38,8 +38,6 @@ struct Setting {
   std::vector<std::string> overrides;
 };
 
-const std::vector<std::string> adaptive_methods{"bdf", "adams", "erk"};
-
 std::string joined_names(const std::vector<std::string>& names) {
   std::string out;
   for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
@@ -85,9 +83,10 @@ void check_work_precision_request(const WorkPrecisionRequest& r) {
       throw ConfigError("work-precision RK4 step " + format_real(step) + ": allowed a positive step in seconds");
   if (!(r.atol_ratio > 0.0) || !std::isfinite(r.atol_ratio))
     throw ConfigError("work-precision atol ratio " + format_real(r.atol_ratio) + ": allowed a positive number");
+  const std::vector<std::string> adaptive = adaptive_method_names();
   for (const auto& m : r.methods)
-    if (std::find(adaptive_methods.begin(), adaptive_methods.end(), m) == adaptive_methods.end())
-      throw ConfigError("work-precision method '" + printable(m) + "': allowed " + joined_names(adaptive_methods) +
+    if (std::find(adaptive.begin(), adaptive.end(), m) == adaptive.end())
+      throw ConfigError("work-precision method '" + printable(m) + "': allowed " + joined_names(adaptive) +
                         " (rk4 runs at the --steps)");
   for (const auto& p : r.erk_pairs)
     if (!explicit_pair_from_name(p))

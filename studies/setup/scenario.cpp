@@ -70,7 +70,7 @@ std::vector<ParameterSpec> base_specs() {
       above(tol, 0.0),
       above(hold, 0.0, false),
       above(steady, 0.0, false),
-      choice_param("solver.method", "bdf", {"bdf", "adams", "rk4", "erk"},
+      choice_param("solver.method", "bdf", method_names(),
                    "CVODE linear multistep method (bdf, adams), fixed-step Runge-Kutta 4 (rk4) or ARKODE's adaptive "
                    "explicit Runge-Kutta pair solver.erk_pair (erk)"),
       choice_param("solver.erk_pair", "dormand_prince_5", explicit_pair_names(),
@@ -123,7 +123,7 @@ std::vector<ParameterSpec> base_specs() {
   for (auto& spec : rest) specs.push_back(std::move(spec));
   // Keys that have an effect only with some value of another key of their section.
   const std::vector<std::string> cvode{"bdf", "adams"};
-  const std::vector<std::string> adaptive{"bdf", "adams", "erk"};
+  const std::vector<std::string> adaptive = adaptive_method_names();
   const std::vector<std::pair<std::vector<std::string>, std::pair<std::string, std::vector<std::string>>>> conditions{
       {{"saturation.limits", "saturation.model"}, {"enabled", {"true"}}},
       {{"solver.step"}, {"method", {"rk4"}}},
@@ -314,11 +314,7 @@ Scenario::Scenario(const ParameterValues& values) : values_(values) {
   span_.t0 = 0.0;
   span_.t_final = v.real("simulation.duration");
   span_.output_interval = v.real("simulation.output_interval");
-  const std::string& method = v.text("solver.method");
-  solver_.method = method == "adams" ? IntegrationMethod::adams
-                   : method == "rk4" ? IntegrationMethod::rk4
-                   : method == "erk" ? IntegrationMethod::erk
-                                     : IntegrationMethod::bdf;
+  solver_.method = method_from_name(v.text("solver.method")).value();  // a checked choice
   solver_.explicit_pair = explicit_pair_from_name(v.text("solver.erk_pair")).value();  // a checked choice
   solver_.fixed_step = v.real("solver.step");
   solver_.rtol = v.real("solver.rtol");
