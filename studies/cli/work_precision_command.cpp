@@ -11,12 +11,12 @@
 #include "usvtrack/core/errors.hpp"
 #include "usvtrack/studies/execution/study_runner.hpp"
 #include "usvtrack/core/parameters.hpp"
+#include "usvtrack/core/text.hpp"  // printable
 #include "usvtrack/studies/cli/command_registry.hpp"
 #include "usvtrack/studies/cli/options.hpp"
 #include "usvtrack/studies/storage/data_files.hpp"
 #include "usvtrack/studies/storage/output_dir.hpp"
 #include "usvtrack/studies/setup/scenario.hpp"
-#include "usvtrack/core/text.hpp"
 #include "usvtrack/studies/drivers/work_precision.hpp"
 
 namespace po = boost::program_options;
@@ -25,9 +25,10 @@ namespace usv::cli {
 
 namespace {
 
-// "1e-4, 1e-6" -> {1e-4, 1e-6}; each item is a real expression as in the config files.
-std::vector<double> parse_real_list(const std::string& option, const std::string& text) {
-  std::vector<double> values;
+// "bdf, adams" -> {"bdf", "adams"}: the comma-separated items without the spaces around them,
+// blank items left out.
+std::vector<std::string> split_list(const std::string& text) {
+  std::vector<std::string> items;
   std::string item;
   for (char c : text + ",") {
     if (c != ',') {
@@ -35,31 +36,22 @@ std::vector<double> parse_real_list(const std::string& option, const std::string
       continue;
     }
     const auto b = item.find_first_not_of(' ');
-    if (b != std::string::npos) {
-      const std::string trimmed = item.substr(b, item.find_last_not_of(' ') - b + 1);
-      const auto v = parse_real(trimmed);
-      if (!v) throw ConfigError("--" + option + " '" + printable(text) + "': '" + printable(trimmed) +
-                                "' is not a number; allowed: comma-separated numbers, e.g. 1e-4,1e-6");
-      values.push_back(*v);
-    }
+    if (b != std::string::npos) items.push_back(item.substr(b, item.find_last_not_of(' ') - b + 1));
     item.clear();
   }
-  return values;
+  return items;
 }
 
-// "bdf, adams" -> {"bdf", "adams"}; the names are checked by check_work_precision_request.
-std::vector<std::string> parse_name_list(const std::string& text) {
-  std::vector<std::string> names;
-  std::string item;
-  for (char c : text + ",") {
-    if (c != ',') {
-      item += c;
-      continue;
-    }
-    if (!trim(item).empty()) names.push_back(trim(item));
-    item.clear();
+// "1e-4, 1e-6" -> {1e-4, 1e-6}; each item is a real expression as in the config files.
+std::vector<double> parse_real_list(const std::string& option, const std::string& text) {
+  std::vector<double> values;
+  for (const std::string& item : split_list(text)) {
+    const auto v = parse_real(item);
+    if (!v) throw ConfigError("--" + option + " '" + printable(text) + "': '" + printable(item) +
+                              "' is not a number; allowed: comma-separated numbers, e.g. 1e-4,1e-6");
+    values.push_back(*v);
   }
-  return names;
+  return values;
 }
 
 int command_work_precision(int argc, char** argv) {
@@ -102,8 +94,8 @@ int command_work_precision(int argc, char** argv) {
   request.out_dir = vm["out"].as<std::string>();
   request.jobs = study_jobs(vm["jobs"].as<int>(), "--jobs");
   request.tolerances = parse_real_list("tolerances", vm["tolerances"].as<std::string>());
-  request.methods = parse_name_list(vm["methods"].as<std::string>());
-  request.erk_pairs = parse_name_list(vm["erk-pairs"].as<std::string>());
+  request.methods = split_list(vm["methods"].as<std::string>());  // the names are checked by check_work_precision_request
+  request.erk_pairs = split_list(vm["erk-pairs"].as<std::string>());
   request.rk4_steps = parse_real_list("steps", vm["steps"].as<std::string>());
   request.atol_ratio = vm["atol-ratio"].as<double>();
   request.figures = !vm["no-figures"].as<bool>();
