@@ -208,11 +208,13 @@ TEST_CASE("random in-band frequencies leave no period shorter than the run, whil
   CHECK(autocorrelation(random, lag_of(period)) < 0.95);
 }
 
-TEST_CASE("every variant of the kernel this machine runs agrees with the scalar loop to 1e-12 relative", "[waves]") {
-  // USVTRACK_WAVE_KERNEL forces a variant; without it the kernel takes the best the machine has,
-  // so the others would never run here.
-  const WaveRealization r = make_realization(RealizationSettings{});
-  const VesselDimensions d;
+namespace {
+
+// USVTRACK_WAVE_KERNEL forces a variant; without it the kernel takes the best the machine has,
+// so the others would never run here. Calls body(variant) for each variant this machine runs
+// and returns how many there were.
+template <class Body>
+int for_each_runnable_variant(Body&& body) {
   int checked = 0;
   for (const auto& variant : WaveKernel::variants()) {
     if (!WaveKernel::variant_supported(variant)) {
@@ -220,9 +222,28 @@ TEST_CASE("every variant of the kernel this machine runs agrees with the scalar 
       continue;
     }
     INFO(variant);
-    ::setenv("USVTRACK_WAVE_KERNEL", variant.c_str(), 1);
-    const WaveKernel kernel(r, d);
-    ::unsetenv("USVTRACK_WAVE_KERNEL");
+    body(variant);
+    ++checked;
+  }
+  return checked;
+}
+
+// The kernel built in the given variant (the variable is set for the construction only).
+WaveKernel kernel_in_variant(const std::string& variant, const WaveRealization& r, const VesselDimensions& d,
+                             KernelPrecision precision = KernelPrecision::double_precision) {
+  ::setenv("USVTRACK_WAVE_KERNEL", variant.c_str(), 1);
+  WaveKernel kernel(r, d, 0.0, precision);
+  ::unsetenv("USVTRACK_WAVE_KERNEL");
+  return kernel;
+}
+
+}  // namespace
+
+TEST_CASE("every variant of the kernel this machine runs agrees with the scalar loop to 1e-12 relative", "[waves]") {
+  const WaveRealization r = make_realization(RealizationSettings{});
+  const VesselDimensions d;
+  const int checked = for_each_runnable_variant([&](const std::string& variant) {
+    const WaveKernel kernel = kernel_in_variant(variant, r, d);
     CHECK(kernel.variant() == variant);
     for (const auto& s : sample_states(20)) {
       const WaveLoads fast = kernel.evaluate(WavePhase::encounter, s.t, s.eta, s.nu);
@@ -230,8 +251,7 @@ TEST_CASE("every variant of the kernel this machine runs agrees with the scalar 
       const WaveLoads scale = absolute_sums(r, d, WavePhase::encounter, s.t, s.eta, s.nu);
       for (int a = 0; a < 3; ++a) CHECK(std::abs(fast.first_order[a] - ref.first_order[a]) <= 1e-12 * scale.first_order[a]);
     }
-    ++checked;
-  }
+  });
   CHECK(checked >= 1);
   CHECK(WaveKernel(r, d).variant() == WaveKernel::instruction_set());  // the default: the best one
   ::setenv("USVTRACK_WAVE_KERNEL", "sse9", 1);
@@ -263,16 +283,8 @@ TEST_CASE("the single-precision kernel stays within its rounding bound of the do
   const VesselDimensions d;
   const WaveKernel dbl(r, d);
   CHECK(dbl.rounding_bound() == Vec3::Zero());
-  int checked = 0;
-  for (const auto& variant : WaveKernel::variants()) {
-    if (!WaveKernel::variant_supported(variant)) {
-      WARN("this machine does not run the " << variant << " variant: not checked here");
-      continue;
-    }
-    INFO(variant);
-    ::setenv("USVTRACK_WAVE_KERNEL", variant.c_str(), 1);
-    const WaveKernel single(r, d, 0.0, KernelPrecision::single_precision);
-    ::unsetenv("USVTRACK_WAVE_KERNEL");
+  const int checked = for_each_runnable_variant([&](const std::string& variant) {
+    const WaveKernel single = kernel_in_variant(variant, r, d, KernelPrecision::single_precision);
     REQUIRE(single.variant() == variant);
     CHECK(single.precision() == KernelPrecision::single_precision);
     CHECK(single.active_components() == dbl.active_components());
@@ -295,8 +307,7 @@ TEST_CASE("the single-precision kernel stays within its rounding bound of the do
         }
         CHECK(fast.drift == exact.drift);  // the drift part is computed alike in both
       }
-    ++checked;
-  }
+  });
   CHECK(checked >= 1);
 }
 

@@ -268,16 +268,28 @@ TEST_CASE("the estimate of a run's output bounds what it writes, and above outpu
   CHECK(small.status == 0);
 }
 
+namespace {
+
+// Starts a long paper-5.1 run into out, sends it the signal once the path `when` exists, and
+// returns how it ended.
+Ended run_signalled(const std::string& name, const fs::path& out, const fs::path& when, int signal) {
+  const fs::path log = scratch_path(name + ".log");
+  const pid_t pid = spawn_cli({"run", "--config", paper_51, "--set", "simulation.duration=100000", "--set",
+                               "output.max_bytes=1e12", "--out", out.string()}, log);
+  REQUIRE(pid > 0);
+  REQUIRE(wait_for_path(pid, when));
+  ::kill(pid, signal);
+  return wait_for(pid, log);
+}
+
+}  // namespace
+
 TEST_CASE("SIGINT or SIGTERM stops a run at its next step: it writes nothing and leaves no temporary file") {
   for (const int signal : {SIGINT, SIGTERM}) {
     INFO("signal " << signal);
-    const fs::path out = scratch_path("interrupted-run-" + std::to_string(signal));
-    const fs::path log = scratch_path("interrupted-run-" + std::to_string(signal) + ".log");
-    const pid_t pid = spawn_cli({"run", "--config", paper_51, "--set", "simulation.duration=100000", "--set", "output.max_bytes=1e12", "--out", out.string()}, log);
-    REQUIRE(pid > 0);
-    REQUIRE(wait_for_path(pid, out / "timeseries.csv.tmp"));
-    ::kill(pid, signal);
-    const Ended e = wait_for(pid, log);
+    const std::string name = "interrupted-run-" + std::to_string(signal);
+    const fs::path out = scratch_path(name);
+    const Ended e = run_signalled(name, out, out / "timeseries.csv.tmp", signal);
     INFO(e.output);
     CHECK(e.exited);
     CHECK(e.status == 128 + signal);
@@ -290,14 +302,9 @@ TEST_CASE("a signal the moment a run's folder appears stops the run at its first
   // The handlers are installed before the folder is made: a signal while it is being made must
   // not end the process by its default action and leave the folder behind, locked.
   for (int round = 0; round < 3; ++round) {
-    const fs::path out = scratch_path("signal-at-folder-" + std::to_string(round));
-    const fs::path log = scratch_path("signal-at-folder-" + std::to_string(round) + ".log");
-    const pid_t pid = spawn_cli({"run", "--config", paper_51, "--set", "simulation.duration=100000", "--set",
-                                 "output.max_bytes=1e12", "--out", out.string()}, log);
-    REQUIRE(pid > 0);
-    REQUIRE(wait_for_path(pid, out));
-    ::kill(pid, SIGTERM);
-    const Ended e = wait_for(pid, log);
+    const std::string name = "signal-at-folder-" + std::to_string(round);
+    const fs::path out = scratch_path(name);
+    const Ended e = run_signalled(name, out, out, SIGTERM);
     INFO(e.output);
     REQUIRE(e.exited);
     CHECK(e.status == 143);
