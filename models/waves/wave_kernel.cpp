@@ -68,6 +68,13 @@ struct Lanes {
   }
 };
 
+// The reduction by pi/2 of the double sin/cos and of the single kernel's phase: 2/pi, and pi/2 in
+// three parts, the first two of 33 bits (so n * part is exact for |n| < 2^20); adding the shifter
+// rounds to an integer, held in the low mantissa bits.
+constexpr double two_over_pi = 0x1.45f306dc9c883p-1;
+constexpr double half_pi_1 = 0x1.921fb54400000p+0, half_pi_2 = 0x1.0b4611a600000p-34, half_pi_3 = 0x1.3198a2e037073p-69;
+constexpr double round_shifter = 0x1.8p52;
+
 struct SinCos {
   v8d s, c;
   v8d sin_poly, cos_poly;  // the polynomials at r, for the yaw factor of small E (where r = E)
@@ -78,11 +85,9 @@ struct SinCos {
 // the quadrant n mod 4.
 template <bool wide_range, Masks form>
 inline __attribute__((always_inline)) SinCos sincos8(v8d x) {
-  const double two_over_pi = 0x1.45f306dc9c883p-1;
-  const double p1 = 0x1.921fb54400000p+0, p2 = 0x1.0b4611a600000p-34, p3 = 0x1.3198a2e037073p-69;
-  const double shifter = 0x1.8p52;  // adding it rounds to an integer, held in the low mantissa bits
-  const v8d shifted = x * two_over_pi + shifter;
-  const v8d n = shifted - shifter;
+  const double p1 = half_pi_1, p2 = half_pi_2, p3 = half_pi_3;
+  const v8d shifted = x * two_over_pi + round_shifter;
+  const v8d n = shifted - round_shifter;
   const v8l quadrant = reinterpret_cast<v8l>(shifted) & 3;
   // E and F stay below 200 rad (|n| < 128): two parts of pi/2 leave an error below 1e-24 there.
   const v8d r = wide_range ? ((x - n * p1) - n * p2) - n * p3 : (x - n * p1) - n * (p2 + p3);
@@ -121,9 +126,8 @@ inline __attribute__((always_inline)) SinCos sincos8(v8d x) {
 inline __attribute__((always_inline)) v8d sin8(v8d x) {
   const double inv_pi = 0x1.45f306dc9c883p-2;
   const double p1 = 0x1.921fb54400000p+1, p23 = 0x1.0b4611a600000p-33 + 0x1.3198a2e037073p-68;
-  const double shifter = 0x1.8p52;
-  const v8d shifted = x * inv_pi + shifter;
-  const v8d n = shifted - shifter;
+  const v8d shifted = x * inv_pi + round_shifter;
+  const v8d n = shifted - round_shifter;
   const v8d r = (x - n * p1) - n * p23;
   const v8d z = r * r;
   const v8d poly =
@@ -255,6 +259,13 @@ struct Sums {
   v8d x, y, n;
 };
 
+// The phase argument of eqs. (15)-(17) of the 8 components at c, omega t - k q - eps, from their
+// k cos theta and k sin theta.
+inline __attribute__((always_inline)) v8d phase_argument8(const KernelInput& in, std::size_t c, v8d kc, v8d ks) {
+  const v8d kq = in.q_cos * kc + in.q_sin * ks;  // k q
+  return (load(in.omega + c) * in.t - kq) - load(in.eps + c);
+}
+
 // Adds the 8 components at c to sums.
 template <Masks form>
 inline __attribute__((always_inline)) void add_block(const KernelInput& in, std::size_t c, Sums& sums) {
@@ -268,8 +279,7 @@ inline __attribute__((always_inline)) void add_block(const KernelInput& in, std:
   const v8d e_raw = in.e_c * kc + in.e_s * ks;  // E_ij = k L/2 cos(psi - theta_j)
   const v8d f_raw = in.f_c * kc + in.f_s * ks;  // F_ij = k B/2 sin(psi - theta_j)
   const v8d e = L::select(L::zero(e_raw), tiny, e_raw), f = L::select(L::zero(f_raw), tiny, f_raw);
-  const v8d kq = in.q_cos * kc + in.q_sin * ks;  // k q
-  const v8d arg = (load(in.omega + c) * in.t - kq) - load(in.eps + c);
+  const v8d arg = phase_argument8(in, c, kc, ks);
   const SinCos se = sincos8<false, form>(e), sp = sincos8<true, form>(arg);
   const v8d sin_f = sin8(f);
   // One division for 1/E and 1/F (divisions dominate the cost otherwise).
@@ -312,15 +322,11 @@ inline __attribute__((always_inline)) void first_order_sums_body(const KernelInp
 // float's spacing is 0.125 rad), reduced by pi/2 as in sincos8: r and n are then small and go to
 // float exactly enough (r to 2^-24 relative, n exactly, |n| < 2^22).
 inline __attribute__((always_inline)) void reduced_phase8(const KernelInput& in, std::size_t c, v8f& r_f, v8f& n_f) {
-  const double two_over_pi = 0x1.45f306dc9c883p-1;
-  const double p1 = 0x1.921fb54400000p+0, p2 = 0x1.0b4611a600000p-34, p3 = 0x1.3198a2e037073p-69;
-  const double shifter = 0x1.8p52;
-  const v8d kq = in.q_cos * load(in.k_cos_theta + c) + in.q_sin * load(in.k_sin_theta + c);  // k q
-  const v8d arg = (load(in.omega + c) * in.t - kq) - load(in.eps + c);
-  const v8d n = (arg * two_over_pi + shifter) - shifter;
+  const v8d arg = phase_argument8(in, c, load(in.k_cos_theta + c), load(in.k_sin_theta + c));
+  const v8d n = (arg * two_over_pi + round_shifter) - round_shifter;
   // Two parts suffice here: the rest of pi/2 leaves |n| 2^-86 < 1e-19 rad, far below the float
   // rounding of r.
-  const v8d r = (arg - n * p1) - n * (p2 + p3);
+  const v8d r = (arg - n * half_pi_1) - n * (half_pi_2 + half_pi_3);
   r_f = __builtin_convertvector(r, v8f);
   n_f = __builtin_convertvector(n, v8f);
 }
