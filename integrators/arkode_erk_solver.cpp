@@ -259,8 +259,7 @@ ArkodeErkSolver::ArkodeErkSolver(const OdeSystem& system, double t0, const std::
   const auto& witnesses = system.witnesses();
   if (!witnesses.empty()) {
     check(ERKStepRootInit(s.mem, static_cast<int>(witnesses.size()), root_callback), "ERKStepRootInit");
-    for (const auto& w : witnesses)
-      s.root_directions.push_back(w.direction == Crossing::rising ? 1 : w.direction == Crossing::falling ? -1 : 0);
+    s.root_directions = root_direction_codes(witnesses);
     check(ERKStepSetRootDirection(s.mem, s.root_directions.data()), "ERKStepSetRootDirection");
     check(ERKStepSetNoInactiveRootWarn(s.mem), "ERKStepSetNoInactiveRootWarn");
   }

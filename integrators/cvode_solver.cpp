@@ -195,8 +195,7 @@ CvodeSolver::CvodeSolver(const OdeSystem& system, double t0, const std::vector<d
   const auto& witnesses = system.witnesses();
   if (!witnesses.empty()) {
     check(CVodeRootInit(s.mem, static_cast<int>(witnesses.size()), root_callback), "CVodeRootInit");
-    for (const auto& w : witnesses)
-      s.root_directions.push_back(w.direction == Crossing::rising ? 1 : w.direction == Crossing::falling ? -1 : 0);
+    s.root_directions = root_direction_codes(witnesses);
     check(CVodeSetRootDirection(s.mem, s.root_directions.data()), "CVodeSetRootDirection");
     check(CVodeSetNoInactiveRootWarn(s.mem), "CVodeSetNoInactiveRootWarn");
   }

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "usvtrack/core/api.hpp"
+#include "usvtrack/core/events.hpp"
 #include "usvtrack/integrators/solver_options.hpp"
 
 USVTRACK_API_BEGIN
@@ -20,6 +21,15 @@ namespace usv {
 inline constexpr int step_success = 0;    // at tout (advance) or after one step (step_once)
 inline constexpr int step_stop_time = 1;  // at the stop time
 inline constexpr int step_root = 2;       // at a witness root (root_info() says which)
+
+// The witnesses' directions as CVODE's and ARKODE's rootfinding takes them: +1 rising, -1
+// falling, 0 either.
+inline std::vector<int> root_direction_codes(const std::vector<WitnessSpec>& witnesses) {
+  std::vector<int> codes;
+  for (const auto& w : witnesses)
+    codes.push_back(w.direction == Crossing::rising ? 1 : w.direction == Crossing::falling ? -1 : 0);
+  return codes;
+}
 
 class Stepper {
  public:
