@@ -19,6 +19,7 @@ add_library(usvtrack_studies SHARED
   storage/json_writer.cpp
   storage/manifest.cpp
   storage/output_dir.cpp
+  storage/output_record.cpp
   storage/study_folder.cpp
   execution/grid.cpp
   execution/interrupt.cpp

@@ -11,6 +11,7 @@
 #include "usvtrack/core/errors.hpp"
 #include "usvtrack/core/text.hpp"
 #include "usvtrack/studies/storage/data_files.hpp"
+#include "usvtrack/studies/storage/output_record.hpp"
 #include "usvtrack/studies/execution/run.hpp"
 #include "usvtrack/studies/setup/scenario.hpp"
 #include "usvtrack/studies/claims/claims_report.hpp"
@@ -56,11 +57,11 @@ std::string run_figures(const std::string& out_dir, const VerifyOptions& options
   const std::string log = out_dir + "/figures.log";
   const std::string cmd =
       shell_word(options.python) + " " + shell_word(script) + " " + shell_word(out_dir) + " > " + shell_word(log) + " 2>&1";
+  for (const char* pattern : {"claims_*.png", "figures.log"}) record_child_outputs(out_dir, pattern);
   const int rc = std::system(cmd.c_str());
-  if (rc == 0) {
-    std::filesystem::remove(log, ec);
-    return "written (claims_*.png)";
-  }
+  if (rc == 0) std::filesystem::remove(log, ec);
+  for (const char* pattern : {"claims_*.png", "figures.log"}) record_child_outputs_done(out_dir, pattern);
+  if (rc == 0) return "written (claims_*.png)";
   // plot_claims.py exits with 3 when matplotlib cannot be imported.
   if (WIFEXITED(rc) && WEXITSTATUS(rc) == 3) return "not drawn: matplotlib is not available to " + options.python;
   return "not drawn: " + script + " failed (see figures.log)";

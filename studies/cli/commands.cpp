@@ -179,10 +179,12 @@ int command_run(int argc, char** argv) {
   run_options.stop_on_interrupt = true;
   const RunRecord record = execute_run(scenario, out, run_options);
   if (record.status == RunStatus::interrupted) {
-    discard_created_output_dirs();
+    const std::vector<std::string> restored = roll_back_output_dirs();
     const int signal = interrupt_signal();
-    std::cerr << "usvtrack: " << (signal == SIGTERM ? "SIGTERM" : "SIGINT") << ": the run stopped at t = "
-              << record.simulation.t_final << " s; nothing was written (no summary.json, no timeseries.csv)\n";
+    std::cerr << "usvtrack: " << signal_name(signal == 0 ? SIGINT : signal) << ": the run stopped at t = "
+              << record.simulation.t_final << " s; nothing was written (no summary.json, no timeseries.csv)"
+              << (restored.empty() ? std::string() : "; the previous output of '" + printable(out, 400) + "' is back")
+              << "\n";
     return interrupt_exit_status(signal == 0 ? SIGINT : signal);
   }
   const auto& m = record.metrics;
@@ -372,19 +374,29 @@ int main(int argc, char** argv) {
               << " (usvtrack --help says what each does)\n";
     return exit_bad_input;
   }
+  // A command that finished (its runs may have failed, with their summaries written) commits what it
+  // wrote; any other end puts back what --force had moved aside (roll_back_output_dirs).
   try {
-    return it->second.run(argc - 1, argv + 1);
+    const int status = it->second.run(argc - 1, argv + 1);
+    if (status == exit_ok || status == exit_run_failed)
+      commit_output_dirs();
+    else
+      roll_back_output_dirs();
+    return status;
   } catch (const ConfigError& e) {
-    discard_created_output_dirs();
+    roll_back_output_dirs();
     std::cerr << "usvtrack: " << e.what() << "\n";
     return exit_bad_input;
   } catch (const SolverError& e) {
+    roll_back_output_dirs();
     std::cerr << "usvtrack: solver error: " << e.what() << "\n";
     return exit_run_failed;
   } catch (const IoError& e) {
+    roll_back_output_dirs();
     std::cerr << "usvtrack: I/O error: " << e.what() << "\n";
     return exit_io_error;
   } catch (const std::exception& e) {
+    roll_back_output_dirs();
     std::cerr << "usvtrack: internal error: " << e.what() << "\n";
     return exit_run_failed;
   }

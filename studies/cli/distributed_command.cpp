@@ -19,7 +19,7 @@ int run_study_command(int argc, char** argv, int (*command)(int, char**)) {
   } catch (const ConfigError& e) {
     // Said here, as main would say it, before the other ranks are let go: once one of them exits
     // with a non-zero status, mpirun may end this process before main prints anything.
-    discard_created_output_dirs();
+    roll_back_output_dirs();
     std::cerr << "usvtrack: " << e.what() << std::endl;
     end_studies(exit_bad_input);
     return exit_bad_input;

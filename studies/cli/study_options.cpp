@@ -12,6 +12,7 @@
 #include "usvtrack/studies/reports/figures.hpp"
 #include "usvtrack/studies/storage/journal.hpp"
 #include "usvtrack/studies/storage/study_folder.hpp"
+#include "usvtrack/studies/execution/interrupt.hpp"
 
 namespace po = boost::program_options;
 
@@ -63,10 +64,17 @@ void prepare_study_output(const po::variables_map& vm, const std::string& out_di
 
 int report_interruption(const StudyInterrupted& interruption, const std::string& out_dir, bool nested_studies, int argc,
                         char** argv) {
-  const char* name = interruption.signal == SIGTERM ? "SIGTERM" : interruption.signal == SIGINT ? "SIGINT" : "a signal";
+  const char* name = signal_name(interruption.signal == 0 ? SIGINT : interruption.signal);
   const int status = interrupt_exit_status(interruption.signal == 0 ? SIGINT : interruption.signal);
+  if (replacing_output_dir(out_dir)) {
+    // No run was journaled, so the replacement is not committed: the previous output comes back.
+    roll_back_output_dirs();
+    std::cerr << "usvtrack: " << name << ": the study stopped before its first run was journaled; nothing of it "
+              << "is kept, and the previous output of '" << printable(out_dir, 400) << "' is back.\n";
+    return status;
+  }
   if (!holds_study_journal(out_dir, nested_studies)) {
-    discard_created_output_dirs();
+    roll_back_output_dirs();
     // Stopped while it was being prepared: no journal, so --resume would have nothing to go on.
     std::cerr << "usvtrack: " << name << ": the study stopped before its first run; nothing was run or kept, so "
               << "there is nothing to resume: run the same command again to start it.\n";

@@ -1,8 +1,12 @@
 #pragma once
-// SIGINT and SIGTERM during a study. The first signal sets a flag (nothing else is safe in a
-// signal handler): the study hands out no new run, lets the runs in flight finish and
-// journal themselves, and stops with StudyInterrupted. A second signal ends the process at
-// once: the runs in flight are discarded (never journaled) and --resume runs them again.
+// SIGINT, SIGTERM and SIGHUP (a closed terminal) during a run or a study. The first signal sets a
+// flag: the study hands out no new run, lets the runs in flight finish and journal themselves, and
+// stops with StudyInterrupted. A second signal ends the process at once: the runs in flight are
+// discarded (never journaled) and --resume runs them again. The handler itself only removes the
+// temporary files (unlink over a fixed table) and wakes a thread that does the rest outside the
+// handler: it ends the child processes (plotting scripts), puts back what --force had moved aside
+// when the replacement was not committed, and exits. A third signal ends the process at once
+// whatever that thread is doing.
 #include <signal.h>
 
 #include <cstddef>
@@ -15,7 +19,7 @@ namespace usv {
 // or a single run (it stops at its next step and writes nothing). The messages say which.
 enum class InterruptScope { study, run };
 
-// Installs the handlers for SIGINT and SIGTERM (the study commands and run do, before any run).
+// Installs the handlers for SIGINT, SIGTERM and SIGHUP (the study commands and run do, before any run).
 // A second signal ends the process at once, removing the temporary files open then
 // (remove_open_temporary_files, studies/storage/atomic_file.hpp).
 void install_interrupt_handlers(InterruptScope scope = InterruptScope::study);
@@ -34,6 +38,7 @@ class ScopedInterruptHandlers {
  private:
   struct sigaction saved_interrupt_ {};  // the handlers found, put back at the end
   struct sigaction saved_terminate_ {};
+  struct sigaction saved_hangup_ {};
 };
 
 bool interrupt_requested();
@@ -44,8 +49,11 @@ int interrupt_signal();  // the first signal received; 0 when none
 // flight are discarded, as the second signal says).
 bool ending_at_once();
 
+// "SIGINT", "SIGTERM", "SIGHUP" or "a signal".
+const char* signal_name(int signal);
+
 // The shell's convention for a process ended by a signal: 128 + signal number (130 for
-// SIGINT, 143 for SIGTERM).
+// SIGINT, 143 for SIGTERM, 129 for SIGHUP).
 int interrupt_exit_status(int signal);
 
 // Thrown by execute_study when a signal stopped it before every run was done. The runs

@@ -177,12 +177,14 @@ const char* to_string(RunStatus status) {
     case RunStatus::completed: return "completed";
     case RunStatus::failed: return "failed";
     case RunStatus::interrupted: return "interrupted";
+    case RunStatus::not_written: return "not written";
   }
   return "not run";
 }
 
 std::optional<RunStatus> run_status_named(const std::string& word) {
-  for (const RunStatus s : {RunStatus::not_run, RunStatus::completed, RunStatus::failed, RunStatus::interrupted})
+  for (const RunStatus s :
+       {RunStatus::not_run, RunStatus::completed, RunStatus::failed, RunStatus::interrupted, RunStatus::not_written})
     if (word == to_string(s)) return s;
   return std::nullopt;
 }
@@ -273,6 +275,8 @@ RunRecord execute_run(const Scenario& scenario, const std::string& out_dir, cons
   RunRecord record;
   try {
     record.simulation = simulate(loop, y0, scenario.span(), scenario.solver_options(), &writer);
+  } catch (const IoError&) {
+    throw;  // the system failed the run (its files), not the run itself
   } catch (const std::exception& e) {
     // Raised outside CVODE's callbacks (the first output sample, the solver's set-up): the run
     // failed where it started; the summary says why instead of being left unwritten.

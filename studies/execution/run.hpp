@@ -43,10 +43,12 @@ struct RunMetrics {
 };
 
 // How a run ended: completed (to t_end), failed (the solver, or an error where it started, stopped
-// it; the reason says why), interrupted (stopped by a signal: nothing written), or not run (a
-// study's run it never started).
-enum class RunStatus { not_run, completed, failed, interrupted };
-// "not run", "completed", "failed", "interrupted": the words of summary.json, runs.csv and the journal.
+// it; the reason says why), interrupted (stopped by a signal: nothing written), not run (a
+// study's run it never started) or not written (the system failed it: its folder or files could
+// not be written, a full disk, a folder that went away; never journaled, so --resume runs it again).
+enum class RunStatus { not_run, completed, failed, interrupted, not_written };
+// "not run", "completed", "failed", "interrupted", "not written": the words of summary.json, runs.csv
+// and the journal.
 const char* to_string(RunStatus status);
 // The status a word names; nullopt for any other text.
 std::optional<RunStatus> run_status_named(const std::string& word);

@@ -18,6 +18,8 @@
 #include "usvtrack/studies/execution/mpi_session.hpp"
 #include "usvtrack/studies/execution/run_dispatch.hpp"
 #include "usvtrack/studies/storage/journal.hpp"
+#include "usvtrack/studies/storage/output_dir.hpp"
+#include "usvtrack/studies/storage/output_record.hpp"
 
 namespace usv {
 
@@ -37,10 +39,8 @@ void run_one(const ParameterValues& values, const StudyRunSpec& spec, const std:
     const Scenario scenario(values);
     std::string dir;
     if (!spec.subdir.empty()) {
+      make_output_subfolder(out_dir, spec.subdir);
       dir = (std::filesystem::path(out_dir) / spec.subdir).string();
-      std::error_code ec;
-      std::filesystem::create_directories(dir, ec);
-      if (ec) throw IoError("cannot create '" + printable(dir, 400) + "': " + ec.message());
     }
     const RunRecord record = execute_run(scenario, dir);
     result.status = record.status;
@@ -49,6 +49,10 @@ void run_one(const ParameterValues& values, const StudyRunSpec& spec, const std:
     result.t_final = record.simulation.t_final;
     result.steps = record.simulation.stats.steps;
     result.rhs_evals = record.simulation.stats.rhs_evals;
+  } catch (const IoError& e) {
+    // The system failed this run's files: not a result of the run, so not journaled.
+    result.status = RunStatus::not_written;
+    result.reason = e.what();
   } catch (const std::exception& e) {
     result.status = RunStatus::failed;
     result.reason = e.what();
@@ -68,10 +72,40 @@ void check_same_study(const JournalHeader& recorded, const JournalHeader& now, c
                         "into another --out");
 }
 
+// A journaled run is kept only while its folder holds what the run wrote (the folder's record
+// says what, with digests): a folder deleted or a summary.json changed since puts it back among
+// the runs to do. Returns the problems found, one line per run.
+std::vector<std::string> drop_runs_whose_folders_changed(const std::string& out_dir, const StudyRuns& runs,
+                                                         std::map<std::size_t, StudyRunResult>& journaled) {
+  std::vector<std::string> problems;
+  for (auto it = journaled.begin(); it != journaled.end();) {
+    const StudyRunSpec spec = runs.at(it->first);
+    if (spec.subdir.empty()) {
+      ++it;
+      continue;
+    }
+    const std::vector<std::string> required =
+        it->second.status == RunStatus::completed ? std::vector<std::string>{"summary.json"} : std::vector<std::string>{};
+    const std::vector<std::string> found =
+        check_recorded_folder(std::filesystem::path(out_dir) / spec.subdir, required);
+    if (found.empty()) {
+      ++it;
+      continue;
+    }
+    std::string line = "run " + std::to_string(it->first) + " (" + printable(spec.subdir, 200) + "): ";
+    for (std::size_t k = 0; k < found.size(); ++k) line += (k ? "; " : "") + found[k];
+    problems.push_back(line);
+    it = journaled.erase(it);
+  }
+  return problems;
+}
+
 // The journal of the study in out_dir: a new one, or with resume the one there (checked to be
-// this study's), whose runs are copied into `journaled`.
+// this study's), whose runs are copied into `journaled` while their folders still hold what
+// they wrote (the others are written out of the journal and run again).
 std::optional<JournalWriter> open_journal(const std::string& out_dir, const JournalHeader& header, bool resume,
-                                          const StudyRuns& runs, std::map<std::size_t, StudyRunResult>& journaled) {
+                                          const StudyRuns& runs, std::map<std::size_t, StudyRunResult>& journaled,
+                                          bool quiet) {
   if (out_dir.empty()) return std::nullopt;
   const std::string path = journal_path(out_dir);
   std::error_code ec;
@@ -86,10 +120,31 @@ std::optional<JournalWriter> open_journal(const std::string& out_dir, const Jour
                                 journal.labels[i] + "', this study calls it '" + printable(label) + "'");
         journaled.emplace(i, std::move(result));
       }
-      return JournalWriter::resume(path, journal.valid_bytes);
+      const std::vector<std::string> changed = drop_runs_whose_folders_changed(out_dir, runs, journaled);
+      if (changed.empty()) return JournalWriter::resume(path, journal.valid_bytes);
+      (void)quiet;  // said whatever the progress setting: results the journal held are being redone
+      std::cerr << "usvtrack: resuming: " << changed.size() << " journaled run" << (changed.size() > 1 ? "s run" : " runs")
+                << " again, as " << (changed.size() > 1 ? "their folders no" : "its folder no")
+                << " longer hold what was written:\n";
+      const std::size_t shown = std::min<std::size_t>(changed.size(), 10);
+      for (std::size_t k = 0; k < shown; ++k) std::cerr << "  " << changed[k] << "\n";
+      if (changed.size() > shown) std::cerr << "  and " << changed.size() - shown << " more\n";
+      return JournalWriter::rewrite(path, header, journaled, journal.labels);
     }
   }
   return JournalWriter::create(path, header);
+}
+
+std::string system_failure_message(std::size_t index, const StudyRunSpec& spec, const std::string& reason,
+                                   const std::string& out_dir, bool folder_gone) {
+  std::string text = "run " + std::to_string(index) + " ('" + printable(spec.label) + "') could not be written: " + reason +
+                     "; the study stopped";
+  if (folder_gone) return text + " (its folder is gone, and with it the journal)";
+  if (replacing_output_dir(out_dir))
+    return text + " before its first run was journaled, so the previous output of '" + printable(out_dir, 400) +
+           "' is put back";
+  return text + "; the runs that finished are in " + journal_path(out_dir) +
+         ": once the system is fixed (space freed, the folder writable), the same command with --resume runs the others";
 }
 
 }  // namespace
@@ -186,7 +241,8 @@ StudyTally execute_study(const std::string& config_path, const std::vector<std::
   const std::string fingerprint = root ? prepare() : std::string();
   const JournalHeader header{kind, runs.size(), fingerprint};
   std::optional<JournalWriter> journal =
-      root ? open_journal(out_dir, header, options.resume, runs, waiting) : std::nullopt;
+      root ? open_journal(out_dir, header, options.resume, runs, waiting, options.progress.quiet) : std::nullopt;
+  if (!root) adopt_output_dir(out_dir);  // an MPI rank records the files of the run folders it writes
 
   PendingRuns pending = PendingRuns::all(runs.size());
   if (options.resume && root) {
@@ -224,7 +280,8 @@ StudyTally execute_study(const std::string& config_path, const std::vector<std::
   StudyTally tally;
   tally.runs = runs.size();
   std::size_t next_row = 0;  // the first run not yet handed to `rows`
-  std::atomic<bool> stopping{false};  // `rows` failed: no new run starts
+  std::atomic<bool> stopping{false};  // `rows` or the system failed: no new run starts
+  bool replacement_committed = false;
   auto flush_rows = [&] {
     for (auto it = waiting.begin(); it != waiting.end() && it->first == next_row; it = waiting.erase(it), ++next_row) {
       tally.failed += it->second.status != RunStatus::completed;
@@ -246,6 +303,13 @@ StudyTally execute_study(const std::string& config_path, const std::vector<std::
       [&](std::size_t i) {
         StudyRunResult result;
         if (interrupt_requested() || stopping.load()) return result;  // "not run": the study is stopping
+        if (!out_dir.empty()) {
+          result.reason = output_dir_gone(out_dir);
+          if (!result.reason.empty()) {
+            result.status = RunStatus::not_written;
+            return result;
+          }
+        }
         const StudyRunSpec spec = runs.at(i);
         ParameterValues values;
         try {
@@ -260,8 +324,20 @@ StudyTally execute_study(const std::string& config_path, const std::vector<std::
       },
       [&](std::size_t i, StudyRunResult&& result) {
         if (result.status == RunStatus::not_run) return;
+        const std::string gone = out_dir.empty() ? std::string() : output_dir_gone(out_dir);
+        if (result.status == RunStatus::not_written || !gone.empty()) {
+          // The system failed the study (a full disk, its folder gone): no new run starts, and the
+          // run is left to --resume, which runs what the journal lacks.
+          stopping.store(true);
+          throw IoError(system_failure_message(i, runs.at(i), gone.empty() ? result.reason : gone, out_dir, !gone.empty()));
+        }
         // Journaled before it counts as done, on the process that writes the outputs.
-        if (journal) journal->append_run(i, runs.at(i).label, result);
+        if (journal) {
+          journal->append_run(i, runs.at(i).label, result);
+          // From its first journaled run the folder holds a study to resume: a replaced output stays replaced.
+          if (!replacement_committed) commit_output_dir_holding(out_dir);
+          replacement_committed = true;
+        }
         progress.run_finished(result.status != RunStatus::completed);
         waiting.emplace(i, std::move(result));
         flush_rows();

@@ -11,13 +11,6 @@ namespace py = pybind11;
 
 namespace usv::python {
 
-namespace {
-
-const char* signal_name(int signal) {
-  return signal == SIGTERM ? "SIGTERM" : signal == SIGINT ? "SIGINT" : "a signal";
-}
-
-}  // namespace
 
 void throw_study_interrupted(const StudyInterrupted& e, const std::string& folder, bool owned) {
   const std::string name = signal_name(e.signal);
@@ -26,8 +19,15 @@ void throw_study_interrupted(const StudyInterrupted& e, const std::string& folde
                           " runs; it ran in a temporary folder, so nothing is kept (give out=DIR to keep an "
                           "interrupted study and resume it)",
                       e.signal, "", e.done, e.total, false);
+  if (replacing_output_dir(folder)) {
+    // No run was journaled, so the replacement is not committed: the previous output comes back.
+    roll_back_output_dirs();
+    throw Interrupted(name + ": the study stopped before its first run was journaled; nothing of it is kept, and the "
+                          "previous output of '" + folder + "' is back",
+                      e.signal, folder, 0, e.total, false);
+  }
   if (!holds_study_journal(folder, false)) {
-    discard_created_output_dirs();
+    roll_back_output_dirs();
     throw Interrupted(name + ": the study stopped before its first run; nothing was run or kept, so there is "
                           "nothing to resume: call it again to start it",
                       e.signal, folder, 0, e.total, false);
@@ -41,9 +41,11 @@ void throw_study_interrupted(const StudyInterrupted& e, const std::string& folde
 }
 
 void throw_run_interrupted(int signal, double t) {
-  discard_created_output_dirs();
+  const std::vector<std::string> restored = roll_back_output_dirs();
+  std::string back;
+  for (const auto& folder : restored) back += "; the previous output of '" + folder + "' is back";
   throw Interrupted(std::string(signal_name(signal)) + ": the run stopped at t = " + format_real(t) +
-                        " s; nothing was written (no summary.json, no timeseries.csv)",
+                        " s; nothing was written (no summary.json, no timeseries.csv)" + back,
                     signal, "", 0, 1, false);
 }
 

@@ -1,9 +1,8 @@
 #pragma once
 // One call of the Python module that writes a folder is one command of the command line: its
 // folders are made ready, locked and, with force=True, their previous contents moved aside for
-// the call; at its end what the end of the process does for a command is done
-// (release_output_dirs, studies/storage/output_dir.hpp), and bad input found after the folder was
-// made ready removes what the call created and puts back what it moved aside, as the command does.
+// the call; at its end what the end of a command does is done (commit_output_dirs when it returns,
+// roll_back_output_dirs when it raises, then release_output_dirs, studies/storage/output_dir.hpp).
 #include <string>
 #include <utility>
 
@@ -31,18 +30,17 @@ inline void prepare_call_folder(const std::string& folder, FolderMode mode) {
   if (mode != FolderMode::owned) prepare_output_dir(folder, mode == FolderMode::replace);
 }
 
+// A call that returns commits what it wrote; one that raises puts back what force=True moved aside
+// (a study that journaled a run has committed its replacement already, and stays resumable).
 template <class Call>
 auto in_output_session(Call&& call) {
   try {
     auto result = std::forward<Call>(call)();
+    commit_output_dirs();
     release_output_dirs();
     return result;
-  } catch (const ConfigError&) {
-    discard_created_output_dirs();
-    release_output_dirs();
-    throw;
   } catch (...) {
-    release_output_dirs();
+    release_output_dirs();  // rolls back what was not committed
     throw;
   }
 }

@@ -8,6 +8,7 @@
 #include <fstream>
 
 #include "usvtrack/core/text.hpp"
+#include "usvtrack/studies/storage/output_record.hpp"
 
 namespace usv {
 
@@ -55,9 +56,12 @@ PlotResult plot_folder(const PlottingTool& tool, const std::string& folder) {
   const std::string figures = folder + "/figures";
   std::error_code ec;
   std::filesystem::create_directories(figures, ec);
+  start_record(figures);
+  record_child_outputs(figures, "*");  // what the script writes there is the tool's
   const std::string log = figures + "/plot.log";
   const int code = run_shell(shell_word(tool.python) + " " + shell_word(tool.script) + " " + shell_word(folder) +
                              " >" + shell_word(log) + " 2>&1");
+  record_child_outputs_done(figures, "*");
   result.ok = code == 0;
   if (!result.ok) result.message = "scripts/plot.py exited with status " + std::to_string(code) + "; see " + log;
   return result;
@@ -73,14 +77,21 @@ std::vector<PlotResult> plot_folders(const PlottingTool& tool, const std::vector
   }
   std::string command = shell_word(tool.python) + " " + shell_word(tool.script) + " --log plot.log --jobs " +
                         std::to_string(std::max(1u, jobs));
+  const std::filesystem::path log_path(process_log);
+  const std::filesystem::path log_folder = log_path.has_parent_path() ? log_path.parent_path() : ".";
+  record_child_outputs(log_folder, log_path.filename().string());
   for (const auto& folder : folders) {
     std::error_code ec;
     std::filesystem::create_directories(folder + "/figures", ec);
+    start_record(folder + "/figures");
+    record_child_outputs(folder + "/figures", "*");
     // A log left by an earlier run must not pass for this one's.
     std::filesystem::remove(folder + "/figures/plot.log", ec);
     command += " " + shell_word(folder);
   }
   const int code = run_shell(command + " >" + shell_word(process_log) + " 2>&1");
+  record_child_outputs_done(log_folder, log_path.filename().string());
+  for (const auto& folder : folders) record_child_outputs_done(folder + "/figures", "*");
   for (std::size_t i = 0; i < folders.size(); ++i) {
     const std::string log = folders[i] + "/figures/plot.log";
     results[i].ok = folder_done(log);

@@ -11,36 +11,27 @@
 
 namespace usv {
 
-namespace {
+Sha256::Sha256() : context_(EVP_MD_CTX_new(), EVP_MD_CTX_free) {
+  if (!context_ || EVP_DigestInit_ex(context_.get(), EVP_sha256(), nullptr) != 1)
+    throw IoError("OpenSSL cannot start a SHA-256 digest");
+}
 
-// OpenSSL's streaming digest (EVP), freed on every path.
-class Sha256 {
- public:
-  Sha256() : context_(EVP_MD_CTX_new(), EVP_MD_CTX_free) {
-    if (!context_ || EVP_DigestInit_ex(context_.get(), EVP_sha256(), nullptr) != 1)
-      throw IoError("OpenSSL cannot start a SHA-256 digest");
-  }
-  void add(const char* bytes, std::size_t n) {
-    if (n > 0 && EVP_DigestUpdate(context_.get(), bytes, n) != 1) throw IoError("OpenSSL SHA-256: update failed");
-  }
-  std::string hex() {
-    std::array<unsigned char, EVP_MAX_MD_SIZE> digest{};
-    unsigned int length = 0;
-    if (EVP_DigestFinal_ex(context_.get(), digest.data(), &length) != 1) throw IoError("OpenSSL SHA-256: final failed");
-    static const char* digits = "0123456789abcdef";
-    std::string text;
-    for (unsigned int i = 0; i < length; ++i) {
-      text.push_back(digits[digest[i] >> 4]);
-      text.push_back(digits[digest[i] & 0xf]);
-    }
-    return text;
-  }
+void Sha256::add(const char* bytes, std::size_t n) {
+  if (n > 0 && EVP_DigestUpdate(context_.get(), bytes, n) != 1) throw IoError("OpenSSL SHA-256: update failed");
+}
 
- private:
-  std::unique_ptr<EVP_MD_CTX, decltype(&EVP_MD_CTX_free)> context_;
-};
-
-}  // namespace
+std::string Sha256::hex() {
+  std::array<unsigned char, EVP_MAX_MD_SIZE> digest{};
+  unsigned int length = 0;
+  if (EVP_DigestFinal_ex(context_.get(), digest.data(), &length) != 1) throw IoError("OpenSSL SHA-256: final failed");
+  static const char* digits = "0123456789abcdef";
+  std::string text;
+  for (unsigned int i = 0; i < length; ++i) {
+    text.push_back(digits[digest[i] >> 4]);
+    text.push_back(digits[digest[i] & 0xf]);
+  }
+  return text;
+}
 
 std::string sha256_hex(const std::string& bytes) {
   Sha256 digest;

@@ -16,7 +16,8 @@
 #include "usvtrack/core/errors.hpp"
 #include "usvtrack/core/text.hpp"
 #include "usvtrack/studies/execution/result_fields.hpp"
-#include "usvtrack/studies/execution/interrupt.hpp"
+#include "usvtrack/studies/storage/atomic_file.hpp"
+#include "usvtrack/studies/storage/output_record.hpp"
 
 namespace usv {
 
@@ -287,12 +288,32 @@ JournalContents read_journal(const std::string& path) {
 }
 
 JournalWriter JournalWriter::create(const std::string& path, const JournalHeader& header) {
+  record_appended_file(path);
   const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_APPEND | O_CLOEXEC, 0644);
   if (fd < 0) io_error("cannot create the journal", path);
   JournalWriter writer(fd, path);
   writer.append_line(journal_header_line(header));
   sync_directory_of(path);
   return writer;
+}
+
+JournalWriter JournalWriter::rewrite(const std::string& path, const JournalHeader& header,
+                                     const std::map<std::size_t, StudyRunResult>& finished,
+                                     const std::map<std::size_t, std::string>& labels) {
+  const std::string tmp = path + ".tmp";
+  {
+    const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+    if (fd < 0) io_error("cannot write", tmp);
+    JournalWriter writer(fd, tmp);
+    writer.append_line(journal_header_line(header));
+    for (const auto& [index, result] : finished) writer.append_run(index, labels.at(index), result);
+    writer.sync();
+  }
+  if (::rename(tmp.c_str(), path.c_str()) != 0) io_error("cannot replace the journal", path);
+  sync_directory_of(path);
+  const int fd = ::open(path.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC);
+  if (fd < 0) io_error("cannot open the journal", path);
+  return JournalWriter(fd, path);
 }
 
 JournalWriter JournalWriter::resume(const std::string& path, std::size_t valid_bytes) {
@@ -325,7 +346,7 @@ void JournalWriter::append_run(std::size_t index, const std::string& label, cons
 }
 
 void JournalWriter::append_line(const std::string& line) {
-  if (ending_at_once()) return;  // a second signal: this run is discarded, not recorded
+  if (files_closed_for_ending()) return;  // a second signal: this run is discarded, not recorded
   // One write per record: a kill leaves at most the last record torn, never two interleaved.
   std::size_t written = 0;
   while (written < line.size()) {

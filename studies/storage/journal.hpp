@@ -86,6 +86,11 @@ class JournalWriter {
  public:
   // Starts a journal at path (replacing any file there) with its header.
   static JournalWriter create(const std::string& path, const JournalHeader& header);
+  // Writes the journal at path afresh with these records only (whole, then renamed into place) and
+  // continues it: --resume drops the records of runs whose folders no longer hold what they wrote.
+  static JournalWriter rewrite(const std::string& path, const JournalHeader& header,
+                               const std::map<std::size_t, StudyRunResult>& finished,
+                               const std::map<std::size_t, std::string>& labels);
   // Continues the journal at path after its first valid_bytes bytes (a torn tail is cut off).
   static JournalWriter resume(const std::string& path, std::size_t valid_bytes);
 

@@ -657,7 +657,7 @@ TEST_CASE("an output path that exists and is not empty, or cannot be written, is
                                                                                 "pt-ntsmc.alpha=1.2,1.3", "--force", "--out",
                                                                                 full.string()};
     cases.push_back({"--force over a folder of other files (" + command + ")", args,
-                     {"'" + full.string() + "'", "holds no usvtrack output"}, full, Leaves::unchanged});
+                     {"'" + full.string() + "'", "holds what usvtrack did not write", "keep.txt"}, full, Leaves::unchanged});
   }
   // A folder another usvtrack is writing (its lock held, its pid recorded): refused naming the pid.
   const fs::path busy = dir / "busy";

@@ -23,7 +23,7 @@ def test_the_same_folder_is_written_again_with_force_and_keeps_only_the_new_run(
     second = usvtrack.run(usvtrack.Scenario.from_config(config("paper-5.1.ini"),
                                                          overrides={"simulation.duration": 3}), out=folder, force=True)
     assert (first.t_final, second.t_final) == (2, 3)
-    assert sorted(os.listdir(folder)) == [".usvtrack", "summary.json", "timeseries.csv"]
+    assert sorted(os.listdir(folder)) == [".usvtrack", ".usvtrack-files", "summary.json", "timeseries.csv"]
     assert second.timeseries["t"][-1] == 3
 
 
@@ -59,3 +59,15 @@ def test_a_folder_is_locked_against_another_process_while_a_call_writes_it(tmp_p
         _, err = writer.communicate(timeout=60)
     assert writer.returncode != 0 and "Interrupted" in err and "nothing was written" in err
     assert not folder.exists()  # the interrupted run made it and wrote nothing into it
+
+
+def test_force_refuses_a_folder_with_a_file_usvtrack_did_not_write_and_leaves_it_as_it_was(tmp_path):
+    folder = tmp_path / "run"
+    usvtrack.run(usvtrack.Scenario.from_config(config("paper-5.1.ini"), overrides=SHORT), out=folder)
+    (folder / "analysis").mkdir()
+    (folder / "analysis" / "notebook.ipynb").write_text("{}")
+    before = (folder / "summary.json").read_bytes()
+    with pytest.raises(usvtrack.ConfigError, match=r"analysis/notebook.ipynb \(not written by usvtrack\)"):
+        usvtrack.run(usvtrack.Scenario.from_config(config("paper-5.1.ini"), overrides=SHORT), out=folder, force=True)
+    assert (folder / "summary.json").read_bytes() == before
+    assert (folder / "analysis" / "notebook.ipynb").read_text() == "{}"

@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -364,4 +365,107 @@ TEST_CASE("a Monte Carlo study of ten million seeds starts at once, and SIGTERM 
   const JournalContents journal = journal_of(out);
   CHECK(journal.header.runs == 10000000);
   CHECK(run_folders(out).count("0000000") == 1);  // seven digits: the width of the study's size
+}
+
+namespace {
+
+// Six short runs with time series (each about 60 kB), so that a file-size limit fails the runs'
+// files before the journal's.
+Args sweep_with_series(const fs::path& out) {
+  return {"sweep", "--config", paper_51, "--controller", "pt-ntsmc", "--grid", "pt-ntsmc.predefined_time=1,1.2,1.4",
+          "--grid", "simulation.duration=0.5,3", "--no-figures", "--quiet", "--jobs", "1", "--out", out.string()};
+}
+
+std::string shell_line(const Args& args) {
+  std::string line = "exec '" + std::string(USVTRACK_CLI) + "'";
+  for (const auto& a : args) line += " '" + a + "'";
+  return line;
+}
+
+}  // namespace
+
+TEST_CASE("a run whose files the system failed is not journaled, and --resume runs it again") {
+  const fs::path reference = scratch_path("io-retry-reference"), out = scratch_path("io-retry");
+  const fs::path log = scratch_path("io-retry.log");
+  REQUIRE(run_to_end(sweep_with_series(reference), log).status == 0);
+  // A file-size limit of 40 kB stands in for a full disk: the 3 s runs' timeseries.csv fail (EFBIG).
+  const std::string command =
+      "ulimit -f 40; trap '' XFSZ; " + shell_line(sweep_with_series(out)) + " > '" + log.string() + "' 2>&1";
+  const int raw = std::system(command.c_str());
+  const std::string output = read_text(log);
+  INFO(output);
+  CHECK(WIFEXITED(raw));
+  CHECK(WEXITSTATUS(raw) == 4);
+  CHECK(output.find("could not be written") != std::string::npos);
+  CHECK(output.find("--resume") != std::string::npos);
+  const JournalContents journal = journal_of(out);
+  REQUIRE(journal.has_header);
+  CHECK(journal.finished.size() < 6);
+  for (const auto& [index, result] : journal.finished) CHECK(result.status == RunStatus::completed);
+  CHECK_FALSE(fs::exists(out / "runs.csv"));
+  const Ended resumed = run_to_end(with(sweep_with_series(out), {"--resume"}), log);
+  INFO(resumed.output);
+  REQUIRE(resumed.status == 0);
+  CHECK(read_bytes(out / "runs.csv") == read_bytes(reference / "runs.csv"));
+  CHECK(read_bytes(out / "study.json") == read_bytes(reference / "study.json"));
+}
+
+TEST_CASE("a resumed study runs again the journaled runs whose folders no longer hold what they wrote") {
+  const fs::path reference = scratch_path("resume-check-reference"), out = scratch_path("resume-check");
+  const fs::path log = scratch_path("resume-check.log");
+  REQUIRE(run_to_end(sweep_with_series(reference), log).status == 0);
+  REQUIRE(run_to_end(sweep_with_series(out), log).status == 0);
+  fs::remove_all(out / "runs" / "1");
+  { std::ofstream(out / "runs" / "2" / "summary.json", std::ios::app) << "\n"; }
+  fs::remove(out / "runs" / "4" / "timeseries.csv");
+  { std::ofstream(out / "runs" / "5" / "timeseries.csv", std::ios::in | std::ios::out) << "#"; }  // same size
+  const Ended resumed = run_to_end(with(sweep_with_series(out), {"--resume"}), log);
+  INFO(resumed.output);
+  REQUIRE(resumed.status == 0);
+  CHECK(resumed.output.find("4 journaled runs run again") != std::string::npos);
+  CHECK(resumed.output.find("run 1 (runs/1): the folder is missing") != std::string::npos);
+  CHECK(resumed.output.find("run 2 (runs/2): summary.json differs from what was written") != std::string::npos);
+  CHECK(resumed.output.find("run 4 (runs/4): timeseries.csv is missing") != std::string::npos);
+  CHECK(resumed.output.find("run 5 (runs/5): timeseries.csv differs from what was written (sha256)") != std::string::npos);
+  for (const char* run : {"1", "2", "4", "5"}) {
+    INFO("run " << run);
+    CHECK(fs::exists(out / "runs" / run / "summary.json"));  // its timing differs from the reference's
+    CHECK(read_bytes(out / "runs" / run / "timeseries.csv") == read_bytes(reference / "runs" / run / "timeseries.csv"));
+  }
+  CHECK(read_bytes(out / "runs.csv") == read_bytes(reference / "runs.csv"));
+  CHECK(journal_of(out).finished.size() == 6);
+  // Whole again: a second --resume runs nothing.
+  const Ended again = run_to_end(with(sweep_with_series(out), {"--resume"}), log);
+  CHECK(again.status == 0);
+  CHECK(again.output.find("run again") == std::string::npos);
+}
+
+TEST_CASE("a study whose folder is deleted or moved while it runs stops at once and makes nothing again") {
+  for (const bool moved : {false, true}) {
+    const fs::path out = scratch_path(moved ? "gone-moved" : "gone-deleted"), elsewhere = scratch_path("gone-elsewhere");
+    const fs::path log = scratch_path("gone.log");
+    Args slow = with(sweep_of_30(out), {"--set", "simulation.duration=300", "--no-figures", "--quiet"});
+    for (auto& a : slow)
+      if (a == "simulation.duration=4") a = "simulation.output_interval=0.01";
+    for (auto& a : slow)
+      if (a == "2") a = "1";  // --jobs 1
+    const pid_t pid = spawn_cli(slow, log);
+    REQUIRE(pid > 0);
+    REQUIRE(wait_for_journal(pid, out, 1));
+    std::error_code ec;
+    if (moved)
+      fs::rename(out, elsewhere);
+    else  // rm -rf as a user would, racing the files the run in flight writes
+      for (int tries = 0; tries < 100 && (fs::remove_all(out, ec), ec); ++tries) {
+      }
+    const auto start = std::chrono::steady_clock::now();
+    const Ended e = wait_for(pid, log);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    INFO(e.output);
+    CHECK(e.status == 4);
+    CHECK(e.output.find("was deleted or moved while the command wrote into it; the study stopped") != std::string::npos);
+    CHECK(seconds < 20);  // one run in flight at most, not the 29 left
+    CHECK_FALSE(fs::exists(out));
+    fs::remove_all(elsewhere);
+  }
 }

@@ -98,17 +98,24 @@ TEST_CASE("an existing, non-empty output directory is refused, and --force repla
   // A folder of someone else's files is never replaced, with or without --force.
   const auto not_ours = run_cli("run " + config + " --set simulation.duration=0.5 --force --out " + out.string());
   CHECK(not_ours.status == 2);
-  CHECK(not_ours.output.find("holds no usvtrack output") != std::string::npos);
+  CHECK(not_ours.output.find("holds what usvtrack did not write: keep.txt (not written by usvtrack)") != std::string::npos);
   CHECK_FALSE(fs::exists(out / "summary.json"));
   CHECK(read_text(out / "keep.txt") == "data");
-  // Over a run's output, --force replaces it as a whole: a file beside it does not survive.
+  // Over a run's output, a file a user added beside it stops --force, named, and nothing is touched.
   const fs::path ours = scratch_path("existing-run");
   REQUIRE(run_cli("run " + config + " --set simulation.duration=0.5 --out " + ours.string()).status == 0);
-  { std::ofstream(ours / "stale.txt") << "from before"; }
-  const auto forced = run_cli("run " + config + " --set simulation.duration=0.5 --force --out " + ours.string());
+  const std::string summary = read_text(ours / "summary.json");
+  { std::ofstream(ours / "notes.txt") << "from before"; }
+  const auto refused_notes = run_cli("run " + config + " --set simulation.duration=0.3 --force --out " + ours.string());
+  CHECK(refused_notes.status == 2);
+  CHECK(refused_notes.output.find("notes.txt (not written by usvtrack)") != std::string::npos);
+  CHECK(read_text(ours / "summary.json") == summary);
+  CHECK(read_text(ours / "notes.txt") == "from before");
+  // Without it, --force replaces exactly what the run wrote.
+  fs::remove(ours / "notes.txt");
+  const auto forced = run_cli("run " + config + " --set simulation.duration=0.3 --force --out " + ours.string());
   CHECK(forced.status == 0);
-  CHECK(fs::exists(ours / "summary.json"));
-  CHECK_FALSE(fs::exists(ours / "stale.txt"));
+  CHECK(read_text(ours / "summary.json") != summary);
   for (const auto& e : fs::directory_iterator(ours)) CHECK(e.path().filename().string().rfind(".replaced", 0) != 0);
 }
 
@@ -284,8 +291,8 @@ Ended run_signalled(const std::string& name, const fs::path& out, const fs::path
 
 }  // namespace
 
-TEST_CASE("SIGINT or SIGTERM stops a run at its next step: it writes nothing and leaves no temporary file") {
-  for (const int signal : {SIGINT, SIGTERM}) {
+TEST_CASE("SIGINT, SIGTERM or SIGHUP stops a run at its next step: it writes nothing and leaves no temporary file") {
+  for (const int signal : {SIGINT, SIGTERM, SIGHUP}) {
     INFO("signal " << signal);
     const std::string name = "interrupted-run-" + std::to_string(signal);
     const fs::path out = scratch_path(name);

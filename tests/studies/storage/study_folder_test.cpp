@@ -47,7 +47,8 @@ TEST_CASE("a folder holding a study's journal is named as such, resumed only wit
                    "or start afresh with force=True") == 0);
   CHECK(refusal(dir, StudyFolderMode::resume, false).empty());
   CHECK(fs::exists(journal_path(dir.string())));  // resumed: kept as it is
-  CHECK(refusal(dir, StudyFolderMode::replace, false).empty());
+  // A journal written by hand is not the tool's: --force does not replace it.
+  CHECK(refusal(dir, StudyFolderMode::replace, false).find("journal (not written by usvtrack)") != std::string::npos);
 }
 
 TEST_CASE("a journal one folder down counts for a nested study, and only for one") {
