@@ -29,6 +29,7 @@ add_library(usvtrack_studies SHARED
   execution/run_dispatch.cpp
   execution/run_list.cpp
   execution/study_runner.cpp
+  execution/summary_values.cpp
   execution/thread_pool.cpp
   drivers/compare.cpp
   drivers/controller_variant.cpp

@@ -22,12 +22,11 @@
 #include "usvtrack/core/text.hpp"
 #include "usvtrack/core/vessel_registry.hpp"
 #include "usvtrack/studies/storage/data_files.hpp"
-#include "usvtrack/studies/storage/file_checksum.hpp"
-#include "usvtrack/studies/storage/json_reader.hpp"
 #include "usvtrack/studies/storage/output_dir.hpp"
 #include "usvtrack/studies/setup/plugin_loader.hpp"
 #include "usvtrack/studies/execution/result_fields.hpp"
 #include "usvtrack/studies/execution/run.hpp"
+#include "usvtrack/studies/execution/summary_values.hpp"
 #include "usvtrack/studies/setup/scenario.hpp"
 #include "usvtrack/studies/execution/interrupt.hpp"
 #include "usvtrack/build_info.hpp"
@@ -60,78 +59,6 @@ std::string usage_text() {
 
 bool parse(int argc, char** argv, const po::options_description& desc, po::variables_map& vm, const char* usage) {
   return parse_options(argc, argv, desc, vm, usage);
-}
-
-const std::string& summary_text(const JsonValue& summary, const std::string& key, const std::string& path) {
-  const JsonValue* v = summary.find(key);
-  if (!v || v->kind() != JsonValue::Kind::string)
-    throw ConfigError("'" + printable(path, 400) + "' has no \"" + key + "\" entry; allowed: a summary.json written by usvtrack run");
-  return v->string();
-}
-
-// The resolved values recorded in a summary.json ("scenario"), checked against this build's
-// schema. A summary from another version or revision is accepted with a warning; an input
-// file whose checksum changed since is refused (the run would not be the same).
-ParameterValues values_from_summary(const std::string& path) {
-  const JsonValue summary = read_json_file(path);
-  const JsonValue* scenario = summary.find("scenario");
-  if (!scenario || !scenario->is_object())
-    throw ConfigError("'" + printable(path, 400) + "' has no \"scenario\" object; allowed: a summary.json written by usvtrack run");
-  for (const char* key : {"usvtrack_version", "git_revision"}) {
-    const std::string& recorded = summary_text(summary, key, path);
-    const std::string current = std::string(key) == "usvtrack_version" ? build::version : build::git_revision;
-    if (recorded != current)
-      std::cerr << "usvtrack: warning: '" << printable(path, 400) << "' was written by " << key << " "
-                << printable(recorded) << ", this is " << current << "; the results may differ\n";
-  }
-  const ParameterSchema schema = scenario_schema();
-  std::map<std::string, std::string> given, origins;
-  for (const auto& [key, v] : scenario->members()) {
-    const ParameterSpec* spec = schema.find(key);
-    if (!spec) {
-      std::string plugins;
-      if (const JsonValue* list = summary.find("plugins"); list && list->is_array())
-        for (const auto& p : list->items()) plugins += " --plugin " + p.string();
-      throw ConfigError("'" + printable(path, 400) + "': scenario key '" + printable(key) + "' is not a key of this usvtrack" +
-                        (plugins.empty() ? std::string(" (see usvtrack keys)")
-                                         : "; the run used plugins, load them with" + plugins));
-    }
-    if (v.kind() != JsonValue::Kind::string)
-      throw ConfigError("'" + printable(path, 400) + "': scenario key '" + printable(key) + "' is not a string");
-    if (v.string().empty() && spec->optional) continue;  // recorded as unset
-    given[key] = v.string();
-    origins[key] = "'" + printable(path, 400) + "' (scenario." + printable(key) + ")";
-  }
-  ParameterValues values = ParameterValues::resolve(schema, given, origins);
-  // The rerun keeps the original's account of where its values came from, and adds the summary.
-  ValuesProvenance provenance;
-  provenance.summary_file = path;
-  if (const JsonValue* config = summary.find("config"); config && config->is_object()) {
-    if (const JsonValue* file = config->find("file"); file && file->kind() == JsonValue::Kind::string)
-      provenance.config_file = file->string();
-    const auto count = [&](const char* key) -> std::size_t {
-      const JsonValue* n = config->find(key);
-      return n && n->is_number() && n->number() >= 0 ? static_cast<std::size_t>(n->number()) : 0;
-    };
-    provenance.keys_from_file = count("keys_from_file");
-    provenance.keys_from_command_line = count("keys_from_command_line");
-  }
-  values.set_provenance(provenance);
-  if (const JsonValue* files = summary.find("input_files"); files && files->is_object()) {
-    for (const auto& spec : schema.specs()) {
-      const JsonValue* entry = files->find(spec.key);
-      if (!entry) continue;
-      const JsonValue* sha = entry->find("sha256");
-      if (!sha || sha->kind() != JsonValue::Kind::string)
-        throw ConfigError("'" + printable(path, 400) + "': input_files." + spec.key + " has no sha256");
-      const std::string& file = values.text(spec.key);
-      const FileChecksum now = file_checksum(file);
-      if (now.sha256 != sha->string())
-        throw ConfigError(spec.key + " = '" + printable(file, 400) + "' has changed since '" + printable(path, 400) + "' was written: sha256 " +
-                          now.sha256 + ", recorded " + sha->string() + "; allowed: the same file");
-    }
-  }
-  return values;
 }
 
 int command_run(int argc, char** argv) {

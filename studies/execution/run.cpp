@@ -157,8 +157,8 @@ void write_metrics_json(JsonWriter& j, const RunMetrics& m) {
   });
 }
 
-// The key "file" of the sections in use (the disturbance's, the controller's) names an input
-// file (waves.file); its checksum lets a rerun from the summary see a changed file.
+}  // namespace
+
 std::vector<std::string> input_file_keys(const ParameterValues& values) {
   std::vector<std::string> keys;
   for (const std::string& section : {values.text("disturbance.type"), values.text("controller.name")}) {
@@ -168,8 +168,6 @@ std::vector<std::string> input_file_keys(const ParameterValues& values) {
   }
   return keys;
 }
-
-}  // namespace
 
 const char* to_string(RunStatus status) {
   switch (status) {

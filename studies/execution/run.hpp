@@ -5,6 +5,7 @@
 #include <optional>
 #include <ostream>
 #include <string>
+#include <vector>
 
 #include "usvtrack/integrators/simulator.hpp"
 #include "usvtrack/studies/setup/scenario.hpp"
@@ -86,6 +87,11 @@ OutputEstimate estimated_run_output(const ParameterValues& values);
 void check_output_size(const ParameterValues& values, const OutputEstimate& estimate, const std::string& what);
 
 void write_summary_json(std::ostream& out, const Scenario& scenario, const RunRecord& record);
+
+// The keys whose value names an input file the run reads (the key "file" of the sections in use,
+// the disturbance's and the controller's: waves.file), when set. summary.json records each file's
+// checksum under "input_files", so that a rerun from the summary sees a changed file.
+std::vector<std::string> input_file_keys(const ParameterValues& values);
 
 // Writes text to path through path + ".tmp" and a rename, so readers never see half a file.
 void write_file_atomically(const std::string& path, const std::string& text);
