@@ -14,6 +14,7 @@ add_library(usvtrack_studies SHARED
   storage/atomic_file.cpp
   storage/data_files.cpp
   storage/file_checksum.cpp
+  storage/finished_folder.cpp
   storage/journal.cpp
   storage/json_reader.cpp
   storage/json_writer.cpp

@@ -380,6 +380,11 @@ std::vector<ClaimResult> evaluate_theorem2(const LyapunovTrace& trace, const Cla
       c.time = *conv;
       c.margin = Tc - *conv;
       c.verdict = *conv <= Tc && sup_after < eps ? Verdict::holds_within_tolerance : Verdict::violated;
+      if (*conv <= Tc && !(sup_after < eps)) {
+        // In time, but a sample after T_c is outside the band: the margin is the band's, which fails.
+        c.margin = eps - sup_after;
+        c.margin_unit = std::string("rad or m (band minus the largest |eta_e,i| after T_c)");
+      }
     }
     out.push_back(c);
   }
@@ -435,18 +440,32 @@ std::vector<ClaimResult> evaluate_lemma2(const LyapunovTrace& trace, const Claim
     // decides the sign there.
     const bool inequality_exact = worst <= 0.0;
     const bool inequality_ok = worst <= VerifyTolerances::lemma2_relative;
+    // A violation of the settling part has the settling's margin (the inequality's would say it
+    // held), and none when X_i never settled: by how much it is late the run does not show.
     if (!settled) {
       c.verdict = ctx.t_end < k.settling_bound ? Verdict::not_reached : Verdict::violated;
-      if (c.verdict == Verdict::violated) c.note = "X_i did not settle although the run passed the Lemma 2 bound";
+      if (c.verdict == Verdict::violated) {
+        c.note = "X_i did not settle although the run passed the Lemma 2 bound";
+        c.margin = std::numeric_limits<double>::quiet_NaN();
+        c.time.reset();
+      }
     } else {
       const bool settling_ok = *settled <= k.settling_bound;
       c.verdict = !(inequality_ok && settling_ok) ? Verdict::violated
                   : inequality_exact                ? Verdict::holds
                                                     : Verdict::holds_within_tolerance;
-      if (!settling_ok) c.note = "X_i settled after the Lemma 2 bound";
+      if (!settling_ok) {
+        c.note = "X_i settled after the Lemma 2 bound";
+        c.margin = k.settling_bound - *settled;
+        c.margin_unit = std::string("s (the settling bound minus the time into the band)");
+        c.time = *settled;
+      }
     }
     if (!inequality_ok) {
       c.verdict = Verdict::violated;
+      c.margin = -worst;  // the inequality's, which fails
+      c.margin_unit = std::string("relative");
+      c.time = t_worst;
       c.note = "eq. (12) fails on " + text(failing) + " s of the " + text(checked) +
                " s checked (eq. 40 assumes s = 0 exactly)";
     } else if (worst == -inf && verdict_holds(c.verdict)) {
@@ -477,7 +496,7 @@ std::vector<ClaimResult> evaluate_theorem3(const LyapunovTrace& trace, const Cla
   premise.inequality = "0 < varsigma l < 1";
   premise.measured = {{"varsigma_l", ctx.varsigma * l}, {"l_estimated", l}};
   premise.bound = {{"varsigma_l", 1.0}};
-  premise.margin = 1.0 - ctx.varsigma * l;
+  premise.margin = std::min(ctx.varsigma * l, 1.0 - ctx.varsigma * l);  // to the nearer end: < 0 outside (0, 1)
   premise.verdict = ctx.varsigma * l > 0.0 && ctx.varsigma * l < 1.0 ? Verdict::holds : Verdict::violated;
   premise.note = l_note;
   out.push_back(premise);

@@ -41,6 +41,10 @@ std::string rounded_text(const std::string& text) {
   return out;
 }
 
+// A margin is a distance from the bound: an infinite one measures nothing (a run that did not
+// settle has no margin), so it reads as unknown, like NaN.
+bool margin_known(const ClaimResult& c) { return std::isfinite(c.margin); }
+
 std::string pairs(const std::vector<std::pair<std::string, double>>& v) {
   std::string out;
   for (const auto& [k, x] : v) out += (out.empty() ? "" : ", ") + k + " = " + num(x);
@@ -78,7 +82,7 @@ void write_claims_json(std::ostream& out, const ClaimsHeader& header, const std:
     for (const auto& [k, v] : c.bound) j.key(k).value(v);
     j.end_object();
     j.key("verdict").value(verdict_name(c.verdict));
-    j.key("margin").value(c.margin);  // NaN is written as null
+    j.key("margin").value(c.margin);  // NaN and infinities are written as null: unknown
     if (!c.margin_unit.empty()) j.key("margin_unit").value(c.margin_unit);
     j.key("time");
     c.time ? j.value(*c.time) : j.null();
@@ -107,13 +111,15 @@ void write_claims_markdown(std::ostream& out, const std::string& title, const Cl
   }
   out << ".\n\n"
       << "The margin of a claim is its bound minus what was measured, in the unit shown: positive, the claim "
-         "holds with that much room; negative, it is violated by that much (at the time shown). \"holds "
+         "holds with that much room; negative, it is violated by that much (at the time shown); \"-\", not known (a run that did not settle "
+         "is late by an amount it does not show). \"holds "
          "vacuously\": it held, but in a form that said nothing on this run; \"not exercised\": what it speaks of "
          "never happened, so it was not tested.\n\n";
   out << "| claim | verdict | margin | at t (s) |\n|---|---|---|---|\n";
   for (const auto& c : claims)
     out << "| [" << cell(c.name) << "](#" << c.name << ") | **" << verdict_name(c.verdict) << "** | "
-        << num(c.margin) << (c.margin_unit.empty() || std::isnan(c.margin) ? std::string() : " " + cell(c.margin_unit))
+        << (margin_known(c) ? num(c.margin) : std::string("-"))
+        << (c.margin_unit.empty() || !margin_known(c) ? std::string() : " " + cell(c.margin_unit))
         << " | " << (c.time ? num(*c.time) : "-") << " |\n";
   for (const auto& c : claims) {
     out << "\n<a id=\"" << c.name << "\"></a>\n### " << c.name << ": " << verdict_name(c.verdict) << "\n\n";
@@ -121,7 +127,7 @@ void write_claims_markdown(std::ostream& out, const std::string& title, const Cl
     if (!c.inequality.empty()) out << "- Checked: " << c.inequality << ".\n";
     out << "- Measured: " << pairs(c.measured) << ".\n";
     out << "- Bound: " << pairs(c.bound) << ".\n";
-    if (!std::isnan(c.margin))
+    if (margin_known(c))
       out << "- Margin: " << num(c.margin) << (c.margin_unit.empty() ? "" : " " + c.margin_unit)
           << (c.time ? " at t = " + num(*c.time) + " s" : "") << ".\n";
     if (!c.tolerance.empty()) out << "- Tolerance: " << rounded_text(c.tolerance) << ".\n";

@@ -11,6 +11,8 @@
 #include "usvtrack/core/errors.hpp"
 #include "usvtrack/core/text.hpp"
 #include "usvtrack/studies/storage/data_files.hpp"
+#include "usvtrack/studies/storage/finished_folder.hpp"
+#include "usvtrack/studies/storage/output_dir.hpp"
 #include "usvtrack/studies/execution/run.hpp"
 #include "usvtrack/studies/setup/scenario.hpp"
 #include "usvtrack/studies/claims/claims_report.hpp"
@@ -217,8 +219,13 @@ VerifyRunResult verify_run(const Scenario& scenario, const std::string& out_dir,
   return result;
 }
 
-ClaimResult verify_sweep(const std::string& sweep_dir, const std::string& out_dir) {
-  const std::vector<RunSummary> runs = read_run_summaries(sweep_dir);
+ClaimResult verify_sweep(const std::string& sweep_dir, const std::string& out_dir, const StudyFolderWords& words) {
+  open_finished_folder(sweep_dir, words, false);  // refused before anything is locked
+  std::error_code ec;
+  // Into the sweep's own folder: locked first, so that no writer starts there while it is read and
+  // the claims are written (another writer holding it was refused above, naming its pid).
+  if (std::filesystem::equivalent(sweep_dir, out_dir, ec)) prepare_output_dir(out_dir, OutputMode::resume);
+  const std::vector<RunSummary> runs = read_run_summaries(open_finished_folder(sweep_dir, words));
   const ClaimResult claim = evaluate_predefined_time_property(runs);
   ClaimsHeader header;
   header.facts = {{"sweep", sweep_dir}};

@@ -11,6 +11,7 @@
 #include "usvtrack/studies/claims/claims.hpp"
 #include "usvtrack/studies/claims/cross_run.hpp"
 #include "usvtrack/studies/claims/lyapunov_trace.hpp"
+#include "usvtrack/studies/storage/study_folder.hpp"
 
 namespace usv {
 
@@ -40,7 +41,12 @@ ClaimContext claim_context(const Scenario& scenario, const VerifyOptions& option
 VerifyRunResult verify_run(const Scenario& scenario, const std::string& out_dir, const VerifyOptions& options);
 
 // The cross-run claims of the runs below sweep_dir, written to out_dir (claims.json, claims.md).
-ClaimResult verify_sweep(const std::string& sweep_dir, const std::string& out_dir);
+// sweep_dir is read only when it is finished and no other process writes it
+// (open_finished_folder: a ConfigError says why not); out_dir, when another folder, is made ready
+// by the caller, and when it is sweep_dir, locked here for the reading and the writing. words:
+// how the caller names the folder and --resume in its messages.
+ClaimResult verify_sweep(const std::string& sweep_dir, const std::string& out_dir,
+                         const StudyFolderWords& words = {"--force", "--resume", "--sweep"});
 
 // The CSV text of a verified run (one row per output sample).
 std::string verify_timeseries_csv(const LyapunovTrace& trace, const ClaimContext& ctx);

@@ -2,6 +2,7 @@
 #include <boost/program_options.hpp>
 
 #include <cmath>
+#include <filesystem>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -9,6 +10,7 @@
 #include "usvtrack/core/errors.hpp"
 #include "usvtrack/studies/cli/command_registry.hpp"
 #include "usvtrack/studies/cli/options.hpp"
+#include "usvtrack/studies/storage/finished_folder.hpp"
 #include "usvtrack/studies/storage/output_dir.hpp"
 #include "usvtrack/studies/setup/scenario.hpp"
 #include "usvtrack/studies/claims/verify.hpp"
@@ -32,7 +34,7 @@ int strict_status(bool strict, const std::vector<ClaimResult>& claims) {
 void print_claims(const std::vector<ClaimResult>& claims) {
   for (const auto& c : claims) {
     std::cout << "  " << c.name << ": " << verdict_name(c.verdict);
-    if (!std::isnan(c.margin)) std::cout << " (margin " << c.margin << (c.margin_unit.empty() ? "" : " " + c.margin_unit) << ")";
+    if (std::isfinite(c.margin)) std::cout << " (margin " << c.margin << (c.margin_unit.empty() ? "" : " " + c.margin_unit) << ")";
     std::cout << "\n";
   }
 }
@@ -67,10 +69,13 @@ int command_verify(int argc, char** argv) {
     if (vm.count("config") || vm.count("controller") || vm.count("set"))
       throw ConfigError("--sweep checks existing runs: it takes no --config, --controller or --set");
     const std::string sweep = vm["sweep"].as<std::string>();
+    // A sweep still running, or stopped, is refused before --out is touched.
+    open_finished_folder(sweep, {"--force", "--resume", "--sweep"}, false);
     std::string out = sweep;
-    if (vm.count("out")) {
+    std::error_code ec;
+    if (vm.count("out") && !std::filesystem::equivalent(vm["out"].as<std::string>(), sweep, ec)) {
       out = vm["out"].as<std::string>();
-      prepare_output_dir(out, vm.count("force") > 0);
+      prepare_output_dir(out, vm.count("force") > 0);  // --out the sweep itself: written into, never replaced
     }
     const ClaimResult claim = verify_sweep(sweep, out);
     std::cout << "cross-run claims of " << sweep << " (written to " << out << "/claims.md):\n";

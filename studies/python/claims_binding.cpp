@@ -6,6 +6,9 @@
 
 #include <pybind11/stl.h>
 
+#include <cmath>
+#include <filesystem>
+#include <limits>
 #include <string>
 
 #include "metrics_conversion.hpp"
@@ -14,6 +17,7 @@
 #include "usvtrack/core/errors.hpp"
 #include "usvtrack/studies/claims/verify.hpp"
 #include "usvtrack/studies/setup/scenario.hpp"
+#include "usvtrack/studies/storage/finished_folder.hpp"
 #include "usvtrack/studies/storage/output_dir.hpp"
 
 namespace py = pybind11;
@@ -39,7 +43,8 @@ py::dict claim_record(const ClaimResult& claim) {
   out["holds"] = verdict_holds(claim.verdict);
   out["measured"] = named_numbers(claim.measured);
   out["bound"] = named_numbers(claim.bound);
-  out["margin"] = claim.margin;
+  // NaN when not known, as claims.json's null (an infinite margin measures nothing either).
+  out["margin"] = std::isfinite(claim.margin) ? claim.margin : std::numeric_limits<double>::quiet_NaN();
   out["margin_unit"] = claim.margin_unit;
   out["time"] = claim.time ? py::object(py::float_(*claim.time)) : py::object(py::none());
   out["tolerance"] = claim.tolerance;
@@ -87,8 +92,12 @@ py::dict verify_runs(const std::string& sweep_folder, const std::string& out, co
     py::gil_scoped_release release;
     const FolderMode folder_mode = folder_mode_named(mode, false);
     claim = in_output_session([&] {
-      prepare_call_folder(out, folder_mode);
-      return verify_sweep(sweep_folder, out);
+      const StudyFolderWords words = python_folder_words("folder");
+      open_finished_folder(sweep_folder, words, false);  // a study still running, or stopped, before out is touched
+      std::error_code ec;
+      // out the sweep itself: written into (locked by verify_sweep), never replaced.
+      if (!std::filesystem::equivalent(sweep_folder, out, ec)) prepare_call_folder(out, folder_mode);
+      return verify_sweep(sweep_folder, out, words);
     });
   }
   return claim_record(claim);

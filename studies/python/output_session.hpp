@@ -9,6 +9,7 @@
 
 #include "usvtrack/core/errors.hpp"
 #include "usvtrack/studies/storage/output_dir.hpp"
+#include "usvtrack/studies/storage/study_folder.hpp"
 
 namespace usv::python {
 
@@ -29,6 +30,11 @@ inline FolderMode folder_mode_named(const std::string& word, bool study) {
 // The folder of a run or of a check that writes files: made ready unless owned.
 inline void prepare_call_folder(const std::string& folder, FolderMode mode) {
   if (mode != FolderMode::owned) prepare_output_dir(folder, mode == FolderMode::replace);
+}
+
+// How messages name a folder and the two choices in Python (folder: the argument's name).
+inline StudyFolderWords python_folder_words(const std::string& folder) {
+  return StudyFolderWords{"force=True", "resume=True", folder};
 }
 
 template <class Call>

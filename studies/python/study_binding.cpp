@@ -20,6 +20,8 @@
 #include "usvtrack/studies/execution/grid.hpp"
 #include "usvtrack/studies/reports/figures.hpp"
 #include "usvtrack/studies/storage/data_files.hpp"
+#include "usvtrack/studies/storage/finished_folder.hpp"
+#include "usvtrack/studies/storage/output_dir.hpp"
 #include "usvtrack/studies/storage/study_folder.hpp"
 
 namespace py = pybind11;
@@ -64,7 +66,7 @@ auto run_study(const StudyFolder& folder, StudyOptions& options, Driver&& driver
     ScopedInterruptHandlers handlers(InterruptScope::study);  // before the folder, as on the command line
     try {
       if (!folder.owned)
-        prepare_study_folder(folder.path, folder.mode, false, StudyFolderWords{"force=True", "resume=True", "out"});
+        prepare_study_folder(folder.path, folder.mode, false, python_folder_words("out"));
       return driver();
     } catch (const StudyInterrupted& e) {
       throw_study_interrupted(e, folder.path, folder.owned);
@@ -133,12 +135,33 @@ py::object draw_figures(const std::string& folder, const std::string& script) {
   PlotResult plotted;
   {
     py::gil_scoped_release release;  // both start a Python process of their own
-    tool = find_plotting_tool(script.empty() ? data_file("scripts/plot.py") : script);
-    if (tool.available) plotted = plot_folder(tool, folder);
+    in_output_session([&] {
+      // The figures read a finished folder and are written into it: locked meanwhile, as a command's.
+      open_finished_folder(folder, python_folder_words("folder"), false);
+      prepare_output_dir(folder, OutputMode::resume);
+      tool = find_plotting_tool(script.empty() ? data_file("scripts/plot.py") : script);
+      if (tool.available) plotted = plot_folder(tool, folder);
+      return 0;
+    });
   }
   if (!tool.available) return py::str(tool.reason);
   if (!plotted.ok) throw IoError("figures of " + folder + ": " + plotted.message);
   return py::none();
+}
+
+// A folder of finished output opened for reading (studies/storage/finished_folder.hpp): its kind,
+// or ConfigError saying why it cannot be read yet (another process writes it, a study in it did
+// not finish). The Python side reads a study's tables only after this.
+py::dict open_folder(const std::string& folder) {
+  FinishedFolder opened;
+  {
+    py::gil_scoped_release release;
+    opened = open_finished_folder(folder, python_folder_words("folder"), false);
+  }
+  py::dict out;
+  out["kind"] = finished_kind_name(opened.kind);
+  out["study_kind"] = opened.study_kind;
+  return out;
 }
 
 }  // namespace
@@ -153,6 +176,8 @@ void bind_studies(py::module_& m) {
   m.def("run_montecarlo", &montecarlo, py::arg("scenario"), py::arg("seeds"), py::arg("first_seed"),
         py::arg("seed_key"), py::arg("folder"), py::arg("mode"), py::arg("jobs") = 0, py::arg("quiet") = true,
         "Runs a Monte Carlo study as `usvtrack montecarlo` into folder; usvtrack.montecarlo() wraps it.");
+  m.def("open_finished_folder", &open_folder, py::arg("folder"),
+        "Checks that a folder is finished and not being written (else ConfigError says why); returns its kind.");
   m.def("draw_figures", &draw_figures, py::arg("folder"), py::arg("script") = "",
         "Draws the figures of a folder with scripts/plot.py; usvtrack.draw_figures() wraps it.");
 }

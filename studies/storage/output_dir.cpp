@@ -169,6 +169,22 @@ void discard_created_output_dirs() {
   created.clear();
 }
 
+std::optional<std::string> output_dir_writer(const std::string& path) {
+  const int fd = ::open((fs::path(path) / output_lock_name).c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return std::nullopt;
+  std::optional<std::string> writer;
+  // A shared lock is refused while a writer holds its exclusive one (this process's own included:
+  // flock locks belong to open files, not processes), and is dropped with the descriptor.
+  if (::flock(fd, LOCK_SH | LOCK_NB) != 0) {
+    char buffer[32] = {};
+    const ssize_t n = ::pread(fd, buffer, sizeof buffer - 1, 0);
+    const std::string pid = n > 0 ? trim(std::string(buffer, static_cast<std::size_t>(n))) : std::string("unknown");
+    if (pid != std::to_string(::getpid())) writer = pid;
+  }
+  ::close(fd);
+  return writer;
+}
+
 void release_output_dirs() {
   const std::lock_guard<std::mutex> lock(state_mutex);
   std::error_code ec;

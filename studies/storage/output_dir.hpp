@@ -1,6 +1,7 @@
 #pragma once
 // The output folder of a command: made ready, locked against a second writer, and with --force its
 // previous contents replaced as a whole.
+#include <optional>
 #include <string>
 
 namespace usv {
@@ -28,6 +29,11 @@ void discard_created_output_dirs();
 // calls it at the end of each call): removes what --force moved aside, unlocks the folders this
 // process holds and forgets them, so that a later call may write the same folder again.
 void release_output_dirs();
+
+// The pid (as its lock file records it) of another process that holds path's lock, so that a
+// reader can refuse a folder still being written; empty when no other process holds it (no lock
+// file, unlocked, or held by this process). A query: it takes the lock for no longer than the test.
+std::optional<std::string> output_dir_writer(const std::string& path);
 
 // The file that marks and locks an output folder.
 inline constexpr const char* output_lock_name = ".usvtrack";

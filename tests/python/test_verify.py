@@ -69,3 +69,38 @@ def test_the_cross_run_claim_of_a_sweep_is_the_cli_one(tmp_path):
     with open(tmp_path / "cli" / "claims.json") as f:
         theirs = json.load(f)["claims"][0]
     assert (claim["name"], claim["verdict"]) == (theirs["name"], theirs["verdict"])
+
+
+def test_a_sweep_still_being_written_or_unfinished_is_not_read(tmp_path):
+    """verify_sweep and draw_figures read a study only once it is finished and no process writes it;
+    the message names the writer's pid, or how to finish the study."""
+    import signal
+    import subprocess
+    import time
+    from conftest import CLI
+    folder = tmp_path / "running"
+    writer = subprocess.Popen([CLI, "sweep", "--config", config("paper-5.1.ini"), "--controller", "pt-ntsmc", "--grid",
+                               "pt-ntsmc.predefined_time=1,2,3", "--set", "simulation.duration=100000", "--set",
+                               "output.timeseries=false", "--no-figures", "--quiet", "--jobs", "1", "--out",
+                               str(folder)], stderr=subprocess.DEVNULL)
+    try:
+        deadline = time.monotonic() + 60
+        while not (folder / "journal").exists() and time.monotonic() < deadline:
+            time.sleep(0.01)
+        held = f"is being written by another usvtrack \\(pid {writer.pid}\\)"
+        with pytest.raises(usvtrack.ConfigError, match=held):
+            usvtrack.verify_sweep(folder)
+        with pytest.raises(usvtrack.ConfigError, match=held):
+            usvtrack.verify_sweep(folder, out=tmp_path / "claims")
+        with pytest.raises(usvtrack.ConfigError, match=held):
+            usvtrack.draw_figures(folder)
+        assert not (tmp_path / "claims").exists()
+        assert not (folder / "claims.json").exists() and not (folder / "figures").exists()
+    finally:
+        writer.send_signal(signal.SIGKILL)
+        writer.wait(timeout=60)
+    with pytest.raises(usvtrack.ConfigError, match="holds a sweep that did not finish: its journal records 0 of 3 runs"
+                                                   ".*resume=True"):
+        usvtrack.verify_sweep(folder)
+    with pytest.raises(usvtrack.ConfigError, match="did not finish"):
+        usvtrack.draw_figures(folder)

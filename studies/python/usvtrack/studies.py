@@ -74,6 +74,7 @@ def _folder_mode(force, resume):
 
 
 def _read_study(tally, folder, table, other_tables, keep):
+    _core.open_finished_folder(os.fspath(folder))  # another process may have taken it since the call ended
     tables = {name: read_table(os.path.join(folder, name)) for name in other_tables
               if os.path.exists(os.path.join(folder, name))}
     return Study(tally, read_table(os.path.join(folder, table)), os.fspath(folder) if keep else None, tables)

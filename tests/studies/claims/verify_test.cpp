@@ -1,5 +1,7 @@
 #include <catch2/catch.hpp>
 
+#include <signal.h>
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -13,6 +15,7 @@
 #include "usvtrack/studies/claims/cross_run.hpp"
 #include "usvtrack/studies/storage/json_reader.hpp"
 #include "usvtrack/studies/claims/verify.hpp"
+#include "tests/studies/child_process.hpp"
 #include "tests/studies/cli_test_support.hpp"
 
 using namespace usv;
@@ -301,4 +304,41 @@ TEST_CASE("a claim whose condition never arose is not exercised, and claims.md s
     run = std::isdigit(static_cast<unsigned char>(md[i])) ? run + 1 : 0;
     if (run > 8) FAIL("an unrounded number in claims.md near: " << md.substr(i > 30 ? i - 30 : 0, 60));
   }
+}
+
+TEST_CASE("verify --sweep of a sweep still running is refused naming its pid and writes nothing there; stopped, it "
+          "is refused as unfinished") {
+  using namespace usv::testing;
+  const fs::path sweep = scratch_path("verify-running-sweep"), log = scratch_path("verify-running-sweep.log");
+  const fs::path claims = scratch_path("verify-running-claims"), verify_log = scratch_path("verify-running.log");
+  // Six slow runs, one at a time: the first takes far longer than the checks below.
+  const pid_t writer = spawn_cli({"sweep", "--config", paper51, "--controller", "pt-ntsmc", "--grid",
+                                  "pt-ntsmc.predefined_time=1,2,3,4,5,6", "--set", "simulation.duration=100000",
+                                  "--set", "output.timeseries=false", "--no-figures", "--quiet", "--jobs", "1", "--out",
+                                  sweep.string()},
+                                 log);
+  REQUIRE(writer > 0);
+  REQUIRE(wait_for_path(writer, sweep / "journal"));
+  const std::string pid = "(pid " + std::to_string(writer) + ")";
+  for (const Args& args : {Args{"verify", "--sweep", sweep.string()},
+                           Args{"verify", "--sweep", sweep.string(), "--out", claims.string()},
+                           Args{"verify", "--sweep", sweep.string(), "--out", sweep.string(), "--force"}}) {
+    const Ended e = run_to_end(args, verify_log);
+    INFO(e.output);
+    CHECK(e.status == 2);
+    CHECK(e.output.find("--sweep '" + sweep.string() + "' is being written by another usvtrack " + pid) !=
+          std::string::npos);
+  }
+  CHECK_FALSE(fs::exists(sweep / "claims.json"));
+  CHECK_FALSE(fs::exists(sweep / "claims.md"));
+  CHECK_FALSE(fs::exists(claims));
+  CHECK(fs::exists(sweep / "runs.csv.tmp"));  // the writer's files untouched
+  ::kill(writer, SIGKILL);
+  wait_for(writer, log);
+  const Ended stopped = run_to_end({"verify", "--sweep", sweep.string()}, verify_log);
+  INFO(stopped.output);
+  CHECK(stopped.status == 2);
+  CHECK(stopped.output.find("holds a sweep that did not finish: its journal records 0 of 6 runs") != std::string::npos);
+  CHECK(stopped.output.find("--resume") != std::string::npos);
+  CHECK_FALSE(fs::exists(sweep / "claims.json"));
 }
