@@ -468,6 +468,17 @@ def folder_size(folder):
     return total
 
 
+def end_with_parent():
+    """A worker dies with the process that forked it (Linux's PR_SET_PDEATHSIG), so that no worker
+    draws on into a folder after this script was killed (as usvtrack kills it when it ends at once)."""
+    try:
+        import ctypes
+        import signal
+        ctypes.CDLL(None, use_errno=True).prctl(1, signal.SIGKILL)  # PR_SET_PDEATHSIG = 1
+    except (OSError, AttributeError):
+        pass  # not Linux: usvtrack kills the script's whole process group all the same
+
+
 def draw_all(folders, formats, zoom, log, jobs):
     """draw_logged for each folder, by up to `jobs` processes forked from this one (matplotlib is
     imported once); the largest folders go first. A figure is drawn by the same code either way."""
@@ -476,7 +487,7 @@ def draw_all(folders, formats, zoom, log, jobs):
         return [draw_logged(f, formats, zoom, log) for f in folders]
     import multiprocessing
     order = sorted(range(len(folders)), key=lambda i: -folder_size(folders[i]))
-    with multiprocessing.get_context("fork").Pool(jobs) as pool:
+    with multiprocessing.get_context("fork").Pool(jobs, initializer=end_with_parent) as pool:
         drawn = pool.starmap(draw_logged, [(folders[i], formats, zoom, log) for i in order], chunksize=1)
     result = [False] * len(folders)
     for i, ok in zip(order, drawn):

@@ -2,7 +2,7 @@
 """Figures of a verified run (usvtrack verify): V1, dV1/dt, ||s|| against the boundary layer h,
 and, for the adaptive law, V3 with dV3/dt against -Upsilon V3^(1/2).
 
-usage: plot_claims.py RUN_DIR    (reads RUN_DIR/timeseries.csv, writes RUN_DIR/claims_*.png)
+usage: plot_claims.py [--] RUN_DIR    (reads RUN_DIR/timeseries.csv, writes RUN_DIR/claims_*.png)
 Exit status 3 when matplotlib cannot be imported, 2 on bad input."""
 import csv
 import os
@@ -21,6 +21,8 @@ def read_columns(path):
 
 
 def main(argv):
+    if len(argv) == 3 and argv[1] == "--":  # plot_claims.py -- -dash: a folder whose name begins with '-'
+        argv = [argv[0], argv[2]]
     if len(argv) != 2:
         print(__doc__, file=sys.stderr)
         return 2

@@ -21,6 +21,7 @@ add_library(usvtrack_studies SHARED
   storage/manifest.cpp
   storage/output_dir.cpp
   storage/study_folder.cpp
+  execution/child_process.cpp
   execution/grid.cpp
   execution/interrupt.cpp
   execution/messages.cpp

@@ -1,11 +1,8 @@
 #include "usvtrack/studies/claims/verify.hpp"
 
 #include <cmath>
-#include <cstdlib>
 #include <filesystem>
 #include <sstream>
-
-#include <sys/wait.h>
 
 #include "usvtrack/controllers/manifold_provider.hpp"
 #include "usvtrack/core/errors.hpp"
@@ -13,6 +10,7 @@
 #include "usvtrack/studies/storage/data_files.hpp"
 #include "usvtrack/studies/storage/finished_folder.hpp"
 #include "usvtrack/studies/storage/output_dir.hpp"
+#include "usvtrack/studies/execution/child_process.hpp"
 #include "usvtrack/studies/execution/run.hpp"
 #include "usvtrack/studies/setup/scenario.hpp"
 #include "usvtrack/studies/claims/claims_report.hpp"
@@ -48,24 +46,28 @@ void put(std::ostringstream& o, const Vec3& v) {
   for (int i = 0; i < 3; ++i) put(o, v[i]);
 }
 
-std::string run_figures(const std::string& out_dir, const VerifyOptions& options) {
+// The figures of scripts/plot_claims.py: "written (...)", "disabled (...)", or why they were not
+// drawn (failed set: they were asked for).
+std::string run_figures(const std::string& out_dir, const VerifyOptions& options, bool& failed) {
+  failed = false;
   if (!options.figures) return "disabled (--no-figures)";
+  failed = true;
   const std::string script =
       options.plot_script.empty() ? data_file("scripts/plot_claims.py") : options.plot_script;
   std::error_code ec;
   if (!std::filesystem::exists(script, ec)) return "not drawn: the plotting script '" + script + "' is missing";
-  if (!std::filesystem::exists(options.python, ec)) return "not drawn: no Python interpreter at " + options.python;
   const std::string log = out_dir + "/figures.log";
-  const std::string cmd =
-      shell_word(options.python) + " " + shell_word(script) + " " + shell_word(out_dir) + " > " + shell_word(log) + " 2>&1";
-  const int rc = std::system(cmd.c_str());
-  if (rc == 0) {
+  const ChildResult ran = run_child_process(options.python, {path_argument(script), path_argument(out_dir)}, log);
+  if (ran.ok()) {
+    failed = false;
     std::filesystem::remove(log, ec);
     return "written (claims_*.png)";
   }
+  if (ran.ended == ChildResult::Ended::not_started) return "not drawn: " + options.python + " " + ran.describe();
   // plot_claims.py exits with 3 when matplotlib cannot be imported.
-  if (WIFEXITED(rc) && WEXITSTATUS(rc) == 3) return "not drawn: matplotlib is not available to " + options.python;
-  return "not drawn: " + script + " failed (see figures.log)";
+  if (ran.ended == ChildResult::Ended::exited && ran.status == 3)
+    return "not drawn: matplotlib is not available to " + options.python;
+  return "not drawn: " + script + " " + ran.describe() + " (see figures.log)";
 }
 
 }  // namespace
@@ -202,7 +204,7 @@ VerifyRunResult verify_run(const Scenario& scenario, const std::string& out_dir,
     for (std::size_t i = 0; i < p.numbers.size(); ++i) v += (i ? ", " : "") + format_real(p.numbers[i]);
     header.facts.push_back({"controller." + p.name, v});
   }
-  result.figures_status = run_figures(out_dir, options);
+  result.figures_status = run_figures(out_dir, options, result.figures_failed);
   header.facts.push_back({"figures", result.figures_status});
   header.notes = {
       "l_estimated_from_run: l is not known in closed form; it is estimated as the largest ||dbar_l|| / H seen in this "

@@ -31,6 +31,7 @@ struct VerifyRunResult {
   ClaimContext context;
   std::vector<ClaimResult> claims;
   std::string figures_status;  // "written", "disabled", or why not
+  bool figures_failed = false;  // asked for and not drawn (verify exits with status 1)
 };
 
 // The context of the claims from the scenario and its controller. Throws ConfigError when

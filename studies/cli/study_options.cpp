@@ -102,7 +102,7 @@ bool draw_study_figures(const po::variables_map& vm, const std::string& out_dir,
   const PlottingTool tool = find_plotting_tool(script);
   if (!tool.available) {
     std::cerr << "usvtrack " << command << ": figures not drawn: " << tool.reason << "\n";
-    return true;
+    return false;
   }
   const PlotResult plotted = plot_folder(tool, out_dir);
   if (!plotted.ok) {

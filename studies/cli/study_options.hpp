@@ -35,8 +35,8 @@ int report_interruption(const StudyInterrupted& interruption, const std::string&
 // --no-figures and --plot-script of compare, sweep and montecarlo.
 void add_figure_options(boost::program_options::options_description& desc);
 // Draws the figures of the study in out_dir with scripts/plot.py unless --no-figures. Says on
-// stderr where they are or why they were not drawn; returns false when the plotting script ran
-// and failed (a missing Python or matplotlib is said, not a failure).
+// stderr where they are or why they were not drawn; returns false when they were not drawn (the
+// script missing or failing, no Python with matplotlib): the command then exits with status 1.
 bool draw_study_figures(const boost::program_options::variables_map& vm, const std::string& out_dir,
                         const std::string& command);
 

@@ -114,6 +114,10 @@ int command_verify(int argc, char** argv) {
               << " (claims cover the run up to there)\n";
     return exit_run_failed;
   }
+  if (result.figures_failed) {
+    std::cerr << "usvtrack verify: figures " << result.figures_status << "\n";
+    return exit_run_failed;
+  }
   return strict_status(vm.count("strict") > 0, result.claims);
 }
 

@@ -85,7 +85,7 @@ int command_work_precision(int argc, char** argv) {
                      "relative error of the three IAE), the steps, RHS evaluations, CPU and wall time; and, with python3\n"
                      "and matplotlib, DIR/figures/work_precision.{png,svg} (error against RHS evaluations). A setting\n"
                      "that fails (an RK4 step beyond its stability limit, say) is a result: its row says why. Exit\n"
-                     "status 1 when the reference fails."))
+                     "status 1 when the reference fails, or when the figure was asked for and could not be drawn."))
     return exit_ok;
   load_plugin_options(vm);
 
@@ -129,7 +129,7 @@ int command_work_precision(int argc, char** argv) {
   std::cout << "\n";
   if (request.figures && !outcome.figures_drawn) std::cerr << "usvtrack: no figure: " << outcome.figures_note << "\n";
   if (failed) std::cout << failed << " of " << outcome.points.size() << " settings failed; see work_precision.csv\n";
-  return exit_ok;
+  return request.figures && !outcome.figures_drawn ? exit_run_failed : exit_ok;
 }
 
 }  // namespace

@@ -373,8 +373,13 @@ ReproduceOutcome run_reproduce(const ReproduceRequest& request) {
     }
     o.failed_runs += count_failed(s.outcome.results);
     if (!request.figures) s.figures_note = "--no-figures";
-    else if (!tool.available) s.figures_note = tool.reason;
-    else to_draw.push_back(&s);
+    else if (!tool.available) {
+      s.figures_note = tool.reason;
+      o.figure_failure = true;
+      std::cerr << "usvtrack reproduce: figures of " << s.plan->name << " not drawn: " << tool.reason << "\n";
+    } else {
+      to_draw.push_back(&s);
+    }
   }
   // Every study's figures in one run of the script (starting Python and importing matplotlib cost
   // about a third of drawing a study's figures), the studies drawn at once on --jobs cores.

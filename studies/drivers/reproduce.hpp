@@ -42,7 +42,7 @@ struct ReproduceOutcome {
   std::vector<StudyReport> studies;
   std::size_t failed_runs = 0;
   std::size_t not_run = 0;
-  bool figure_failure = false;  // the plotting tool was there and failed
+  bool figure_failure = false;  // figures asked for and not drawn (no plotting tool, or it failed)
   std::string report;           // the text of REPORT.md
 };
 

@@ -6,6 +6,7 @@
 #include <csignal>
 #include <cstring>
 
+#include "usvtrack/studies/execution/child_process.hpp"
 #include "usvtrack/studies/storage/atomic_file.hpp"
 
 namespace usv {
@@ -35,6 +36,7 @@ extern "C" void on_interrupt(int signal) {
     return;
   }
   ending.store(true);  // before the files go: a run that then fails for want of them is not journaled
+  end_child_processes();  // a plotting script must not write on after the lock goes with this process
   remove_open_temporary_files();
   say(run ? "\nusvtrack: stopped at once; nothing was written.\n"
           : "\nusvtrack: stopped at once; the runs in flight are discarded. Run the same command with --resume "

@@ -1,23 +1,14 @@
 #include "usvtrack/studies/reports/figures.hpp"
 
-#include <sys/wait.h>
-
 #include <algorithm>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 
-#include "usvtrack/core/text.hpp"
+#include "usvtrack/studies/execution/child_process.hpp"
 
 namespace usv {
 
 namespace {
-
-int run_shell(const std::string& command) {
-  const int status = std::system(command.c_str());
-  if (status == -1) return -1;
-  return WIFEXITED(status) ? WEXITSTATUS(status) : 128;
-}
 
 // Whether the script finished this folder: its log ends with the line plot.py writes last.
 bool folder_done(const std::string& log) {
@@ -33,13 +24,17 @@ bool folder_done(const std::string& log) {
 PlottingTool find_plotting_tool(const std::string& script) {
   PlottingTool tool;
   tool.script = script;
-  if (!std::filesystem::exists(script)) {
+  std::error_code ec;
+  if (!std::filesystem::exists(script, ec)) {
     tool.reason = "the plotting script '" + script + "' does not exist";
     return tool;
   }
-  tool.python = std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
-  if (run_shell(shell_word(tool.python) + " -c 'import matplotlib, numpy' >/dev/null 2>&1") != 0) {
-    tool.reason = tool.python + " cannot import matplotlib and numpy (install python3-matplotlib python3-numpy)";
+  tool.python = std::filesystem::exists("/usr/bin/python3", ec) ? "/usr/bin/python3" : "python3";
+  const ChildResult check = run_child_process(tool.python, {"-c", "import matplotlib, numpy"}, "");
+  if (!check.ok()) {
+    tool.reason = check.ended == ChildResult::Ended::not_started
+                      ? "no Python interpreter: " + check.error
+                      : tool.python + " cannot import matplotlib and numpy (install python3-matplotlib python3-numpy)";
     return tool;
   }
   tool.available = true;
@@ -56,10 +51,9 @@ PlotResult plot_folder(const PlottingTool& tool, const std::string& folder) {
   std::error_code ec;
   std::filesystem::create_directories(figures, ec);
   const std::string log = figures + "/plot.log";
-  const int code = run_shell(shell_word(tool.python) + " " + shell_word(tool.script) + " " + shell_word(folder) +
-                             " >" + shell_word(log) + " 2>&1");
-  result.ok = code == 0;
-  if (!result.ok) result.message = "scripts/plot.py exited with status " + std::to_string(code) + "; see " + log;
+  const ChildResult ran = run_child_process(tool.python, {path_argument(tool.script), path_argument(folder)}, log);
+  result.ok = ran.ok();
+  if (!result.ok) result.message = tool.script + " " + ran.describe() + "; see " + log;
   return result;
 }
 
@@ -71,25 +65,23 @@ std::vector<PlotResult> plot_folders(const PlottingTool& tool, const std::vector
     for (auto& r : results) r.message = tool.reason;
     return results;
   }
-  std::string command = shell_word(tool.python) + " " + shell_word(tool.script) + " --log plot.log --jobs " +
-                        std::to_string(std::max(1u, jobs));
+  std::vector<std::string> args{path_argument(tool.script), "--log", "plot.log", "--jobs", std::to_string(std::max(1u, jobs))};
   for (const auto& folder : folders) {
     std::error_code ec;
     std::filesystem::create_directories(folder + "/figures", ec);
     // A log left by an earlier run must not pass for this one's.
     std::filesystem::remove(folder + "/figures/plot.log", ec);
-    command += " " + shell_word(folder);
+    args.push_back(path_argument(folder));
   }
-  const int code = run_shell(command + " >" + shell_word(process_log) + " 2>&1");
+  const ChildResult ran = run_child_process(tool.python, args, process_log);
   for (std::size_t i = 0; i < folders.size(); ++i) {
     const std::string log = folders[i] + "/figures/plot.log";
     results[i].ok = folder_done(log);
     if (results[i].ok) continue;
     std::error_code ec;
     results[i].message = std::filesystem::exists(log, ec)
-                             ? "scripts/plot.py could not draw this folder; see " + log
-                             : "scripts/plot.py exited with status " + std::to_string(code) +
-                                   " before this folder; see " + process_log;
+                             ? tool.script + " could not draw this folder; see " + log
+                             : tool.script + " " + ran.describe() + " before this folder; see " + process_log;
   }
   return results;
 }

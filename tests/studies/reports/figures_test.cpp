@@ -1,9 +1,15 @@
 #include <catch2/catch.hpp>
 
+#include <signal.h>
+
+#include <chrono>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <string>
+#include <thread>
 
+#include "tests/studies/child_process.hpp"
 #include "tests/studies/cli_test_support.hpp"
 #include "usvtrack/studies/reports/figures.hpp"
 
@@ -164,4 +170,127 @@ TEST_CASE("plot.py refuses --out with several folders, a --log that is not a fil
   CHECK_THAT(read_text(log), Catch::Contains("--jobs needs --log"));
   CHECK(std::system((script + "--log plot.log --jobs 0 a > '" + log + "' 2>&1").c_str()) != 0);
   CHECK_THAT(read_text(log), Catch::Contains("--jobs takes a whole number of 1 or more; got 0"));
+}
+
+namespace {
+
+const std::string paper_51 = std::string(USVTRACK_SOURCE_DIR) + "/configs/paper-5.1.ini";
+
+// A stand-in for scripts/plot.py: a Python file with the given body (sys, os and time imported;
+// folder: the folder it is asked to draw, its last argument).
+fs::path fake_plot_script(const std::string& name, const std::string& body) {
+  const fs::path p = scratch_path(name + ".py");
+  std::ofstream(p) << "import os, sys, time\nfolder = sys.argv[-1]\n" << body << "\n";
+  return p;
+}
+
+Args quick_sweep(const fs::path& out, const fs::path& script) {
+  return {"sweep", "--config", paper_51, "--controller", "pt-ntsmc", "--grid", "pt-ntsmc.predefined_time=1,2", "--set",
+          "simulation.duration=0.5", "--set", "output.timeseries=false", "--quiet", "--plot-script", script.string(),
+          "--out", out.string()};
+}
+
+// Whether pid is gone (or a zombie nobody reaps: dead all the same), waiting up to 5 s.
+bool process_gone(pid_t pid) {
+  const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+  while (std::chrono::steady_clock::now() < give_up) {
+    if (::kill(pid, 0) != 0) return true;
+    const std::string stat = read_text("/proc/" + std::to_string(pid) + "/stat");
+    const std::size_t close = stat.rfind(')');
+    if (close != std::string::npos && close + 2 < stat.size() && stat[close + 2] == 'Z') return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return false;
+}
+
+}  // namespace
+
+TEST_CASE("figures that cannot be drawn make the command exit with status 1, naming the script and why") {
+  const fs::path failing = fake_plot_script("plot-fails", "print('cannot draw this')\nsys.exit(1)");
+  const fs::path missing = scratch_path("no-such-plot.py");
+  const fs::path log = scratch_path("figures-fail.log");
+  for (const auto& [script, says] : {std::pair<fs::path, std::string>{failing, "exited with status 1"},
+                                     {missing, "does not exist"}}) {
+    const fs::path out = scratch_path("figures-fail-sweep");
+    const Ended e = run_to_end(quick_sweep(out, script), log);
+    INFO(e.output);
+    CHECK(e.status == 1);
+    CHECK(e.output.find(script.string()) != std::string::npos);
+    CHECK(e.output.find(says) != std::string::npos);
+    CHECK(fs::exists(out / "runs.csv"));  // the study itself is complete
+  }
+  // compare, and verify with plot_claims.py's stand-in.
+  const fs::path out = scratch_path("figures-fail-compare");
+  const Ended compared = run_to_end({"compare", "--config", paper_51, "--controllers", "pt-ntsmc,ftsmc", "--set",
+                                     "simulation.duration=0.5", "--quiet", "--plot-script", failing.string(), "--out",
+                                     out.string()},
+                                    log);
+  INFO(compared.output);
+  CHECK(compared.status == 1);
+  for (const fs::path& script : {failing, missing}) {
+    const fs::path claims = scratch_path("figures-fail-verify");
+    const Ended verified = run_to_end({"verify", "--config", paper_51, "--controller", "pt-ntsmc", "--set",
+                                       "simulation.duration=0.5", "--plot-script", script.string(), "--out",
+                                       claims.string()},
+                                      log);
+    INFO(verified.output);
+    CHECK(verified.status == 1);
+    CHECK(verified.output.find(script.string()) != std::string::npos);
+    CHECK(fs::exists(claims / "claims.json"));
+  }
+}
+
+TEST_CASE("two signals while the figures are drawn end the plotting script and what it forked before the CLI exits") {
+  // The script forks a worker (as plot.py --jobs does); both record their pids and hang.
+  const fs::path hang = fake_plot_script(
+      "plot-hangs",
+      "worker = os.fork()\n"
+      "name = 'worker.pid' if worker == 0 else 'script.pid'\n"
+      "with open(os.path.join(folder, name + '.tmp'), 'w') as f: f.write(str(os.getpid()) + '\\n')\n"
+      "os.rename(os.path.join(folder, name + '.tmp'), os.path.join(folder, name))\n"
+      "time.sleep(60)\n"
+      "open(os.path.join(folder, 'drawn-after-the-end'), 'w').close()");
+  for (const int signal : {SIGTERM, SIGINT}) {
+    const fs::path out = scratch_path("figures-hang-" + std::to_string(signal)), log = scratch_path("figures-hang.log");
+    const pid_t cli = spawn_cli(quick_sweep(out, hang), log);
+    REQUIRE(cli > 0);
+    REQUIRE(wait_for_path(cli, out / "script.pid"));
+    REQUIRE(wait_for_path(cli, out / "worker.pid"));
+    const pid_t script = std::stoi(read_text(out / "script.pid")), worker = std::stoi(read_text(out / "worker.pid"));
+    ::kill(cli, signal);
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    CHECK(::kill(script, 0) == 0);  // the first signal lets the figures go on
+    ::kill(cli, signal);
+    const Ended e = wait_for(cli, log);
+    INFO(e.output);
+    CHECK(e.exited);
+    CHECK(e.status == 128 + signal);
+    CHECK(process_gone(script));
+    CHECK(process_gone(worker));
+    CHECK_FALSE(fs::exists(out / "drawn-after-the-end"));
+  }
+}
+
+TEST_CASE("an output folder whose relative name begins with '-' gets its figures") {
+  const fs::path dir = scratch_path("dash-folders");
+  fs::create_directories(dir);
+  // The commands run in dir, given --out -dash: a relative path that reads like an option.
+  struct InFolder {
+    explicit InFolder(const fs::path& d) : before(fs::current_path()) { fs::current_path(d); }
+    ~InFolder() { fs::current_path(before); }
+    fs::path before;
+  };
+  CliResult swept, verified;
+  {
+    const InFolder in(dir);
+    swept = run_cli("sweep --config " + paper_51 + " --controller pt-ntsmc --grid pt-ntsmc.predefined_time=1,2"
+                    " --set simulation.duration=2 --quiet --out -dash");
+    verified = run_cli("verify --config " + paper_51 + " --controller pt-ntsmc --set simulation.duration=2 --out -claims");
+  }
+  INFO(swept.output);
+  CHECK(swept.status == 0);
+  require_figures(dir / "-dash", {"trajectory", "errors"});
+  INFO(verified.output);
+  CHECK(verified.status == 0);
+  CHECK(fs::exists(dir / "-claims" / "claims_V1.png"));
 }
