@@ -60,8 +60,9 @@ int command_verify(int argc, char** argv) {
                      "Checks the claims of section 4 on a run (or the predefined-time claim across the runs of a\n"
                      "sweep) and writes DIR/claims.json and DIR/claims.md; each claim holds, holds within\n"
                      "tolerance, holds vacuously, is not exercised, violated, not reached or not applicable.\n"
-                     "Exit status: 0 (also with violated claims, unless --strict), 1 when the run failed, 2 on bad\n"
-                     "input, 3 with --strict when any claim is violated."))
+                     "Exit status: 0 (also with violated claims, unless --strict), 1 when the run failed or its\n"
+                     "figures could not be drawn, 2 on bad input (also a --sweep folder that is still being written\n"
+                     "or did not finish), 3 with --strict when any claim is violated."))
     return exit_ok;
   load_plugin_options(vm);
 

@@ -5,6 +5,8 @@ import os
 
 import numpy
 
+from . import _core
+
 
 def read_timeseries(path):
     """timeseries.csv as {column: numpy array of float64}, in the file's column order.
@@ -53,6 +55,7 @@ class Result:
     @classmethod
     def read(cls, record, folder, keep_folder):
         """The result of a run that wrote into folder, with its files read into memory."""
+        _core.open_finished_folder(os.fspath(folder))  # another process may have taken it since the call ended
         with open(os.path.join(folder, "summary.json")) as f:
             summary = json.load(f)
         series_path = os.path.join(folder, "timeseries.csv")

@@ -306,8 +306,8 @@ TEST_CASE("a claim whose condition never arose is not exercised, and claims.md s
   }
 }
 
-TEST_CASE("verify --sweep of a sweep still running is refused naming its pid and writes nothing there; stopped, it "
-          "is refused as unfinished") {
+TEST_CASE("verify --sweep of a sweep still running is refused naming its pid and writes nothing there, and once "
+          "stopped it is refused as unfinished") {
   using namespace usv::testing;
   const fs::path sweep = scratch_path("verify-running-sweep"), log = scratch_path("verify-running-sweep.log");
   const fs::path claims = scratch_path("verify-running-claims"), verify_log = scratch_path("verify-running.log");
