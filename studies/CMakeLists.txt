@@ -14,6 +14,7 @@ add_library(usvtrack_studies SHARED
   storage/atomic_file.cpp
   storage/data_files.cpp
   storage/file_checksum.cpp
+  storage/finished_folder.cpp
   storage/journal.cpp
   storage/json_reader.cpp
   storage/json_writer.cpp
@@ -21,6 +22,8 @@ add_library(usvtrack_studies SHARED
   storage/output_dir.cpp
   storage/output_record.cpp
   storage/study_folder.cpp
+  storage/write_scope.cpp
+  execution/child_process.cpp
   execution/grid.cpp
   execution/interrupt.cpp
   execution/messages.cpp
@@ -30,6 +33,7 @@ add_library(usvtrack_studies SHARED
   execution/run_dispatch.cpp
   execution/run_list.cpp
   execution/study_runner.cpp
+  execution/summary_values.cpp
   execution/thread_pool.cpp
   drivers/compare.cpp
   drivers/controller_variant.cpp

@@ -2,6 +2,7 @@
 #include <boost/program_options.hpp>
 
 #include <cmath>
+#include <filesystem>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -9,6 +10,7 @@
 #include "usvtrack/core/errors.hpp"
 #include "usvtrack/studies/cli/command_registry.hpp"
 #include "usvtrack/studies/cli/options.hpp"
+#include "usvtrack/studies/storage/finished_folder.hpp"
 #include "usvtrack/studies/storage/output_dir.hpp"
 #include "usvtrack/studies/setup/scenario.hpp"
 #include "usvtrack/studies/claims/verify.hpp"
@@ -32,7 +34,7 @@ int strict_status(bool strict, const std::vector<ClaimResult>& claims) {
 void print_claims(const std::vector<ClaimResult>& claims) {
   for (const auto& c : claims) {
     std::cout << "  " << c.name << ": " << verdict_name(c.verdict);
-    if (!std::isnan(c.margin)) std::cout << " (margin " << c.margin << (c.margin_unit.empty() ? "" : " " + c.margin_unit) << ")";
+    if (std::isfinite(c.margin)) std::cout << " (margin " << c.margin << (c.margin_unit.empty() ? "" : " " + c.margin_unit) << ")";
     std::cout << "\n";
   }
 }
@@ -58,8 +60,9 @@ int command_verify(int argc, char** argv) {
                      "Checks the claims of section 4 on a run (or the predefined-time claim across the runs of a\n"
                      "sweep) and writes DIR/claims.json and DIR/claims.md; each claim holds, holds within\n"
                      "tolerance, holds vacuously, is not exercised, violated, not reached or not applicable.\n"
-                     "Exit status: 0 (also with violated claims, unless --strict), 1 when the run failed, 2 on bad\n"
-                     "input, 3 with --strict when any claim is violated."))
+                     "Exit status: 0 (also with violated claims, unless --strict), 1 when the run failed or its\n"
+                     "figures could not be drawn, 2 on bad input (also a --sweep folder that is still being written\n"
+                     "or did not finish), 3 with --strict when any claim is violated."))
     return exit_ok;
   load_plugin_options(vm);
 
@@ -67,10 +70,13 @@ int command_verify(int argc, char** argv) {
     if (vm.count("config") || vm.count("controller") || vm.count("set"))
       throw ConfigError("--sweep checks existing runs: it takes no --config, --controller or --set");
     const std::string sweep = vm["sweep"].as<std::string>();
+    // A sweep still running, or stopped, is refused before --out is touched.
+    open_finished_folder(sweep, {"--force", "--resume", "--sweep"}, false);
     std::string out = sweep;
-    if (vm.count("out")) {
+    std::error_code ec;
+    if (vm.count("out") && !std::filesystem::equivalent(vm["out"].as<std::string>(), sweep, ec)) {
       out = vm["out"].as<std::string>();
-      prepare_output_dir(out, vm.count("force") > 0);
+      prepare_output_dir(out, vm.count("force") > 0);  // --out the sweep itself: written into, never replaced
     }
     const ClaimResult claim = verify_sweep(sweep, out);
     std::cout << "cross-run claims of " << sweep << " (written to " << out << "/claims.md):\n";
@@ -107,6 +113,10 @@ int command_verify(int argc, char** argv) {
     const auto& f = *result.simulation.failure;
     std::cerr << "usvtrack: the solver failed at t = " << f.time << " with " << f.flag_name << ": " << f.message
               << " (claims cover the run up to there)\n";
+    return exit_run_failed;
+  }
+  if (result.figures_failed) {
+    std::cerr << "usvtrack verify: figures " << result.figures_status << "\n";
     return exit_run_failed;
   }
   return strict_status(vm.count("strict") > 0, result.claims);

@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <chrono>
 #include <cerrno>
 #include <csignal>
 #include <cstring>
@@ -13,8 +14,10 @@
 #include <thread>
 #include <vector>
 
+#include "usvtrack/studies/execution/child_process.hpp"
 #include "usvtrack/studies/storage/atomic_file.hpp"
 #include "usvtrack/studies/storage/output_dir.hpp"
+#include "usvtrack/studies/storage/write_scope.hpp"
 
 namespace usv {
 
@@ -31,19 +34,26 @@ void say(const char* text) {
 
 std::atomic<int> scope_of_handlers{static_cast<int>(InterruptScope::study)};
 std::atomic<bool> ending{false};
-std::atomic<int> wake_fd{-1};  // the write end of the pipe the ending thread waits on
+std::atomic<int> wake_fd{-1};
+std::atomic<bool> runs_done{false};  // a study's runs are all done (journaled): only its outputs remain  // the write end of the pipe the ending thread waits on
 static_assert(std::atomic<bool>::is_always_lock_free);
 
 // The second signal's work, outside the handler: the children go, what --force moved aside and was
 // not committed comes back, and the process exits with the signal's status.
 [[noreturn]] void end_at_once(int signal) {
   const bool run = scope_of_handlers.load() == static_cast<int>(InterruptScope::run);
-  const std::vector<std::string> restored = roll_back_output_dirs();
+  // The writes under way finish first (none begins now): nothing is written behind the roll-back.
+  drain_output_writes(std::chrono::seconds(10));
+  roll_back_output_dirs();
+  const std::vector<std::string> restored = output_dirs_put_back();  // now, or by the first signal's stop
   std::string text = run ? "\nusvtrack: stopped at once; nothing was written"
-                         : restored.empty() ? "\nusvtrack: stopped at once; the runs in flight are discarded. Run the same "
-                                              "command with --resume to continue the study"
-                                            : "\nusvtrack: stopped at once, before the study's first run was journaled; "
-                                              "nothing of it is kept";
+                     : runs_done.load()
+                         ? "\nusvtrack: stopped at once after the study's runs had finished; its tables may be missing "
+                           "or its figures not drawn: the same command with --resume writes them again"
+                     : restored.empty() ? "\nusvtrack: stopped at once; the runs in flight are discarded. Run the same "
+                                          "command with --resume to continue the study"
+                                        : "\nusvtrack: stopped at once, before the study's first run was journaled; "
+                                          "nothing of it is kept";
   for (const auto& folder : restored) text += "; the previous output of '" + folder + "' is back";
   text += ".\n";
   say(text.c_str());
@@ -79,6 +89,8 @@ extern "C" void on_interrupt(int signal) {
             : "\nusvtrack: stopping: no new runs; the runs in flight finish first (signal again to discard them)\n");
     return;
   }
+  // A plotting script must not write on after the lock goes with this process.
+  end_child_processes();
   if (ending.exchange(true)) ::_exit(128 + signal);  // a third signal: at once, whatever is under way
   // Before the files go: a run that then fails for want of them is not journaled.
   remove_open_temporary_files();
@@ -117,6 +129,13 @@ ScopedInterruptHandlers::~ScopedInterruptHandlers() {
   sigaction(SIGTERM, &saved_terminate_, nullptr);
   sigaction(SIGHUP, &saved_hangup_, nullptr);
   first_signal.store(0);
+}
+
+void note_study_runs_done() { runs_done.store(true); }
+
+void wait_here_if_ending() {
+  if (!ending.load()) return;
+  for (;;) std::this_thread::sleep_for(std::chrono::seconds(1));  // the ending thread exits the process
 }
 
 const char* signal_name(int signal) {

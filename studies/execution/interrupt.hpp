@@ -49,6 +49,15 @@ int interrupt_signal();  // the first signal received; 0 when none
 // flight are discarded, as the second signal says).
 bool ending_at_once();
 
+// Once a second signal is ending the process, a thread that would end it otherwise (main returning,
+// an error reported) waits here instead, so that the ending thread alone decides what is left and
+// with which status the process exits. Returns at once otherwise.
+void wait_here_if_ending();
+
+// A study's runs are all journaled: a signal from now on stops the writing of its tables or figures,
+// which --resume does again, and the message of a second signal says so.
+void note_study_runs_done();
+
 // "SIGINT", "SIGTERM", "SIGHUP" or "a signal".
 const char* signal_name(int signal);
 

@@ -346,6 +346,7 @@ StudyTally execute_study(const std::string& config_path, const std::vector<std::
   if (!root) return tally;  // another rank of an MPI job: rank 0 holds the results
   const std::size_t done = next_row + waiting.size();
   if (done < runs.size()) throw StudyInterrupted(interrupt_signal(), out_dir, done, runs.size());
+  note_study_runs_done();
   return tally;
 }
 

@@ -7,7 +7,9 @@
 #include <utility>
 
 #include "usvtrack/core/errors.hpp"
+#include "usvtrack/studies/execution/interrupt.hpp"
 #include "usvtrack/studies/storage/output_dir.hpp"
+#include "usvtrack/studies/storage/study_folder.hpp"
 
 namespace usv::python {
 
@@ -30,16 +32,23 @@ inline void prepare_call_folder(const std::string& folder, FolderMode mode) {
   if (mode != FolderMode::owned) prepare_output_dir(folder, mode == FolderMode::replace);
 }
 
+// How messages name a folder and the two choices in Python (folder: the argument's name).
+inline StudyFolderWords python_folder_words(const std::string& folder) {
+  return StudyFolderWords{"force=True", "resume=True", folder};
+}
+
 // A call that returns commits what it wrote; one that raises puts back what force=True moved aside
 // (a study that journaled a run has committed its replacement already, and stays resumable).
 template <class Call>
 auto in_output_session(Call&& call) {
   try {
     auto result = std::forward<Call>(call)();
+    wait_here_if_ending();
     commit_output_dirs();
     release_output_dirs();
     return result;
   } catch (...) {
+    wait_here_if_ending();
     release_output_dirs();  // rolls back what was not committed
     throw;
   }

@@ -15,6 +15,7 @@
 #include "usvtrack/core/text.hpp"
 #include "usvtrack/studies/storage/file_checksum.hpp"
 #include "usvtrack/studies/storage/output_record.hpp"
+#include "usvtrack/studies/storage/write_scope.hpp"
 
 namespace usv {
 
@@ -51,15 +52,10 @@ void unlist_temporary(int slot) {
 
 }  // namespace
 
-namespace {
-std::atomic<bool> ending_at_once_flag{false};
-static_assert(std::atomic<bool>::is_always_lock_free);
-}  // namespace
-
-bool files_closed_for_ending() noexcept { return ending_at_once_flag.load(); }
+bool files_closed_for_ending() noexcept { return output_writes_closed(); }
 
 void remove_open_temporary_files() noexcept {
-  ending_at_once_flag.store(true);  // before the files go: nothing is committed from now on
+  close_output_writes();  // before the files go: nothing is committed from now on
   for (auto& slot : temporary_files)
     if (slot.state.load() == 2) ::unlink(slot.path);
 }
@@ -137,7 +133,7 @@ std::string write_failure(const std::string& tmp, int error) {
 }  // namespace
 
 AtomicFile::AtomicFile(std::string path) : path_(std::move(path)), tmp_(path_ + ".tmp"), out_(nullptr) {
-  if (files_closed_for_ending()) throw IoError("'" + printable(path_, 400) + "' is not written: the process is ending");
+  const OutputWriteScope writing(path_);
   record_pending_file(path_);  // before the temporary exists: a process killed now leaves only the tool's files
   const int fd = ::open(tmp_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd < 0) throw IoError("cannot write '" + printable(tmp_, 400) + "': " + std::strerror(errno));
@@ -163,7 +159,7 @@ void AtomicFile::write(std::string_view text) {
 void AtomicFile::commit() {
   out_.flush();
   if (!buffer_->finish()) throw IoError(write_failure(tmp_, buffer_->error()));
-  if (files_closed_for_ending()) throw IoError("'" + printable(path_, 400) + "' is not written: the process is ending");
+  const OutputWriteScope writing(path_);
   std::error_code ec;
   std::filesystem::rename(tmp_, path_, ec);
   if (ec) throw IoError("cannot rename '" + printable(tmp_, 400) + "' to '" + printable(path_, 400) + "': " + ec.message());

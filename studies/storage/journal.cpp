@@ -17,6 +17,7 @@
 #include "usvtrack/core/text.hpp"
 #include "usvtrack/studies/execution/result_fields.hpp"
 #include "usvtrack/studies/storage/atomic_file.hpp"
+#include "usvtrack/studies/storage/write_scope.hpp"
 #include "usvtrack/studies/storage/output_record.hpp"
 
 namespace usv {
@@ -346,7 +347,8 @@ void JournalWriter::append_run(std::size_t index, const std::string& label, cons
 }
 
 void JournalWriter::append_line(const std::string& line) {
-  if (files_closed_for_ending()) return;  // a second signal: this run is discarded, not recorded
+  if (output_writes_closed()) return;  // a second signal: this run is discarded, not recorded
+  const OutputWriteScope writing(path_);
   // One write per record: a kill leaves at most the last record torn, never two interleaved.
   std::size_t written = 0;
   while (written < line.size()) {

@@ -18,6 +18,7 @@
 
 #include "usvtrack/core/errors.hpp"
 #include "usvtrack/core/text.hpp"
+#include "usvtrack/studies/storage/write_scope.hpp"
 
 namespace usv {
 
@@ -36,6 +37,7 @@ struct Held {
 
 std::recursive_mutex state_mutex;
 std::vector<Held> held;
+std::vector<std::string> put_back_folders;  // every folder whose previous output came back
 
 const char* const aside_prefix = ".replaced-";
 
@@ -206,6 +208,7 @@ Held* held_for(const fs::path& p) {
 
 void commit(Held& h) {
   if (h.aside.empty()) return;
+  const OutputWriteScope writing(h.aside.string());  // a process ending at once puts it back instead
   std::error_code ec;
   fs::remove_all(h.aside, ec);
   h.aside.clear();
@@ -312,6 +315,7 @@ std::vector<std::string> roll_back_output_dirs() {
         std::cerr << "usvtrack: " << shown(h.folder) << ": " << listing(left) << " of the previous output could not "
                   << "be put back (the names are taken); they are in " << shown(h.aside) << "\n";
       restored.push_back(h.folder.string());
+      put_back_folders.push_back(h.folder.string());
       h.aside.clear();
     }
     if (!fs::is_directory(h.folder, ec) || !holds_only_bookkeeping(h.folder)) continue;
@@ -322,6 +326,11 @@ std::vector<std::string> roll_back_output_dirs() {
     }
   }
   return restored;
+}
+
+std::vector<std::string> output_dirs_put_back() {
+  const std::lock_guard<std::recursive_mutex> lock(state_mutex);
+  return put_back_folders;
 }
 
 bool replacing_output_dir(const std::string& path) {
@@ -372,6 +381,7 @@ std::string output_dir_gone(const std::string& path) {
 }
 
 void make_output_subfolder(const std::string& root, const std::string& relative) {
+  const OutputWriteScope writing((fs::path(root) / relative).string());
   const std::string gone = output_dir_gone(root);
   if (!gone.empty()) throw IoError(gone);
   // Component by component from the root's descriptor: a root deleted meanwhile is not made again.

@@ -43,6 +43,9 @@ std::vector<std::string> roll_back_output_dirs();
 // The name the callers of the first versions used for the same thing.
 inline void discard_created_output_dirs() { roll_back_output_dirs(); }
 
+// Every folder whose previous output this process has put back so far.
+std::vector<std::string> output_dirs_put_back();
+
 // Whether this process is replacing the folder at path and has not committed it.
 bool replacing_output_dir(const std::string& path);
 

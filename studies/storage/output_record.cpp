@@ -20,6 +20,7 @@
 #include "usvtrack/studies/storage/file_checksum.hpp"
 #include "usvtrack/studies/storage/json_reader.hpp"
 #include "usvtrack/studies/storage/json_writer.hpp"
+#include "usvtrack/studies/storage/write_scope.hpp"
 
 namespace usv {
 
@@ -207,6 +208,7 @@ void write_record(const fs::path& folder, const Record& record) {
 template <class Change>
 void change_record(const fs::path& folder, Change&& change) {
   if (!inside_root(folder)) return;
+  const OutputWriteScope writing((folder / output_record_name).string());
   const std::lock_guard<std::mutex> lock(record_mutex);
   Record record = read_record(folder);
   change(record);

@@ -290,7 +290,8 @@ TEST_CASE("two signals during the first run of a --force study put the previous 
     if (a == "simulation.duration=0.5") a = "simulation.duration=100000";
   const pid_t pid = spawn_cli(slow, log);
   REQUIRE(pid > 0);
-  REQUIRE(wait_for_path(pid, out / "runs.csv.tmp"));  // the new study's, begun once the old one is aside
+  REQUIRE(wait_for_path(pid, out / (".replaced-" + std::to_string(pid))));  // the old output is aside
+  REQUIRE(wait_for_path(pid, out / "runs" / "0" / output_record_name));    // and the first run has begun
   ::kill(pid, SIGTERM);
   const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(30);
   while (read_text(log).find("stopping") == std::string::npos && std::chrono::steady_clock::now() < give_up)
