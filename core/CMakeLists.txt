@@ -21,5 +21,8 @@ add_library(usvtrack_core OBJECT
   closed_loop.cpp
   settling.cpp
   text.cpp
+  names.cpp
+  user_code.cpp
+  user_parts.cpp
   actuator.cpp)
 target_link_libraries(usvtrack_core PRIVATE usvtrack_headers usvtrack_warnings)

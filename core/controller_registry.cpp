@@ -2,6 +2,7 @@
 
 #include "usvtrack/core/errors.hpp"
 #include "usvtrack/core/text.hpp"
+#include "usvtrack/core/user_parts.hpp"
 
 namespace usv {
 
@@ -13,7 +14,12 @@ ControllerRegistry& ControllerRegistry::instance() {
 
 std::unique_ptr<Controller> make_controller(const std::string& name, const ControllerSetup& setup,
                                             const ParameterValues& values) {
-  return ControllerRegistry::instance().require(name, "controller").create(setup, ParameterView(values, name + "."));
+  const auto& registry = ControllerRegistry::instance();
+  const auto& factory = registry.require(name, "controller");
+  const ParameterView view(values, name + ".");
+  if (const auto origin = registry.origin(name))
+    return make_user_controller(*origin, [&] { return factory.create(setup, view); });
+  return factory.create(setup, view);
 }
 
 }  // namespace usv

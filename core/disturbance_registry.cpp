@@ -1,6 +1,7 @@
 #include "usvtrack/core/disturbance_registry.hpp"
 
 #include "usvtrack/core/errors.hpp"
+#include "usvtrack/core/user_parts.hpp"
 
 namespace usv {
 
@@ -11,7 +12,12 @@ DisturbanceRegistry& DisturbanceRegistry::instance() {
 }
 
 std::unique_ptr<Disturbance> make_disturbance(const std::string& type, const ParameterValues& values) {
-  return DisturbanceRegistry::instance().require(type, "disturbance type").create(ParameterView(values, type + "."));
+  const auto& registry = DisturbanceRegistry::instance();
+  const auto& factory = registry.require(type, "disturbance type");
+  const ParameterView view(values, type + ".");
+  if (const auto origin = registry.origin(type))
+    return make_user_disturbance(*origin, [&] { return factory.create(view); });
+  return factory.create(view);
 }
 
 }  // namespace usv

@@ -4,6 +4,7 @@
 
 #include "usvtrack/core/errors.hpp"
 #include "usvtrack/core/text.hpp"
+#include "usvtrack/core/user_parts.hpp"
 
 namespace usv {
 
@@ -16,8 +17,12 @@ ReferenceRegistry& ReferenceRegistry::instance() {
 std::unique_ptr<Reference> make_reference(const std::string& type, const ParameterValues& values) {
   const auto& registry = ReferenceRegistry::instance();
   const auto& factory = registry.require(type, "reference type");
+  const ParameterView view(values, registry.layout().shared_section + ".");
+  // A user's factory: its std::invalid_argument becomes a ConfigError naming it (core/user_code.hpp).
+  if (const auto origin = registry.origin(type))
+    return make_user_reference(*origin, [&] { return factory.create(view); });
   try {
-    return factory.create(ParameterView(values, registry.layout().shared_section + "."));
+    return factory.create(view);
   } catch (const std::invalid_argument& e) {
     throw ConfigError(std::string("reference (type ") + type + "): " + e.what());
   }

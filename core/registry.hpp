@@ -17,6 +17,7 @@
 // factory function in the plugin's private list, which the loader collects after the ABI check
 // (core/plugin_abi.hpp).
 #include <algorithm>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -25,8 +26,10 @@
 #include "usvtrack/core/api.hpp"
 #include "usvtrack/core/errors.hpp"
 #include "usvtrack/core/macros.hpp"
+#include "usvtrack/core/names.hpp"
 #include "usvtrack/core/parameters.hpp"
 #include "usvtrack/core/text.hpp"
+#include "usvtrack/core/user_code.hpp"
 
 USVTRACK_API_BEGIN
 namespace usv {
@@ -50,19 +53,33 @@ class Registry {
 
   const KindLayout& layout() const { return layout_; }
 
-  // Throws std::invalid_argument on an empty or duplicate name, or a factory without create.
-  void add(Factory factory) {
-    if (factory.name.empty()) throw std::invalid_argument("a " + layout_.kind + " cannot be registered without a name");
+  // Throws ConfigError for a name that breaks the name rule (core/names.hpp), std::invalid_argument
+  // for a name already registered or a factory without create. source says where a user's factory
+  // comes from ("plugin '/opt/libpd.so'", "Python class 'laws.Pd'"): what it makes is then called
+  // through the guard of core/user_code.hpp. Empty: the framework's own.
+  void add(Factory factory, std::string source = {}) {
+    check_name(layout_.kind + " name", factory.name);
     if (!factory.create)
       throw std::invalid_argument(layout_.kind + " '" + factory.name + "' has no create function");
     if (find(factory.name))
       throw std::invalid_argument("a " + layout_.kind + " named '" + factory.name + "' is already registered");
+    sources_.push_back(std::move(source));
     factories_.push_back(std::move(factory));
   }
 
   const Factory* find(const std::string& name) const {
     auto it = std::find_if(factories_.begin(), factories_.end(), [&](const Factory& f) { return f.name == name; });
     return it == factories_.end() ? nullptr : &*it;
+  }
+
+  // Who registered a factory: its origin when a user brought it (a plugin, a Python class), nullopt
+  // for the framework's own factories and for names not registered.
+  std::optional<UserCodeOrigin> origin(const std::string& name) const {
+    const Factory* factory = find(name);
+    if (!factory) return std::nullopt;
+    const std::string& source = sources_[static_cast<std::size_t>(factory - factories_.data())];
+    if (source.empty()) return std::nullopt;
+    return UserCodeOrigin{layout_.kind, name, source};
   }
 
   // The factory of a name the config gave, or a ConfigError naming it as `what` ("reference type")
@@ -110,6 +127,7 @@ class Registry {
  private:
   KindLayout layout_;
   std::vector<Factory> factories_;
+  std::vector<std::string> sources_;  // one per factory, in the same order
 };
 
 // The keys of one factory as the config knows them (see KindLayout).

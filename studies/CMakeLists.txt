@@ -30,6 +30,7 @@ add_library(usvtrack_studies SHARED
   execution/run_list.cpp
   execution/study_runner.cpp
   execution/thread_pool.cpp
+  execution/user_exit.cpp
   drivers/compare.cpp
   drivers/controller_variant.cpp
   drivers/montecarlo.cpp

@@ -10,6 +10,8 @@
 #include "usvtrack/controllers/manifold_provider.hpp"
 #include "usvtrack/core/errors.hpp"
 #include "usvtrack/core/text.hpp"
+#include "usvtrack/core/user_code.hpp"
+#include "usvtrack/core/user_parts.hpp"
 #include "usvtrack/studies/storage/data_files.hpp"
 #include "usvtrack/studies/execution/run.hpp"
 #include "usvtrack/studies/setup/scenario.hpp"
@@ -19,14 +21,18 @@ namespace usv {
 
 namespace {
 
-const ManifoldProvider& manifold_of(const Scenario& scenario) {
-  const auto* provider = dynamic_cast<const ManifoldProvider*>(&scenario.controller());
+// A plugin's law behind the guard (core/user_parts.hpp) may be a ManifoldProvider too; its
+// manifold() is then called through the guard.
+const PredefinedTimeManifold& manifold_of(const Scenario& scenario) {
+  const auto* provider = dynamic_cast<const ManifoldProvider*>(&law_behind(scenario.controller()));
   if (!provider)
     throw ConfigError("controller '" + scenario.controller_name() +
                       "' is not built on the predefined-time manifold of section 4.1, so the claims of "
                       "Theorems 1-3 do not apply to it; allowed: a controller implementing ManifoldProvider "
                       "(pt-ntsmc, adaptive-pt-ntsmc)");
-  return *provider;
+  if (const UserCodeOrigin* origin = user_origin_of(scenario.controller()))
+    return call_user_code(*origin, "manifold()", [&]() -> const PredefinedTimeManifold& { return provider->manifold(); });
+  return provider->manifold();
 }
 
 const ReportValue* find_report(const ParameterReport& report, const std::string& name) {
@@ -69,7 +75,7 @@ std::string run_figures(const std::string& out_dir, const VerifyOptions& options
 }  // namespace
 
 ClaimContext claim_context(const Scenario& scenario, const VerifyOptions& options) {
-  const PredefinedTimeManifold& manifold = manifold_of(scenario).manifold();
+  const PredefinedTimeManifold& manifold = manifold_of(scenario);
   const ParameterReport report = scenario.controller().parameters();
   ClaimContext ctx;
   ctx.manifold = manifold.parameters();
@@ -167,7 +173,7 @@ std::string verify_timeseries_csv(const LyapunovTrace& trace, const ClaimContext
 VerifyRunResult verify_run(const Scenario& scenario, const std::string& out_dir, const VerifyOptions& options) {
   VerifyRunResult result;
   result.context = claim_context(scenario, options);
-  LyapunovRecorder recorder(scenario, manifold_of(scenario).manifold());
+  LyapunovRecorder recorder(scenario, manifold_of(scenario));
   result.simulation =
       simulate(scenario.loop(), scenario.initial_state(), scenario.span(), scenario.solver_options(), &recorder);
   result.trace = recorder.take();

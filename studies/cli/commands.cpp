@@ -20,6 +20,7 @@
 #include "usvtrack/core/errors.hpp"
 #include "usvtrack/core/reference_registry.hpp"
 #include "usvtrack/core/text.hpp"
+#include "usvtrack/core/user_code.hpp"
 #include "usvtrack/core/vessel_registry.hpp"
 #include "usvtrack/studies/storage/data_files.hpp"
 #include "usvtrack/studies/storage/file_checksum.hpp"
@@ -30,6 +31,7 @@
 #include "usvtrack/studies/execution/run.hpp"
 #include "usvtrack/studies/setup/scenario.hpp"
 #include "usvtrack/studies/execution/interrupt.hpp"
+#include "usvtrack/studies/execution/user_exit.hpp"
 #include "usvtrack/build_info.hpp"
 
 namespace po = boost::program_options;
@@ -263,7 +265,9 @@ void add_plugin_option(po::options_description& desc) {
 }
 
 void load_plugin_options(const po::variables_map& vm) {
-  if (vm.count("plugin")) load_plugins(vm["plugin"].as<std::vector<std::string>>());
+  if (!vm.count("plugin")) return;
+  load_plugins(vm["plugin"].as<std::vector<std::string>>());
+  watch_user_code_exits();  // a plugin that ends the process is reported, never taken for success
 }
 
 void note_config_source(const ParameterValues& values, const std::string& command) {
@@ -384,6 +388,12 @@ int main(int argc, char** argv) {
   } catch (const IoError& e) {
     std::cerr << "usvtrack: I/O error: " << e.what() << "\n";
     return exit_io_error;
+  } catch (const UserCodeError& e) {
+    // A plugin failed while a run was being built (its create(), parameters(), ...): the run
+    // failed, and the message names the part, its plugin and the call. Nothing was written.
+    discard_created_output_dirs();
+    std::cerr << "usvtrack: the run failed: " << e.what() << "\n";
+    return exit_run_failed;
   } catch (const std::exception& e) {
     std::cerr << "usvtrack: internal error: " << e.what() << "\n";
     return exit_run_failed;

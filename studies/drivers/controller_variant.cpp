@@ -3,6 +3,7 @@
 #include <cctype>
 
 #include "usvtrack/core/errors.hpp"
+#include "usvtrack/core/names.hpp"
 #include "usvtrack/core/parameters.hpp"
 #include "usvtrack/studies/storage/manifest.hpp"
 
@@ -29,13 +30,29 @@ std::vector<std::string> split_outside_brackets(const std::string& text) {
   return parts;
 }
 
-std::string folder_of(const std::string& controller, const std::vector<std::pair<std::string, std::string>>& keys) {
+// The longest file name Linux file systems take (NAME_MAX).
+constexpr std::size_t max_folder_name = 255;
+
+// The folder of a run: the controller's name and each key's, which passed the name rule
+// (core/names.hpp), and each value with every character but letters, digits, '.' and '-' as '_'.
+// It begins with the controller's name, a letter or digit, so it is one plain path component.
+std::string folder_of(const std::string& label, const std::string& controller,
+                      const std::vector<std::pair<std::string, std::string>>& keys) {
   std::string folder = controller;
   for (const auto& [key, value] : keys) {
     folder += "_" + key + "-";
     for (char c : value) folder += (std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '-') ? c : '_';
   }
+  if (folder.size() > max_folder_name)
+    throw ConfigError("--controllers: '" + printable(label) + "' would make a run folder name of " +
+                      std::to_string(folder.size()) + " characters; allowed: at most " +
+                      std::to_string(max_folder_name) + " (fewer keys, or shorter values)");
   return folder;
+}
+
+// The controller of an entry is a name (the rule of every front end), checked before its folder is made.
+void check_controller_name(const std::string& label, const std::string& controller) {
+  check_name("--controllers: '" + printable(label) + "': controller name", controller);
 }
 
 }  // namespace
@@ -58,6 +75,7 @@ ControllerVariant parse_controller_variant(const std::string& text) {
   if (open == std::string::npos) {
     if (v.label.find(']') != std::string::npos) throw ConfigError("--controllers: '" + printable(v.label) + "' has a ']' without '['" + syntax);
     v.controller = v.label;
+    check_controller_name(v.label, v.controller);
     v.folder = v.controller;
     return v;
   }
@@ -66,6 +84,7 @@ ControllerVariant parse_controller_variant(const std::string& text) {
     throw ConfigError("--controllers: '" + printable(v.label) + "' is not NAME[key=value,...]" + syntax);
   v.controller = trim(v.label.substr(0, open));
   if (v.controller.empty()) throw ConfigError("--controllers: '" + printable(v.label) + "' names no controller" + syntax);
+  check_controller_name(v.label, v.controller);
   std::vector<std::pair<std::string, std::string>> keys;
   for (const auto& item : split_outside_brackets(v.label.substr(open + 1, v.label.size() - open - 2))) {
     const std::string kv = trim(item);
@@ -80,11 +99,12 @@ ControllerVariant parse_controller_variant(const std::string& text) {
       throw ConfigError("--controllers: key '" + printable(key) + "' in '" + printable(v.label) +
                         "' is not one of " + v.controller + "'s own keys (write it without a section: the variant "
                         "sets " + v.controller + ".KEY)" + syntax);
+    check_name("--controllers: '" + printable(v.label) + "': key", key);  // a part of the run's folder
     keys.emplace_back(key, value);
     v.overrides.push_back(v.controller + "." + key + "=" + value);
   }
   if (keys.empty()) throw ConfigError("--controllers: '" + printable(v.label) + "' sets no key" + syntax);
-  v.folder = folder_of(v.controller, keys);
+  v.folder = folder_of(v.label, v.controller, keys);
   return v;
 }
 

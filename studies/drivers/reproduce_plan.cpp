@@ -6,6 +6,7 @@
 #include <set>
 
 #include "usvtrack/core/errors.hpp"
+#include "usvtrack/core/names.hpp"
 #include "usvtrack/core/parameters.hpp"
 #include "usvtrack/studies/setup/ini.hpp"
 #include "usvtrack/studies/drivers/controller_variant.hpp"
@@ -46,6 +47,7 @@ ReproducePlan read_reproduce_plan(const std::string& path) {
   std::set<std::string> listed;
   for (const auto& name : split_list(order->second)) {
     if (!listed.insert(name).second) throw ConfigError(where("reproduce.studies") + ": study '" + printable(name) + "' listed twice");
+    check_name(where("reproduce.studies") + ": study name", name);  // the name of its folder
     PlannedStudy study;
     study.name = name;
     const std::string prefix = name + ".";

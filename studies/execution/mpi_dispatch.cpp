@@ -18,6 +18,7 @@
 #include "usvtrack/studies/execution/interrupt.hpp"
 #include "usvtrack/studies/execution/mpi_communicator.hpp"
 #include "usvtrack/studies/execution/mpi_session.hpp"
+#include "usvtrack/studies/execution/user_exit.hpp"
 
 namespace usv {
 
@@ -285,6 +286,7 @@ int serve_studies() {
     try {
       const StudyDefinition study = decode_study(payload);
       load_plugins(study.plugins);  // before the values: a plugin's controllers have keys of their own
+      if (!study.plugins.empty()) watch_user_code_exits();
       execute_study(study.config_path, study.base_overrides, study.runs, study.out_dir, study.options, {});
     } catch (const std::exception& e) {
       std::cerr << "usvtrack: rank " << MpiSession::rank() << ": " << e.what() << "\n";

@@ -10,6 +10,7 @@
 
 #include "usvtrack/core/settling.hpp"
 #include "usvtrack/core/errors.hpp"
+#include "usvtrack/core/user_code.hpp"
 #include "usvtrack/models/waves/wave_kernel.hpp"
 #include "usvtrack/studies/storage/atomic_file.hpp"
 #include "usvtrack/studies/storage/file_checksum.hpp"
@@ -17,6 +18,7 @@
 #include "usvtrack/studies/execution/result_fields.hpp"
 #include "usvtrack/studies/setup/plugin_loader.hpp"
 #include "usvtrack/studies/execution/interrupt.hpp"
+#include "usvtrack/studies/execution/user_exit.hpp"
 #include "usvtrack/build_info.hpp"
 
 namespace usv {
@@ -45,14 +47,22 @@ class TimeSeriesWriter final : public SimulationObserver {
   }
 
   void on_sample(double t, const double* y) override {
+    if (user_fault_) return;
     LoopSample s;
     const auto& loop = scenario_.loop();
-    if (!csv_) {  // only the control part is kept: the plant and the disturbance (the wave loads) are not needed
-      loop.control(t, y, s);
-      accumulate(s);
+    try {
+      if (!csv_) {  // only the control part is kept: the plant and the disturbance (the wave loads) are not needed
+        loop.control(t, y, s);
+        accumulate(s);
+        return;
+      }
+      loop.evaluate(t, y, ydot_.data(), s, controller_signals_.data(), disturbance_signals_.data());
+    } catch (const UserCodeError& e) {
+      // A user part failed at an output sample (its signals are asked only there): the run stops at
+      // the next step and fails with this reason; the rows before stay whole.
+      user_fault_ = e.what();
       return;
     }
-    loop.evaluate(t, y, ydot_.data(), s, controller_signals_.data(), disturbance_signals_.data());
     accumulate(s);
     std::ostream& o = *csv_;
     o << format_real(t);
@@ -76,7 +86,10 @@ class TimeSeriesWriter final : public SimulationObserver {
   }
 
   void on_event(const EventRecord& event, const double*) override { tracker_.on_event(event); }
-  bool stop_requested() const override { return stop_on_interrupt_ && interrupt_requested(); }
+  bool stop_requested() const override { return user_fault_ || (stop_on_interrupt_ && interrupt_requested()); }
+
+  // Why a user part failed at an output sample, if it did.
+  const std::optional<std::string>& user_fault() const { return user_fault_; }
 
   // Over the output samples: peak |tau_i| applied and commanded, total variation of tau_i, and
   // how many samples had |tau_cmd,i| above the actuator's limit.
@@ -135,6 +148,7 @@ class TimeSeriesWriter final : public SimulationObserver {
   std::size_t samples_ = 0;
   SettlingTracker& tracker_;
   std::vector<double> ydot_, controller_signals_, disturbance_signals_;
+  std::optional<std::string> user_fault_;
 };
 
 void write_vec(JsonWriter& j, const Vec3& v) { j.array({v[0], v[1], v[2]}); }
@@ -250,15 +264,21 @@ void write_file_atomically(const std::string& path, const std::string& text) {
 }
 
 RunRecord execute_run(const Scenario& scenario, const std::string& out_dir, const RunOptions& run_options) {
+  const RunInProgress in_progress(out_dir);  // for the report of a process user code ends (user_exit.hpp)
   const auto& loop = scenario.loop();
   const std::vector<double> y0 = scenario.initial_state();
   const Vec3 tol = loop.options().convergence_tolerance;
 
+  // A user part may fail from its first call on (the reference at t0): the run then fails where it
+  // starts, with a summary that says why.
   std::array<bool, 3> initially_below{};
-  {
+  std::optional<std::string> start_fault;
+  try {
     std::vector<double> g(3);
     loop.witness_values(scenario.span().t0, y0.data(), g.data());
     for (int i = 0; i < 3; ++i) initially_below[i] = g[i] < 0.0;
+  } catch (const UserCodeError& e) {
+    start_fault = e.what();
   }
   const SettlingOptions& settling = scenario.settling_options();
   SettlingTracker tracker({"converged.x", "converged.y", "converged.psi"}, initially_below, settling);
@@ -272,6 +292,7 @@ RunRecord execute_run(const Scenario& scenario, const std::string& out_dir, cons
 
   RunRecord record;
   try {
+    if (start_fault) throw UserCodeError(*start_fault);
     record.simulation = simulate(loop, y0, scenario.span(), scenario.solver_options(), &writer);
   } catch (const std::exception& e) {
     // Raised outside CVODE's callbacks (the first output sample, the solver's set-up): the run
@@ -281,15 +302,32 @@ RunRecord execute_run(const Scenario& scenario, const std::string& out_dir, cons
     record.simulation.y_final = y0;
     record.failure_reason = std::string("exception while simulating: ") + e.what();
   }
+  if (writer.user_fault()) {
+    // The writer stopped the run (not a signal): it failed at that sample, which came first.
+    record.simulation.completed = false;
+    record.simulation.interrupted = false;
+  }
   record.status = record.simulation.completed     ? RunStatus::completed
                   : record.simulation.interrupted ? RunStatus::interrupted
                                                   : RunStatus::failed;
   if (record.simulation.interrupted) return record;  // nothing is written; the temporary files go with csv, errors
-  if (record.simulation.failure) {
+  if (writer.user_fault()) {
+    record.failure_reason = "at an output sample: " + *writer.user_fault();
+  } else if (record.simulation.failure) {
     const auto& f = *record.simulation.failure;
     record.failure_reason = f.flag_name + " at t = " + format_real(f.time) + ": " + f.message;
   } else if (!record.simulation.completed && record.failure_reason.empty()) {
     record.failure_reason = "the simulation stopped at t = " + format_real(record.simulation.t_final);
+  }
+  // The reference where the run ended, for final_state.eta_e: the last call of the run into a part
+  // a user may bring, made before anything is written.
+  try {
+    record.final_reference = scenario.reference().at(record.simulation.t_final).position;
+  } catch (const UserCodeError& e) {
+    if (record.status == RunStatus::completed) {
+      record.status = RunStatus::failed;
+      record.failure_reason = e.what();
+    }
   }
 
   const auto& y = record.simulation.y_final;
@@ -328,10 +366,12 @@ RunRecord execute_run(const Scenario& scenario, const std::string& out_dir, cons
       m.saturated_fraction[i] = static_cast<double>(writer.saturated_samples()[i]) / static_cast<double>(m.samples);
 
   if (!out_dir.empty()) {
-    if (csv) csv->commit();
-    if (errors) errors->commit();
+    // The summary first: until it is made nothing is in place, so a run folder is whole (summary.json
+    // beside its time series) or holds nothing of the run.
     std::ostringstream summary;
     write_summary_json(summary, scenario, record);
+    if (csv) csv->commit();
+    if (errors) errors->commit();
     write_file_atomically(out_dir + "/summary.json", summary.str());
   }
   return record;
@@ -407,8 +447,10 @@ void write_summary_json(std::ostream& out, const Scenario& scenario, const RunRe
       write_vec(j, eta);
       j.key("nu");
       write_vec(j, nu);
-      j.key("eta_e");
-      write_vec(j, eta - scenario.reference().at(sim.t_final).position);
+      if (record.final_reference) {  // else the reference failed there (the reason says so)
+        j.key("eta_e");
+        write_vec(j, eta - *record.final_reference);
+      }
       j.key("controller_state")
           .array(std::vector<double>(y.begin() + ClosedLoop::controller_offset,
                                      y.begin() + ClosedLoop::controller_offset + loop.controller_state_count()));

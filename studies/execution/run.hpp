@@ -56,6 +56,7 @@ struct RunRecord {
   std::string failure_reason;  // empty when completed: the solver's flag and message
   SimulationResult simulation;
   RunMetrics metrics;
+  std::optional<Vec3> final_reference;  // eta_d where the run ended; empty when the reference failed there
 };
 
 // Runs the scenario. With a non-empty out_dir (which must exist), writes timeseries.csv

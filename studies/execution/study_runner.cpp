@@ -17,6 +17,7 @@
 #include "usvtrack/studies/execution/mpi_dispatch.hpp"
 #include "usvtrack/studies/execution/mpi_session.hpp"
 #include "usvtrack/studies/execution/run_dispatch.hpp"
+#include "usvtrack/studies/execution/user_exit.hpp"
 #include "usvtrack/studies/storage/journal.hpp"
 
 namespace usv {
@@ -33,11 +34,13 @@ void run_one(const ParameterValues& values, const StudyRunSpec& spec, const std:
              StudyRunResult& result) {
   const auto start = std::chrono::steady_clock::now();
   result.controller = values.text("controller.name");
+  std::string dir;
+  if (!spec.subdir.empty()) dir = (std::filesystem::path(out_dir) / spec.subdir).string();
+  const RunInProgress in_progress(dir, spec.label);  // for the report of a process user code ends
   try {
     const Scenario scenario(values);
-    std::string dir;
-    if (!spec.subdir.empty()) {
-      dir = (std::filesystem::path(out_dir) / spec.subdir).string();
+    if (user_code_is_ending_process()) throw IoError("the process is ending");  // no folder is made then
+    if (!dir.empty()) {
       std::error_code ec;
       std::filesystem::create_directories(dir, ec);
       if (ec) throw IoError("cannot create '" + printable(dir, 400) + "': " + ec.message());
@@ -187,6 +190,8 @@ StudyTally execute_study(const std::string& config_path, const std::vector<std::
   const JournalHeader header{kind, runs.size(), fingerprint};
   std::optional<JournalWriter> journal =
       root ? open_journal(out_dir, header, options.resume, runs, waiting) : std::nullopt;
+  std::optional<StudyInProgress> in_progress;  // for the report of a process user code ends
+  if (journal) in_progress.emplace(journal_path(out_dir));
 
   PendingRuns pending = PendingRuns::all(runs.size());
   if (options.resume && root) {
@@ -245,7 +250,8 @@ StudyTally execute_study(const std::string& config_path, const std::vector<std::
       {config_path, base_overrides, runs, out_dir, options}, pending,
       [&](std::size_t i) {
         StudyRunResult result;
-        if (interrupt_requested() || stopping.load()) return result;  // "not run": the study is stopping
+        // "not run": the study is stopping, or user code is ending the process (user_exit.hpp)
+        if (interrupt_requested() || stopping.load() || user_code_is_ending_process()) return result;
         const StudyRunSpec spec = runs.at(i);
         ParameterValues values;
         try {

@@ -12,6 +12,7 @@
 #include "usvtrack/core/vessel_registry.hpp"
 #include "usvtrack/studies/setup/plugin_loader.hpp"
 #include "usvtrack/studies/setup/scenario.hpp"
+#include "usvtrack/studies/execution/user_exit.hpp"
 
 namespace py = pybind11;
 
@@ -56,7 +57,12 @@ void bind_catalog(py::module_& m) {
         return out;
       },
       "Every config key, in the order of `usvtrack keys`: dicts of key, default, description, unit, allowed.");
-  m.def("load_plugins", [](const std::vector<std::string>& paths) { load_plugins(paths); }, py::arg("paths"),
+  m.def("load_plugins",
+        [](const std::vector<std::string>& paths) {
+          load_plugins(paths);
+          watch_user_code_exits();  // a plugin that ends the process is reported (user_exit.hpp)
+        },
+        py::arg("paths"),
         "Loads plugins as `--plugin PATH` does (docs/PLUGINS.md); a path already loaded is skipped.");
   m.def("loaded_plugins", &loaded_plugins, "The plugin files loaded so far, in load order.");
 }

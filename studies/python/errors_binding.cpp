@@ -4,6 +4,7 @@
 
 #include "interruption.hpp"
 #include "usvtrack/core/errors.hpp"
+#include "usvtrack/core/user_code.hpp"
 
 namespace py = pybind11;
 
@@ -15,6 +16,10 @@ void bind_errors(py::module_& m) {
   // The system failed input that was fine (a full disk, a folder that went away): exit status 4.
   py::register_exception<IoError>(m, "IoError", PyExc_OSError);
   py::register_exception<SolverError>(m, "SolverError", PyExc_RuntimeError);
+  // A fault of a controller, disturbance, reference or vessel model a user brought (a plugin, a
+  // Python controller) while a run was being built: the message names it, its origin and the call
+  // (core/user_code.hpp). A fault while it runs fails the run instead (status "failed").
+  py::register_exception<UserCodeError>(m, "UserCodeError", PyExc_RuntimeError);
   // Ctrl-C or SIGTERM during a run or a study (interruption.hpp): a KeyboardInterrupt.
   bind_interrupted(m);
 }

@@ -8,7 +8,9 @@
 
 #include "usvtrack/core/controller_registry.hpp"
 #include "usvtrack/core/errors.hpp"
+#include "usvtrack/core/names.hpp"
 #include "usvtrack/studies/setup/scenario.hpp"
+#include "usvtrack/studies/execution/user_exit.hpp"
 
 namespace py = pybind11;
 
@@ -22,11 +24,10 @@ Vec3 vec3_of(const py::handle& value, const char* what) {
   return Vec3(items[0], items[1], items[2]);
 }
 
-// A Python error, as text, while the GIL is held: the solver records it as the run's failure
-// ("exception in the right-hand side: ..."), and the Python error object never leaves the GIL.
-[[noreturn]] void rethrow_as_text(const py::error_already_set& e, const std::string& where) {
-  throw std::runtime_error(where + ": " + e.what());
-}
+// A Python error, as text, while the GIL is held, so that the Python error object never leaves
+// the GIL. The guard every call into the controller goes through (core/user_code.hpp) names the
+// class and the call; the solver records it as the run's failure.
+[[noreturn]] void rethrow_as_text(const py::error_already_set& e) { throw std::runtime_error(e.what()); }
 
 class PythonController final : public Controller {
  public:
@@ -38,8 +39,8 @@ class PythonController final : public Controller {
     if (!state_names_.empty() && py::hasattr(instance_, "initial_state")) {
       const auto initial = py::cast<std::vector<double>>(instance_.attr("initial_state")());
       if (initial.size() != state_names_.size())
-        throw ConfigError("Python controller: initial_state() gave " + std::to_string(initial.size()) +
-                          " values for " + std::to_string(state_names_.size()) + " states");
+        throw std::runtime_error("initial_state() gave " + std::to_string(initial.size()) + " values for " +
+                                 std::to_string(state_names_.size()) + " states");
       initial_ = initial;
     }
   }
@@ -65,7 +66,7 @@ class PythonController final : public Controller {
       held.actuator = nullptr;
       read_output(result, out);
     } catch (const py::error_already_set& e) {
-      rethrow_as_text(e, "Python controller compute()");
+      rethrow_as_text(e);
     }
   }
 
@@ -173,6 +174,10 @@ py::dict setup_dict(const ControllerSetup& setup) {
 
 void register_python_controller(const std::string& name, const std::string& summary,
                                 const std::vector<PythonParameter>& parameters, py::object cls) {
+  // The name rule of every front end (core/names.hpp): the name is a config section and, in a
+  // compare study, a folder; a parameter's name is a key and part of a variant's folder.
+  check_name("controller name", name);
+  for (const auto& p : parameters) check_name("parameter name", p.name);
   if (ControllerRegistry::instance().find(name))
     throw ConfigError("a controller named '" + name + "' is already registered; allowed: a new name");
   // Its keys live in the section of its name, which must be no other section of the config.
@@ -185,6 +190,9 @@ void register_python_controller(const std::string& name, const std::string& summ
   factory.name = name;
   factory.summary = summary;
   for (const auto& p : parameters) factory.parameters.push_back(spec_of(p));
+  // Faults in the class's code name it (core/user_code.hpp).
+  const std::string source = "Python class '" + printable(py::str(cls.attr("__module__")).cast<std::string>()) + "." +
+                             printable(py::str(cls.attr("__qualname__")).cast<std::string>()) + "'";
   // The registry lives as long as the process, past the interpreter: the class is kept by a
   // reference it never gives back, so that nothing of Python is released after Python ends.
   PyObject* held = cls.release().ptr();
@@ -195,10 +203,14 @@ void register_python_controller(const std::string& name, const std::string& summ
       py::object instance = py::reinterpret_borrow<py::object>(held)(setup_dict(setup), parameter_values(parameters, view));
       return std::make_unique<PythonController>(std::move(instance), setup, parameter_report(parameters, view));
     } catch (const py::error_already_set& e) {
-      throw ConfigError(std::string("Python controller: ") + e.what());
+      // A ValueError (usvtrack.ConfigError is one) from __init__ refuses values that do not go
+      // together, as std::invalid_argument does in C++: bad input. Anything else is a fault.
+      if (e.matches(PyExc_ValueError)) throw ConfigError(e.what());
+      rethrow_as_text(e);
     }
   };
-  ControllerRegistry::instance().add(std::move(factory));
+  ControllerRegistry::instance().add(std::move(factory), source);
+  watch_user_code_exits();  // a law that ends the process is reported, never taken for success
 }
 
 }  // namespace usv::python

@@ -4,7 +4,6 @@
 #include <link.h>
 
 #include <algorithm>
-#include <cctype>
 #include <filesystem>
 #include <map>
 #include <set>
@@ -13,9 +12,11 @@
 #include "usvtrack/core/controller_registry.hpp"
 #include "usvtrack/core/disturbance_registry.hpp"
 #include "usvtrack/core/errors.hpp"
+#include "usvtrack/core/names.hpp"
 #include "usvtrack/core/parameters.hpp"
 #include "usvtrack/core/plugin_abi.hpp"
 #include "usvtrack/core/reference_registry.hpp"
+#include "usvtrack/core/user_code.hpp"
 #include "usvtrack/core/vessel_registry.hpp"
 #include "usvtrack/studies/setup/scenario.hpp"
 #include "usvtrack/build_info.hpp"
@@ -98,12 +99,6 @@ void* find_function(const LibraryHandle& library, const std::string& file, const
   return address;
 }
 
-// A name becomes a config section ("[name]", "name.key") or a value of one: keep it plain.
-bool is_plain_name(const std::string& name) {
-  if (name.empty() || !std::isalnum(static_cast<unsigned char>(name.front()))) return false;
-  return std::all_of(name.begin(), name.end(), [](unsigned char c) { return std::isalnum(c) || c == '-' || c == '_'; });
-}
-
 std::set<std::string> config_sections(const ParameterSchema& schema) {
   std::set<std::string> sections;
   for (const auto& spec : schema.specs()) sections.insert(spec.key.substr(0, spec.key.find('.')));
@@ -132,8 +127,8 @@ void collect(plugin_abi::FactoriesFunction<Factory> entry, std::vector<Factory>&
   if (!entry) return;
   try {
     entry(&out);
-  } catch (const std::exception& e) {
-    error.fail("declaring its " + Registry<Factory>::instance().layout().kind + "s failed: " + e.what());
+  } catch (...) {  // whatever it throws: the plugin's code ran, ours did not
+    error.fail("declaring its " + Registry<Factory>::instance().layout().kind + "s failed: " + describe_current_exception());
   }
 }
 
@@ -155,11 +150,8 @@ void check_kind(const std::vector<Factory>& factories, CheckContext& context) {
   const PluginError& error = context.error;
   std::set<std::string> seen;
   for (const auto& f : factories) {
-    if (!is_plain_name(f.name)) {
-      std::string what = kind + " name '";
-      what.append(printable(f.name)).append("' is not allowed; allowed: letters, digits, '-' and '_', starting with a letter or digit");
-      error.fail(what);
-    }
+    if (const std::string problem = name_problem(f.name); !problem.empty())
+      error.fail(kind + " name '" + printable(f.name) + "' is not allowed: " + problem + "; allowed: " + name_rule());
     if (!seen.insert(f.name).second) error.fail("it registers the " + kind + " name '" + f.name + "' twice");
     if (registry.find(f.name))
       error.fail("a " + kind + " named '" + f.name + "' is already registered; give the plugin's " + kind +
@@ -177,11 +169,13 @@ void check_kind(const std::vector<Factory>& factories, CheckContext& context) {
     // Its keys must be distinct and its defaults valid, as for any in-tree factory; in a shared
     // section they must also differ from every other type's.
     const std::string section = registry.section_of(f.name);
+    // A key is a name too: a controller variant's folder is made of its keys (compare).
     for (const auto& spec : f.parameters)
-      if (spec.key.empty() || spec.key.find('.') != std::string::npos)
-        error.fail(kind + " '" + f.name + "' declares the key '" + printable(spec.key) + "'; keys are relative to the " +
-                   (layout.has_shared_section() ? "section [" + section + "]" : kind + "'s section") +
-                   ": non-empty, without '.'");
+      if (const std::string problem = name_problem(spec.key); !problem.empty())
+        error.fail(kind + " '" + f.name + "' declares the key '" + printable(spec.key) + "', which is not allowed: " +
+                   problem + "; keys are relative to the " +
+                   (layout.has_shared_section() ? "section [" + section + "]" : kind + "'s section") + ", allowed: " +
+                   name_rule());
     std::vector<ParameterSpec> keyed = registry.parameter_specs(f);
     for (const auto& spec : keyed)
       if (context.schema.find(spec.key))
@@ -214,9 +208,11 @@ void check_offer(const PluginOffer& offer, const PluginError& error) {
   check_kind(offer.vessels, context);
 }
 
+// Recorded as the plugin's: what they make is called through the guard of core/user_code.hpp, and
+// a fault there names the plugin.
 template <class Factory>
-void register_all(std::vector<Factory>& factories) {
-  for (auto& f : factories) Registry<Factory>::instance().add(std::move(f));
+void register_all(std::vector<Factory>& factories, const std::string& canonical) {
+  for (auto& f : factories) Registry<Factory>::instance().add(std::move(f), "plugin '" + printable(canonical, 400) + "'");
 }
 
 void load_plugin(const std::string& path) {
@@ -278,10 +274,10 @@ void load_plugin(const std::string& path) {
   collect(vessels, offer.vessels, error);
   check_offer(offer, error);
   // Nothing below throws a ConfigError: the plugin is accepted as a whole.
-  register_all(offer.controllers);
-  register_all(offer.disturbances);
-  register_all(offer.references);
-  register_all(offer.vessels);
+  register_all(offer.controllers, canonical);
+  register_all(offer.disturbances, canonical);
+  register_all(offer.references, canonical);
+  register_all(offer.vessels, canonical);
   library.release();
   loaded.push_back(canonical);
 }

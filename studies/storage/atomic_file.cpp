@@ -10,6 +10,8 @@
 
 #include "usvtrack/core/errors.hpp"
 #include "usvtrack/core/text.hpp"
+#include "usvtrack/studies/execution/interrupt.hpp"
+#include "usvtrack/studies/execution/user_exit.hpp"
 
 namespace usv {
 
@@ -52,6 +54,9 @@ void remove_open_temporary_files() noexcept {
 }
 
 AtomicFile::AtomicFile(std::string path) : path_(std::move(path)), tmp_(path_ + ".tmp") {
+  // The process is ending at once and its temporary files are being removed: no new one.
+  if (ending_at_once() || user_code_is_ending_process())
+    throw IoError("cannot write '" + printable(tmp_, 400) + "': the process is ending");
   out_.open(tmp_, std::ios::binary | std::ios::trunc);
   if (!out_) throw IoError("cannot write '" + printable(tmp_, 400) + "'");
   slot_ = list_temporary(tmp_);

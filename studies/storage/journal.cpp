@@ -17,6 +17,7 @@
 #include "usvtrack/core/text.hpp"
 #include "usvtrack/studies/execution/result_fields.hpp"
 #include "usvtrack/studies/execution/interrupt.hpp"
+#include "usvtrack/studies/execution/user_exit.hpp"
 
 namespace usv {
 
@@ -325,7 +326,8 @@ void JournalWriter::append_run(std::size_t index, const std::string& label, cons
 }
 
 void JournalWriter::append_line(const std::string& line) {
-  if (ending_at_once()) return;  // a second signal: this run is discarded, not recorded
+  // A second signal, or user code ending the process: this run is discarded, not recorded.
+  if (ending_at_once() || user_code_is_ending_process()) return;
   // One write per record: a kill leaves at most the last record torn, never two interleaved.
   std::size_t written = 0;
   while (written < line.size()) {

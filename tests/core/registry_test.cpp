@@ -27,7 +27,7 @@ WidgetFactory widget(const std::string& name, std::vector<ParameterSpec> paramet
 std::string refusal(Registry<WidgetFactory>& registry, WidgetFactory factory) {
   try {
     registry.add(std::move(factory));
-  } catch (const std::invalid_argument& e) {
+  } catch (const std::exception& e) {  // ConfigError for a name, std::invalid_argument otherwise
     return e.what();
   }
   return "";
@@ -35,10 +35,14 @@ std::string refusal(Registry<WidgetFactory>& registry, WidgetFactory factory) {
 
 }  // namespace
 
-TEST_CASE("a registry refuses an empty name, a factory without create and a taken name, naming the kind") {
+TEST_CASE("a registry refuses a name outside the name rule, a factory without create and a taken name, naming the kind") {
   Registry<WidgetFactory> registry({"widget", "", ""});
   registry.add(widget("knob"));
-  CHECK(refusal(registry, widget("")) == "a widget cannot be registered without a name");
+  CHECK(refusal(registry, widget("")) ==
+        "widget name '' is not allowed: it is empty; allowed: 1 to 64 characters: ASCII letters, digits, '-' and '_', "
+        "the first a letter or digit");
+  CHECK_THAT(refusal(registry, widget("../knob")), Catch::StartsWith("widget name '../knob' is not allowed: it starts with '.'"));
+  CHECK_THAT(refusal(registry, widget("kn/ob")), Catch::StartsWith("widget name 'kn/ob' is not allowed: it contains '/'"));
   WidgetFactory no_create = widget("lever");
   no_create.create = nullptr;
   CHECK(refusal(registry, no_create) == "widget 'lever' has no create function");
@@ -46,6 +50,17 @@ TEST_CASE("a registry refuses an empty name, a factory without create and a take
   CHECK(registry.all().size() == 1);
   CHECK(registry.find("knob") != nullptr);
   CHECK(registry.find("lever") == nullptr);
+}
+
+TEST_CASE("a registry records who brought a factory: a user's has an origin, the framework's none") {
+  Registry<WidgetFactory> registry({"widget", "", ""});
+  registry.add(widget("knob"));
+  registry.add(widget("dial"), "plugin '/opt/libdial.so'");
+  CHECK_FALSE(registry.origin("knob"));
+  CHECK_FALSE(registry.origin("lever"));
+  const auto origin = registry.origin("dial");
+  REQUIRE(origin);
+  CHECK(origin->describe() == "widget 'dial' (plugin '/opt/libdial.so')");
 }
 
 TEST_CASE("a registry lists names sorted and keeps the registration order for a selector's choices") {

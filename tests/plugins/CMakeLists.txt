@@ -29,9 +29,20 @@ target_link_libraries(usvtrack_test_data_entry_plugin PRIVATE usvtrack_headers u
 add_library(usvtrack_test_data_kind_entry_plugin MODULE data_kind_entry_plugin.cpp)
 target_link_libraries(usvtrack_test_data_kind_entry_plugin PRIVATE usvtrack_headers usvtrack_warnings)
 
+# Parts that fault in every way a user's code can (tests/studies/user_faults_test.cpp), and one
+# whose names come from the environment (the name rule, core/names.hpp).
+add_library(usvtrack_test_faulty_plugin MODULE faulty_parts_plugin.cpp)
+target_link_libraries(usvtrack_test_faulty_plugin PRIVATE usvtrack_plugin usvtrack_warnings)
+add_library(usvtrack_test_env_named_plugin MODULE named_by_environment_plugin.cpp)
+target_link_libraries(usvtrack_test_env_named_plugin PRIVATE usvtrack_plugin usvtrack_warnings)
+# The framework's PT-NTSMC made by a plugin: a ManifoldProvider behind the guard, for verify.
+add_library(usvtrack_test_manifold_plugin MODULE manifold_law_plugin.cpp)
+target_link_libraries(usvtrack_test_manifold_plugin PRIVATE usvtrack_plugin usvtrack_warnings)
+
 set(_plugins usvtrack_test_pd_plugin usvtrack_test_current_plugin usvtrack_test_station_plugin
   usvtrack_test_wrong_abi_plugin usvtrack_test_no_entry_plugin usvtrack_test_duplicate_plugin
-  usvtrack_test_duplicate_disturbance_plugin usvtrack_test_data_entry_plugin usvtrack_test_data_kind_entry_plugin)
+  usvtrack_test_duplicate_disturbance_plugin usvtrack_test_data_entry_plugin usvtrack_test_data_kind_entry_plugin
+  usvtrack_test_faulty_plugin usvtrack_test_env_named_plugin usvtrack_test_manifold_plugin)
 add_dependencies(usvtrack_tests ${_plugins})
 target_compile_definitions(usvtrack_tests PRIVATE
   USVTRACK_TEST_PD_PLUGIN="$<TARGET_FILE:usvtrack_test_pd_plugin>"
@@ -42,7 +53,10 @@ target_compile_definitions(usvtrack_tests PRIVATE
   USVTRACK_TEST_DUPLICATE_PLUGIN="$<TARGET_FILE:usvtrack_test_duplicate_plugin>"
   USVTRACK_TEST_DUPLICATE_DISTURBANCE_PLUGIN="$<TARGET_FILE:usvtrack_test_duplicate_disturbance_plugin>"
   USVTRACK_TEST_DATA_ENTRY_PLUGIN="$<TARGET_FILE:usvtrack_test_data_entry_plugin>"
-  USVTRACK_TEST_DATA_KIND_ENTRY_PLUGIN="$<TARGET_FILE:usvtrack_test_data_kind_entry_plugin>")
+  USVTRACK_TEST_DATA_KIND_ENTRY_PLUGIN="$<TARGET_FILE:usvtrack_test_data_kind_entry_plugin>"
+  USVTRACK_TEST_FAULTY_PLUGIN="$<TARGET_FILE:usvtrack_test_faulty_plugin>"
+  USVTRACK_TEST_ENV_NAMED_PLUGIN="$<TARGET_FILE:usvtrack_test_env_named_plugin>"
+  USVTRACK_TEST_MANIFOLD_PLUGIN="$<TARGET_FILE:usvtrack_test_manifold_plugin>")
 
 # End to end, against the installed tree: install, build examples/plugin as an outside
 # project with find_package(usvtrack), run its plugins with the installed CLI.

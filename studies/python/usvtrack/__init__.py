@@ -3,9 +3,9 @@
 The compiled part (usvtrack._core) is the application library the `usvtrack` executable runs, so a
 scenario is loaded and checked, and a run integrated and written, by the same code (docs/PYTHON.md).
 """
-from ._core import (ConfigError, ControlInput, Interrupted, IoError, Scenario, SolverError, __version__,
-                    controllers, disturbances, git_revision, keys, load_plugins, loaded_plugins, references,
-                    vessel_models)
+from ._core import (ConfigError, ControlInput, Interrupted, IoError, Scenario, SolverError, UserCodeError,
+                    __version__, controllers, disturbances, git_revision, keys, load_plugins, loaded_plugins,
+                    references, vessel_models)
 from .claims import Verification, verify, verify_sweep
 from .controller import Controller, Parameter, register_controller
 from .result import Result
@@ -13,6 +13,6 @@ from .runs import run
 from .studies import Study, compare, draw_figures, montecarlo, sweep
 
 __all__ = ["ConfigError", "ControlInput", "Controller", "Interrupted", "IoError", "Parameter", "Result", "Scenario",
-           "SolverError", "Study", "Verification", "compare", "controllers", "disturbances", "draw_figures",
+           "SolverError", "Study", "UserCodeError", "Verification", "compare", "controllers", "disturbances", "draw_figures",
            "git_revision", "keys", "load_plugins", "loaded_plugins", "montecarlo", "references",
            "register_controller", "run", "sweep", "verify", "verify_sweep", "vessel_models"]
