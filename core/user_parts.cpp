@@ -57,6 +57,14 @@ void check_column_names(const UserCodeOrigin& origin, const char* call, const st
   }
 }
 
+// A part is destroyed inside the scope of a call too: destructors are noexcept, so one that throws
+// ends in std::terminate and abort, which is then reported as the part's (studies/execution/user_exit.hpp).
+template <class Part>
+void destroy(const UserCodeOrigin& origin, std::unique_ptr<Part>& part) {
+  const detail::UserCallScope scope(origin, "its destructor", no_time);
+  part.reset();
+}
+
 template <class Part>
 std::unique_ptr<Part> created(const UserCodeOrigin& origin, const std::function<std::unique_ptr<Part>()>& create) {
   std::unique_ptr<Part> part = call_user_code(origin, "create()", create, no_time, UserCallKind::creating);
@@ -89,6 +97,8 @@ class UserController final : public Controller {
                              "; allowed: a finite time");
     parameters_ = call_user_code(origin_, "parameters()", [&] { return law_ref.parameters(); });
   }
+
+  ~UserController() override { destroy(origin_, law_); }
 
   std::size_t state_size() const override { return states_; }
   std::vector<std::string> state_names() const override { return state_names_; }
@@ -129,6 +139,8 @@ class UserDisturbance final : public Disturbance {
     check_column_names(origin_, "signal_names()", signal_names_);
   }
 
+  ~UserDisturbance() override { destroy(origin_, load_); }
+
   Vec3 force(double t, const Vec3& eta, const Vec3& nu) const override {
     const Vec3 d = call_user_code(origin_, "force()", [&] { return load_->force(t, eta, nu); }, t);
     check_vec3(origin_, "force()", t, d, "load", body_axes);
@@ -151,6 +163,7 @@ class UserReference final : public Reference {
  public:
   UserReference(UserCodeOrigin origin, std::unique_ptr<Reference> path)
       : origin_(std::move(origin)), path_(std::move(path)) {}
+  ~UserReference() override { destroy(origin_, path_); }
 
   ReferenceSample at(double t) const override {
     const ReferenceSample s = call_user_code(origin_, "at()", [&] { return path_->at(t); }, t);
@@ -170,6 +183,7 @@ class UserVesselModel final : public VesselModel {
   // call: "evaluate() of the plant" or "... of the nominal model", the two models of one factory.
   UserVesselModel(UserCodeOrigin origin, std::unique_ptr<VesselModel> model, const char* call)
       : origin_(std::move(origin)), model_(std::move(model)), call_(call) {}
+  ~UserVesselModel() override { destroy(origin_, model_); }
 
   void evaluate(double t, const Vec3& nu, RigidBodyTerms& out) const override {
     call_user_code(origin_, call_, [&] { model_->evaluate(t, nu, out); }, t);

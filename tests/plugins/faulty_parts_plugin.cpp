@@ -2,6 +2,7 @@
 // must fail the run that calls them with a message naming the part, this plugin and the call, and
 // write nothing half. Each fault starts at `onset` (0 by default); before it a controller commands
 // no force, which is a run that completes.
+#include <csignal>
 #include <cstdlib>
 #include <functional>
 #include <limits>
@@ -30,6 +31,7 @@ enum class Fault {
   exits,                // compute: exit(USVTRACK_TEST_EXIT_STATUS) when that variable is set (quick_exit
                         // when USVTRACK_TEST_QUICK_EXIT is set too)
   aborts,               // compute: abort()
+  crashes,              // compute: SIGSEGV, raised (a real invalid access is reported by UBSan first)
   none,                 // the faults below are not in compute
 };
 
@@ -54,6 +56,7 @@ class FaultyLaw final : public usv::Controller {
         }
         return;
       case Fault::aborts: std::abort();
+      case Fault::crashes: std::raise(SIGSEGV); return;
       case Fault::none: return;
     }
   }
@@ -76,6 +79,17 @@ class BadlyNamedSignals final : public usv::Controller {
     if (out.signals) out.signals[0] = 0.0;
   }
   std::vector<std::string> signal_names() const override { return {"x,y"}; }
+  usv::ParameterReport parameters() const override { return {}; }
+};
+
+// A destructor is noexcept: one that throws ends in std::terminate (and abort). The throw is in a
+// function of its own, as a law's cleanup code would be.
+[[noreturn]] void fail_to_clean_up() { throw std::runtime_error("cannot let go"); }
+
+class ThrowingDestructor final : public usv::Controller {
+ public:
+  ~ThrowingDestructor() override { fail_to_clean_up(); }
+  void compute(const usv::ControlInput&, usv::ControlOutput& out) const override { out.tau.setZero(); }
   usv::ParameterReport parameters() const override { return {}; }
 };
 
@@ -105,6 +119,7 @@ usv::ControllerFactory throws_in_signals() { return in_compute("fault-throws-in-
 usv::ControllerFactory returns_nan() { return in_compute("fault-returns-nan", Fault::returns_nan); }
 usv::ControllerFactory exits() { return in_compute("fault-exits", Fault::exits); }
 usv::ControllerFactory aborts() { return in_compute("fault-aborts", Fault::aborts); }
+usv::ControllerFactory crashes() { return in_compute("fault-crashes", Fault::crashes); }
 usv::ControllerFactory null_law() {
   return law("fault-null-law", "its factory makes nothing", [](double) { return std::unique_ptr<usv::Controller>(); });
 }
@@ -115,6 +130,10 @@ usv::ControllerFactory throwing_parameters() {
 usv::ControllerFactory throwing_constructor() {
   return law("fault-throws-in-constructor", "its constructor throws",
              [](double) { return std::make_unique<ThrowingConstructor>(); });
+}
+usv::ControllerFactory throwing_destructor() {
+  return law("fault-throws-in-destructor", "its destructor throws",
+             [](double) { return std::make_unique<ThrowingDestructor>(); });
 }
 usv::ControllerFactory exits_in_constructor() {
   return law("fault-exits-in-constructor", "its factory calls exit(0)", [](double) -> std::unique_ptr<usv::Controller> {
@@ -194,9 +213,11 @@ USVTRACK_REGISTER_CONTROLLER(throws_in_signals)
 USVTRACK_REGISTER_CONTROLLER(returns_nan)
 USVTRACK_REGISTER_CONTROLLER(exits)
 USVTRACK_REGISTER_CONTROLLER(aborts)
+USVTRACK_REGISTER_CONTROLLER(crashes)
 USVTRACK_REGISTER_CONTROLLER(null_law)
 USVTRACK_REGISTER_CONTROLLER(throwing_parameters)
 USVTRACK_REGISTER_CONTROLLER(throwing_constructor)
+USVTRACK_REGISTER_CONTROLLER(throwing_destructor)
 USVTRACK_REGISTER_CONTROLLER(exits_in_constructor)
 USVTRACK_REGISTER_CONTROLLER(refuses_values)
 USVTRACK_REGISTER_CONTROLLER(badly_named_signals)

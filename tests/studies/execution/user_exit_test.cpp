@@ -124,17 +124,34 @@ TEST_CASE("exit(0) inside a plugin's factory ends the command with status 5 befo
   CHECK_FALSE(fs::exists(dir / "out"));
 }
 
-TEST_CASE("abort() inside a plugin's law is reported, its temporary files removed, and the process ends by SIGABRT") {
+TEST_CASE("abort() or a crash inside a plugin's law is reported, its temporary files removed, and the process ends by that signal") {
   const fs::path dir = scratch_path("user-abort");
-  const fs::path out = dir / "out";
   fs::create_directories(dir);
-  const Ended e = run_to_end(run_of("fault-aborts", out, {"--set", "fault-aborts.onset=0.5"}), dir / "log");
-  CHECK_FALSE(e.exited);
+  const struct {
+    const char* law;
+    int signal;
+    const char* said;
+  } faults[] = {{"fault-aborts", SIGABRT, "SIGABRT (abort) in compute() at t = "},
+                {"fault-crashes", SIGSEGV, "SIGSEGV (invalid memory access) in compute() at t = "}};
+  for (const auto& fault : faults) {
+    INFO(fault.law);
+    const fs::path out = dir / fault.law;
+    const Ended e = run_to_end(run_of(fault.law, out, {"--set", std::string(fault.law) + ".onset=0.5"}), dir / "log");
+    CHECK_FALSE(e.exited);
+    CHECK(e.signal == fault.signal);
+    CHECK(contains(e.output, "controller '" + std::string(fault.law) + "' " + plugin_source() + " raised " + fault.said));
+    CHECK(temporary_files_under(dir).empty());
+    // What a signal leaves: the folder and its lock, nothing of the run.
+    for (const auto& entry : fs::directory_iterator(out)) CHECK(entry.path().filename() == ".usvtrack");
+  }
+  // A destructor that throws: std::terminate, then abort, once the run is written. The command does
+  // not end as a success, and says whose destructor it was.
+  const fs::path out = dir / "destructor";
+  const Ended e = run_to_end(run_of("fault-throws-in-destructor", out), dir / "log");
   CHECK(e.signal == SIGABRT);
-  CHECK(contains(e.output, "controller 'fault-aborts' " + plugin_source() + " raised SIGABRT (abort) in compute() at t = "));
-  CHECK(temporary_files_under(dir).empty());
-  // What a signal leaves: the folder and its lock, nothing of the run.
-  for (const auto& entry : fs::directory_iterator(out)) CHECK(entry.path().filename() == ".usvtrack");
+  CHECK(contains(e.output, "controller 'fault-throws-in-destructor' " + plugin_source() +
+                               " raised SIGABRT (abort) in its destructor"));
+  CHECK(fs::exists(out / "summary.json"));
 }
 
 TEST_CASE("a study whose plugin law calls exit() stops with status 5, keeps its finished runs, and --resume finishes it") {
