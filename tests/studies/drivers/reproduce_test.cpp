@@ -68,6 +68,21 @@ TEST_CASE("reproduce refuses a malformed plan before it writes anything") {
   CHECK_FALSE(fs::exists(work / "out"));
 }
 
+TEST_CASE("reproduce refuses a planned study whose name is not a name, since it names a folder") {
+  const auto work = scratch_path("reproduce-bad-study-name");
+  fs::create_directories(work);
+  for (const std::string name : {"../escape", "a/b", ".hidden", "x.y", "-x"}) {
+    INFO(name);
+    std::ofstream(work / "plan.ini") << "[reproduce]\nstudies = " << name << "\n";
+    const auto r = run_cli("reproduce --plan " + (work / "plan.ini").string() + " --out " + (work / "out").string());
+    CHECK(r.status == 2);
+    CHECK_THAT(r.output, Catch::Contains("study name '" + name + "' is not allowed") &&
+                             Catch::Contains("allowed: 1 to 64 characters"));
+    CHECK_FALSE(fs::exists(work / "out"));
+    CHECK_FALSE(fs::exists(work / "escape"));
+  }
+}
+
 TEST_CASE("the shipped plan lists every study of section 5 with the paper's numbers") {
   const std::string plan = read_text(fs::path(USVTRACK_SOURCE_DIR) / "configs/reproduce.ini");
   for (const char* expected : {"paper.iae.pt-ntsmc = 0.4090, 0.6701, 0.2006", "paper.itae.ftsmc = 0.3403, 0.6218, 0.1893",
