@@ -35,6 +35,7 @@ add_library(usvtrack_studies SHARED
   execution/study_runner.cpp
   execution/summary_values.cpp
   execution/thread_pool.cpp
+  execution/user_exit.cpp
   drivers/compare.cpp
   drivers/controller_variant.cpp
   drivers/montecarlo.cpp

@@ -17,6 +17,7 @@
 #include "usvtrack/studies/execution/mpi_dispatch.hpp"
 #include "usvtrack/studies/execution/mpi_session.hpp"
 #include "usvtrack/studies/execution/run_dispatch.hpp"
+#include "usvtrack/studies/execution/user_exit.hpp"
 #include "usvtrack/studies/storage/journal.hpp"
 #include "usvtrack/studies/storage/output_dir.hpp"
 #include "usvtrack/studies/storage/output_record.hpp"
@@ -35,13 +36,12 @@ void run_one(const ParameterValues& values, const StudyRunSpec& spec, const std:
              StudyRunResult& result) {
   const auto start = std::chrono::steady_clock::now();
   result.controller = values.text("controller.name");
+  std::string dir;
+  if (!spec.subdir.empty()) dir = (std::filesystem::path(out_dir) / spec.subdir).string();
+  const RunInProgress in_progress(dir, spec.label);  // for the report of a process user code ends
   try {
     const Scenario scenario(values);
-    std::string dir;
-    if (!spec.subdir.empty()) {
-      make_output_subfolder(out_dir, spec.subdir);
-      dir = (std::filesystem::path(out_dir) / spec.subdir).string();
-    }
+    if (!dir.empty()) make_output_subfolder(out_dir, spec.subdir);  // refused once the process is ending
     const RunRecord record = execute_run(scenario, dir);
     result.status = record.status;
     result.reason = record.failure_reason;
@@ -243,6 +243,8 @@ StudyTally execute_study(const std::string& config_path, const std::vector<std::
   std::optional<JournalWriter> journal =
       root ? open_journal(out_dir, header, options.resume, runs, waiting, options.progress.quiet) : std::nullopt;
   if (!root) adopt_output_dir(out_dir);  // an MPI rank records the files of the run folders it writes
+  std::optional<StudyInProgress> in_progress;  // for the report of a process user code ends
+  if (journal) in_progress.emplace(journal_path(out_dir));
 
   PendingRuns pending = PendingRuns::all(runs.size());
   if (options.resume && root) {
@@ -302,7 +304,8 @@ StudyTally execute_study(const std::string& config_path, const std::vector<std::
       {config_path, base_overrides, runs, out_dir, options}, pending,
       [&](std::size_t i) {
         StudyRunResult result;
-        if (interrupt_requested() || stopping.load()) return result;  // "not run": the study is stopping
+        // "not run": the study is stopping, or user code is ending the process (user_exit.hpp)
+        if (interrupt_requested() || stopping.load() || user_code_is_ending_process()) return result;
         if (!out_dir.empty()) {
           result.reason = output_dir_gone(out_dir);
           if (!result.reason.empty()) {
