@@ -77,7 +77,11 @@ ControllerFactory adaptive_pt_ntsmc_factory() {
   f.parameters.push_back(above(L0, 0.0, false));
   f.parameters.push_back(above(varsigma, 0.0, false));
   for (auto& s : switching_parameter_specs()) f.parameters.push_back(s);
-  for (auto& s : anti_windup_parameter_specs(false, true)) f.parameters.push_back(s);
+  for (auto& s : anti_windup_parameter_specs(false, true)) {
+    // varsigma = 0 holds l_hat at l_hat0: there is no adaptation to freeze.
+    if (s.key == "adaptation_when_saturated") also_needs(s, unless("varsigma", {"0"}));
+    f.parameters.push_back(s);
+  }
   f.create = [](const ControllerSetup& setup, const ParameterView& p) -> std::unique_ptr<Controller> {
     AdaptationParameters a;
     a.l_hat0 = p.real("l_hat0");

@@ -18,11 +18,20 @@ const char* scheme_name(AntiWindupScheme scheme) {
 }
 
 std::vector<ParameterSpec> anti_windup_parameter_specs(bool integral, bool estimate) {
+  // What each key acts on: conditional integration and the estimate's freeze act through the
+  // depth of saturation, which needs actuators with limits; back-calculation through the deficit
+  // applied - commanded, which limits or a lag make; the clamp on the integral alone. "none" is a
+  // choice among schemes only where another scheme would act.
   std::vector<ParameterSpec> specs;
   if (integral) {
-    specs.push_back(choice_param("anti_windup", "none", {"none", "conditional", "back_calculation", "clamp"},
-                                 "anti-windup of the integral state: none (as written), conditional integration, "
-                                 "back-calculation or a clamp (controllers/anti_windup.hpp)"));
+    auto scheme = choice_param("anti_windup", "none", {"none", "conditional", "back_calculation", "clamp"},
+                               "anti-windup of the integral state: none (as written), conditional integration, "
+                               "back-calculation or a clamp (controllers/anti_windup.hpp); conditional acts only "
+                               "with actuator limits, back_calculation with limits or a thruster lag");
+    specs.push_back(used_when(scheme, {{when("anti_windup", {"clamp"})},
+                                       {property(run_property::actuator_limits)},
+                                       {when("anti_windup", {"none", "back_calculation"}),
+                                        property(run_property::actuator_lag)}}));
     auto gain = real_param("anti_windup_gain", "5",
                            "k_b of back-calculation: the integral is driven back at rate k_b toward the value "
                            "consistent with the delivered force (0: none)",
@@ -33,17 +42,23 @@ std::vector<ParameterSpec> anti_windup_parameter_specs(bool integral, bool estim
     limit.optional = true;
     specs.push_back(used_when(above(limit, 0.0), "anti_windup", {"clamp"}));
   }
-  if (estimate)
-    specs.push_back(choice_param("adaptation_when_saturated", "continue", {"continue", "freeze"},
-                                 "continue (as written), or freeze: the adaptive estimate does not grow while an axis "
-                                 "is saturated"));
+  if (estimate) {
+    auto policy = choice_param("adaptation_when_saturated", "continue", {"continue", "freeze"},
+                               "continue (as written), or freeze: the adaptive estimate does not grow while an axis "
+                               "is saturated (acts only with actuator limits)");
+    specs.push_back(used_when(policy, {{property(run_property::actuator_limits)}}));
+  }
+  // The depth of saturation enters conditional integration and the freeze of an estimate only.
+  std::vector<UseClause> depth_users;
+  if (integral) depth_users.push_back({when("anti_windup", {"conditional"})});
+  if (estimate) depth_users.push_back({when("adaptation_when_saturated", {"freeze"})});
   auto threshold = real_param("saturation_threshold", "1",
-                              "c: axis i counts as saturated when |tau_cmd,i| > c tau_lim,i (for anti_windup and "
-                              "adaptation_when_saturated)");
-  specs.push_back(above(threshold, 0.0));
+                              "c: axis i counts as saturated when |tau_cmd,i| > c tau_lim,i (for anti_windup = "
+                              "conditional and adaptation_when_saturated = freeze)");
+  specs.push_back(used_when(above(threshold, 0.0), depth_users));
   auto band = real_param("saturation_band", "0.1",
                          "w: the depth of saturation rises from 0 at c tau_lim to 1 at (c + w) tau_lim (0: a step)");
-  specs.push_back(above(band, 0.0, false));
+  specs.push_back(used_when(above(band, 0.0, false), depth_users));
   return specs;
 }
 

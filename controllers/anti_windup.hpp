@@ -53,7 +53,9 @@ const char* scheme_name(AntiWindupScheme scheme);
 
 // The keys of a controller's section: anti_windup, anti_windup_gain, integral_limit (a law with
 // an integral state), adaptation_when_saturated (a law with an adaptive estimate) and
-// saturation_threshold (either).
+// saturation_threshold, saturation_band (either). Each declares what it acts through
+// (ParameterSpec::used_when): the depth of saturation needs actuator limits, back-calculation
+// limits or a lag (run_property), so that a value given for a run without them is refused.
 std::vector<ParameterSpec> anti_windup_parameter_specs(bool integral, bool estimate);
 // Throws ConfigError for clamp without integral_limit.
 AntiWindupParameters read_anti_windup_parameters(const ParameterView& p, bool integral, bool estimate);

@@ -116,7 +116,7 @@ ControllerFactory ftsmc_factory() {
   auto kind = choice_param("switching", "sat", {"sat", "sign"}, "switching function: sat of eq. (53), or sign as printed in eq. (58)");
   f.parameters.push_back(above(beta, 0.0, false));
   f.parameters.push_back(used_when(above(h, 0.0), "switching", {"sat"}));
-  f.parameters.push_back(kind);
+  f.parameters.push_back(used_when(kind, {{unless("beta", {"0"})}}));  // beta = 0: no switching term
   for (auto& s : anti_windup_parameter_specs(true, false)) f.parameters.push_back(s);
   f.create = [](const ControllerSetup& setup, const ParameterView& p) -> std::unique_ptr<Controller> {
     return std::make_unique<Ftsmc>(setup, read_integral_manifold_parameters(p), read_fast_terminal_gains(p),

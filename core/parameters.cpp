@@ -139,9 +139,24 @@ std::size_t edit_distance(const std::string& a, const std::string& b) {
   return prev[b.size()];
 }
 
-bool in_range(const ParameterSpec& spec, double v) {
-  if (spec.lower_open ? !(v > spec.lower) : !(v >= spec.lower)) return false;
-  if (spec.upper_open ? !(v < spec.upper) : !(v <= spec.upper)) return false;
+// Compared as long double, whose 64-bit significand holds every long exactly: an integer key's
+// value is never rounded to a neighbour of its bound (2^53 + 1 read as a double is 2^53).
+// Whether text is written as an integer: digits with an optional sign, around spaces.
+bool parse_integer_digits(const std::string& text) {
+  const std::string t = trim(text);
+  std::size_t i = (!t.empty() && (t[0] == '-' || t[0] == '+')) ? 1 : 0;
+  if (i == t.size()) return false;
+  for (; i < t.size(); ++i)
+    if (!std::isdigit(static_cast<unsigned char>(t[i]))) return false;
+  return true;
+}
+
+bool in_range(const ParameterSpec& spec, long double v) {
+  for (const double also : spec.also_allowed)
+    if (v == also) return true;
+  const long double lower = spec.lower, upper = spec.upper;
+  if (spec.lower_open ? !(v > lower) : !(v >= lower)) return false;
+  if (spec.upper_open ? !(v < upper) : !(v <= upper)) return false;
   return true;
 }
 
@@ -168,9 +183,12 @@ std::string check_value(const ParameterSpec& spec, const std::string& value) {
       return "";
     }
     case ValueKind::integer: {
-      auto v = parse_real(value);
-      if (!v || std::floor(*v) != *v || std::abs(*v) > 1e15) return "is not an integer; allowed: " + allowed;
-      if (!in_range(spec, *v)) return "is out of range; allowed: " + allowed;
+      auto v = parse_integer(value);
+      if (!v) {
+        if (parse_integer_digits(value)) return "is out of range; allowed: " + allowed;  // beyond a long
+        return "is not an integer (decimal digits, an optional sign); allowed: " + allowed;
+      }
+      if (!in_range(spec, static_cast<long double>(*v))) return "is out of range; allowed: " + allowed;
       return "";
     }
     case ValueKind::boolean:
@@ -221,6 +239,7 @@ std::string ParameterSpec::allowed() const {
     return out.str();
   }
   if (kind == ValueKind::boolean || kind == ValueKind::text) return kind_name(kind);
+  for (const double also : also_allowed) out << format_real(also) << ", or ";
   out << kind_name(kind);
   const bool has_lower = std::isfinite(lower), has_upper = std::isfinite(upper);
   if (has_lower || has_upper) {
@@ -280,9 +299,28 @@ ParameterSpec& below(ParameterSpec& spec, double upper, bool open) {
   return spec;
 }
 
+UseTerm when(std::string key, std::vector<std::string> values) { return {std::move(key), std::move(values), false}; }
+UseTerm unless(std::string key, std::vector<std::string> values) { return {std::move(key), std::move(values), true}; }
+UseTerm property(std::string name) { return {std::move(name), {"true"}, false}; }
+
 ParameterSpec& used_when(ParameterSpec& spec, std::string key, std::vector<std::string> values) {
-  spec.used_when = std::move(key);
-  spec.used_when_values = std::move(values);
+  spec.used_when = {{when(std::move(key), std::move(values))}};
+  return spec;
+}
+
+ParameterSpec& used_when(ParameterSpec& spec, std::vector<UseClause> clauses) {
+  spec.used_when = std::move(clauses);
+  return spec;
+}
+
+ParameterSpec& also_needs(ParameterSpec& spec, UseTerm term) {
+  if (spec.used_when.empty()) spec.used_when.emplace_back();
+  for (auto& clause : spec.used_when) clause.push_back(term);
+  return spec;
+}
+
+ParameterSpec& also_allowing(ParameterSpec& spec, double value) {
+  spec.also_allowed.push_back(value);
   return spec;
 }
 
@@ -304,6 +342,16 @@ std::optional<Vec3> parse_vec3(const std::string& text) {
     v[i] = *x;
     start = comma + 1;
   }
+  return v;
+}
+
+std::optional<long> parse_integer(const std::string& text) {
+  if (!parse_integer_digits(text)) return std::nullopt;
+  std::string t = trim(text);
+  if (t[0] == '+') t.erase(0, 1);
+  long v = 0;
+  const auto res = std::from_chars(t.data(), t.data() + t.size(), v);
+  if (res.ec != std::errc() || res.ptr != t.data() + t.size()) return std::nullopt;  // beyond a long
   return v;
 }
 
@@ -416,7 +464,11 @@ std::optional<double> ParameterValues::optional_real(const std::string& key) con
   return real(key);
 }
 
-long ParameterValues::integer(const std::string& key) const { return static_cast<long>(real(key)); }
+long ParameterValues::integer(const std::string& key) const {
+  auto v = parse_integer(text(key));
+  if (!v) throw std::logic_error("parameter '" + key + "' is unset or not an integer");
+  return *v;
+}
 
 bool ParameterValues::boolean(const std::string& key) const {
   auto v = parse_bool(text(key));

@@ -18,6 +18,31 @@ namespace usv {
 
 enum class ValueKind { real, integer, boolean, choice, vec3, text };
 
+// One condition a key's effect depends on: `key` takes one of `values` (negated: none of them; ""
+// stands for unset). `key` is a name of the spec's own section ("switching"), a full key of any
+// section ("saturation.enabled"), or a property of the run ("@actuator_limits", run_property below)
+// that the application defines in terms of its own keys, so that a controller can depend on what the
+// actuators do without knowing how they are configured. Values compare as the key's kind reads them
+// ("0" and "0.0" are one real, "on" and "true" one boolean).
+struct UseTerm {
+  std::string key;
+  std::vector<std::string> values;
+  bool negated = false;
+};
+// A clause holds when all its terms hold.
+using UseClause = std::vector<UseTerm>;
+
+// Properties of a run that a key may depend on (UseTerm::key): scenario_schema() replaces each by
+// the keys that decide it (studies/setup/scenario.cpp).
+namespace run_property {
+// The actuators limit the force they deliver (ActuatorView::limits() finite): a saturation depth
+// (controllers/anti_windup.hpp) is non-zero only then.
+inline constexpr const char* actuator_limits = "@actuator_limits";
+// The actuators deliver the command with a lag (the delivered force trails the command even within
+// the limits): a deficit applied - commanded exists without limits only then.
+inline constexpr const char* actuator_lag = "@actuator_lag";
+}  // namespace run_property
+
 struct ParameterSpec {
   std::string key;            // full key, "section.name"
   ValueKind kind = ValueKind::real;
@@ -32,12 +57,14 @@ struct ParameterSpec {
   bool optional = false;
   // For ValueKind::vec3: what the components are, for table columns (initial.eta.x, ...).
   std::vector<std::string> components{"x", "y", "psi"};
-  // A key that has an effect only while another key of its section takes one of some values
-  // (pt-ntsmc.boundary_layer only with pt-ntsmc.switching = sat; "" stands for unset): that key,
-  // without its section, and the values. Empty: always in effect. A value given on the command
-  // line for a key without effect is refused (scenario.hpp, why_unused).
-  std::string used_when;
-  std::vector<std::string> used_when_values;
+  // When the key has an effect: while one of these clauses holds (pt-ntsmc.boundary_layer only with
+  // switching = sat; ftsmc.anti_windup = conditional only with @actuator_limits). Empty: always. A key
+  // named in a term acts through the key it names: when that key has no effect, neither has this one.
+  // A value given on the command line for a key without effect is refused (scenario.hpp, why_unused).
+  std::vector<UseClause> used_when;
+  // Values allowed besides the range [lower, upper]: 0 where 0 turns a feature off and the range
+  // excludes the small values that cannot work (actuator.time_constant: 0, or at least 1e-6 s).
+  std::vector<double> also_allowed;
 
   std::string allowed() const;  // "1 < value < 2", "one of: sign, sat", ...
 };
@@ -54,12 +81,26 @@ ParameterSpec int_param(std::string key, std::string default_value, std::string 
 ParameterSpec text_param(std::string key, std::string default_value, std::string description);
 ParameterSpec& above(ParameterSpec& spec, double lower, bool open = true);
 ParameterSpec& below(ParameterSpec& spec, double upper, bool open = true);
+// Conditions of ParameterSpec::used_when: when(key, values) holds while key takes one of values,
+// unless(key, values) while it takes none of them, property(name) while the property of the run holds.
+UseTerm when(std::string key, std::vector<std::string> values);
+UseTerm unless(std::string key, std::vector<std::string> values);
+UseTerm property(std::string name);
+// Replaces the spec's conditions: by one clause of one term, or by the clauses given.
 ParameterSpec& used_when(ParameterSpec& spec, std::string key, std::vector<std::string> values);
+ParameterSpec& used_when(ParameterSpec& spec, std::vector<UseClause> clauses);
+// Adds a term to every clause (to the one clause it makes when there is none).
+ParameterSpec& also_needs(ParameterSpec& spec, UseTerm term);
+// Allows value besides the range (ParameterSpec::also_allowed).
+ParameterSpec& also_allowing(ParameterSpec& spec, double value);
 
 // Strict numeric parsing: decimal numbers, pi, + - * / and parentheses ("-pi/6", "27/19").
 // NaN and infinities are never accepted. Returns nullopt on any malformed text.
 std::optional<double> parse_real(const std::string& text);
 std::optional<Vec3> parse_vec3(const std::string& text);
+// An integer written as one: decimal digits with an optional sign, read exactly (not through a
+// double). Returns nullopt on anything else and on a number beyond a long.
+std::optional<long> parse_integer(const std::string& text);
 std::optional<bool> parse_bool(const std::string& text);
 std::string format_real(double value);  // shortest text that reads back to the same double
 

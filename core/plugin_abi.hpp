@@ -33,10 +33,12 @@
 // Versions: 1, the first; 2, ControlInput carries the ActuatorView (what the actuators deliver
 // and their limits, for anti-windup) and Actuator has states of its own; 3, plugins offer
 // disturbances, references and vessel models beside controllers (usvtrack_plugin_disturbances,
-// usvtrack_plugin_references, usvtrack_plugin_vessels; every entry point optional but the version).
+// usvtrack_plugin_references, usvtrack_plugin_vessels; every entry point optional but the version);
+// 4, ParameterSpec's conditions are clauses of terms on any key or a property of the run (used_when)
+// and it holds values allowed besides its range (also_allowed).
 #include <vector>
 
-#define USVTRACK_PLUGIN_ABI_VERSION 3
+#define USVTRACK_PLUGIN_ABI_VERSION 4
 
 namespace usv {
 

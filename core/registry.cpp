@@ -8,7 +8,7 @@ std::vector<ParameterSpec> keyed_parameter_specs(const KindLayout& layout, const
   for (auto spec : relative) {
     if (layout.has_shared_section()) {
       spec.key = layout.shared_section + "." + spec.key;
-      if (spec.used_when.empty()) used_when(spec, layout.selector, {name});
+      also_needs(spec, when(layout.selector, {name}));  // and whatever condition of its own it has
     } else {
       spec.key = name + "." + spec.key;
     }

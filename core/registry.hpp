@@ -8,8 +8,8 @@
 // - under a section of the factory's own name ([pt-ntsmc] alpha = ...): controllers, disturbances;
 // - in one section shared by the kind, where a selector key picks the factory ([reference]
 //   type = circle, radius = 5): references, vessel models. Each of a factory's keys then acts
-//   only while the selector names that factory (ParameterSpec::used_when), unless it declares a
-//   condition of its own (vessel.uncertainty_scale acts only with vessel.uncertainty = eq56).
+//   only while the selector names that factory (ParameterSpec::used_when), and under any condition
+//   of its own besides (vessel.uncertainty_scale acts only with vessel.uncertainty = eq56).
 //
 // The registration macros of every kind (USVTRACK_REGISTER_CONTROLLER, ..._DISTURBANCE,
 // ..._REFERENCE, ..._VESSEL) expand to USVTRACK_REGISTER_FACTORY below: in-tree it adds the

@@ -82,7 +82,9 @@ ReferenceFactory epicycle_factory() {
   auto a2 = real_param("a2", "1.2", "epicycle: second amplitude (1.2 in eq. 55)");
   auto w1 = real_param("w1", "6/50", "epicycle: main rate (6/50 in eq. 55)", "rad/s");
   auto w2 = real_param("w2", "30/50", "epicycle: second rate (30/50 in eq. 55)", "rad/s");
-  f.parameters = {above(scale, 0.0), above(a1, 0.0), above(a2, 0.0, false), above(w1, 0.0), above(w2, 0.0, false)};
+  // A2 = 0 leaves the main circle alone: its rate w2 then acts on nothing.
+  f.parameters = {above(scale, 0.0), above(a1, 0.0), above(a2, 0.0, false), above(w1, 0.0),
+                  used_when(above(w2, 0.0, false), {{unless("a2", {"0"})}})};
   f.create = [](const ParameterView& p) -> std::unique_ptr<Reference> {
     return std::make_unique<EpicycleReference>(p.real("scale"), p.real("a1"), p.real("a2"), p.real("w1"),
                                                p.real("w2"));

@@ -20,7 +20,9 @@ DisturbanceFactory sinusoid_factory() {
   auto amplitude = real_param("amplitude", "10", "A in eq. (54)", "N");
   auto frequency = real_param("frequency", "0.04", "w in eq. (54)", "rad/s");
   auto yaw_rate = real_param("yaw_rate", "0.04", "c in eq. (54): the yaw moment grows as c t", "N m/s");
-  f.parameters = {above(amplitude, 0.0, false), above(frequency, 0.0, false), yaw_rate};
+  // A = 0 leaves the yaw moment c t alone: the frequency then acts on nothing.
+  f.parameters = {above(amplitude, 0.0, false), used_when(above(frequency, 0.0, false), {{unless("amplitude", {"0"})}}),
+                  yaw_rate};
   f.create = [](const ParameterView& p) -> std::unique_ptr<Disturbance> {
     return std::make_unique<SinusoidalDisturbance>(p.real("amplitude"), p.real("frequency"), p.real("yaw_rate"));
   };

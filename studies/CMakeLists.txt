@@ -10,6 +10,7 @@
 add_library(usvtrack_studies SHARED
   setup/ini.cpp
   setup/plugin_loader.cpp
+  setup/key_use.cpp
   setup/scenario.cpp
   storage/atomic_file.cpp
   storage/data_files.cpp

@@ -54,41 +54,47 @@ std::vector<ParameterSpec> wave_parameter_specs() {
                                           "representative direction of each band");
   auto crest = choice_param("crest", "short", {"short", "long"},
                             "short-crested (eq. 14) or long-crested (main direction only)");
-  // A realization read from a wave file takes none of the keys that generate one.
+  // A realization read from a wave file takes none of the keys that generate one; a long-crested
+  // sea none of the direction bands (its one direction is main_direction); the drift loads
+  // (18)-(20) none of the keys of the first-order loads (15)-(17) alone.
   const std::vector<std::string> generated{""};
+  const std::vector<std::string> short_crested{"short"};
+  const std::vector<std::string> first_order{"both", "first-order"};
+  auto phase = choice_param("phase", "encounter", {"encounter", "spatial"},
+                            "phase of eqs. (15)-(17): the paper's omega_e t - eps, or omega t - k (x cos theta + y sin "
+                            "theta) - eps (PAPER-NOTES note 7)");
+  auto precision = choice_param("kernel_precision", "double", {"double", "single"},
+                   "arithmetic of the first-order loads (15)-(17): double, or single (float, 16 components per "
+                   "AVX-512 vector; the phase reduced in double, the sums in double), within a bound of the double "
+                   "loads that holds at every state: on the paper's sea 4e-6 (X), 3.1e-6 (Y), 1.8e-5 (N) of the "
+                   "largest possible load, measured below 1e-6 of the sum of |terms| (docs/PERFORMANCE.md)");
   return {
       used_when(spectrum, "file", generated),
       used_when(above(height, 0.0), "file", generated),
       used_when(above(period, 0.0), "file", generated),
       used_when(above(gamma, 1.0, false), "spectrum", {"jonswap"}),
       used_when(below(above(main, 0.0, false), 360.0), "file", generated),
-      used_when(below(above(dmin, 0.0, false), 360.0), "file", generated),
-      used_when(below(above(dmax, 0.0, false), 360.0), "file", generated),
+      used_when(below(above(dmin, 0.0, false), 360.0), "crest", short_crested),
+      used_when(below(above(dmax, 0.0, false), 360.0), "crest", short_crested),
       // bounded: a realization holds bands x directions components, counted in int
       used_when(below(above(bands, 1.0, false), 100000.0, false), "file", generated),
-      used_when(below(above(dirs, 1.0, false), 100000.0, false), "file", generated),
+      used_when(below(above(dirs, 1.0, false), 100000.0, false), "crest", short_crested),
       used_when(above(wmax, 0.0), "file", generated),
       used_when(below(above(seed, 0.0, false), 9007199254740992.0, false), "file", generated),
       file,
       used_when(frequency_selection, "file", generated),
-      used_when(direction_selection, "file", generated),
+      used_when(direction_selection, "crest", short_crested),
       used_when(crest, "file", generated),
       choice_param("loads", "both", {"both", "first-order", "drift"},
                    "which loads act: eqs. (15)-(17), (18)-(20) or both"),
-      choice_param("phase", "encounter", {"encounter", "spatial"},
-                   "phase of eqs. (15)-(17): the paper's omega_e t - eps, or omega t - k (x cos theta + y sin theta) "
-                   "- eps (PAPER-NOTES note 7)"),
+      used_when(phase, "loads", first_order),
       above(length, 0.0),
-      above(breadth, 0.0),
-      above(draft, 0.0),
+      used_when(above(breadth, 0.0), "loads", first_order),
+      used_when(above(draft, 0.0), "loads", first_order),
       above(density, 0.0),
       above(gravity, 0.0),
-      below(above(skip, 0.0, false), 1.0),
-      choice_param("kernel_precision", "double", {"double", "single"},
-                   "arithmetic of the first-order loads (15)-(17): double, or single (float, 16 components per "
-                   "AVX-512 vector; the phase reduced in double, the sums in double), within a bound of the double "
-                   "loads that holds at every state: on the paper's sea 4e-6 (X), 3.1e-6 (Y), 1.8e-5 (N) of the "
-                   "largest possible load, measured below 1e-6 of the sum of |terms| (docs/PERFORMANCE.md)"),
+      used_when(below(above(skip, 0.0, false), 1.0), "loads", first_order),
+      used_when(precision, "loads", first_order),
   };
 }
 

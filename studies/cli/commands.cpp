@@ -217,6 +217,8 @@ int command_keys(int argc, char** argv) {
     std::cout << spec.key << " = " << spec.default_value << "\n    " << spec.description;
     if (!spec.unit.empty()) std::cout << " [" << spec.unit << "]";
     std::cout << "\n    allowed: " << spec.allowed() << "\n";
+    // An explicit value acts only under these conditions (else it is refused, why_unused).
+    if (const std::string when = use_conditions_text(spec); !when.empty()) std::cout << "    acts only with " << when << "\n";
   }
   return exit_ok;
 }

@@ -35,6 +35,7 @@ py::dict key_record(const ParameterSpec& spec) {
   record["description"] = spec.description;
   record["unit"] = spec.unit;
   record["allowed"] = spec.allowed();
+  record["acts_when"] = use_conditions_text(spec);  // empty: always
   return record;
 }
 
@@ -55,7 +56,8 @@ void bind_catalog(py::module_& m) {
         for (const auto& spec : schema.specs()) out.append(key_record(spec));
         return out;
       },
-      "Every config key, in the order of `usvtrack keys`: dicts of key, default, description, unit, allowed.");
+      "Every config key, in the order of `usvtrack keys`: dicts of key, default, description, unit, allowed, "
+      "acts_when (the conditions under which the key acts; empty: always).");
   m.def("load_plugins", [](const std::vector<std::string>& paths) { load_plugins(paths); }, py::arg("paths"),
         "Loads plugins as `--plugin PATH` does (docs/PLUGINS.md); a path already loaded is skipped.");
   m.def("loaded_plugins", &loaded_plugins, "The plugin files loaded so far, in load order.");

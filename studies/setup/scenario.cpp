@@ -111,7 +111,7 @@ std::vector<ParameterSpec> base_specs() {
                    "smooth: tau_lim tanh(tau / tau_lim), eq. (60); clip: a hard clip to [-tau_lim, tau_lim]"),
       above(limits, 0.0),
       above(lag, 0.0, false),
-      above(rate, 0.0),
+      used_when(above(rate, 0.0), {{unless("time_constant", {"0"})}}),
       choice_param("controller.name", "pt-ntsmc", controllers, "control law"),
       bool_param("output.timeseries", "true", "write timeseries.csv"),
       above(max_bytes, 0.0),
@@ -163,32 +163,26 @@ std::unique_ptr<Actuator> make_actuator(const ParameterValues& v) {
   return std::make_unique<ThrusterDynamics>(p);
 }
 
-// A key of a shared section (vessel.*, reference.*) that a type other than the run's declares,
-// whatever condition of its own the key has: why it does nothing, in the words of used_when.
-template <class Factory>
-std::optional<std::string> key_of_another_type(const Registry<Factory>& registry, const ParameterValues& values,
-                                               const std::string& key) {
-  const KindLayout& layout = registry.layout();
-  if (key.rfind(layout.shared_section + ".", 0) != 0) return std::nullopt;
-  const std::string selector = layout.shared_section + "." + layout.selector;
-  const std::string& now = values.text(selector);
-  for (const auto& factory : registry.all()) {
-    if (factory.name == now) continue;
-    for (const auto& spec : registry.parameter_specs(factory))
-      if (spec.key == key)
-        return "it acts only with " + selector + " = " + factory.name + ", and this run has " + selector + " = '" +
-               printable(now) + "'";
-  }
-  return std::nullopt;
+// The run properties a key may act through (core/parameters.hpp, run_property), in the keys
+// make_actuator() builds the actuators from: limits with saturation.enabled (the thrusters take
+// them too), a lag with actuator.time_constant.
+const RunPropertyDefinitions& run_properties() {
+  static const RunPropertyDefinitions properties{
+      {run_property::actuator_limits, {{when("saturation.enabled", {"true"})}}},
+      {run_property::actuator_lag, {{unless("actuator.time_constant", {"0"})}}},
+  };
+  return properties;
 }
 
 }  // namespace
 
 ParameterSchema scenario_schema() {
+  std::vector<ParameterSpec> specs = base_specs();
+  for (auto& spec : ControllerRegistry::instance().all_parameter_specs()) specs.push_back(std::move(spec));
+  for (auto& spec : DisturbanceRegistry::instance().all_parameter_specs()) specs.push_back(std::move(spec));
+  resolve_conditions(specs, run_properties());
   ParameterSchema schema;
-  schema.add_all(base_specs());
-  schema.add_all(ControllerRegistry::instance().all_parameter_specs());
-  schema.add_all(DisturbanceRegistry::instance().all_parameter_specs());
+  schema.add_all(specs);
   return schema;
 }
 
@@ -198,72 +192,6 @@ const std::string* find_override(const std::vector<std::string>& overrides, cons
   for (const auto& item : overrides)
     if (override_key(item) == key) return &item;
   return nullptr;
-}
-
-std::optional<std::string> why_unused(const ParameterSchema& schema, const ParameterValues& values,
-                                      const std::string& key) {
-  const auto dot = key.find('.');
-  if (dot == std::string::npos) return std::nullopt;
-  const std::string section = key.substr(0, dot);
-  const std::string& controller = values.text("controller.name");
-  const std::string& disturbance = values.text("disturbance.type");
-  if (ControllerRegistry::instance().find(section) && section != controller)
-    return "it belongs to section [" + section + "], the controller " + section + ", and this run uses controller " +
-           controller;
-  if (DisturbanceRegistry::instance().find(section) && section != disturbance)
-    return "it belongs to section [" + section + "], the disturbance " + section +
-           ", and this run uses disturbance.type = " + disturbance;
-  if (auto other = key_of_another_type(VesselRegistry::instance(), values, key)) return other;
-  if (auto other = key_of_another_type(ReferenceRegistry::instance(), values, key)) return other;
-  const ParameterSpec* spec = schema.find(key);
-  if (!spec || spec->used_when.empty()) return std::nullopt;
-  const std::string condition = section + "." + spec->used_when;
-  const ParameterSpec* on = schema.find(condition);
-  const std::string& now = values.text(condition);
-  for (const auto& allowed : spec->used_when_values) {
-    if (on && on->kind == ValueKind::boolean) {
-      const auto a = parse_bool(now), b = parse_bool(allowed);
-      if (a && b && *a == *b) return std::nullopt;
-    } else if (now == allowed) {
-      return std::nullopt;
-    }
-  }
-  std::string wanted;
-  for (const auto& allowed : spec->used_when_values)
-    wanted += (wanted.empty() ? "" : " or ") + (allowed.empty() ? std::string("unset") : allowed);
-  return "it acts only with " + condition + " = " + wanted + ", and this run has " + condition + " = " +
-         (now.empty() ? std::string("(unset)") : "'" + printable(now) + "'");
-}
-
-void OverrideUse::add(const std::string& item, const std::string& origin) {
-  const std::string key = override_key(item);
-  for (const auto& e : entries_)
-    if (e.key == key) return;
-  entries_.push_back({key, item, origin, "", false});
-}
-
-void OverrideUse::record(const ParameterSchema& schema, const ParameterValues& values) {
-  for (auto& e : entries_) {
-    if (e.used) continue;
-    if (auto reason = why_unused(schema, values, e.key)) e.reason = *reason;
-    else e.used = true;
-  }
-}
-
-void OverrideUse::refuse_unused() const {
-  for (const auto& e : entries_)
-    if (!e.used)
-      throw ConfigError(e.origin + " '" + printable(e.item) + "': key '" + printable(e.key) + "' has no effect: " +
-                        e.reason + "; allowed: keys that act on the run (a config file may keep the others, an "
-                        "explicit value may not)");
-}
-
-void refuse_unused_overrides(const ParameterSchema& schema, const ParameterValues& values,
-                             const std::vector<std::string>& overrides, const std::string& origin) {
-  OverrideUse use;
-  for (const auto& item : overrides) use.add(item, origin);
-  use.record(schema, values);
-  use.refuse_unused();
 }
 
 ParameterValues load_scenario_values(const std::string& config_path, const std::vector<std::string>& overrides) {

@@ -19,6 +19,7 @@
 #include "usvtrack/core/vessel.hpp"
 #include "usvtrack/integrators/simulator.hpp"
 #include "usvtrack/studies/setup/ini.hpp"
+#include "usvtrack/studies/setup/key_use.hpp"  // why_unused, OverrideUse: the keys that act on a run
 
 namespace usv {
 
@@ -39,36 +40,6 @@ std::string config_source_note(const ValuesProvenance& provenance);
 std::string override_key(const std::string& item);
 // The first item of overrides that sets key, or nullptr.
 const std::string* find_override(const std::vector<std::string>& overrides, const std::string& key);
-
-// Why a key has no effect on a run with these values, or nullopt when it has one: a key of a
-// controller or disturbance the run does not use, or a key that acts only with another value of
-// a key of its section (ParameterSpec::used_when: reference.radius only with reference.type =
-// circle). A config file may hold such keys (paper-5.2.ini keeps sections for several
-// controllers); a value given explicitly for one does nothing, and is refused.
-std::optional<std::string> why_unused(const ParameterSchema& schema, const ParameterValues& values,
-                                      const std::string& key);
-
-// Tracks whether the explicit overrides of a study ("key=value", each with where it came from:
-// "--set", "--grid", ...) have an effect on at least one of its runs.
-class OverrideUse {
- public:
-  void add(const std::string& item, const std::string& origin);  // once per key; later adds are ignored
-  // Marks the keys that have an effect on the run with these values.
-  void record(const ParameterSchema& schema, const ParameterValues& values);
-  // Throws ConfigError for the first key no recorded run uses, naming it, its section and why.
-  void refuse_unused() const;
-
- private:
-  struct Entry {
-    std::string key, item, origin, reason;
-    bool used = false;
-  };
-  std::vector<Entry> entries_;
-};
-
-// OverrideUse of one run: throws ConfigError for the first override without effect.
-void refuse_unused_overrides(const ParameterSchema& schema, const ParameterValues& values,
-                             const std::vector<std::string>& overrides, const std::string& origin);
 
 // A config file read and parsed once, and the schema built once, to resolve the values of many
 // runs that differ only in their overrides (a study's). resolve() is const and thread-safe.

@@ -67,3 +67,36 @@ TEST_CASE("an unknown key is refused with the nearest valid key suggested") {
     CHECK(std::string(e.what()).find("did you mean 'ctl.alpha'") != std::string::npos);
   }
 }
+
+TEST_CASE("integers are read as integers, exactly, and checked against their bounds as integers") {
+  CHECK(parse_integer("9007199254740993") == 9007199254740993L);  // 2^53 + 1: no double holds it
+  CHECK(parse_integer(" -42 ") == -42L);
+  CHECK(parse_integer("+7") == 7L);
+  for (const char* bad : {"", "1e6", "2.5", "1.0", "0x10", "- 4", "4-", "abc", "99999999999999999999"})
+    CHECK_FALSE(parse_integer(bad));
+  ParameterSchema schema;
+  auto seed = int_param("w.seed", "1", "seed");
+  schema.add(below(above(seed, 0.0, false), 9007199254740992.0, false));  // 2^53
+  const auto resolved = [&](const std::string& v) { return ParameterValues::resolve(schema, {{"w.seed", v}}); };
+  CHECK(resolved("9007199254740992").integer("w.seed") == 9007199254740992L);
+  CHECK(resolved("1000000000000001").integer("w.seed") == 1000000000000001L);  // above 1e15, within 2^53
+  // The message states the bound the check applies.
+  CHECK_THROWS_WITH(resolved("9007199254740993"),
+                    Catch::Contains("out of range") && Catch::Contains("value <= 9007199254740992"));
+  CHECK_THROWS_WITH(resolved("99999999999999999999"), Catch::Contains("out of range"));
+  CHECK_THROWS_WITH(resolved("1e3"), Catch::Contains("is not an integer"));
+}
+
+TEST_CASE("a value allowed besides the range is accepted, and the range still refuses its neighbours") {
+  ParameterSchema schema;
+  auto lag = real_param("a.lag", "0", "lag", "s");
+  schema.add(also_allowing(above(lag, 1e-6, false), 0.0));
+  CHECK(schema.find("a.lag")->allowed() == "0, or a real number 1e-06 <= value");
+  const auto resolved = [&](const std::string& v) { return ParameterValues::resolve(schema, {{"a.lag", v}}); };
+  CHECK(resolved("0").real("a.lag") == 0.0);
+  CHECK(resolved("-0").real("a.lag") == 0.0);
+  CHECK(resolved("1e-6").real("a.lag") == 1e-6);
+  CHECK_THROWS_WITH(resolved("5e-7"), Catch::Contains("out of range") && Catch::Contains("0, or a real number 1e-06"));
+  CHECK_THROWS_AS(resolved("1e-300"), ConfigError);
+  CHECK_THROWS_AS(resolved("-1"), ConfigError);
+}

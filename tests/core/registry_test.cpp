@@ -68,7 +68,7 @@ TEST_CASE("a factory's keys go under a section of its own name when its kind has
   CHECK(registry.section_of("dial") == "dial");
 }
 
-TEST_CASE("in a shared section a factory's keys act only with the selector naming it, or under their own condition") {
+TEST_CASE("in a shared section a factory's keys act only with the selector naming it, and under their own condition") {
   Registry<WidgetFactory> registry({"widget", "panel", "type"});
   auto mode = choice_param("mode", "fine", {"fine", "coarse"}, "mode");
   auto step = real_param("step", "0.1", "step");
@@ -76,11 +76,17 @@ TEST_CASE("in a shared section a factory's keys act only with the selector namin
   const auto specs = registry.all_parameter_specs();
   REQUIRE(specs.size() == 2);
   CHECK(specs[0].key == "panel.mode");
-  CHECK(specs[0].used_when == "type");
-  CHECK(specs[0].used_when_values == std::vector<std::string>{"knob"});
-  // Its own condition stays: it names a key of the same section, which itself acts only for knob.
+  REQUIRE(specs[0].used_when.size() == 1);
+  REQUIRE(specs[0].used_when[0].size() == 1);
+  CHECK(specs[0].used_when[0][0].key == "type");
+  CHECK(specs[0].used_when[0][0].values == std::vector<std::string>{"knob"});
+  // Its own condition stays, and the selector joins it: both must hold.
   CHECK(specs[1].key == "panel.step");
-  CHECK(specs[1].used_when == "mode");
-  CHECK(specs[1].used_when_values == std::vector<std::string>{"fine"});
+  REQUIRE(specs[1].used_when.size() == 1);
+  REQUIRE(specs[1].used_when[0].size() == 2);
+  CHECK(specs[1].used_when[0][0].key == "mode");
+  CHECK(specs[1].used_when[0][0].values == std::vector<std::string>{"fine"});
+  CHECK(specs[1].used_when[0][1].key == "type");
+  CHECK(specs[1].used_when[0][1].values == std::vector<std::string>{"knob"});
   CHECK(registry.section_of("knob") == "panel");
 }

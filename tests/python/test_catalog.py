@@ -10,7 +10,16 @@ def test_keys_format_to_the_output_of_usvtrack_keys():
     for k in usvtrack.keys():
         unit = f" [{k['unit']}]" if k["unit"] else ""
         lines += [f"{k['key']} = {k['default']}", f"    {k['description']}{unit}", f"    allowed: {k['allowed']}"]
+        if k["acts_when"]:
+            lines.append(f"    acts only with {k['acts_when']}")
     assert "\n".join(lines) + "\n" == done.stdout
+
+
+def test_keys_say_when_they_act():
+    keys = {k["key"]: k for k in usvtrack.keys()}
+    assert keys["simulation.duration"]["acts_when"] == ""
+    assert "saturation.enabled = true" in keys["ftsmc.anti_windup"]["acts_when"]
+    assert keys["reference.radius"]["acts_when"] == "reference.type = circle"
 
 
 def listed(kind):

@@ -4,7 +4,8 @@ import pytest
 import usvtrack
 from conftest import cli, cli_error, config
 
-CONTROLLERS = ["pt-ntsmc", "ai-ftsmc", "ftsmc[anti_windup=conditional]"]
+# A variant that acts without saturation (section 5.1 has none): the clamp of the integral.
+CONTROLLERS = ["pt-ntsmc", "ai-ftsmc", "ftsmc[anti_windup=clamp,integral_limit=(1,1,0.5)]"]
 
 
 @pytest.fixture(scope="module")

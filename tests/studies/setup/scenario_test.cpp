@@ -2,7 +2,11 @@
 #include <catch2/catch.hpp>
 
 #include <filesystem>
+#include <fstream>
+#include <map>
+#include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "usvtrack/core/errors.hpp"
 #include "usvtrack/studies/setup/scenario.hpp"
@@ -87,4 +91,123 @@ TEST_CASE("a config file may keep sections the run does not use, and a key actin
   const auto compare = run_cli("compare --no-figures --config " + paper52 + " --controllers ftsmc,ai-ftsmc --set ftsmc.beta=2 "
                                "--set simulation.duration=0.1 --quiet --out " + (out / "compare").string());
   CHECK(compare.status == 0);
+}
+
+TEST_CASE("anti-windup keys act only where the actuators can withhold force: limits, or a lag for back-calculation") {
+  for (const std::string c : {"ftsmc", "ai-ftsmc"}) {
+    INFO(c);
+    const std::string name = "controller.name=" + c;
+    // Section 5.1 has neither saturation nor a thruster lag: the depth of saturation and the deficit are zero.
+    const auto conditional = unused(paper51, {name, c + ".anti_windup=conditional"}, c + ".anti_windup");
+    REQUIRE(conditional);
+    CHECK_THAT(*conditional, Catch::Contains("saturation.enabled = true") &&
+                                 Catch::Contains("saturation.enabled = 'false'") &&
+                                 Catch::Contains("actuator.time_constant other than 0"));
+    CHECK(unused(paper51, {name, c + ".anti_windup=back_calculation"}, c + ".anti_windup"));
+    CHECK(unused(paper51, {name}, c + ".anti_windup"));  // none is a choice only where another scheme acts
+    CHECK_FALSE(unused(paper51, {name, c + ".anti_windup=clamp", c + ".integral_limit=1,1,1"}, c + ".anti_windup"));
+    CHECK_FALSE(unused(paper51, {name, c + ".anti_windup=conditional", "saturation.enabled=true"}, c + ".anti_windup"));
+    // A lag without limits: back-calculation has a deficit to act on, conditional integration none.
+    CHECK_FALSE(unused(paper51, {name, c + ".anti_windup=back_calculation", "actuator.time_constant=0.1"},
+                       c + ".anti_windup"));
+    CHECK(unused(paper51, {name, c + ".anti_windup=conditional", "actuator.time_constant=0.1"}, c + ".anti_windup"));
+    // The gain acts through the scheme, and so needs what the scheme needs.
+    const auto gain = unused(paper51, {name, c + ".anti_windup=back_calculation"}, c + ".anti_windup_gain");
+    REQUIRE(gain);
+    CHECK_THAT(*gain, Catch::Contains("acts through " + c + ".anti_windup = 'back_calculation'"));
+    CHECK_FALSE(unused(paper51, {name, c + ".anti_windup=back_calculation", "saturation.enabled=on"},
+                       c + ".anti_windup_gain"));
+    // The threshold and band shape the depth of saturation: conditional integration (or the freeze) only.
+    CHECK(unused(paper52, {name}, c + ".saturation_threshold"));
+    CHECK(unused(paper52, {name, c + ".anti_windup=back_calculation"}, c + ".saturation_band"));
+    CHECK_FALSE(unused(paper52, {name, c + ".anti_windup=conditional"}, c + ".saturation_band"));
+    CHECK(unused(paper51, {name, c + ".anti_windup=conditional"}, c + ".saturation_threshold"));
+  }
+  // The adaptive estimates: the freeze needs limits, and an estimate that adapts (varsigma > 0).
+  CHECK(unused(paper51, {"controller.name=adaptive-pt-ntsmc"}, "adaptive-pt-ntsmc.adaptation_when_saturated"));
+  CHECK_FALSE(unused(paper52, {}, "adaptive-pt-ntsmc.adaptation_when_saturated"));
+  CHECK(unused(paper52, {"adaptive-pt-ntsmc.varsigma=0"}, "adaptive-pt-ntsmc.adaptation_when_saturated"));
+  CHECK(unused(paper52, {"adaptive-pt-ntsmc.varsigma=0.0", "adaptive-pt-ntsmc.adaptation_when_saturated=freeze"},
+               "adaptive-pt-ntsmc.saturation_threshold"));
+  CHECK_FALSE(unused(paper52, {"adaptive-pt-ntsmc.adaptation_when_saturated=freeze"},
+                     "adaptive-pt-ntsmc.saturation_threshold"));
+  CHECK(unused(paper51, {"controller.name=ai-ftsmc", "ai-ftsmc.adaptation_when_saturated=freeze"},
+               "ai-ftsmc.saturation_band"));
+}
+
+TEST_CASE("keys whose term is switched off by another value act on nothing, also through a chain of keys") {
+  CHECK(unused(paper51, {"controller.name=ftsmc", "ftsmc.beta=0"}, "ftsmc.switching"));    // no switching term
+  CHECK(unused(paper51, {"controller.name=ftsmc", "ftsmc.beta=0"}, "ftsmc.boundary_layer"));  // through switching
+  CHECK_FALSE(unused(paper51, {"controller.name=ftsmc"}, "ftsmc.boundary_layer"));
+  CHECK(unused(paper51, {"sinusoid.amplitude=0"}, "sinusoid.frequency"));
+  CHECK_FALSE(unused(paper51, {"sinusoid.amplitude=0"}, "sinusoid.yaw_rate"));
+  CHECK(unused(paper51, {"reference.a2=0"}, "reference.w2"));
+  CHECK(unused(paper51, {"reference.type=circle", "reference.a2=1"}, "reference.w2"));  // another type still wins
+  CHECK(unused(paper52, {"waves.crest=long"}, "waves.directions"));
+  CHECK(unused(paper52, {"waves.crest=long"}, "waves.direction_selection"));
+  CHECK_FALSE(unused(paper52, {"waves.crest=long"}, "waves.main_direction"));
+  CHECK(unused(paper52, {"waves.loads=drift"}, "waves.breadth"));
+  CHECK(unused(paper52, {"waves.loads=drift"}, "waves.kernel_precision"));
+  CHECK_FALSE(unused(paper52, {"waves.loads=drift"}, "waves.length"));
+  CHECK(unused(paper52, {"waves.file=/dev/null", "waves.spectrum=jonswap"}, "waves.peak_enhancement"));
+  CHECK(unused(paper51, {"solver.nonlinear_solver=fixed_point", "solver.method=rk4"}, "solver.anderson_depth"));
+  CHECK_FALSE(unused(paper51, {"solver.nonlinear_solver=fixed_point"}, "solver.anderson_depth"));
+  CHECK(unused(paper52, {}, "actuator.rate_limit"));
+  CHECK(unused(paper52, {"actuator.time_constant=0.0"}, "actuator.rate_limit"));  // 0.0 is the real 0
+  CHECK_FALSE(unused(paper52, {"actuator.time_constant=0.05"}, "actuator.rate_limit"));
+}
+
+TEST_CASE("a key's conditions may name another section's key and properties of the run, which expand to keys") {
+  std::vector<ParameterSpec> specs{bool_param("power.on", "false", "power"),
+                                   real_param("power.level", "0", "level"),
+                                   choice_param("gear.mode", "a", {"a", "b"}, "mode"),
+                                   real_param("gear.ratio", "1", "ratio")};
+  used_when(specs[3], {{when("mode", {"b"}), property("@powered")}});
+  const RunPropertyDefinitions properties{
+      {"@powered", {{when("power.on", {"true"})}, {unless("power.level", {"0"})}}}};
+  resolve_conditions(specs, properties);
+  // mode = b and (on, or level != 0): two clauses, each with the section's key made full.
+  REQUIRE(specs[3].used_when.size() == 2);
+  CHECK(specs[3].used_when[0].size() == 2);
+  CHECK(specs[3].used_when[0][0].key == "gear.mode");
+  CHECK(specs[3].used_when[0][1].key == "power.on");
+  CHECK(specs[3].used_when[1][1].key == "power.level");
+  CHECK(specs[3].used_when[1][1].negated);
+  ParameterSchema schema;
+  schema.add_all(specs);
+  auto values = [&](std::map<std::string, std::string> given) { return ParameterValues::resolve(schema, given); };
+  CHECK(why_unused(schema, values({{"gear.mode", "b"}}), "gear.ratio"));
+  CHECK_FALSE(why_unused(schema, values({{"gear.mode", "b"}, {"power.on", "yes"}}), "gear.ratio"));
+  CHECK_FALSE(why_unused(schema, values({{"gear.mode", "b"}, {"power.level", "0.5"}}), "gear.ratio"));
+  CHECK(why_unused(schema, values({{"gear.mode", "b"}, {"power.level", "0e3"}}), "gear.ratio"));
+  CHECK(why_unused(schema, values({{"gear.mode", "a"}, {"power.on", "true"}}), "gear.ratio"));
+  // A condition on no key, or on no property, is a declaration error.
+  std::vector<ParameterSpec> bad{real_param("gear.ratio", "1", "ratio")};
+  used_when(bad[0], "nothing", {"x"});
+  CHECK_THROWS_AS(resolve_conditions(bad, properties), std::logic_error);
+  used_when(bad[0], {{property("@unknown")}});
+  CHECK_THROWS_AS(resolve_conditions(bad, properties), std::logic_error);
+}
+
+TEST_CASE("compare refuses an anti-windup variant without saturation, and a config file may hold such keys") {
+  const auto out = scratch_path("anti-windup-keys");
+  const auto variant = run_cli("compare --no-figures --quiet --config " + paper51 +
+                               " --controllers 'ftsmc,ftsmc[anti_windup=conditional]' --out " + (out / "cmp").string());
+  CHECK(variant.status == 2);
+  CHECK_THAT(variant.output, Catch::Contains("ftsmc.anti_windup") && Catch::Contains("has no effect") &&
+                                 Catch::Contains("saturation.enabled = true"));
+  CHECK_FALSE(fs::exists(out / "cmp"));
+  const auto gain = run_cli("run --config " + paper51 + " --controller ai-ftsmc --set ai-ftsmc.anti_windup=clamp "
+                            "--set ai-ftsmc.integral_limit=1,1,1 --set ai-ftsmc.saturation_threshold=2 --out " +
+                            (out / "run").string());
+  CHECK(gain.status == 2);
+  CHECK_THAT(gain.output, Catch::Contains("ai-ftsmc.saturation_threshold") && Catch::Contains("has no effect"));
+  CHECK_FALSE(fs::exists(out / "run"));
+  // The same key in a config file: kept, as sections for other settings are.
+  fs::create_directories(out);
+  const fs::path ini = out / "kept.ini";
+  std::ofstream(ini) << "[simulation]\nduration = 0.1\n[output]\ntimeseries = false\n[controller]\nname = ftsmc\n"
+                        "[ftsmc]\nanti_windup = conditional\n";
+  const auto kept = run_cli("run --config " + ini.string() + " --out " + (out / "kept").string());
+  CHECK(kept.status == 0);
 }
