@@ -21,5 +21,6 @@ add_library(usvtrack_core OBJECT
   closed_loop.cpp
   settling.cpp
   text.cpp
-  actuator.cpp)
+  actuator.cpp
+  input_file.cpp)
 target_link_libraries(usvtrack_core PRIVATE usvtrack_headers usvtrack_warnings)

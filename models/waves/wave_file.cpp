@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "usvtrack/core/errors.hpp"
+#include "usvtrack/core/input_file.hpp"
 #include "usvtrack/core/parameters.hpp"
 #include "usvtrack/core/types.hpp"
 
@@ -62,16 +63,8 @@ void write_wave_file(const std::string& path, const WaveRealization& r, const st
 }
 
 WaveRealization read_wave_file(const std::string& path) {
-  std::error_code ec;
-  // A directory opens as a stream on Linux and reads as empty.
-  if (std::filesystem::is_directory(path, ec))
-    throw ConfigError("wave file '" + printable(path, 400) + "': is a directory; allowed: a CSV file (" + header + ")");
-  std::ifstream file(path, std::ios::binary);
-  if (!file) throw ConfigError("wave file '" + printable(path, 400) + "': cannot be opened (missing or unreadable)");
-  std::ostringstream buffer;
-  buffer << file.rdbuf();
-  if (file.bad()) throw ConfigError("wave file '" + printable(path, 400) + "': reading failed");
-  return parse_wave_file(buffer.str(), path);
+  const std::string allowed = std::string("a CSV file (") + header + ")";
+  return parse_wave_file(read_input_file(path, {"wave file", allowed, wave_file_max_bytes, ""}), path);
 }
 
 WaveRealization parse_wave_file(const std::string& text, const std::string& path) {
@@ -124,6 +117,9 @@ WaveRealization parse_wave_file(const std::string& text, const std::string& path
     if (!(v[3] >= 0.0 && v[3] < 2.0 * pi)) throw fail(number, 4, "theta must lie in [0, 2 pi) rad" + got(3));
     if (v[4] < 0.0) throw fail(number, 5, "the amplitude must be >= 0 m" + got(4));
     if (!(v[5] >= 0.0 && v[5] < 2.0 * pi)) throw fail(number, 6, "the phase must lie in [0, 2 pi) rad" + got(5));
+    if (r.size() == max_wave_components)
+      throw fail(number, 0, "more than " + std::to_string(max_wave_components) +
+                                " components; allowed: at most that many (the memory of the realization)");
     r.push(static_cast<int>(v[0]), static_cast<int>(v[1]), v[2], v[3], v[4], v[5]);
   }
   if (!have_header) throw fail(number, 0, "no header '" + std::string(header) + "' found (empty or truncated file)");

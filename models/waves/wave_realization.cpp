@@ -57,7 +57,7 @@ void check(const RealizationSettings& s) {
     throw ConfigError("waves: directions must be >= 1, got " + std::to_string(s.directions));
   const double components =
       static_cast<double>(s.frequency_bands) * (s.crest == CrestKind::long_crested ? 1 : s.directions);
-  if (components > 1e7)  // the memory of the realization, not a physical limit
+  if (components > static_cast<double>(max_wave_components))
     throw ConfigError("waves: frequency_bands x directions = " + text(components) +
                       " components; allowed: at most 1e7 (the paper's sea has 2500)");
   for (auto [name, v] : {std::pair{"main_direction", s.main_direction}, std::pair{"direction_min", s.direction_min},

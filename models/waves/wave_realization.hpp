@@ -2,6 +2,7 @@
 // One realization of the short-crested sea: n x m components (frequency band i, direction j),
 // each with its frequency omega_i, direction theta_j, amplitude zeta_A,ij = sqrt(2 S dw dtheta)
 // and phase eps_ij (section 3, Remark 1). Made once from a seed; stored as arrays.
+#include <cstddef>
 #include <cstdint>
 #include <random>
 #include <string>
@@ -18,6 +19,11 @@ enum class BandSelection { random_in_band, band_edge, band_centre };
 BandSelection band_selection_from_name(const std::string& name);  // "random-in-band", "band-edge", "band-centre"
 
 enum class CrestKind { short_crested, long_crested };
+
+// The most components a realization may have, made or read from a wave file: the memory it
+// takes (48 bytes each in the realization, more in the kernel), not a physical limit; the
+// paper's sea has 2500.
+inline constexpr std::size_t max_wave_components = 10'000'000;
 
 struct RealizationSettings {
   SpectrumSettings spectrum;

@@ -32,7 +32,7 @@ std::vector<std::string> split_list(const std::string& text) {
 }  // namespace
 
 ReproducePlan read_reproduce_plan(const std::string& path) {
-  const IniContents ini = read_ini_file(path);
+  const IniContents ini = read_ini_file(path, "reproduce plan");
   ReproducePlan plan;
   plan.path = path;
   const auto folder = std::filesystem::path(path).parent_path();

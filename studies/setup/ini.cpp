@@ -1,11 +1,9 @@
 #include "usvtrack/studies/setup/ini.hpp"
 
 #include <cctype>
-#include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include "usvtrack/core/errors.hpp"
+#include "usvtrack/core/input_file.hpp"
 #include "usvtrack/core/parameters.hpp"
 
 namespace usv {
@@ -60,18 +58,8 @@ IniContents parse_ini(const std::string& text, const std::string& source) {
   return out;
 }
 
-IniContents read_ini_file(const std::string& path) {
-  if (path.empty()) throw ConfigError("config file: the name is empty; allowed: the path of an INI file");
-  std::error_code ec;
-  // A directory opens as a stream on Linux and reads as empty: it would pass for an empty config.
-  if (std::filesystem::is_directory(path, ec))
-    throw ConfigError("config file '" + printable(path, 400) + "' is a directory; allowed: an INI file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ConfigError("cannot read config file '" + printable(path, 400) + "': it is missing or unreadable");
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  if (in.bad()) throw ConfigError("cannot read config file '" + printable(path, 400) + "'");
-  return parse_ini(buffer.str(), path);
+IniContents read_ini_file(const std::string& path, const std::string& what) {
+  return parse_ini(read_input_file(path, {what, "an INI file", config_file_max_bytes, ""}), path);
 }
 
 }  // namespace usv

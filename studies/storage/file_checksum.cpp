@@ -3,10 +3,12 @@
 #include <openssl/evp.h>
 
 #include <array>
+#include <limits>
 #include <fstream>
 #include <memory>
 
 #include "usvtrack/core/errors.hpp"
+#include "usvtrack/core/input_file.hpp"
 #include "usvtrack/core/text.hpp"
 
 namespace usv {
@@ -49,6 +51,8 @@ std::string sha256_hex(const std::string& bytes) {
 }
 
 FileChecksum file_checksum(const std::string& path) {
+  // A device in place of an input file would be digested for ever.
+  check_input_file(path, {"input file", "a regular file", std::numeric_limits<std::size_t>::max(), ""});
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ConfigError("cannot read '" + printable(path, 400) + "' to checksum it");
   Sha256 digest;

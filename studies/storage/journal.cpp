@@ -9,11 +9,13 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <limits>
 #include <fstream>
 #include <optional>
 #include <sstream>
 
 #include "usvtrack/core/errors.hpp"
+#include "usvtrack/core/input_file.hpp"
 #include "usvtrack/core/text.hpp"
 #include "usvtrack/studies/execution/result_fields.hpp"
 #include "usvtrack/studies/execution/interrupt.hpp"
@@ -278,12 +280,10 @@ JournalContents parse_journal(const std::string& text, const std::string& name) 
 }
 
 JournalContents read_journal(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ConfigError("cannot read the journal '" + printable(path, 400) + "'");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw ConfigError("cannot read the journal '" + printable(path, 400) + "'");
-  return parse_journal(text.str(), path);
+  // No cap of its own: a journal holds a line per run of its study, whose size output.max_bytes
+  // bounded when the study started; a device or a socket in its place is refused.
+  const InputFileKind kind{"journal", "the journal a study wrote", std::numeric_limits<std::size_t>::max(), ""};
+  return parse_journal(read_input_file(path, kind), path);
 }
 
 JournalWriter JournalWriter::create(const std::string& path, const JournalHeader& header) {

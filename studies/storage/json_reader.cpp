@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "usvtrack/core/errors.hpp"
+#include "usvtrack/core/input_file.hpp"
 #include "usvtrack/core/text.hpp"
 
 namespace usv {
@@ -168,11 +169,9 @@ JsonValue parse_json(const std::string& text, const std::string& source) {
 }
 
 JsonValue read_json_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ConfigError("cannot read '" + printable(path, 400) + "'");
-  std::ostringstream buf;
-  buf << in.rdbuf();
-  return parse_json(without_bom(buf.str()), path);  // an editor may have put a byte-order mark in front
+  const std::string text = read_input_file(path, {"JSON file", "a summary.json or study.json written by usvtrack",
+                                                  json_file_max_bytes, ""});
+  return parse_json(without_bom(text), path);  // an editor may have put a byte-order mark in front
 }
 
 }  // namespace usv

@@ -2,6 +2,7 @@
 // JSON as read from files (summary.json for run --from, a sweep's summaries for verify): a strict
 // reader (nlohmann-json's lexer, and no member twice in one object, no number beyond a double) into
 // a small tree of objects, arrays, numbers, strings, booleans and nulls.
+#include <cstddef>
 #include <map>
 #include <memory>
 #include <optional>
@@ -49,6 +50,12 @@ class JsonValue {
 // Parses a whole JSON text (RFC 8259). Throws ConfigError naming `source` and what is wrong, with
 // the offset of a syntax error.
 JsonValue parse_json(const std::string& text, const std::string& source);
+// The most read from a JSON file (a summary given to run --from, a sweep's study.json and summaries
+// for verify --sweep): a summary is a few kB, tens of MB with a million events; the parsed tree
+// takes several times the text (core/input_file.hpp).
+inline constexpr std::size_t json_file_max_bytes = 64'000'000;
+// parse_json of the file; ConfigError also for a file that is not a regular file or a pipe, or
+// above json_file_max_bytes.
 JsonValue read_json_file(const std::string& path);
 
 }  // namespace usv

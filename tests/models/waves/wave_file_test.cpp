@@ -96,3 +96,8 @@ TEST_CASE("a malformed wave file is rejected with its file, line and column name
     CHECK_THROWS_WITH(read_wave_file(temp_path("does_not_exist.csv")), Contains("cannot be opened"));
   }
 }
+
+TEST_CASE("a device is no wave file: it is refused before it is read", "[waves]") {
+  CHECK_THROWS_WITH(read_wave_file("/dev/zero"), Catch::Contains("wave file '/dev/zero'") &&
+                                                     Catch::Contains("character device"));
+}
