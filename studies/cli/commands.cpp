@@ -136,7 +136,7 @@ ParameterValues values_from_summary(const std::string& path) {
 
 int command_run(int argc, char** argv) {
   po::options_description desc("options");
-  desc.add_options()("help,h", "show this help")("config,c", po::value<std::string>(), "scenario INI file")(
+  desc.add_options()("help,h", "show this help")("config,c", po::value<std::string>(), "scenario INI file, or the name of a bundled one (paper-5.1)")(
       "from", po::value<std::string>(), "redo the run recorded in a summary.json (excludes --config, --set, --controller)")(
       "controller", po::value<std::string>(), "controller name (overrides controller.name)")(
       "set", po::value<std::vector<std::string>>()->composing(), "override a config key: --set key=value")(
@@ -160,7 +160,7 @@ int command_run(int argc, char** argv) {
   std::vector<std::string> overrides;
   if (vm.count("set")) overrides = vm["set"].as<std::vector<std::string>>();
   if (vm.count("controller")) overrides.push_back("controller.name=" + vm["controller"].as<std::string>());
-  const std::string config = vm.count("config") ? vm["config"].as<std::string>() : "";
+  const std::string config = config_option(vm);
 
   // Everything is checked and built before the output directory is touched.
   const ParameterValues values =
@@ -266,6 +266,10 @@ void add_plugin_option(po::options_description& desc) {
 
 void load_plugin_options(const po::variables_map& vm) {
   if (vm.count("plugin")) load_plugins(vm["plugin"].as<std::vector<std::string>>());
+}
+
+std::string config_option(const po::variables_map& vm) {
+  return vm.count("config") ? config_path_argument(vm["config"].as<std::string>()) : std::string();
 }
 
 void note_config_source(const ParameterValues& values, const std::string& command) {

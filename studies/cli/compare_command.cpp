@@ -21,7 +21,7 @@ namespace {
 
 int command_compare(int argc, char** argv) {
   po::options_description desc("options");
-  desc.add_options()("help,h", "show this help")("config,c", po::value<std::string>()->required(), "scenario INI file")(
+  desc.add_options()("help,h", "show this help")("config,c", po::value<std::string>()->required(), "scenario INI file, or the name of a bundled one (paper-5.1)")(
       "controllers", po::value<std::string>()->required(),
       "comma-separated controllers (usvtrack list), each NAME or NAME[key=value,...] with keys of its own section")(
       "set", po::value<std::vector<std::string>>()->composing(), "override a config key for every run: --set key=value")(
@@ -48,7 +48,7 @@ int command_compare(int argc, char** argv) {
   load_plugin_options(vm);
 
   CompareRequest request;
-  request.config = vm["config"].as<std::string>();
+  request.config = config_option(vm);
   if (vm.count("set")) request.overrides = vm["set"].as<std::vector<std::string>>();
   request.controllers = split_controller_list(vm["controllers"].as<std::string>());
   request.out_dir = vm["out"].as<std::string>();

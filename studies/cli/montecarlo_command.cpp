@@ -21,7 +21,7 @@ namespace {
 
 int command_montecarlo(int argc, char** argv) {
   po::options_description desc("options");
-  desc.add_options()("help,h", "show this help")("config,c", po::value<std::string>(), "scenario INI file")(
+  desc.add_options()("help,h", "show this help")("config,c", po::value<std::string>(), "scenario INI file, or the name of a bundled one (paper-5.1)")(
       "controller", po::value<std::string>(), "controller name (overrides controller.name)")(
       "seeds", po::value<long>()->required(), "number of realizations N")(
       "first-seed", po::value<long>()->default_value(1), "the first seed (seeds first .. first + N - 1)")(
@@ -49,7 +49,7 @@ int command_montecarlo(int argc, char** argv) {
   load_plugin_options(vm);
 
   MonteCarloRequest request;
-  if (vm.count("config")) request.config = vm["config"].as<std::string>();
+  request.config = config_option(vm);
   if (vm.count("controller")) request.controller = vm["controller"].as<std::string>();
   if (vm.count("set")) request.overrides = vm["set"].as<std::vector<std::string>>();
   if (vm.count("seed-key")) request.seed_key = vm["seed-key"].as<std::string>();

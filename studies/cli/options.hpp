@@ -18,6 +18,10 @@ bool parse_options(int argc, char** argv, const boost::program_options::options_
 void add_plugin_option(boost::program_options::options_description& desc);
 void load_plugin_options(const boost::program_options::variables_map& vm);
 
+// The config file of --config (a path, or a bundled config's name: config_path_argument,
+// studies/storage/data_files.hpp); empty when --config is not given.
+std::string config_option(const boost::program_options::variables_map& vm);
+
 // Says on stderr when the scenario comes from no config file, or from one that sets no key.
 void note_config_source(const ParameterValues& values, const std::string& command);
 

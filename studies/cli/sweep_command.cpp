@@ -21,7 +21,7 @@ namespace {
 
 int command_sweep(int argc, char** argv) {
   po::options_description desc("options");
-  desc.add_options()("help,h", "show this help")("config,c", po::value<std::string>(), "scenario INI file")(
+  desc.add_options()("help,h", "show this help")("config,c", po::value<std::string>(), "scenario INI file, or the name of a bundled one (paper-5.1)")(
       "controller", po::value<std::string>(), "controller name (overrides controller.name)")(
       "grid", po::value<std::vector<std::string>>()->composing(), "KEY=VALUES, repeatable (syntax below)")(
       "set", po::value<std::vector<std::string>>()->composing(), "override a config key for every run: --set key=value")(
@@ -47,7 +47,7 @@ int command_sweep(int argc, char** argv) {
   load_plugin_options(vm);
 
   SweepRequest request;
-  if (vm.count("config")) request.config = vm["config"].as<std::string>();
+  request.config = config_option(vm);
   if (vm.count("controller")) request.controller = vm["controller"].as<std::string>();
   if (vm.count("set")) request.overrides = vm["set"].as<std::vector<std::string>>();
   std::vector<std::string> grids;

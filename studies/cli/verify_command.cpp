@@ -39,7 +39,7 @@ void print_claims(const std::vector<ClaimResult>& claims) {
 
 int command_verify(int argc, char** argv) {
   po::options_description desc("options");
-  desc.add_options()("help,h", "show this help")("config,c", po::value<std::string>(), "scenario INI file")(
+  desc.add_options()("help,h", "show this help")("config,c", po::value<std::string>(), "scenario INI file, or the name of a bundled one (paper-5.1)")(
       "controller", po::value<std::string>(), "controller name (overrides controller.name)")(
       "set", po::value<std::vector<std::string>>()->composing(), "override a config key: --set key=value")(
       "out,o", po::value<std::string>(), "output directory (with --sweep: default the sweep folder)")(
@@ -85,7 +85,7 @@ int command_verify(int argc, char** argv) {
   if (vm.count("set")) overrides = vm["set"].as<std::vector<std::string>>();
   if (vm.count("controller")) overrides.push_back("controller.name=" + vm["controller"].as<std::string>());
   VerifyOptions options;
-  options.config_path = vm.count("config") ? vm["config"].as<std::string>() : "";
+  options.config_path = config_option(vm);
   options.figures = vm.count("no-figures") == 0;
   options.sign_s_tolerance = s_tol;
   if (vm.count("plot-script")) options.plot_script = vm["plot-script"].as<std::string>();

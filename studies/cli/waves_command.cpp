@@ -22,7 +22,7 @@ namespace {
 
 int command_waves(int argc, char** argv) {
   po::options_description desc("options");
-  desc.add_options()("help,h", "show this help")("config,c", po::value<std::string>(), "scenario INI file")(
+  desc.add_options()("help,h", "show this help")("config,c", po::value<std::string>(), "scenario INI file, or the name of a bundled one (paper-5.1)")(
       "seed", po::value<long>(), "seed of the realization (overrides waves.seed)")(
       "set", po::value<std::vector<std::string>>()->composing(), "override a config key: --set key=value")(
       "export,e", po::value<std::string>()->required(), "CSV file to write (i,j,omega,theta,amplitude,phase)");
@@ -33,7 +33,7 @@ int command_waves(int argc, char** argv) {
   std::vector<std::string> overrides;
   if (vm.count("set")) overrides = vm["set"].as<std::vector<std::string>>();
   if (vm.count("seed")) overrides.push_back("waves.seed=" + std::to_string(vm["seed"].as<long>()));
-  const std::string config = vm.count("config") ? vm["config"].as<std::string>() : "";
+  const std::string config = config_option(vm);
 
   const ParameterValues values = load_scenario_values(config, overrides);
   const waves::WaveModelSettings settings = waves::wave_settings_from(ParameterView(values, "waves."));

@@ -57,7 +57,7 @@ std::vector<double> parse_real_list(const std::string& option, const std::string
 int command_work_precision(int argc, char** argv) {
   WorkPrecisionRequest request;
   po::options_description desc("options");
-  desc.add_options()("help,h", "show this help")("config,c", po::value<std::string>()->required(), "scenario INI file")(
+  desc.add_options()("help,h", "show this help")("config,c", po::value<std::string>()->required(), "scenario INI file, or the name of a bundled one (paper-5.1)")(
       "set", po::value<std::vector<std::string>>()->composing(), "override a config key for every run: --set key=value")(
       "out,o", po::value<std::string>()->required(), "output directory")(
       "force", po::bool_switch(), "write into an existing, non-empty output directory")(
@@ -89,7 +89,7 @@ int command_work_precision(int argc, char** argv) {
     return exit_ok;
   load_plugin_options(vm);
 
-  request.config = vm["config"].as<std::string>();
+  request.config = config_option(vm);
   if (vm.count("set")) request.overrides = vm["set"].as<std::vector<std::string>>();
   request.out_dir = vm["out"].as<std::string>();
   request.jobs = study_jobs(vm["jobs"].as<int>(), "--jobs");

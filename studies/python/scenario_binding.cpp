@@ -11,6 +11,7 @@
 
 #include "scenario_spec.hpp"
 #include "usvtrack/studies/setup/scenario.hpp"
+#include "usvtrack/studies/storage/data_files.hpp"
 
 namespace py = pybind11;
 
@@ -41,10 +42,11 @@ std::vector<std::string> override_items(const py::object& overrides) {
   return items;
 }
 
-// A path as text: str, pathlib.Path or any os.PathLike; None for no config file.
+// A path as text: str, pathlib.Path or any os.PathLike, or a bundled config's name, resolved as
+// --config resolves it (an empty one refused); None for no config file.
 std::string path_text(const py::object& path) {
   if (path.is_none()) return "";
-  return py::module_::import("os").attr("fspath")(path).cast<std::string>();
+  return config_path_argument(py::module_::import("os").attr("fspath")(path).cast<std::string>());
 }
 
 // The checks of `usvtrack run` before anything is written: the values resolved against the
@@ -72,9 +74,9 @@ void bind_scenario(py::module_& m) {
             return checked_spec(config, items);
           },
           py::arg("path") = py::none(), py::arg("overrides") = py::none(),
-          "A scenario from a config file (None: every key at its default) and overrides {key: value}, as "
-          "`--config PATH --set key=value`. Raises ConfigError (a ValueError) naming the key, the value and what "
-          "is allowed.")
+          "A scenario from a config file (a path, or a bundled config's name such as 'paper-5.1'; None: every "
+          "key at its default; an empty path is refused) and overrides {key: value}, as `--config PATH --set "
+          "key=value`. Raises ConfigError (a ValueError) naming the key, the value and what is allowed.")
       .def(
           "with_overrides",
           [](const ScenarioSpec& self, const py::object& overrides) {

@@ -3,8 +3,12 @@
 #include <dlfcn.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <filesystem>
+
+#include "usvtrack/core/errors.hpp"
+#include "usvtrack/core/text.hpp"
 
 namespace usv {
 
@@ -51,6 +55,56 @@ std::string data_file(const std::string& relative) {
   for (const auto& folder : folders)
     if (fs::exists(fs::path(folder) / relative, ec)) return (fs::path(folder) / relative).string();
   return (fs::path(folders.front()) / relative).string();
+}
+
+std::vector<std::string> bundled_config_names() {
+  std::vector<std::string> names;
+  const std::string data = data_directory();
+  if (data.empty()) return names;
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(fs::path(data) / "configs", ec)) {
+    const fs::path file = entry.path();
+    if (file.extension() == ".ini" && file.stem() != "reproduce") names.push_back(file.stem().string());
+  }
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+namespace {
+
+// "the bundled configs are in DIR: paper-5.1, paper-5.2 (--config paper-5.1)"
+std::string bundled_configs_text() {
+  const std::vector<std::string> names = bundled_config_names();
+  if (names.empty())
+    return "no bundled configs were found (looked in " + data_directories().front() + "/configs)";
+  std::string list;
+  for (const auto& name : names) list += (list.empty() ? "" : ", ") + name;
+  return "the bundled configs are in " + printable(data_directory() + "/configs", 400) + ": " + list +
+         " (give one by name: --config " + names.front() + ")";
+}
+
+}  // namespace
+
+std::string config_path_argument(const std::string& given) {
+  if (given.empty())
+    throw ConfigError("config file: the path is empty; allowed: the path of an INI file or the name of a bundled "
+                      "config; no config at all for every default");
+  // "." and ".." (pathlib.Path("") is ".") are folders, never names.
+  const bool named = given.find('/') == std::string::npos && fs::path(given).extension() != ".ini" &&
+                     given != "." && given != "..";
+  std::error_code ec;
+  if (named) {
+    const std::string data = data_directory();
+    const fs::path file = fs::path(data) / "configs" / (given + ".ini");
+    if (!data.empty() && given != "reproduce" && fs::is_regular_file(file, ec)) return file.string();
+    throw ConfigError("config '" + printable(given) + "' is not the name of a bundled config (a name without '/' and "
+                      "'.ini' names one); " + bundled_configs_text() + "; a file of that name is given as ./" +
+                      printable(given));
+  }
+  if (fs::status(given, ec).type() == fs::file_type::not_found)  // other problems: the reader says which
+    throw ConfigError("config file '" + printable(given, 400) + "' cannot be opened: it is missing; " +
+                      bundled_configs_text());
+  return given;
 }
 
 std::string data_directory() {

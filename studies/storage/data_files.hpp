@@ -22,4 +22,16 @@ std::string data_file(const std::string& relative);
 // The first of data_directories() that holds configs/reproduce.ini; empty when none does.
 std::string data_directory();
 
+// The scenario configs the tool brings (configs/*.ini of the data directory but the reproduce
+// plan), by name without ".ini", sorted: paper-5.1, paper-5.2.
+std::vector<std::string> bundled_config_names();
+
+// The config file a user gave (--config TEXT, Scenario.from_config(TEXT), for every front end the
+// same): a name without a path separator and without ".ini" (paper-5.1) is a bundled config,
+// configs/NAME.ini of the data directory, so that an installed tool runs the README's examples
+// from anywhere; anything else is a path. Throws ConfigError for an empty text (which must never
+// read as "no config file"), an unknown name (listing the bundled ones) and a path that does not
+// exist (saying where the bundled configs are).
+std::string config_path_argument(const std::string& given);
+
 }  // namespace usv

@@ -50,3 +50,22 @@ def test_a_folder_that_is_not_empty_is_refused_as_by_run_out(tmp_path):
     assert str(caught.value) == cli_error("run", "--config", config("paper-5.1.ini"), "--set", "simulation.duration=1",
                                           "--out", str(tmp_path / "taken"))
     assert (tmp_path / "taken" / "notes.txt").read_text() == "mine\n"
+
+
+def test_an_empty_config_path_is_refused_not_read_as_no_config(tmp_path):
+    import pathlib
+    message = refused("", None)
+    assert "empty" in message and "bundled config" in message
+    assert "is a directory" in refused(pathlib.Path(""), None)  # that is "."
+    # None is the way to ask for every default.
+    assert usvtrack.Scenario.from_config(None).config_note != ""
+
+
+def test_a_bundled_config_is_taken_by_name_as_by_the_cli(tmp_path):
+    by_name = usvtrack.Scenario.from_config("paper-5.1")
+    by_path = usvtrack.Scenario.from_config(config("paper-5.1.ini"))
+    assert by_name.values == by_path.values
+    assert by_name.config_path.endswith("configs/paper-5.1.ini")
+    message = refused("paper-9.9", None)
+    assert "paper-5.1" in message and "paper-5.2" in message
+    assert message == cli_error("run", "--config", "paper-9.9", "--out", str(tmp_path / "out"))

@@ -49,3 +49,31 @@ def test_the_moved_install_imports_and_runs_with_its_own_libraries(tmp_path):
     assert {os.path.basename(p).split(".so")[0] for p in paths[1:]} == {"libusvtrack_simulation",
                                                                        "libusvtrack_studies"}
     assert iae.startswith("[") and iae.count(",") == 2
+
+
+def test_the_installed_tool_takes_the_bundled_configs_by_name_from_anywhere(tmp_path):
+    if not os.path.exists(os.path.join(BUILD_DIR, "cmake_install.cmake")):
+        pytest.skip(f"no build tree at {BUILD_DIR}")
+    prefix = tmp_path / "prefix"
+    done = subprocess.run(["cmake", "--install", BUILD_DIR, "--prefix", str(prefix)], capture_output=True, text=True)
+    assert done.returncode == 0, done.stdout + done.stderr
+    tool = str(prefix / "bin" / "usvtrack")
+    elsewhere = tmp_path / "elsewhere"
+    elsewhere.mkdir()
+    ran = subprocess.run([tool, "run", "--config", "paper-5.1", "--set", "simulation.duration=0.5", "--set",
+                          "output.timeseries=false", "--out", str(tmp_path / "run")],
+                         capture_output=True, text=True, cwd=elsewhere)
+    assert ran.returncode == 0, ran.stderr
+    # A path that is not there says where the bundled configs are, and what to give instead.
+    missing = subprocess.run([tool, "run", "--config", "configs/paper-5.1.ini", "--out", str(tmp_path / "no")],
+                             capture_output=True, text=True, cwd=elsewhere)
+    assert missing.returncode == 2
+    assert str(prefix / "share" / "usvtrack" / "configs") in missing.stderr
+    assert "--config paper-5.1" in missing.stderr
+    packages = [p for p in prefix.glob("**/dist-packages") if (p / "usvtrack" / "__init__.py").exists()]
+    assert len(packages) == 1
+    check = "import usvtrack; print(usvtrack.Scenario.from_config('paper-5.2').controller)"
+    done = subprocess.run([sys.executable, "-c", check], capture_output=True, text=True,
+                          env=dict(os.environ, PYTHONPATH=str(packages[0])), cwd=elsewhere)
+    assert done.returncode == 0, done.stderr
+    assert done.stdout.strip() == "adaptive-pt-ntsmc"
