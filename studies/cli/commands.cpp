@@ -159,12 +159,13 @@ int command_run(int argc, char** argv) {
 
   std::vector<std::string> overrides;
   if (vm.count("set")) overrides = vm["set"].as<std::vector<std::string>>();
-  if (vm.count("controller")) overrides.push_back("controller.name=" + vm["controller"].as<std::string>());
+  const std::string controller = vm.count("controller") ? vm["controller"].as<std::string>() : "";
   const std::string config = config_option(vm);
 
   // Everything is checked and built before the output directory is touched.
-  const ParameterValues values =
-      vm.count("from") ? values_from_summary(vm["from"].as<std::string>()) : load_scenario_values(config, overrides);
+  const ParameterValues values = vm.count("from") ? values_from_summary(vm["from"].as<std::string>())
+                                                  : command_line_values(config, overrides, controller);
+  if (!controller.empty()) overrides.push_back("controller.name=" + controller);
   if (!vm.count("from")) refuse_unused_overrides(scenario_schema(), values, overrides, "--set");
   note_config_source(values, "run");
   const Scenario scenario(values);
@@ -270,6 +271,14 @@ void load_plugin_options(const po::variables_map& vm) {
 
 std::string config_option(const po::variables_map& vm) {
   return vm.count("config") ? config_path_argument(vm["config"].as<std::string>()) : std::string();
+}
+
+ParameterValues command_line_values(const std::string& config, const std::vector<std::string>& overrides,
+                                    const std::string& controller) {
+  if (controller.empty()) return load_scenario_values(config, overrides);
+  std::vector<std::string> items = overrides;
+  items.push_back("controller.name=" + controller);
+  return load_scenario_values(config, items, {{"controller.name", "--controller"}});
 }
 
 void note_config_source(const ParameterValues& values, const std::string& command) {

@@ -58,7 +58,7 @@ int command_montecarlo(int argc, char** argv) {
   request.out_dir = vm["out"].as<std::string>();
   request.options = study_options_from(vm, "montecarlo");
   if (request.seeds < 1) throw ConfigError("--seeds: the number of realizations must be at least 1");
-  note_config_source(load_scenario_values(request.config, request.overrides), "montecarlo");
+  note_config_source(command_line_values(request.config, request.overrides, request.controller), "montecarlo");
   resolve_seed_key(request);
   // Before the folder is made: a signal then stops the study before its first run and discards it.
   install_interrupt_handlers();

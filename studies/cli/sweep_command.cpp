@@ -56,7 +56,7 @@ int command_sweep(int argc, char** argv) {
   check_sweep_request(request);
   request.out_dir = vm["out"].as<std::string>();
   request.options = study_options_from(vm, "sweep");
-  note_config_source(load_scenario_values(request.config, request.overrides), "sweep");
+  note_config_source(command_line_values(request.config, request.overrides, request.controller), "sweep");
   // Before the folder is made: a signal then stops the study before its first run and discards it.
   install_interrupt_handlers();
   prepare_study_output(vm, request.out_dir);

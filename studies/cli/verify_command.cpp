@@ -83,7 +83,7 @@ int command_verify(int argc, char** argv) {
   if (!(s_tol > 0.0)) throw ConfigError("--s-tolerance = " + std::to_string(s_tol) + "; allowed: a value > 0");
   std::vector<std::string> overrides;
   if (vm.count("set")) overrides = vm["set"].as<std::vector<std::string>>();
-  if (vm.count("controller")) overrides.push_back("controller.name=" + vm["controller"].as<std::string>());
+  const std::string controller = vm.count("controller") ? vm["controller"].as<std::string>() : "";
   VerifyOptions options;
   options.config_path = config_option(vm);
   options.figures = vm.count("no-figures") == 0;
@@ -91,7 +91,8 @@ int command_verify(int argc, char** argv) {
   if (vm.count("plot-script")) options.plot_script = vm["plot-script"].as<std::string>();
 
   // Everything is checked and built before the output directory is touched.
-  const ParameterValues values = load_scenario_values(options.config_path, overrides);
+  const ParameterValues values = command_line_values(options.config_path, overrides, controller);
+  if (!controller.empty()) overrides.push_back("controller.name=" + controller);
   refuse_unused_overrides(scenario_schema(), values, overrides, "--set");
   note_config_source(values, "verify");
   const Scenario scenario(values);

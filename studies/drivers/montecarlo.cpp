@@ -257,14 +257,27 @@ StudyTally run_montecarlo(const MonteCarloRequest& request) {
   sweep.kind = "montecarlo";
   sweep.options = request.options;
   sweep.options.axis_origin = "--seeds (the seed key)";
-  // One range of seeds: the axis holds its two ends, not a text per realization.
+  // One range of seeds: the axis holds its two ends, not a text per realization. The ends are
+  // checked against the key's range in the words of the options that gave them.
+  const ParameterSpec* spec = schema.find(seed_key);
+  if (!spec || spec->kind != ValueKind::integer)
+    throw ConfigError("--seed-key '" + printable(seed_key) + "' is not an integer key (it is " +
+                      (spec ? spec->allowed() : std::string("unknown")) + "); allowed: an integer key such as waves.seed");
   if (request.first_seed > std::numeric_limits<long>::max() - (request.seeds - 1))
     throw ConfigError("--first-seed: " + std::to_string(request.first_seed) + " + " + std::to_string(request.seeds) +
                       " seeds pass the largest integer; allowed: a first seed up to " +
                       std::to_string(std::numeric_limits<long>::max() - (request.seeds - 1)));
   const long last_seed = request.first_seed + (request.seeds - 1);
-  sweep.axes = parse_grids({seed_key + "=" + std::to_string(request.first_seed) + ".." + std::to_string(last_seed)},
-                           schema);  // checks both ends against the key's range
+  const auto check_seed = [&](long seed, const std::string& origin) {
+    ParameterValues::resolve(schema, {{seed_key, std::to_string(seed)}}, {{seed_key, origin}});
+  };
+  check_seed(request.first_seed, "--first-seed " + std::to_string(request.first_seed));
+  check_seed(last_seed, "--seeds " + std::to_string(request.seeds) + " from --first-seed " +
+                            std::to_string(request.first_seed) + " (the last seed, " + std::to_string(last_seed) + ")");
+  GridAxis seeds;
+  seeds.key = seed_key;
+  seeds.add_range(request.first_seed, last_seed);
+  sweep.axes = {seeds};
   MetricSamples samples;
   const StudyTally tally =
       run_sweep(sweep, [&](std::size_t, const StudyRunSpec&, const StudyRunResult& result) { samples.add(result); });

@@ -147,7 +147,7 @@ void run_study(const PlannedStudy& plan, const ReproduceRequest& request, StudyR
       sweep.config = plan.config;
       sweep.overrides = plan.overrides;
       sweep.controller = available.front();
-      sweep.axes = parse_grids({plan.grid}, scenario_schema());
+      sweep.axes = parse_grids({plan.grid}, scenario_schema(), plan.grid_origin);
       sweep.out_dir = dir;
       sweep.options = options;
       report.axes = sweep.axes;

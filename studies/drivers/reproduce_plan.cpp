@@ -63,7 +63,10 @@ ReproducePlan read_reproduce_plan(const std::string& path) {
       else if (field == "kind") study.kind = value;
       else if (field == "config") study.config_name = value;
       else if (field == "controllers" || field == "controller") study.controllers = split_controller_list(value);
-      else if (field == "grid") study.grid = value;
+      else if (field == "grid") {
+        study.grid = value;
+        study.grid_origin = where(key) + " (grid)";
+      }
       else if (field == "cases") study.cases = split_list(value);
       else if (field == "table.iae") study.iae_table = value;
       else if (field == "table.itae") study.itae_table = value;

@@ -36,6 +36,7 @@ struct PlannedStudy {
   std::string config_name;                // as written in the plan
   std::vector<std::string> controllers;   // compare; sweep: one
   std::string grid;
+  std::string grid_origin;  // where the plan gives it ("reproduce.ini:12"), for messages
   std::vector<std::string> cases;
   std::vector<std::string> overrides;
   std::string iae_table, itae_table;

@@ -28,9 +28,10 @@ std::vector<std::string> split(const std::string& text, const std::string& separ
 }
 
 // Checks one value as the key's spec would, so a bad grid is refused before any run.
-void check_value(const ParameterSpec& spec, const std::string& value, const ParameterSchema& schema) {
+void check_value(const ParameterSpec& spec, const std::string& value, const ParameterSchema& schema,
+                 const std::string& where) {
   std::map<std::string, std::string> given{{spec.key, value}};
-  std::map<std::string, std::string> origin{{spec.key, "--grid " + spec.key}};
+  std::map<std::string, std::string> origin{{spec.key, where + " " + spec.key}};
   ParameterValues::resolve(schema, given, origin);
 }
 
@@ -63,15 +64,16 @@ const char* grid_syntax_help() {
          "  --grid waves.seed=1..100\n";
 }
 
-GridAxis parse_grid(const std::string& argument, const ParameterSchema& schema) {
+GridAxis parse_grid(const std::string& argument, const ParameterSchema& schema, const std::string& origin) {
   const auto eq = argument.find('=');
   if (eq == std::string::npos || eq == 0)
-    throw ConfigError("--grid '" + printable(argument) + "': expected KEY=VALUES, for example --grid pt-ntsmc.predefined_time=1,2,3");
+    throw ConfigError(origin + " '" + printable(argument) +
+                      "': expected KEY=VALUES, for example --grid pt-ntsmc.predefined_time=1,2,3");
   GridAxis axis;
   axis.key = trim(argument.substr(0, eq));
   const ParameterSpec* spec = schema.find(axis.key);
   if (!spec) {
-    std::string message = "--grid: unknown key '" + printable(axis.key) + "'";
+    std::string message = origin + ": unknown key '" + printable(axis.key) + "'";
     if (auto near = schema.nearest(axis.key)) message += "; did you mean '" + *near + "'?";
     throw ConfigError(message + " (usvtrack keys lists every key)");
   }
@@ -79,29 +81,30 @@ GridAxis parse_grid(const std::string& argument, const ParameterSchema& schema) 
   const auto raw = split(argument.substr(eq + 1), vector_key ? ";" : ";,");
   for (const auto& value : raw) {
     if (value.empty())
-      throw ConfigError("--grid " + axis.key + ": an empty value in '" + argument.substr(eq + 1) +
+      throw ConfigError(origin + " " + axis.key + ": an empty value in '" + printable(argument.substr(eq + 1)) +
                         "'; values are separated by ';'" + (vector_key ? "" : " or ','"));
     long first = 0, last = 0;
     if (spec->kind == ValueKind::integer && parse_range(value, first, last)) {
       // An integer key's bounds are an interval: its two ends check every value between.
-      check_value(*spec, std::to_string(first), schema);
-      check_value(*spec, std::to_string(last), schema);
+      check_value(*spec, std::to_string(first), schema, origin);
+      check_value(*spec, std::to_string(last), schema, origin);
       axis.add_range(first, last);
       continue;
     }
-    check_value(*spec, value, schema);
+    check_value(*spec, value, schema, origin);
     axis.add_value(value);
   }
   return axis;
 }
 
-std::vector<GridAxis> parse_grids(const std::vector<std::string>& arguments, const ParameterSchema& schema) {
+std::vector<GridAxis> parse_grids(const std::vector<std::string>& arguments, const ParameterSchema& schema,
+                                  const std::string& origin) {
   std::vector<GridAxis> axes;
   std::set<std::string> seen;
   for (const auto& a : arguments) {
-    GridAxis axis = parse_grid(a, schema);
+    GridAxis axis = parse_grid(a, schema, origin);
     if (!seen.insert(axis.key).second)
-      throw ConfigError("--grid: key '" + axis.key + "' is given twice; list all its values in one --grid");
+      throw ConfigError(origin + ": key '" + axis.key + "' is given twice; list all its values in one --grid");
     axes.push_back(std::move(axis));
   }
   return axes;

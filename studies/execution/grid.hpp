@@ -46,9 +46,11 @@ class GridAxis {
 
 // Parses one --grid argument against the schema. Throws ConfigError naming the key or
 // value and what is allowed (an unknown key, an empty list, a value the key refuses, a key
-// given twice is checked by parse_grids).
-GridAxis parse_grid(const std::string& argument, const ParameterSchema& schema);
-std::vector<GridAxis> parse_grids(const std::vector<std::string>& arguments, const ParameterSchema& schema);
+// given twice is checked by parse_grids). origin is what the user wrote it as, which the
+// messages name: "--grid", or a plan's "reproduce.ini:12".
+GridAxis parse_grid(const std::string& argument, const ParameterSchema& schema, const std::string& origin = "--grid");
+std::vector<GridAxis> parse_grids(const std::vector<std::string>& arguments, const ParameterSchema& schema,
+                                  const std::string& origin = "--grid");
 
 // The number of points of the product; no axes: 1. Throws ConfigError when it does not fit
 // in a std::size_t.

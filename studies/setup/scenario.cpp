@@ -194,15 +194,16 @@ const std::string* find_override(const std::vector<std::string>& overrides, cons
   return nullptr;
 }
 
-ParameterValues load_scenario_values(const std::string& config_path, const std::vector<std::string>& overrides) {
-  return ScenarioSource(config_path).resolve(overrides);
+ParameterValues load_scenario_values(const std::string& config_path, const std::vector<std::string>& overrides,
+                                     const OverrideOrigins& origins) {
+  return ScenarioSource(config_path).resolve(overrides, origins);
 }
 
 ScenarioSource::ScenarioSource(const std::string& config_path) : config_path_(config_path), schema_(scenario_schema()) {
   if (!config_path.empty()) ini_ = read_ini_file(config_path);
 }
 
-ParameterValues ScenarioSource::resolve(const std::vector<std::string>& overrides) const {
+ParameterValues ScenarioSource::resolve(const std::vector<std::string>& overrides, const OverrideOrigins& origins) const {
   IniContents ini = ini_;
   for (const auto& item : overrides) {
     const auto eq = item.find('=');
@@ -210,7 +211,8 @@ ParameterValues ScenarioSource::resolve(const std::vector<std::string>& override
       throw ConfigError("--set '" + printable(item) + "': expected key=value, for example --set pt-ntsmc.predefined_time=2");
     const std::string key = item.substr(0, eq);
     ini.values[key] = item.substr(eq + 1);
-    ini.origins[key] = "--set " + printable(key);
+    const auto origin = origins.find(key);
+    ini.origins[key] = origin != origins.end() ? origin->second : "--set " + printable(key);
   }
   ParameterValues values = ParameterValues::resolve(schema_, ini.values, ini.origins);
   ValuesProvenance provenance;

@@ -27,9 +27,17 @@ namespace usv {
 // and disturbance (each under its own section).
 ParameterSchema scenario_schema();
 
-// Config file (optional: empty path) plus "key=value" overrides, resolved and checked.
-// Throws ConfigError naming the key or file, the value and what is allowed.
-ParameterValues load_scenario_values(const std::string& config_path, const std::vector<std::string>& overrides);
+// Where an override came from, by key, when not --set: {"controller.name", "--controller"}, so
+// that a message names the option the user gave.
+using OverrideOrigins = std::map<std::string, std::string>;
+
+// Config file plus "key=value" overrides, resolved and checked. config_path is a path as
+// config_path_argument (studies/storage/data_files.hpp) resolved what the user gave, or empty
+// for no config file: a front end never passes the user's text on unchecked, so that an empty
+// path is refused rather than read as "no file". Throws ConfigError naming the key or file, the
+// value and what is allowed; an override is named "--set KEY" unless origins say otherwise.
+ParameterValues load_scenario_values(const std::string& config_path, const std::vector<std::string>& overrides,
+                                     const OverrideOrigins& origins = {});
 // A note for the user when the values come from no config file, or from one that sets no key: the
 // run then takes every default without a word otherwise. Empty when there is nothing to say, and
 // for values rerun from a summary (its note, if any, is the original's: config_source_note(provenance)).
@@ -46,7 +54,7 @@ const std::string* find_override(const std::vector<std::string>& overrides, cons
 class ScenarioSource {
  public:
   explicit ScenarioSource(const std::string& config_path);  // empty: no file; throws ConfigError
-  ParameterValues resolve(const std::vector<std::string>& overrides) const;
+  ParameterValues resolve(const std::vector<std::string>& overrides, const OverrideOrigins& origins = {}) const;
   const ParameterSchema& schema() const { return schema_; }
 
  private:

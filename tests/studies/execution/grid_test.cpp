@@ -113,3 +113,14 @@ TEST_CASE("a bad grid is refused with the key, the value and what is allowed") {
   CHECK_THROWS_AS(parse_grid("no-equals-sign", schema), ConfigError);
   CHECK_THROWS_AS(parse_grids({"solver.rtol=1e-6", "solver.rtol=1e-7"}, schema), ConfigError);
 }
+
+TEST_CASE("a grid's errors name where it was given: --grid, or the line of a plan") {
+  const ParameterSchema schema = scenario_schema();
+  CHECK_THROWS_WITH(parse_grid("pt-ntsmc.alpha=1.2,5", schema), Catch::Contains("--grid pt-ntsmc.alpha"));
+  const std::string plan = "reproduce.ini:12 (grid)";
+  CHECK_THROWS_WITH(parse_grid("pt-ntsmc.alpha=1.2,5", schema, plan),
+                    Catch::Contains(plan + " pt-ntsmc.alpha") && !Catch::Contains("--grid pt-ntsmc"));
+  CHECK_THROWS_WITH(parse_grid("pt-ntsmc.alhpa=1", schema, plan), Catch::StartsWith(plan + ": unknown key"));
+  CHECK_THROWS_WITH(parse_grids({"waves.seed=1..3", "waves.seed=4"}, schema, plan),
+                    Catch::StartsWith(plan + ": key 'waves.seed' is given twice"));
+}
