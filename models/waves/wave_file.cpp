@@ -1,5 +1,6 @@
 #include "usvtrack/models/waves/wave_file.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -34,6 +35,12 @@ std::vector<std::string> split(const std::string& line) {
 
 
 }  // namespace
+
+std::size_t wave_file_size_bound(std::size_t components, const std::string& comment) {
+  // The comment's lines each gain "# " and a line end; then the unit line, the count and the header.
+  const std::size_t comment_lines = static_cast<std::size_t>(std::count(comment.begin(), comment.end(), '\n')) + 1;
+  return comment.size() + 3 * comment_lines + 256 + components * wave_file_row_max_bytes;
+}
 
 void write_wave_file(const std::string& path, const WaveRealization& r, const std::string& comment) {
   std::ostringstream o;

@@ -20,6 +20,8 @@ inline constexpr std::size_t wave_file_row_max_bytes = 10 + 1 + 10 + 4 * (1 + 24
 // The most read from a wave file: the rows of the largest realization (max_wave_components) and
 // a megabyte of comments (core/input_file.hpp).
 inline constexpr std::size_t wave_file_max_bytes = max_wave_components * wave_file_row_max_bytes + 1'000'000;
+// An upper bound of the size of the file write_wave_file writes, before it is made (output.max_bytes).
+std::size_t wave_file_size_bound(std::size_t components, const std::string& comment);
 
 // comment: free text written as '#' lines at the top (settings, seed). Written through a
 // temporary file and a rename, so a reader never sees half a file. Throws ConfigError when

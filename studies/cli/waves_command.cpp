@@ -8,10 +8,12 @@
 
 #include "usvtrack/core/errors.hpp"
 #include "usvtrack/core/parameters.hpp"
+#include "usvtrack/core/text.hpp"
 #include "usvtrack/models/waves/wave_disturbance.hpp"
 #include "usvtrack/models/waves/wave_file.hpp"
 #include "usvtrack/studies/cli/command_registry.hpp"
 #include "usvtrack/studies/cli/options.hpp"
+#include "usvtrack/studies/execution/run.hpp"
 #include "usvtrack/studies/setup/scenario.hpp"
 
 namespace po = boost::program_options;
@@ -32,14 +34,46 @@ int command_waves(int argc, char** argv) {
     return exit_ok;
   std::vector<std::string> overrides;
   if (vm.count("set")) overrides = vm["set"].as<std::vector<std::string>>();
-  if (vm.count("seed")) overrides.push_back("waves.seed=" + std::to_string(vm["seed"].as<long>()));
+  OverrideUse use;
+  for (const auto& item : overrides) use.add(item, "--set");
+  OverrideOrigins origins;
+  if (vm.count("seed")) {
+    overrides.push_back("waves.seed=" + std::to_string(vm["seed"].as<long>()));
+    use.add(overrides.back(), "--seed");
+    origins["waves.seed"] = "--seed";
+  }
   const std::string config = config_option(vm);
 
-  const ParameterValues values = load_scenario_values(config, overrides);
+  const ParameterSchema schema = scenario_schema();
+  const ParameterValues values = load_scenario_values(config, overrides, origins);
+  // The export is the realization [waves] describes, whatever disturbance the config runs: a key
+  // acts on it when it acts on a run under waves, and only the keys of [waves] and the size limit do.
+  use.record(schema, values.with("disturbance.type", "waves", schema));
+  use.refuse_unused();
+  for (const auto& item : overrides) {
+    const std::string key = override_key(item);
+    if (key.rfind("waves.", 0) != 0 && key != "output.max_bytes")
+      throw ConfigError("--set '" + printable(item) + "': key '" + printable(key) +
+                        "' has no effect on the exported sea; allowed: the keys of [waves] and output.max_bytes");
+  }
   const waves::WaveModelSettings settings = waves::wave_settings_from(ParameterView(values, "waves."));
+  // Checked before the sea is made, from its size (a file's realization is read first).
+  OutputEstimate estimate;
+  const std::string comment_bound(512, ' ');  // describe() writes a few lines of settings
+  if (settings.file.empty()) {
+    const auto& r = settings.realization;
+    const double components =
+        static_cast<double>(r.frequency_bands) * (r.crest == waves::CrestKind::long_crested ? 1 : r.directions);
+    estimate.wave_file = static_cast<double>(waves::wave_file_size_bound(0, comment_bound)) +
+                         components * static_cast<double>(waves::wave_file_row_max_bytes);
+    check_output_size(values, estimate, "waves --export");
+  }
   const waves::WaveRealization realization = waves::realization_for(settings);
+  const std::string comment = waves::describe(settings);
+  estimate.wave_file = static_cast<double>(waves::wave_file_size_bound(realization.size(), comment));
+  check_output_size(values, estimate, "waves --export");
   const std::string out = vm["export"].as<std::string>();
-  waves::write_wave_file(out, realization, waves::describe(settings));
+  waves::write_wave_file(out, realization, comment);
   const double variance = waves::realized_variance(realization);
   const double h = settings.realization.spectrum.significant_height;
   std::cout << "waves: " << realization.size() << " components written to " << out

@@ -192,6 +192,7 @@ void OutputEstimate::add(const OutputEstimate& other, double times) {
   timeseries += other.timeseries * times;
   errors += other.errors * times;
   tables += other.tables * times;
+  wave_file += other.wave_file * times;
 }
 
 OutputEstimate estimated_run_output(const ParameterValues& values) {
@@ -236,6 +237,9 @@ void check_output_size(const ParameterValues& values, const OutputEstimate& e, c
        "output.errors = false or a longer output.errors_interval (now " + values.text("output.errors_interval") + " s)");
   part(e.summaries, "summary.json", "");
   part(e.tables, "the study's tables and journal", "");
+  part(e.wave_file, "the wave file",
+       "fewer waves.frequency_bands or waves.directions (now " + values.text("waves.frequency_bands") + " x " +
+           values.text("waves.directions") + ")");
   if (e.timeseries + e.errors >= 0.01 * e.total())
     allowed += "a shorter simulation.duration (now " + values.text("simulation.duration") + " s); ";
   if (e.summaries + e.tables >= 0.01 * e.total() && what.rfind("the study", 0) == 0) allowed += "fewer runs; ";

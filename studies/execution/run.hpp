@@ -77,7 +77,8 @@ struct OutputEstimate {
   double timeseries = 0.0;  // timeseries.csv
   double errors = 0.0;      // errors.csv
   double tables = 0.0;      // a study's rows of runs.csv, timings.csv, study.json and the journal
-  double total() const { return summaries + timeseries + errors + tables; }
+  double wave_file = 0.0;   // the CSV of `usvtrack waves --export`
+  double total() const { return summaries + timeseries + errors + tables + wave_file; }
   void add(const OutputEstimate& other, double times = 1.0);
 };
 OutputEstimate estimated_run_output(const ParameterValues& values);

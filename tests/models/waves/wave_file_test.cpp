@@ -97,6 +97,26 @@ TEST_CASE("a malformed wave file is rejected with its file, line and column name
   }
 }
 
+TEST_CASE("the size bound of a wave file holds what is written, within a factor 1.5", "[waves]") {
+  for (const int bands : {1, 7, 50}) {
+    RealizationSettings s;
+    s.seed = 5;
+    s.frequency_bands = bands;
+    s.directions = 13;
+    const WaveRealization r = make_realization(s);
+    const std::string comment = "seed 5\nspectrum ittc, " + std::to_string(bands) + " bands";
+    const std::string path = temp_path("size.csv");
+    write_wave_file(path, r, comment);
+    const auto bytes = static_cast<double>(std::filesystem::file_size(path));
+    const auto bound = static_cast<double>(wave_file_size_bound(r.size(), comment));
+    INFO(bands << " bands: " << bytes << " bytes, bound " << bound);
+    CHECK(bound >= bytes);
+    if (r.size() > 100) CHECK(bound <= 1.5 * bytes);
+    std::remove(path.c_str());
+  }
+  CHECK(wave_file_max_bytes > max_wave_components * 100);  // every row of the largest sea fits
+}
+
 TEST_CASE("a device is no wave file: it is refused before it is read", "[waves]") {
   CHECK_THROWS_WITH(read_wave_file("/dev/zero"), Catch::Contains("wave file '/dev/zero'") &&
                                                      Catch::Contains("character device"));
