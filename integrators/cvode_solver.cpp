@@ -8,6 +8,7 @@
 #include <sunmatrix/sunmatrix_dense.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <exception>
 #include <stdexcept>
@@ -208,7 +209,7 @@ int CvodeSolver::advance(double tout, double& t) {
   sunrealtype tret = t;
   const int flag = CVode(impl_->mem, tout, impl_->y, &tret, CV_NORMAL);
   t = tret;
-  sync_full(t);
+  sync_full(t, flag >= 0);
   return flag;
 }
 
@@ -217,20 +218,23 @@ int CvodeSolver::step_once(double tout, double& t) {
   sunrealtype tret = t;
   const int flag = CVode(impl_->mem, tout, impl_->y, &tret, CV_ONE_STEP);
   t = tret;
-  sync_full(t);
+  sync_full(t, flag >= 0);
   return flag;
 }
 
-void CvodeSolver::sync_full(double t) {
+void CvodeSolver::sync_full(double t, bool advanced) {
   Impl& s = *impl_;
   const double* ys = N_VGetArrayPointer(s.y);
   std::copy(ys, ys + s.n_states, s.full.begin());
   if (s.n_quadratures == 0) return;
   sunrealtype tq = t;
-  // After a failed step the integrals stay at their last good values (CVodeGetQuad refuses).
+  // After a failed step the integrals stay at their last good values: CVodeGetQuad refuses, or,
+  // when the very first step failed with h = 0, interpolates 0/0 into NaN. After a step that
+  // succeeded they are taken as they are, finite or not (a run reports non-finite metrics as failed).
   if (CVodeGetQuad(s.mem, &tq, s.q) == CV_SUCCESS) {
     const double* qs = N_VGetArrayPointer(s.q);
-    std::copy(qs, qs + s.n_quadratures, s.full.begin() + static_cast<long>(s.n_states));
+    if (advanced || std::all_of(qs, qs + s.n_quadratures, [](double v) { return std::isfinite(v); }))
+      std::copy(qs, qs + s.n_quadratures, s.full.begin() + static_cast<long>(s.n_states));
   }
 }
 

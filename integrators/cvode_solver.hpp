@@ -49,7 +49,7 @@ class CvodeSolver final : public Stepper {
   struct Impl;  // defined in the .cpp; public so the C callbacks can reach it
 
  private:
-  void sync_full(double t);
+  void sync_full(double t, bool advanced);  // advanced: the call to CVode succeeded
   std::unique_ptr<Impl> impl_;
   std::size_t n_;
 };

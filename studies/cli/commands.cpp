@@ -12,6 +12,7 @@
 #include <csignal>
 #include <iostream>
 #include <map>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -48,6 +49,18 @@ std::string settled_dofs(const RunMetrics& m) {
                                   : std::string(" not settled");
   }
   return text;
+}
+
+// "[0.41 0.67 0.2]", a component that is not a number "undefined" (a run failed before any step).
+std::string vector_text(const Vec3& v) {
+  std::ostringstream out;
+  out << "[";
+  for (int i = 0; i < 3; ++i) {
+    out << (i ? " " : "");
+    if (std::isfinite(v[i])) out << v[i];
+    else out << "undefined";
+  }
+  return out.str() + "]";
 }
 
 std::string usage_text() {
@@ -188,7 +201,7 @@ int command_run(int argc, char** argv) {
   }
   const auto& m = record.metrics;
   std::cout << scenario.controller_name() << ": " << to_string(record.status) << " at t = " << record.simulation.t_final
-            << " s; IAE = [" << m.iae.transpose() << "]; ITAE = [" << m.itae.transpose() << "]; "
+            << " s; IAE = " << vector_text(m.iae) << "; ITAE = " << vector_text(m.itae) << "; "
             << (m.convergence_time_overall ? "settled at t = " + std::to_string(*m.convergence_time_overall) + " s"
                                            : std::string("not settled by t_end (") + settled_dofs(m) + ")")
             << "; " << record.simulation.stats.steps << " steps, " << record.simulation.stats.rhs_evals

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <optional>
 #include <sstream>
+#include <type_traits>
 
 #include "usvtrack/core/settling.hpp"
 #include "usvtrack/core/errors.hpp"
@@ -171,6 +172,20 @@ std::vector<std::string> input_file_keys(const ParameterValues& values) {
 
 }  // namespace
 
+std::string non_finite_metrics(const RunMetrics& metrics) {
+  std::string names;
+  visit_run_metrics(metrics, [&](const FieldInfo& field, const auto& value) {
+    for_each_column(field, value, [&](const Column& column, const auto& scalar) {
+      using Scalar = std::decay_t<decltype(scalar)>;
+      bool finite = true;
+      if constexpr (std::is_same_v<Scalar, double>) finite = std::isfinite(scalar);
+      else if constexpr (std::is_same_v<Scalar, std::optional<double>>) finite = !scalar || std::isfinite(*scalar);
+      if (!finite) names += (names.empty() ? "" : ", ") + column.name();
+    });
+  });
+  return names;
+}
+
 const char* to_string(RunStatus status) {
   switch (status) {
     case RunStatus::not_run: return "not run";
@@ -330,6 +345,17 @@ RunRecord execute_run(const Scenario& scenario, const std::string& out_dir, cons
   for (int i = 0; i < 3; ++i)
     if (std::isfinite(limits[i]) && m.samples > 0)
       m.saturated_fraction[i] = static_cast<double>(writer.saturated_samples()[i]) / static_cast<double>(m.samples);
+
+  // A run that reached t_end with a metric that is not a number measured nothing: it failed.
+  if (record.status == RunStatus::completed) {
+    const std::string bad = non_finite_metrics(m);
+    if (!bad.empty()) {
+      record.status = RunStatus::failed;
+      record.failure_reason = "the run reached t = " + format_real(record.simulation.t_final) +
+                              " but its metrics are not finite (" + bad +
+                              "): a value of the scenario is beyond what the model or the solver can represent";
+    }
+  }
 
   if (!out_dir.empty()) {
     if (csv) csv->commit();

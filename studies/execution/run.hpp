@@ -42,6 +42,10 @@ struct RunMetrics {
   std::size_t samples = 0;                  // output samples these were taken from
 };
 
+// The columns of the metrics that are not finite numbers ("iae_x, itae_x"); empty when all are.
+// A run with any is never reported completed.
+std::string non_finite_metrics(const RunMetrics& metrics);
+
 // How a run ended: completed (to t_end), failed (the solver, or an error where it started, stopped
 // it; the reason says why), interrupted (stopped by a signal: nothing written), or not run (a
 // study's run it never started).

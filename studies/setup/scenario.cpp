@@ -17,11 +17,20 @@ namespace usv {
 
 namespace {
 
+// The most output samples of a run: at about 1 us a sample, 1e12 is days of sampling alone.
+constexpr double max_output_intervals = 1e12;
+
 std::vector<ParameterSpec> base_specs() {
   std::vector<std::string> controllers = ControllerRegistry::instance().names();
   std::vector<std::string> disturbances = DisturbanceRegistry::instance().names();
-  auto duration = real_param("simulation.duration", "50", "simulated time", "s");
-  auto interval = real_param("simulation.output_interval", "0.01", "time-series sampling interval (0: ends only)", "s");
+  // A run shorter than 1e-12 s ends where it starts: the integrator takes a time within its rounding
+  // of t0 for t0 itself (integrators/simulator.cpp), and the run reported 0 s as completed.
+  auto duration = real_param("simulation.duration", "50",
+                             "simulated time; at least 1e-12 s, below which the run would end where it starts", "s");
+  auto interval = real_param("simulation.output_interval", "0.01",
+                             "time-series sampling interval (0: ends only); at most 1e12 intervals per run, each "
+                             "sample costing a controller evaluation (1e-300 sampled for ever)",
+                             "s");
   auto tol = real_param("simulation.convergence_tolerance", "1e-3",
                         "|eta_e,i| below this counts as converged (m, m, rad)");
   auto max_bytes = real_param("output.max_bytes", "4e9",
@@ -44,7 +53,8 @@ std::vector<ParameterSpec> base_specs() {
   auto atol = real_param("solver.atol", "1e-9", "absolute tolerance (bdf, adams, erk)");
   auto max_step = real_param("solver.max_step", "0", "largest step (0: no limit)", "s");
   auto max_steps = int_param("solver.max_steps", "100000", "most steps between two outputs");
-  auto max_order = int_param("solver.max_order", "0", "largest method order (0: the method's own)");
+  auto max_order = int_param("solver.max_order", "0",
+                             "largest method order (0: the method's own): up to 5 with bdf, 12 with adams");
   auto rk4_step = real_param("solver.step", "0.001", "the rk4 step (the adaptive methods ignore it)", "s");
   auto max_nonlin = int_param("solver.max_nonlinear_iterations", "3", "most Newton iterations per step attempt");
   auto max_conv_fails = int_param("solver.max_convergence_failures", "10",
@@ -54,9 +64,13 @@ std::vector<ParameterSpec> base_specs() {
   auto anderson = int_param("solver.anderson_depth", "0",
                             "fixed_point only: iterates kept by Anderson acceleration (0: plain fixed-point iteration)");
   auto limits = vec3_param("saturation.limits", "50,50,30", "tau_lim of eq. (60), per axis", "N, N, N m");
+  // Below 1e-6 s a lag is no model of a thruster (the vessel's own time scales are above 0.1 s) and
+  // more than the solver can resolve: with T_a = 1e-7 s CVODE failed its error test on section 5.1,
+  // at 1e-300 its Jacobian; 1e-6 s took 1e6 steps for 5 s of it, 1e-4 s 12000.
   auto lag = real_param("actuator.time_constant", "0",
                         "T_a of the thruster lag d tau_a/dt = (sat(tau_cmd) - tau_a) / T_a (0: no lag, tau_applied = "
-                        "sat(tau_cmd))",
+                        "sat(tau_cmd)); a lag is at least 1e-6 s, below which it is no thruster's and more than the "
+                        "solver can resolve (1e-7 s fails on section 5.1)",
                         "s");
   auto rate = vec3_param("actuator.rate_limit", "", "largest |d tau_a/dt| per axis, on the thruster lag (empty: none)",
                          "N/s, N/s, N m/s");
@@ -65,7 +79,7 @@ std::vector<ParameterSpec> base_specs() {
   auto nu0 = vec3_param("initial.nu", "0,0,0", "nu(0) = [u, v, r]", "m/s, m/s, rad/s");
   nu0.components = {"u", "v", "r"};
   std::vector<ParameterSpec> specs{
-      above(duration, 0.0),
+      above(duration, 1e-12, false),
       above(interval, 0.0, false),
       above(tol, 0.0),
       above(hold, 0.0, false),
@@ -110,7 +124,7 @@ std::vector<ParameterSpec> base_specs() {
       choice_param("saturation.model", "smooth", {"smooth", "clip"},
                    "smooth: tau_lim tanh(tau / tau_lim), eq. (60); clip: a hard clip to [-tau_lim, tau_lim]"),
       above(limits, 0.0),
-      above(lag, 0.0, false),
+      also_allowing(above(lag, 1e-6, false), 0.0),
       used_when(above(rate, 0.0), {{unless("time_constant", {"0"})}}),
       choice_param("controller.name", "pt-ntsmc", controllers, "control law"),
       bool_param("output.timeseries", "true", "write timeseries.csv"),
@@ -244,6 +258,13 @@ Scenario::Scenario(const ParameterValues& values) : values_(values) {
   span_.t0 = 0.0;
   span_.t_final = v.real("simulation.duration");
   span_.output_interval = v.real("simulation.output_interval");
+  // Even without a time series every sample is evaluated (the peak and variation of tau): a grid of
+  // 1e300 samples would run for ever.
+  if (span_.output_interval > 0.0 && (span_.t_final - span_.t0) / span_.output_interval > max_output_intervals)
+    throw ConfigError("key 'simulation.output_interval' = " + v.text("simulation.output_interval") + " makes " +
+                      format_real((span_.t_final - span_.t0) / span_.output_interval) +
+                      " output samples of simulation.duration = " + v.text("simulation.duration") +
+                      " s; allowed: at most 1e12 (a longer interval, a shorter run, or 0 for the ends only)");
   solver_.method = method_from_name(v.text("solver.method")).value();  // a checked choice
   solver_.explicit_pair = explicit_pair_from_name(v.text("solver.erk_pair")).value();  // a checked choice
   solver_.fixed_step = v.real("solver.step");
@@ -259,6 +280,11 @@ Scenario::Scenario(const ParameterValues& values) : values_(values) {
   solver_.nonlinear_solver =
       v.text("solver.nonlinear_solver") == "fixed_point" ? NonlinearSolver::fixed_point : NonlinearSolver::newton;
   solver_.anderson_depth = static_cast<int>(v.integer("solver.anderson_depth"));
+  // CVODE allocates BDF for order 5 at most and Adams for 12: a larger maximum fails every run.
+  if (solver_.method == IntegrationMethod::bdf && solver_.max_order > 5)
+    throw ConfigError("key 'solver.max_order' = " + v.text("solver.max_order") +
+                      " is above the largest order of bdf, 5; allowed: 0 (the method's own) to 5 with "
+                      "solver.method = bdf, to 12 with adams");
 
   VesselModels vessel = make_vessel(v.text("vessel.model"), v);
   plant_ = std::move(vessel.plant);
