@@ -602,6 +602,123 @@ TEST_CASE("conflicting, repeated, incomplete or stray command-line options are r
   report_counts("options", check_catalogue(cases, dir));
 }
 
+TEST_CASE("an explicit key that acts on nothing in the run is refused, saying why and what would make it act") {
+  const fs::path dir = scratch("keys-without-effect");
+  std::vector<BadCase> cases;
+  int n = 0;
+  auto add = [&](const std::string& kind, std::vector<std::string> args, std::vector<std::string> names) {
+    const fs::path out = dir / ("out" + std::to_string(n++));
+    for (auto& a : args)
+      if (a == "OUT") a = out.string();
+    names.push_back("has no effect");
+    cases.push_back({kind, args, names, out});
+  };
+  // Anti-windup acts on what the actuators withhold: nothing without limits (section 5.1), and
+  // back-calculation also on a thruster lag.
+  add("anti-windup variant without saturation", {"compare", "--config", paper51, "--controllers",
+      "ftsmc,ftsmc[anti_windup=conditional]", "--out", "OUT"},
+      {"ftsmc[anti_windup=conditional]", "'ftsmc.anti_windup'", "saturation.enabled = true", "saturation.enabled = 'false'"});
+  add("anti-windup gain without saturation", {"run", "--config", paper51, "--controller", "ai-ftsmc", "--set",
+      "ai-ftsmc.anti_windup=back_calculation", "--set", "ai-ftsmc.anti_windup_gain=2", "--out", "OUT"},
+      {"'ai-ftsmc.anti_windup'", "actuator.time_constant other than 0"});
+  add("conditional integration under a lag without limits", {"run", "--config", paper51, "--controller", "ftsmc",
+      "--set", "actuator.time_constant=0.1", "--set", "ftsmc.anti_windup=conditional", "--out", "OUT"},
+      {"'ftsmc.anti_windup'", "actuator.time_constant = '0.1'"});
+  add("a freeze without saturation", {"sweep", "--config", paper51, "--controller", "adaptive-pt-ntsmc", "--grid",
+      "adaptive-pt-ntsmc.adaptation_when_saturated=continue,freeze", "--out", "OUT"},
+      {"--grid", "'adaptive-pt-ntsmc.adaptation_when_saturated'", "saturation.enabled = true"});
+  add("a saturation threshold with back-calculation", {"run", "--config", paper52, "--controller", "ftsmc", "--set",
+      "ftsmc.anti_windup=back_calculation", "--set", "ftsmc.saturation_threshold=0.9", "--out", "OUT"},
+      {"'ftsmc.saturation_threshold'", "ftsmc.anti_windup = conditional"});
+  add("a freeze of an estimate that does not adapt", {"run", "--config", paper52, "--set",
+      "adaptive-pt-ntsmc.varsigma=0", "--set", "adaptive-pt-ntsmc.adaptation_when_saturated=freeze", "--out", "OUT"},
+      {"adaptation_when_saturated", "adaptive-pt-ntsmc.varsigma other than 0"});
+  // Other sections' switches: a term switched off takes its keys with it.
+  add("a rate limit without a lag", {"run", "--config", paper52, "--set", "actuator.rate_limit=100,100,100", "--out", "OUT"},
+      {"'actuator.rate_limit'", "actuator.time_constant other than 0"});
+  add("switching without its gain", {"run", "--config", paper51, "--controller", "ftsmc", "--set", "ftsmc.beta=0",
+      "--set", "ftsmc.switching=sign", "--out", "OUT"}, {"'ftsmc.switching'", "ftsmc.beta other than 0"});
+  add("a boundary layer through switching without its gain", {"run", "--config", paper51, "--controller", "ftsmc",
+      "--set", "ftsmc.beta=0", "--set", "ftsmc.boundary_layer=0.1", "--out", "OUT"},
+      {"'ftsmc.boundary_layer'", "acts through ftsmc.switching"});
+  add("a frequency of a zero amplitude", {"run", "--config", paper51, "--set", "sinusoid.amplitude=0", "--set",
+      "sinusoid.frequency=0.1", "--out", "OUT"}, {"'sinusoid.frequency'", "sinusoid.amplitude other than 0"});
+  add("an epicycle's second rate without its amplitude", {"run", "--config", paper51, "--set", "reference.a2=0",
+      "--set", "reference.w2=1", "--out", "OUT"}, {"'reference.w2'", "reference.a2 other than 0"});
+  add("direction bands of a long-crested sea", {"run", "--config", paper52, "--set", "waves.crest=long", "--set",
+      "waves.directions=10", "--out", "OUT"}, {"'waves.directions'", "waves.crest = short"});
+  add("first-order keys under the drift alone", {"montecarlo", "--config", paper52, "--seeds", "2", "--set",
+      "waves.loads=drift", "--set", "waves.kernel_precision=single", "--out", "OUT"},
+      {"'waves.kernel_precision'", "waves.loads = both or first-order"});
+  add("Anderson depth of an explicit method", {"run", "--config", paper51, "--set", "solver.method=rk4", "--set",
+      "solver.nonlinear_solver=fixed_point", "--set", "solver.anderson_depth=2", "--out", "OUT"},
+      {"'solver.nonlinear_solver'", "solver.method"});
+  add("the seed of a sea read from a file (waves)", {"waves", "--config", paper52, "--set", "waves.file=/dev/null",
+      "--seed", "3", "--export", "OUT"}, {"--seed", "'waves.seed'", "waves.file"});
+  add("a key the exported sea does not read (waves)", {"waves", "--config", paper52, "--set",
+      "simulation.duration=3", "--export", "OUT"}, {"'simulation.duration'", "[waves]"});
+  report_counts("keys without effect", check_catalogue(cases, dir));
+}
+
+TEST_CASE("inputs that never end or are too large, unknown bundled configs and values that cannot work are refused") {
+  const fs::path dir = scratch("inputs-and-values");
+  std::vector<BadCase> cases;
+  int n = 0;
+  auto add = [&](const std::string& kind, std::vector<std::string> args, std::vector<std::string> names) {
+    const fs::path out = dir / ("out" + std::to_string(n++));
+    for (auto& a : args)
+      if (a == "OUT") a = out.string();
+    cases.push_back({kind, args, names, out});
+  };
+  // Files that never end, or hold far more than any input of their kind.
+  add("a device as the config", {"run", "--config", "/dev/zero", "--out", "OUT"},
+      {"config file '/dev/zero'", "character device", "never end"});
+  add("a device as a reproduce plan", {"reproduce", "--plan", "/dev/urandom", "--out", "OUT"},
+      {"'/dev/urandom'", "character device"});
+  add("a device as a wave file", {"run", "--config", paper52, "--set", "waves.file=/dev/zero", "--out", "OUT"},
+      {"wave file '/dev/zero'", "character device"});
+  add("a device as a summary (run --from)", {"run", "--from", "/dev/zero", "--out", "OUT"},
+      {"'/dev/zero'", "character device"});
+  const fs::path big = dir / "big.ini";
+  write_bytes(big, "[simulation]\nduration = 1\n" + std::string(4'100'000, '#') + "\n");
+  add("a config above the cap", {"run", "--config", big.string(), "--out", "OUT"},
+      {"'" + big.string() + "'", "larger than 4 MB"});
+  // Configs by name: the bundled ones, and where they are when a path is missing.
+  add("an unknown bundled config", {"run", "--config", "paper-9.9", "--out", "OUT"},
+      {"'paper-9.9'", "bundled", "paper-5.1", "paper-5.2"});
+  add("a missing config path", {"sweep", "--config", (dir / "gone.ini").string(), "--grid", "pt-ntsmc.alpha=1.2,1.3",
+      "--out", "OUT"}, {"gone.ini", "missing", "bundled configs are in", "paper-5.1"});
+  // Each error names the option the user gave.
+  add("--first-seed out of the seed's range", {"montecarlo", "--config", paper52, "--seeds", "2", "--first-seed", "-5",
+      "--out", "OUT"}, {"--first-seed -5", "'waves.seed'", "'-5'", "0 <= value"});
+  add("--seeds past the seed's range", {"montecarlo", "--config", paper52, "--seeds", "10", "--first-seed",
+      "9007199254740990", "--out", "OUT"}, {"--seeds 10", "9007199254740999", "value <= 9007199254740992"});
+  add("--seed-key of a key that is not an integer", {"montecarlo", "--config", paper52, "--seeds", "2", "--seed-key",
+      "waves.peak_period", "--out", "OUT"}, {"--seed-key", "'waves.peak_period'", "not an integer key"});
+  add("--seed out of range (waves)", {"waves", "--config", paper52, "--seed", "-1", "--export", "OUT"},
+      {"--seed", "'waves.seed'", "'-1'"});
+  add("--controller unknown (sweep)", {"sweep", "--config", paper51, "--controller", "no-such", "--grid",
+      "pt-ntsmc.alpha=1.2,1.3", "--out", "OUT"}, {"--controller", "'no-such'", "pt-ntsmc"});
+  // Integers: the message's bound is the one the check applies, past 1e15 as well.
+  add("an integer past its bound", {"run", "--config", paper52, "--set", "waves.seed=9007199254740993", "--out", "OUT"},
+      {"'9007199254740993'", "out of range", "value <= 9007199254740992"});
+  add("an integer written as a real", {"run", "--config", paper52, "--set", "waves.seed=1e3", "--out", "OUT"},
+      {"'1e3'", "not an integer"});
+  // Values that cannot work: refused by the schema, with the reason in `usvtrack keys`.
+  add("a thruster lag too short to resolve", {"run", "--config", paper52, "--set", "actuator.time_constant=1e-300",
+      "--out", "OUT"}, {"'1e-300'", "0, or a real number 1e-06 <= value"});
+  add("a run that ends where it starts", {"run", "--config", paper51, "--set", "simulation.duration=1e-15", "--out", "OUT"},
+      {"simulation.duration", "1e-12 <= value"});
+  add("an output grid sampled for ever", {"run", "--config", paper51, "--set", "simulation.output_interval=1e-300",
+      "--set", "output.timeseries=false", "--out", "OUT"}, {"simulation.output_interval", "at most 1e12"});
+  add("a BDF order above 5", {"run", "--config", paper51, "--set", "solver.max_order=9", "--out", "OUT"},
+      {"solver.max_order", "5", "adams"});
+  // The wave export is held to output.max_bytes, before the sea is made.
+  add("a wave export above output.max_bytes", {"waves", "--config", paper52, "--set", "output.max_bytes=1e5",
+      "--export", "OUT"}, {"waves --export", "output.max_bytes", "waves.frequency_bands"});
+  report_counts("inputs and values", check_catalogue(cases, dir));
+}
+
 TEST_CASE("an output path that exists and is not empty, or cannot be written, is refused and left as it was") {
   const fs::path dir = scratch("outputs");
   std::vector<BadCase> cases;
