@@ -24,5 +24,6 @@ add_library(usvtrack_core OBJECT
   names.cpp
   user_code.cpp
   user_parts.cpp
-  actuator.cpp)
+  actuator.cpp
+  input_file.cpp)
 target_link_libraries(usvtrack_core PRIVATE usvtrack_headers usvtrack_warnings)

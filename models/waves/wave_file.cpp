@@ -1,5 +1,6 @@
 #include "usvtrack/models/waves/wave_file.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -9,6 +10,7 @@
 #include <vector>
 
 #include "usvtrack/core/errors.hpp"
+#include "usvtrack/core/input_file.hpp"
 #include "usvtrack/core/parameters.hpp"
 #include "usvtrack/core/types.hpp"
 
@@ -33,6 +35,12 @@ std::vector<std::string> split(const std::string& line) {
 
 
 }  // namespace
+
+std::size_t wave_file_size_bound(std::size_t components, const std::string& comment) {
+  // The comment's lines each gain "# " and a line end; then the unit line, the count and the header.
+  const std::size_t comment_lines = static_cast<std::size_t>(std::count(comment.begin(), comment.end(), '\n')) + 1;
+  return comment.size() + 3 * comment_lines + 256 + components * wave_file_row_max_bytes;
+}
 
 void write_wave_file(const std::string& path, const WaveRealization& r, const std::string& comment) {
   std::ostringstream o;
@@ -62,16 +70,8 @@ void write_wave_file(const std::string& path, const WaveRealization& r, const st
 }
 
 WaveRealization read_wave_file(const std::string& path) {
-  std::error_code ec;
-  // A directory opens as a stream on Linux and reads as empty.
-  if (std::filesystem::is_directory(path, ec))
-    throw ConfigError("wave file '" + printable(path, 400) + "': is a directory; allowed: a CSV file (" + header + ")");
-  std::ifstream file(path, std::ios::binary);
-  if (!file) throw ConfigError("wave file '" + printable(path, 400) + "': cannot be opened (missing or unreadable)");
-  std::ostringstream buffer;
-  buffer << file.rdbuf();
-  if (file.bad()) throw ConfigError("wave file '" + printable(path, 400) + "': reading failed");
-  return parse_wave_file(buffer.str(), path);
+  const std::string allowed = std::string("a CSV file (") + header + ")";
+  return parse_wave_file(read_input_file(path, {"wave file", allowed, wave_file_max_bytes, ""}), path);
 }
 
 WaveRealization parse_wave_file(const std::string& text, const std::string& path) {
@@ -124,6 +124,9 @@ WaveRealization parse_wave_file(const std::string& text, const std::string& path
     if (!(v[3] >= 0.0 && v[3] < 2.0 * pi)) throw fail(number, 4, "theta must lie in [0, 2 pi) rad" + got(3));
     if (v[4] < 0.0) throw fail(number, 5, "the amplitude must be >= 0 m" + got(4));
     if (!(v[5] >= 0.0 && v[5] < 2.0 * pi)) throw fail(number, 6, "the phase must lie in [0, 2 pi) rad" + got(5));
+    if (r.size() == max_wave_components)
+      throw fail(number, 0, "more than " + std::to_string(max_wave_components) +
+                                " components; allowed: at most that many (the memory of the realization)");
     r.push(static_cast<int>(v[0]), static_cast<int>(v[1]), v[2], v[3], v[4], v[5]);
   }
   if (!have_header) throw fail(number, 0, "no header '" + std::string(header) + "' found (empty or truncated file)");

@@ -12,6 +12,7 @@
 #include <csignal>
 #include <iostream>
 #include <map>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -51,6 +52,18 @@ std::string settled_dofs(const RunMetrics& m) {
   return text;
 }
 
+// "[0.41 0.67 0.2]", a component that is not a number "undefined" (a run failed before any step).
+std::string vector_text(const Vec3& v) {
+  std::ostringstream out;
+  out << "[";
+  for (int i = 0; i < 3; ++i) {
+    out << (i ? " " : "");
+    if (std::isfinite(v[i])) out << v[i];
+    else out << "undefined";
+  }
+  return out.str() + "]";
+}
+
 std::string usage_text() {
   std::string text = "usage: usvtrack <command> [options]\n\ncommands:\n";
   for (const auto& [name, command] : command_registry()) {
@@ -65,7 +78,7 @@ bool parse(int argc, char** argv, const po::options_description& desc, po::varia
 
 int command_run(int argc, char** argv) {
   po::options_description desc("options");
-  desc.add_options()("help,h", "show this help")("config,c", po::value<std::string>(), "scenario INI file")(
+  desc.add_options()("help,h", "show this help")("config,c", po::value<std::string>(), "scenario INI file, or the name of a bundled one (paper-5.1)")(
       "from", po::value<std::string>(), "redo the run recorded in a summary.json (excludes --config, --set, --controller)")(
       "controller", po::value<std::string>(), "controller name (overrides controller.name)")(
       "set", po::value<std::vector<std::string>>()->composing(), "override a config key: --set key=value")(
@@ -88,12 +101,13 @@ int command_run(int argc, char** argv) {
 
   std::vector<std::string> overrides;
   if (vm.count("set")) overrides = vm["set"].as<std::vector<std::string>>();
-  if (vm.count("controller")) overrides.push_back("controller.name=" + vm["controller"].as<std::string>());
-  const std::string config = vm.count("config") ? vm["config"].as<std::string>() : "";
+  const std::string controller = vm.count("controller") ? vm["controller"].as<std::string>() : "";
+  const std::string config = config_option(vm);
 
   // Everything is checked and built before the output directory is touched.
-  const ParameterValues values =
-      vm.count("from") ? values_from_summary(vm["from"].as<std::string>()) : load_scenario_values(config, overrides);
+  const ParameterValues values = vm.count("from") ? values_from_summary(vm["from"].as<std::string>())
+                                                  : command_line_values(config, overrides, controller);
+  if (!controller.empty()) overrides.push_back("controller.name=" + controller);
   if (!vm.count("from")) refuse_unused_overrides(scenario_schema(), values, overrides, "--set");
   note_config_source(values, "run");
   const Scenario scenario(values);
@@ -118,7 +132,7 @@ int command_run(int argc, char** argv) {
   }
   const auto& m = record.metrics;
   std::cout << scenario.controller_name() << ": " << to_string(record.status) << " at t = " << record.simulation.t_final
-            << " s; IAE = [" << m.iae.transpose() << "]; ITAE = [" << m.itae.transpose() << "]; "
+            << " s; IAE = " << vector_text(m.iae) << "; ITAE = " << vector_text(m.itae) << "; "
             << (m.convergence_time_overall ? "settled at t = " + std::to_string(*m.convergence_time_overall) + " s"
                                            : std::string("not settled by t_end (") + settled_dofs(m) + ")")
             << "; " << record.simulation.stats.steps << " steps, " << record.simulation.stats.rhs_evals
@@ -148,6 +162,8 @@ int command_keys(int argc, char** argv) {
     std::cout << spec.key << " = " << spec.default_value << "\n    " << spec.description;
     if (!spec.unit.empty()) std::cout << " [" << spec.unit << "]";
     std::cout << "\n    allowed: " << spec.allowed() << "\n";
+    // An explicit value acts only under these conditions (else it is refused, why_unused).
+    if (const std::string when = use_conditions_text(spec); !when.empty()) std::cout << "    acts only with " << when << "\n";
   }
   return exit_ok;
 }
@@ -197,6 +213,18 @@ void load_plugin_options(const po::variables_map& vm) {
   if (!vm.count("plugin")) return;
   load_plugins(vm["plugin"].as<std::vector<std::string>>());
   watch_user_code_exits();  // a plugin that ends the process is reported, never taken for success
+}
+
+std::string config_option(const po::variables_map& vm) {
+  return vm.count("config") ? config_path_argument(vm["config"].as<std::string>()) : std::string();
+}
+
+ParameterValues command_line_values(const std::string& config, const std::vector<std::string>& overrides,
+                                    const std::string& controller) {
+  if (controller.empty()) return load_scenario_values(config, overrides);
+  std::vector<std::string> items = overrides;
+  items.push_back("controller.name=" + controller);
+  return load_scenario_values(config, items, {{"controller.name", "--controller"}});
 }
 
 void note_config_source(const ParameterValues& values, const std::string& command) {

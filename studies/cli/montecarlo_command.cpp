@@ -21,7 +21,7 @@ namespace {
 
 int command_montecarlo(int argc, char** argv) {
   po::options_description desc("options");
-  desc.add_options()("help,h", "show this help")("config,c", po::value<std::string>(), "scenario INI file")(
+  desc.add_options()("help,h", "show this help")("config,c", po::value<std::string>(), "scenario INI file, or the name of a bundled one (paper-5.1)")(
       "controller", po::value<std::string>(), "controller name (overrides controller.name)")(
       "seeds", po::value<long>()->required(), "number of realizations N")(
       "first-seed", po::value<long>()->default_value(1), "the first seed (seeds first .. first + N - 1)")(
@@ -49,7 +49,7 @@ int command_montecarlo(int argc, char** argv) {
   load_plugin_options(vm);
 
   MonteCarloRequest request;
-  if (vm.count("config")) request.config = vm["config"].as<std::string>();
+  request.config = config_option(vm);
   if (vm.count("controller")) request.controller = vm["controller"].as<std::string>();
   if (vm.count("set")) request.overrides = vm["set"].as<std::vector<std::string>>();
   if (vm.count("seed-key")) request.seed_key = vm["seed-key"].as<std::string>();
@@ -58,7 +58,7 @@ int command_montecarlo(int argc, char** argv) {
   request.out_dir = vm["out"].as<std::string>();
   request.options = study_options_from(vm, "montecarlo");
   if (request.seeds < 1) throw ConfigError("--seeds: the number of realizations must be at least 1");
-  note_config_source(load_scenario_values(request.config, request.overrides), "montecarlo");
+  note_config_source(command_line_values(request.config, request.overrides, request.controller), "montecarlo");
   resolve_seed_key(request);
   // Before the folder is made: a signal then stops the study before its first run and discards it.
   install_interrupt_handlers();

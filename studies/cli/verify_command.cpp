@@ -41,7 +41,7 @@ void print_claims(const std::vector<ClaimResult>& claims) {
 
 int command_verify(int argc, char** argv) {
   po::options_description desc("options");
-  desc.add_options()("help,h", "show this help")("config,c", po::value<std::string>(), "scenario INI file")(
+  desc.add_options()("help,h", "show this help")("config,c", po::value<std::string>(), "scenario INI file, or the name of a bundled one (paper-5.1)")(
       "controller", po::value<std::string>(), "controller name (overrides controller.name)")(
       "set", po::value<std::vector<std::string>>()->composing(), "override a config key: --set key=value")(
       "out,o", po::value<std::string>(), "output directory (with --sweep: default the sweep folder)")(
@@ -89,15 +89,16 @@ int command_verify(int argc, char** argv) {
   if (!(s_tol > 0.0)) throw ConfigError("--s-tolerance = " + std::to_string(s_tol) + "; allowed: a value > 0");
   std::vector<std::string> overrides;
   if (vm.count("set")) overrides = vm["set"].as<std::vector<std::string>>();
-  if (vm.count("controller")) overrides.push_back("controller.name=" + vm["controller"].as<std::string>());
+  const std::string controller = vm.count("controller") ? vm["controller"].as<std::string>() : "";
   VerifyOptions options;
-  options.config_path = vm.count("config") ? vm["config"].as<std::string>() : "";
+  options.config_path = config_option(vm);
   options.figures = vm.count("no-figures") == 0;
   options.sign_s_tolerance = s_tol;
   if (vm.count("plot-script")) options.plot_script = vm["plot-script"].as<std::string>();
 
   // Everything is checked and built before the output directory is touched.
-  const ParameterValues values = load_scenario_values(options.config_path, overrides);
+  const ParameterValues values = command_line_values(options.config_path, overrides, controller);
+  if (!controller.empty()) overrides.push_back("controller.name=" + controller);
   refuse_unused_overrides(scenario_schema(), values, overrides, "--set");
   note_config_source(values, "verify");
   const Scenario scenario(values);

@@ -43,6 +43,10 @@ struct RunMetrics {
   std::size_t samples = 0;                  // output samples these were taken from
 };
 
+// The columns of the metrics that are not finite numbers ("iae_x, itae_x"); empty when all are.
+// A run with any is never reported completed.
+std::string non_finite_metrics(const RunMetrics& metrics);
+
 // How a run ended: completed (to t_end), failed (the solver, or an error where it started, stopped
 // it; the reason says why), interrupted (stopped by a signal: nothing written), not run (a
 // study's run it never started) or not written (the system failed it: its folder or files could
@@ -81,7 +85,8 @@ struct OutputEstimate {
   double timeseries = 0.0;  // timeseries.csv
   double errors = 0.0;      // errors.csv
   double tables = 0.0;      // a study's rows of runs.csv, timings.csv, study.json and the journal
-  double total() const { return summaries + timeseries + errors + tables; }
+  double wave_file = 0.0;   // the CSV of `usvtrack waves --export`
+  double total() const { return summaries + timeseries + errors + tables + wave_file; }
   void add(const OutputEstimate& other, double times = 1.0);
 };
 OutputEstimate estimated_run_output(const ParameterValues& values);

@@ -17,11 +17,20 @@ namespace usv {
 
 namespace {
 
+// The most output samples of a run: at about 1 us a sample, 1e12 is days of sampling alone.
+constexpr double max_output_intervals = 1e12;
+
 std::vector<ParameterSpec> base_specs() {
   std::vector<std::string> controllers = ControllerRegistry::instance().names();
   std::vector<std::string> disturbances = DisturbanceRegistry::instance().names();
-  auto duration = real_param("simulation.duration", "50", "simulated time", "s");
-  auto interval = real_param("simulation.output_interval", "0.01", "time-series sampling interval (0: ends only)", "s");
+  // A run shorter than 1e-12 s ends where it starts: the integrator takes a time within its rounding
+  // of t0 for t0 itself (integrators/simulator.cpp), and the run reported 0 s as completed.
+  auto duration = real_param("simulation.duration", "50",
+                             "simulated time; at least 1e-12 s, below which the run would end where it starts", "s");
+  auto interval = real_param("simulation.output_interval", "0.01",
+                             "time-series sampling interval (0: ends only); at most 1e12 intervals per run, each "
+                             "sample costing a controller evaluation (1e-300 sampled for ever)",
+                             "s");
   auto tol = real_param("simulation.convergence_tolerance", "1e-3",
                         "|eta_e,i| below this counts as converged (m, m, rad)");
   auto max_bytes = real_param("output.max_bytes", "4e9",
@@ -44,7 +53,8 @@ std::vector<ParameterSpec> base_specs() {
   auto atol = real_param("solver.atol", "1e-9", "absolute tolerance (bdf, adams, erk)");
   auto max_step = real_param("solver.max_step", "0", "largest step (0: no limit)", "s");
   auto max_steps = int_param("solver.max_steps", "100000", "most steps between two outputs");
-  auto max_order = int_param("solver.max_order", "0", "largest method order (0: the method's own)");
+  auto max_order = int_param("solver.max_order", "0",
+                             "largest method order (0: the method's own): up to 5 with bdf, 12 with adams");
   auto rk4_step = real_param("solver.step", "0.001", "the rk4 step (the adaptive methods ignore it)", "s");
   auto max_nonlin = int_param("solver.max_nonlinear_iterations", "3", "most Newton iterations per step attempt");
   auto max_conv_fails = int_param("solver.max_convergence_failures", "10",
@@ -54,9 +64,13 @@ std::vector<ParameterSpec> base_specs() {
   auto anderson = int_param("solver.anderson_depth", "0",
                             "fixed_point only: iterates kept by Anderson acceleration (0: plain fixed-point iteration)");
   auto limits = vec3_param("saturation.limits", "50,50,30", "tau_lim of eq. (60), per axis", "N, N, N m");
+  // Below 1e-6 s a lag is no model of a thruster (the vessel's own time scales are above 0.1 s) and
+  // more than the solver can resolve: with T_a = 1e-7 s CVODE failed its error test on section 5.1,
+  // at 1e-300 its Jacobian; 1e-6 s took 1e6 steps for 5 s of it, 1e-4 s 12000.
   auto lag = real_param("actuator.time_constant", "0",
                         "T_a of the thruster lag d tau_a/dt = (sat(tau_cmd) - tau_a) / T_a (0: no lag, tau_applied = "
-                        "sat(tau_cmd))",
+                        "sat(tau_cmd)); a lag is at least 1e-6 s, below which it is no thruster's and more than the "
+                        "solver can resolve (1e-7 s fails on section 5.1)",
                         "s");
   auto rate = vec3_param("actuator.rate_limit", "", "largest |d tau_a/dt| per axis, on the thruster lag (empty: none)",
                          "N/s, N/s, N m/s");
@@ -65,7 +79,7 @@ std::vector<ParameterSpec> base_specs() {
   auto nu0 = vec3_param("initial.nu", "0,0,0", "nu(0) = [u, v, r]", "m/s, m/s, rad/s");
   nu0.components = {"u", "v", "r"};
   std::vector<ParameterSpec> specs{
-      above(duration, 0.0),
+      above(duration, 1e-12, false),
       above(interval, 0.0, false),
       above(tol, 0.0),
       above(hold, 0.0, false),
@@ -110,8 +124,8 @@ std::vector<ParameterSpec> base_specs() {
       choice_param("saturation.model", "smooth", {"smooth", "clip"},
                    "smooth: tau_lim tanh(tau / tau_lim), eq. (60); clip: a hard clip to [-tau_lim, tau_lim]"),
       above(limits, 0.0),
-      above(lag, 0.0, false),
-      above(rate, 0.0),
+      also_allowing(above(lag, 1e-6, false), 0.0),
+      used_when(above(rate, 0.0), {{unless("time_constant", {"0"})}}),
       choice_param("controller.name", "pt-ntsmc", controllers, "control law"),
       bool_param("output.timeseries", "true", "write timeseries.csv"),
       above(max_bytes, 0.0),
@@ -163,32 +177,26 @@ std::unique_ptr<Actuator> make_actuator(const ParameterValues& v) {
   return std::make_unique<ThrusterDynamics>(p);
 }
 
-// A key of a shared section (vessel.*, reference.*) that a type other than the run's declares,
-// whatever condition of its own the key has: why it does nothing, in the words of used_when.
-template <class Factory>
-std::optional<std::string> key_of_another_type(const Registry<Factory>& registry, const ParameterValues& values,
-                                               const std::string& key) {
-  const KindLayout& layout = registry.layout();
-  if (key.rfind(layout.shared_section + ".", 0) != 0) return std::nullopt;
-  const std::string selector = layout.shared_section + "." + layout.selector;
-  const std::string& now = values.text(selector);
-  for (const auto& factory : registry.all()) {
-    if (factory.name == now) continue;
-    for (const auto& spec : registry.parameter_specs(factory))
-      if (spec.key == key)
-        return "it acts only with " + selector + " = " + factory.name + ", and this run has " + selector + " = '" +
-               printable(now) + "'";
-  }
-  return std::nullopt;
+// The run properties a key may act through (core/parameters.hpp, run_property), in the keys
+// make_actuator() builds the actuators from: limits with saturation.enabled (the thrusters take
+// them too), a lag with actuator.time_constant.
+const RunPropertyDefinitions& run_properties() {
+  static const RunPropertyDefinitions properties{
+      {run_property::actuator_limits, {{when("saturation.enabled", {"true"})}}},
+      {run_property::actuator_lag, {{unless("actuator.time_constant", {"0"})}}},
+  };
+  return properties;
 }
 
 }  // namespace
 
 ParameterSchema scenario_schema() {
+  std::vector<ParameterSpec> specs = base_specs();
+  for (auto& spec : ControllerRegistry::instance().all_parameter_specs()) specs.push_back(std::move(spec));
+  for (auto& spec : DisturbanceRegistry::instance().all_parameter_specs()) specs.push_back(std::move(spec));
+  resolve_conditions(specs, run_properties());
   ParameterSchema schema;
-  schema.add_all(base_specs());
-  schema.add_all(ControllerRegistry::instance().all_parameter_specs());
-  schema.add_all(DisturbanceRegistry::instance().all_parameter_specs());
+  schema.add_all(specs);
   return schema;
 }
 
@@ -200,81 +208,16 @@ const std::string* find_override(const std::vector<std::string>& overrides, cons
   return nullptr;
 }
 
-std::optional<std::string> why_unused(const ParameterSchema& schema, const ParameterValues& values,
-                                      const std::string& key) {
-  const auto dot = key.find('.');
-  if (dot == std::string::npos) return std::nullopt;
-  const std::string section = key.substr(0, dot);
-  const std::string& controller = values.text("controller.name");
-  const std::string& disturbance = values.text("disturbance.type");
-  if (ControllerRegistry::instance().find(section) && section != controller)
-    return "it belongs to section [" + section + "], the controller " + section + ", and this run uses controller " +
-           controller;
-  if (DisturbanceRegistry::instance().find(section) && section != disturbance)
-    return "it belongs to section [" + section + "], the disturbance " + section +
-           ", and this run uses disturbance.type = " + disturbance;
-  if (auto other = key_of_another_type(VesselRegistry::instance(), values, key)) return other;
-  if (auto other = key_of_another_type(ReferenceRegistry::instance(), values, key)) return other;
-  const ParameterSpec* spec = schema.find(key);
-  if (!spec || spec->used_when.empty()) return std::nullopt;
-  const std::string condition = section + "." + spec->used_when;
-  const ParameterSpec* on = schema.find(condition);
-  const std::string& now = values.text(condition);
-  for (const auto& allowed : spec->used_when_values) {
-    if (on && on->kind == ValueKind::boolean) {
-      const auto a = parse_bool(now), b = parse_bool(allowed);
-      if (a && b && *a == *b) return std::nullopt;
-    } else if (now == allowed) {
-      return std::nullopt;
-    }
-  }
-  std::string wanted;
-  for (const auto& allowed : spec->used_when_values)
-    wanted += (wanted.empty() ? "" : " or ") + (allowed.empty() ? std::string("unset") : allowed);
-  return "it acts only with " + condition + " = " + wanted + ", and this run has " + condition + " = " +
-         (now.empty() ? std::string("(unset)") : "'" + printable(now) + "'");
-}
-
-void OverrideUse::add(const std::string& item, const std::string& origin) {
-  const std::string key = override_key(item);
-  for (const auto& e : entries_)
-    if (e.key == key) return;
-  entries_.push_back({key, item, origin, "", false});
-}
-
-void OverrideUse::record(const ParameterSchema& schema, const ParameterValues& values) {
-  for (auto& e : entries_) {
-    if (e.used) continue;
-    if (auto reason = why_unused(schema, values, e.key)) e.reason = *reason;
-    else e.used = true;
-  }
-}
-
-void OverrideUse::refuse_unused() const {
-  for (const auto& e : entries_)
-    if (!e.used)
-      throw ConfigError(e.origin + " '" + printable(e.item) + "': key '" + printable(e.key) + "' has no effect: " +
-                        e.reason + "; allowed: keys that act on the run (a config file may keep the others, an "
-                        "explicit value may not)");
-}
-
-void refuse_unused_overrides(const ParameterSchema& schema, const ParameterValues& values,
-                             const std::vector<std::string>& overrides, const std::string& origin) {
-  OverrideUse use;
-  for (const auto& item : overrides) use.add(item, origin);
-  use.record(schema, values);
-  use.refuse_unused();
-}
-
-ParameterValues load_scenario_values(const std::string& config_path, const std::vector<std::string>& overrides) {
-  return ScenarioSource(config_path).resolve(overrides);
+ParameterValues load_scenario_values(const std::string& config_path, const std::vector<std::string>& overrides,
+                                     const OverrideOrigins& origins) {
+  return ScenarioSource(config_path).resolve(overrides, origins);
 }
 
 ScenarioSource::ScenarioSource(const std::string& config_path) : config_path_(config_path), schema_(scenario_schema()) {
   if (!config_path.empty()) ini_ = read_ini_file(config_path);
 }
 
-ParameterValues ScenarioSource::resolve(const std::vector<std::string>& overrides) const {
+ParameterValues ScenarioSource::resolve(const std::vector<std::string>& overrides, const OverrideOrigins& origins) const {
   IniContents ini = ini_;
   for (const auto& item : overrides) {
     const auto eq = item.find('=');
@@ -282,7 +225,8 @@ ParameterValues ScenarioSource::resolve(const std::vector<std::string>& override
       throw ConfigError("--set '" + printable(item) + "': expected key=value, for example --set pt-ntsmc.predefined_time=2");
     const std::string key = item.substr(0, eq);
     ini.values[key] = item.substr(eq + 1);
-    ini.origins[key] = "--set " + printable(key);
+    const auto origin = origins.find(key);
+    ini.origins[key] = origin != origins.end() ? origin->second : "--set " + printable(key);
   }
   ParameterValues values = ParameterValues::resolve(schema_, ini.values, ini.origins);
   ValuesProvenance provenance;
@@ -314,6 +258,13 @@ Scenario::Scenario(const ParameterValues& values) : values_(values) {
   span_.t0 = 0.0;
   span_.t_final = v.real("simulation.duration");
   span_.output_interval = v.real("simulation.output_interval");
+  // Even without a time series every sample is evaluated (the peak and variation of tau): a grid of
+  // 1e300 samples would run for ever.
+  if (span_.output_interval > 0.0 && (span_.t_final - span_.t0) / span_.output_interval > max_output_intervals)
+    throw ConfigError("key 'simulation.output_interval' = " + v.text("simulation.output_interval") + " makes " +
+                      format_real((span_.t_final - span_.t0) / span_.output_interval) +
+                      " output samples of simulation.duration = " + v.text("simulation.duration") +
+                      " s; allowed: at most 1e12 (a longer interval, a shorter run, or 0 for the ends only)");
   solver_.method = method_from_name(v.text("solver.method")).value();  // a checked choice
   solver_.explicit_pair = explicit_pair_from_name(v.text("solver.erk_pair")).value();  // a checked choice
   solver_.fixed_step = v.real("solver.step");
@@ -329,6 +280,11 @@ Scenario::Scenario(const ParameterValues& values) : values_(values) {
   solver_.nonlinear_solver =
       v.text("solver.nonlinear_solver") == "fixed_point" ? NonlinearSolver::fixed_point : NonlinearSolver::newton;
   solver_.anderson_depth = static_cast<int>(v.integer("solver.anderson_depth"));
+  // CVODE allocates BDF for order 5 at most and Adams for 12: a larger maximum fails every run.
+  if (solver_.method == IntegrationMethod::bdf && solver_.max_order > 5)
+    throw ConfigError("key 'solver.max_order' = " + v.text("solver.max_order") +
+                      " is above the largest order of bdf, 5; allowed: 0 (the method's own) to 5 with "
+                      "solver.method = bdf, to 12 with adams");
 
   VesselModels vessel = make_vessel(v.text("vessel.model"), v);
   plant_ = std::move(vessel.plant);

@@ -1,18 +1,31 @@
 #include "usvtrack/studies/storage/file_checksum.hpp"
 
+#include <openssl/crypto.h>
 #include <openssl/evp.h>
 
 #include <array>
+#include <limits>
 #include <fstream>
 #include <memory>
 
 #include "usvtrack/core/errors.hpp"
+#include "usvtrack/core/input_file.hpp"
 #include "usvtrack/core/text.hpp"
 
 namespace usv {
 
+namespace {
+
+// OpenSSL initialised when the library loads, without the exit handler it would otherwise register
+// at its first use: that handler would run before the ones registered earlier (exit handlers run
+// last-registered first), and a thread still writing a file (digesting it) while the process ends
+// would find OpenSSL gone. What it holds goes with the process.
+const bool openssl_ready = OPENSSL_init_crypto(OPENSSL_INIT_NO_ATEXIT, nullptr) == 1;
+
+}  // namespace
+
 Sha256::Sha256() : context_(EVP_MD_CTX_new(), EVP_MD_CTX_free) {
-  if (!context_ || EVP_DigestInit_ex(context_.get(), EVP_sha256(), nullptr) != 1)
+  if (!openssl_ready || !context_ || EVP_DigestInit_ex(context_.get(), EVP_sha256(), nullptr) != 1)
     throw IoError("OpenSSL cannot start a SHA-256 digest");
 }
 
@@ -40,6 +53,8 @@ std::string sha256_hex(const std::string& bytes) {
 }
 
 FileChecksum file_checksum(const std::string& path) {
+  // A device in place of an input file would be digested for ever.
+  check_input_file(path, {"input file", "a regular file", std::numeric_limits<std::size_t>::max(), ""});
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ConfigError("cannot read '" + printable(path, 400) + "' to checksum it");
   Sha256 digest;

@@ -194,6 +194,11 @@ void recover_unfinished_replacements(const fs::path& folder) {
 
 void roll_back_at_exit() { roll_back_output_dirs(); }
 
+// Registered at start, after the state above is made, so that it runs after every exit handler
+// registered later (the one that reports user code ending the process, studies/execution/user_exit.hpp,
+// runs first and ends the process itself) and before that state is destroyed.
+const bool roll_back_registered = std::atexit(roll_back_at_exit) == 0;
+
 void close_lock(Held& h) {
   if (h.fd >= 0) ::close(h.fd);  // the flock goes with the descriptor
   h.fd = -1;
@@ -259,8 +264,6 @@ void prepare_output_dir(const std::string& path, OutputMode mode) {
   }
   {
     const std::lock_guard<std::recursive_mutex> lock(state_mutex);
-    static const bool registered = std::atexit(roll_back_at_exit) == 0;
-    (void)registered;
     held.push_back(h);
   }
   add_output_root(folder);

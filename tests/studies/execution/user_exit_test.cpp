@@ -181,9 +181,14 @@ TEST_CASE("a study whose plugin law calls exit() stops with status 5, keeps its 
   const std::vector<std::string> folders{"pt-ntsmc", "fault-throws-int", "fault-exits", "ftsmc"};
   for (std::size_t i = 0; i < folders.size(); ++i) {
     INFO(folders[i]);
-    if (journal.finished.count(i)) CHECK(fs::exists(out / folders[i]));
-    if (fs::exists(out / folders[i]))
-      CHECK(entries_of(out / folders[i]) == std::set<std::string>{output_record_name, "summary.json", "timeseries.csv"});
+    const std::set<std::string> whole{output_record_name, "summary.json", "timeseries.csv"};
+    if (journal.finished.count(i)) {
+      CHECK(entries_of(out / folders[i]) == whole);
+    } else if (fs::exists(out / folders[i])) {
+      // A run in flight on the other worker, made before the writes closed: its record alone, or whole.
+      const auto left = entries_of(out / folders[i]);
+      CHECK((left == whole || left == std::set<std::string>{output_record_name}));
+    }
   }
   CHECK_FALSE(journal.finished.count(2));
   CHECK_FALSE(fs::exists(out / "fault-exits"));
