@@ -13,6 +13,7 @@ target_link_libraries(usvtrack_headers INTERFACE Eigen3::Eigen)
 add_library(usvtrack_core OBJECT
   notation.cpp
   parameters.cpp
+  parameter_struct.cpp
   registry.cpp
   controller_registry.cpp
   disturbance_registry.cpp

@@ -431,6 +431,16 @@ ParameterValues ParameterValues::resolve(const ParameterSchema& schema, const st
       throw ConfigError(origin_of(spec.key) + ": key '" + spec.key + "' = '" + printable(value) + "' " + problem);
     }
     values.text_[spec.key] = value;
+    Parsed& parsed = values.parsed_[spec.key];
+    if (value.empty()) continue;  // an unset optional key
+    switch (spec.kind) {
+      case ValueKind::real: parsed = parse_real(value).value(); break;
+      case ValueKind::integer: parsed = parse_integer(value).value(); break;
+      case ValueKind::boolean: parsed = parse_bool(value).value(); break;
+      case ValueKind::vec3: parsed = parse_vec3(value).value(); break;
+      case ValueKind::choice:
+      case ValueKind::text: break;
+    }
   }
   return values;
 }
@@ -453,10 +463,17 @@ const std::string& ParameterValues::text(const std::string& key) const {
   return it->second;
 }
 
+const ParameterValues::Parsed& ParameterValues::parsed(const std::string& key) const {
+  auto it = parsed_.find(key);
+  if (it == parsed_.end()) throw std::logic_error("parameter '" + key + "' is not declared");
+  return it->second;
+}
+
 double ParameterValues::real(const std::string& key) const {
-  auto v = parse_real(text(key));
-  if (!v) throw std::logic_error("parameter '" + key + "' is unset or not a number");
-  return *v;
+  const Parsed& p = parsed(key);
+  if (const auto* v = std::get_if<double>(&p)) return *v;
+  if (const auto* i = std::get_if<long>(&p)) return static_cast<double>(*i);  // an integer key read as a number
+  throw std::logic_error("parameter '" + key + "' is unset or not a number");
 }
 
 std::optional<double> ParameterValues::optional_real(const std::string& key) const {
@@ -465,19 +482,19 @@ std::optional<double> ParameterValues::optional_real(const std::string& key) con
 }
 
 long ParameterValues::integer(const std::string& key) const {
-  auto v = parse_integer(text(key));
+  const auto* v = std::get_if<long>(&parsed(key));
   if (!v) throw std::logic_error("parameter '" + key + "' is unset or not an integer");
   return *v;
 }
 
 bool ParameterValues::boolean(const std::string& key) const {
-  auto v = parse_bool(text(key));
+  const auto* v = std::get_if<bool>(&parsed(key));
   if (!v) throw std::logic_error("parameter '" + key + "' is not a boolean");
   return *v;
 }
 
 Vec3 ParameterValues::vec3(const std::string& key) const {
-  auto v = parse_vec3(text(key));
+  const auto* v = std::get_if<Vec3>(&parsed(key));
   if (!v) throw std::logic_error("parameter '" + key + "' is not a 3-vector");
   return *v;
 }

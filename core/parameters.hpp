@@ -7,6 +7,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include "usvtrack/core/api.hpp"
@@ -128,7 +129,9 @@ struct ValuesProvenance {
 };
 
 // Checked values for every key of a schema (defaults filled in). Only resolve() makes one,
-// so a ParameterValues always satisfies its schema.
+// so a ParameterValues always satisfies its schema. Each value is parsed once, by its key's kind
+// (an integer as an integer, never through a double); the text it was given as is kept beside it,
+// for summary.json and reruns.
 class ParameterValues {
  public:
   // Throws ConfigError naming the key, the value and what is allowed.
@@ -151,7 +154,11 @@ class ParameterValues {
   void set_provenance(ValuesProvenance provenance) { provenance_ = std::move(provenance); }
 
  private:
+  // An unset optional key, a real, an integer, a boolean or a vector; choices and text are text_ alone.
+  using Parsed = std::variant<std::monostate, double, long, bool, Vec3>;
+  const Parsed& parsed(const std::string& key) const;
   std::map<std::string, std::string> text_;
+  std::map<std::string, Parsed> parsed_;
   ValuesProvenance provenance_;
 };
 
@@ -167,6 +174,7 @@ class ParameterView {
   std::optional<double> optional_real(const std::string& name) const { return values_->optional_real(prefix_ + name); }
   bool is_set(const std::string& name) const { return values_->is_set(prefix_ + name); }
   const std::string& prefix() const { return prefix_; }
+  const ParameterValues& values() const { return *values_; }
 
  private:
   const ParameterValues* values_;
