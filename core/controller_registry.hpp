@@ -15,6 +15,7 @@
 
 #include "usvtrack/core/api.hpp"
 #include "usvtrack/core/controller.hpp"
+#include "usvtrack/core/parameter_struct.hpp"
 #include "usvtrack/core/parameters.hpp"
 #include "usvtrack/core/registry.hpp"
 
@@ -36,6 +37,20 @@ ControllerRegistry& ControllerRegistry::instance();
 // Creates a controller from a registered name and checked values ("name.key").
 std::unique_ptr<Controller> make_controller(const std::string& name, const ControllerSetup& setup,
                                             const ParameterValues& values);
+
+// A controller whose parameters are the struct P (core/parameter_struct.hpp): its keys come from
+// P's declaration, and create reads P once and hands it over: make(setup, p) returns the controller.
+template <class P, class Make>
+ControllerFactory controller_factory(std::string name, std::string summary, Make make) {
+  ControllerFactory f;
+  f.name = std::move(name);
+  f.summary = std::move(summary);
+  f.parameters = parameter_specs<P>();
+  f.create = [make](const ControllerSetup& setup, const ParameterView& view) -> std::unique_ptr<Controller> {
+    return make(setup, read_parameters<P>(view));
+  };
+  return f;
+}
 
 }  // namespace usv
 USVTRACK_API_END

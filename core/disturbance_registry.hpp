@@ -10,6 +10,7 @@
 
 #include "usvtrack/core/api.hpp"
 #include "usvtrack/core/disturbance.hpp"
+#include "usvtrack/core/parameter_struct.hpp"
 #include "usvtrack/core/parameters.hpp"
 #include "usvtrack/core/registry.hpp"
 
@@ -30,6 +31,17 @@ DisturbanceRegistry& DisturbanceRegistry::instance();
 
 // Creates the disturbance registered as `type` from checked values ("type.key").
 std::unique_ptr<Disturbance> make_disturbance(const std::string& type, const ParameterValues& values);
+
+// A disturbance whose parameters are the struct P (core/parameter_struct.hpp): make(p) returns it.
+template <class P, class Make>
+DisturbanceFactory disturbance_factory(std::string name, std::string summary, Make make) {
+  DisturbanceFactory f;
+  f.name = std::move(name);
+  f.summary = std::move(summary);
+  f.parameters = parameter_specs<P>();
+  f.create = [make](const ParameterView& view) -> std::unique_ptr<Disturbance> { return make(read_parameters<P>(view)); };
+  return f;
+}
 
 }  // namespace usv
 USVTRACK_API_END

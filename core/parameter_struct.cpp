@@ -54,6 +54,12 @@ Field SchemaArchive::optional_real(const char* name, std::optional<double>&, std
   return add(std::move(spec));
 }
 
+Field SchemaArchive::real_or(const char* name, double&, const double&, std::string description, std::string unit) {
+  ParameterSpec spec = real_param(prefix_ + name, "", std::move(description), std::move(unit));
+  spec.optional = true;
+  return add(std::move(spec));
+}
+
 Field SchemaArchive::boolean(const char* name, bool&, std::string default_text, std::string description) {
   return add(bool_param(prefix_ + name, std::move(default_text), std::move(description)));
 }

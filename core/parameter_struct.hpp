@@ -67,6 +67,9 @@ class SchemaArchive {
   explicit SchemaArchive(std::string prefix = "") : prefix_(std::move(prefix)) {}
   Field real(const char* name, double&, std::string default_text, std::string description, std::string unit = "");
   Field optional_real(const char* name, std::optional<double>&, std::string description, std::string unit = "");
+  // A real that may be left empty, and then takes another field's value (declared before it):
+  // settling_time empty means T_c = T.
+  Field real_or(const char* name, double&, const double& otherwise, std::string description, std::string unit = "");
   template <class Int, std::enable_if_t<std::is_integral_v<Int> && !std::is_same_v<Int, bool>, int> = 0>
   Field integer(const char* name, Int&, std::string default_text, std::string description) {
     return add(int_param(prefix_ + name, std::move(default_text), std::move(description)));
@@ -102,6 +105,10 @@ class ReadArchive {
   }
   Field optional_real(const char* name, std::optional<double>& field, const std::string&, const std::string& = "") {
     field = values_.optional_real(prefix_ + name);
+    return Field();
+  }
+  Field real_or(const char* name, double& field, const double& otherwise, const std::string&, const std::string& = "") {
+    field = values_.optional_real(prefix_ + name).value_or(otherwise);
     return Field();
   }
   template <class Int, std::enable_if_t<std::is_integral_v<Int> && !std::is_same_v<Int, bool>, int> = 0>
@@ -158,6 +165,10 @@ class ReportArchive {
     if (field) report_.push_back({name, {*field}, "", ""});
     return Field();
   }
+  Field real_or(const char* name, double& field, const double&, const std::string&, const std::string& = "") {
+    report_.push_back({name, {field}, "", ""});
+    return Field();
+  }
   template <class Int, std::enable_if_t<std::is_integral_v<Int> && !std::is_same_v<Int, bool>, int> = 0>
   Field integer(const char* name, Int& field, const std::string&, const std::string&) {
     report_.push_back({name, {static_cast<double>(field)}, "", ""});
@@ -207,6 +218,9 @@ class TextArchive {
   }
   Field optional_real(const char* name, std::optional<double>& field, const std::string&, const std::string& = "") {
     return put(name, field ? format_real(*field) : std::string());
+  }
+  Field real_or(const char* name, double& field, const double& otherwise, const std::string&, const std::string& = "") {
+    return put(name, field == otherwise ? std::string() : format_real(field));
   }
   template <class Int, std::enable_if_t<std::is_integral_v<Int> && !std::is_same_v<Int, bool>, int> = 0>
   Field integer(const char* name, Int& field, const std::string&, const std::string&) {

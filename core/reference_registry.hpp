@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "usvtrack/core/api.hpp"
+#include "usvtrack/core/parameter_struct.hpp"
 #include "usvtrack/core/parameters.hpp"
 #include "usvtrack/core/reference.hpp"
 #include "usvtrack/core/registry.hpp"
@@ -33,6 +34,17 @@ ReferenceRegistry& ReferenceRegistry::instance();
 // Creates the reference registered as `type` from checked values ("reference.key"). A
 // std::invalid_argument of its constructor becomes a ConfigError naming the type.
 std::unique_ptr<Reference> make_reference(const std::string& type, const ParameterValues& values);
+
+// A reference whose parameters are the struct P (core/parameter_struct.hpp): make(p) returns it.
+template <class P, class Make>
+ReferenceFactory reference_factory(std::string name, std::string summary, Make make) {
+  ReferenceFactory f;
+  f.name = std::move(name);
+  f.summary = std::move(summary);
+  f.parameters = parameter_specs<P>();
+  f.create = [make](const ParameterView& view) -> std::unique_ptr<Reference> { return make(read_parameters<P>(view)); };
+  return f;
+}
 
 }  // namespace usv
 USVTRACK_API_END

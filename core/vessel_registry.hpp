@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "usvtrack/core/api.hpp"
+#include "usvtrack/core/parameter_struct.hpp"
 #include "usvtrack/core/parameters.hpp"
 #include "usvtrack/core/registry.hpp"
 #include "usvtrack/core/vessel.hpp"
@@ -38,6 +39,18 @@ VesselRegistry& VesselRegistry::instance();
 // Creates the plant and nominal model of the vessel registered as `model` from checked values
 // ("vessel.key"). Throws ConfigError for an unknown name or a factory that returns no model.
 VesselModels make_vessel(const std::string& model, const ParameterValues& values);
+
+// A vessel model whose parameters are the struct P (core/parameter_struct.hpp): make(p) returns
+// its plant and nominal model.
+template <class P, class Make>
+VesselFactory vessel_factory(std::string name, std::string summary, Make make) {
+  VesselFactory f;
+  f.name = std::move(name);
+  f.summary = std::move(summary);
+  f.parameters = parameter_specs<P>();
+  f.create = [make](const ParameterView& view) -> VesselModels { return make(read_parameters<P>(view)); };
+  return f;
+}
 
 }  // namespace usv
 USVTRACK_API_END
