@@ -34,7 +34,7 @@ add_library(usvtrack_studies SHARED
   execution/run_list.cpp
   execution/study_runner.cpp
   execution/summary_values.cpp
-  execution/thread_pool.cpp
+  execution/parallel_for.cpp
   drivers/compare.cpp
   drivers/controller_variant.cpp
   drivers/montecarlo.cpp

@@ -13,7 +13,7 @@
 #include "usvtrack/studies/reports/metrics_table.hpp"
 #include "usvtrack/studies/reports/figures.hpp"
 #include "usvtrack/studies/execution/interrupt.hpp"
-#include "usvtrack/studies/execution/thread_pool.hpp"
+#include "usvtrack/studies/execution/parallel_for.hpp"
 #include "usvtrack/studies/storage/journal.hpp"
 #include "usvtrack/studies/storage/manifest.hpp"
 #include "usvtrack/studies/drivers/sweep.hpp"

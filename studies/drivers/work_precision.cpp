@@ -16,7 +16,7 @@
 #include "usvtrack/studies/setup/scenario.hpp"
 #include "usvtrack/studies/reports/metrics_table.hpp"
 #include "usvtrack/studies/reports/figures.hpp"
-#include "usvtrack/studies/execution/thread_pool.hpp"
+#include "usvtrack/studies/execution/parallel_for.hpp"
 
 namespace usv {
 

@@ -6,7 +6,7 @@
 #include "usvtrack/core/errors.hpp"
 #include "usvtrack/studies/execution/mpi_dispatch.hpp"
 #include "usvtrack/studies/execution/mpi_session.hpp"
-#include "usvtrack/studies/execution/thread_pool.hpp"
+#include "usvtrack/studies/execution/parallel_for.hpp"
 
 namespace usv {
 

@@ -4,7 +4,7 @@
 
 #include <cstdlib>
 #include "usvtrack/studies/execution/mpi_communicator.hpp"
-#include "usvtrack/studies/execution/thread_pool.hpp"
+#include "usvtrack/studies/execution/parallel_for.hpp"
 
 namespace usv {
 

@@ -2,7 +2,7 @@
 
 #include <mutex>
 
-#include "usvtrack/studies/execution/thread_pool.hpp"
+#include "usvtrack/studies/execution/parallel_for.hpp"
 
 namespace usv {
 

@@ -5,7 +5,7 @@
 #include <thread>
 #include <vector>
 
-#include "usvtrack/studies/execution/thread_pool.hpp"
+#include "usvtrack/studies/execution/parallel_for.hpp"
 
 using namespace usv;
 

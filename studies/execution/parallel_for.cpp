@@ -1,4 +1,4 @@
-#include "usvtrack/studies/execution/thread_pool.hpp"
+#include "usvtrack/studies/execution/parallel_for.hpp"
 
 #include <algorithm>
 #include <atomic>
