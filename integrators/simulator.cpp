@@ -6,6 +6,9 @@
 #include <limits>
 #include <memory>
 #include <stdexcept>
+#include <string>
+
+#include <time.h>
 
 #include "usvtrack/integrators/arkode_erk_solver.hpp"
 #include "usvtrack/integrators/cvode_solver.hpp"
@@ -15,20 +18,58 @@ namespace usv {
 
 namespace {
 
+bool runs_on_cvode(IntegrationMethod method) {
+  return method == IntegrationMethod::bdf || method == IntegrationMethod::adams;
+}
+
 // CVODE for bdf and adams, ARKODE's explicit Runge-Kutta for rk4 and erk: the loop below is the same.
 std::unique_ptr<Stepper> make_stepper(const OdeSystem& system, const std::vector<double>& y0,
                                       const SimulationSpan& span, const SolverOptions& options) {
-  if (options.method == IntegrationMethod::bdf || options.method == IntegrationMethod::adams)
-    return std::make_unique<CvodeSolver>(system, span.t0, y0, options);
+  if (runs_on_cvode(options.method)) return std::make_unique<CvodeSolver>(system, span.t0, y0, options);
   if (!(span.t_final > span.t0)) throw std::invalid_argument("the span must end after it starts");
   return std::make_unique<ArkodeErkSolver>(system, span.t0, y0, options);
 }
+
+// The CPU time of the calling thread: what a run costs when other runs share the machine.
+double thread_cpu_seconds() {
+  timespec now{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
+  return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
+}
+
+// Hands every sample and event to each observer in turn.
+class ObserverList {
+ public:
+  explicit ObserverList(const SimulationObservers& observers) : observers_(observers) {
+    for (std::size_t i = 0; i < observers_.size(); ++i)
+      if (!observers_[i]) throw std::invalid_argument("simulate: observer " + std::to_string(i) + " is null");
+  }
+  void sample(double t, const double* y) const {
+    for (SimulationObserver* o : observers_) o->on_sample(t, y);
+  }
+  void event(const EventRecord& e, const double* y) const {
+    for (SimulationObserver* o : observers_) o->on_event(e, y);
+  }
+  bool stop_requested() const {
+    return std::any_of(observers_.begin(), observers_.end(), [](const SimulationObserver* o) { return o->stop_requested(); });
+  }
+
+ private:
+  const SimulationObservers& observers_;
+};
 
 }  // namespace
 
 SimulationResult simulate(const OdeSystem& system, const std::vector<double>& y0, const SimulationSpan& span,
                           const SolverOptions& options, SimulationObserver* observer) {
+  return simulate(system, y0, span, options, observer ? SimulationObservers{observer} : SimulationObservers{});
+}
+
+SimulationResult simulate(const OdeSystem& system, const std::vector<double>& y0, const SimulationSpan& span,
+                          const SolverOptions& options, const SimulationObservers& observer_list) {
+  const ObserverList observers(observer_list);
   const auto wall_start = std::chrono::steady_clock::now();
+  const double cpu_start = thread_cpu_seconds();
   SimulationResult result;
   const std::unique_ptr<Stepper> stepper = make_stepper(system, y0, span, options);
   Stepper& solver = *stepper;
@@ -46,7 +87,7 @@ SimulationResult simulate(const OdeSystem& system, const std::vector<double>& y0
     if (span.output_interval <= 0.0) return k == 0 ? span.t0 : span.t_final;
     return std::min(span.t0 + static_cast<double>(k) * span.output_interval, span.t_final);
   };
-  if (observer) observer->on_sample(t, solver.y());
+  observers.sample(t, solver.y());
   ++sample_index;
   double next_sample = sample_time(sample_index);
   double stop = next_event < pending.size() ? pending[next_event].time : span.t_final;
@@ -55,7 +96,7 @@ SimulationResult simulate(const OdeSystem& system, const std::vector<double>& y0
   bool first_step = true;
   std::vector<double> interpolated(solver.size());
   while (true) {
-    if (observer && observer->stop_requested()) {
+    if (observers.stop_requested()) {
       result.interrupted = true;
       break;
     }
@@ -64,7 +105,7 @@ SimulationResult simulate(const OdeSystem& system, const std::vector<double>& y0
     // time, 1.4 against 140 * 0.01) is taken here: CVODE and ARKODE refuse a tout that close
     // (CV_TOO_CLOSE, ARK_TOO_CLOSE).
     if (next_sample <= stop && next_sample - t <= 64.0 * std::numeric_limits<double>::epsilon() * std::max(1.0, std::abs(t))) {
-      if (observer) observer->on_sample(next_sample, solver.y());
+      observers.sample(next_sample, solver.y());
       if (next_sample >= span.t_final) break;
       ++sample_index;
       next_sample = sample_time(sample_index);
@@ -79,7 +120,7 @@ SimulationResult simulate(const OdeSystem& system, const std::vector<double>& y0
       if (flag >= 0) {
         while (next_sample < t && next_sample < stop) {
           solver.interpolate(next_sample, interpolated.data());
-          if (observer) observer->on_sample(next_sample, interpolated.data());
+          observers.sample(next_sample, interpolated.data());
           ++sample_index;
           next_sample = sample_time(sample_index);
         }
@@ -95,12 +136,13 @@ SimulationResult simulate(const OdeSystem& system, const std::vector<double>& y0
         if (info[i] == 0) continue;
         EventRecord ev{witnesses[i].name, t, info[i]};
         result.events.push_back(ev);
-        if (observer) observer->on_event(ev, solver.y());
+        observers.event(ev, solver.y());
       }
       continue;
     }
     if (flag < 0) {
       SimulationFailure f;
+      f.integrator = runs_on_cvode(options.method) ? "CVODE" : "ARKODE";
       f.code = flag;
       f.flag_name = solver.return_flag_name(flag);
       f.message = solver.last_message();
@@ -111,7 +153,7 @@ SimulationResult simulate(const OdeSystem& system, const std::vector<double>& y0
     }
     // step_success at tout, or step_stop_time at the stop time.
     if (t >= next_sample) {
-      if (observer) observer->on_sample(t, solver.y());
+      observers.sample(t, solver.y());
       if (next_sample >= span.t_final) break;
       ++sample_index;
       next_sample = sample_time(sample_index);
@@ -123,7 +165,7 @@ SimulationResult simulate(const OdeSystem& system, const std::vector<double>& y0
       do {
         EventRecord ev{pending[next_event].name, t, 0};
         result.events.push_back(ev);
-        if (observer) observer->on_event(ev, solver.y());
+        observers.event(ev, solver.y());
         ++next_event;
         solver.reinit(t);  // the right-hand side switches here (Gamma of eq. 27 ends at T)
       } while (next_event < pending.size() && pending[next_event].time <= t);
@@ -136,6 +178,7 @@ SimulationResult simulate(const OdeSystem& system, const std::vector<double>& y0
   result.y_final.assign(solver.y(), solver.y() + solver.size());
   result.stats = solver.stats();
   result.stats.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  result.stats.cpu_s = thread_cpu_seconds() - cpu_start;
   return result;
 }
 

@@ -55,7 +55,8 @@ struct SolverStats {
   long root_function_evals = 0;
   long restarts = 0;           // clean restarts at time events
   double last_step = 0.0;
-  double wall_s = 0.0;
+  double wall_s = 0.0;         // simulate()'s wall-clock time
+  double cpu_s = 0.0;          // and the CPU time of the thread that ran it
 };
 
 const char* method_name(IntegrationMethod m);      // "bdf", as solver.method spells it

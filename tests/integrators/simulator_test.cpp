@@ -2,6 +2,9 @@
 
 #include <cmath>
 #include <limits>
+#include <stdexcept>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "tests/integrators/test_systems.hpp"
@@ -129,4 +132,95 @@ TEST_CASE("too little work allowed is reported as CV_TOO_MUCH_WORK") {
   const auto result = simulate(oscillator, {1.0, 0.0}, {0.0, 100.0, 0.0}, opt);
   REQUIRE(result.failure);
   CHECK(result.failure->flag_name == "CV_TOO_MUCH_WORK");
+}
+
+namespace {
+
+// Appends its name to a shared log at every sample and event, and asks to stop once it has seen
+// stop_after samples (never, by default).
+class LoggingObserver final : public SimulationObserver {
+ public:
+  LoggingObserver(std::string name, std::vector<std::string>& log, std::size_t stop_after = 0)
+      : name_(std::move(name)), log_(log), stop_after_(stop_after) {}
+  void on_sample(double, const double*) override {
+    log_.push_back(name_ + " sample");
+    ++samples;
+  }
+  void on_event(const EventRecord& e, const double*) override { log_.push_back(name_ + " " + e.name); }
+  bool stop_requested() const override { return stop_after_ > 0 && samples >= stop_after_; }
+  std::size_t samples = 0;
+
+ private:
+  std::string name_;
+  std::vector<std::string>& log_;
+  std::size_t stop_after_;
+};
+
+}  // namespace
+
+TEST_CASE("every observer of a simulation sees the same samples and events, one after the other in list order") {
+  for (auto method : {IntegrationMethod::bdf, IntegrationMethod::rk4}) {
+    INFO(method_name(method));
+    SolverOptions opt;
+    opt.method = method;
+    opt.fixed_step = 1e-3;
+    Recorder first, second;
+    std::vector<std::string> log;
+    LoggingObserver a("a", log), b("b", log);
+    const auto result = simulate(oscillator, {1.0, 0.0}, {0.0, 10.0, 0.5}, opt, {&first, &a, &second, &b});
+    REQUIRE(result.completed);
+    REQUIRE(first.times.size() == 21);
+    CHECK(second.times == first.times);
+    CHECK(second.values == first.values);
+    REQUIRE(first.event_times.size() == result.events.size());
+    REQUIRE(result.events.size() == 2);  // y falls through zero at pi/2 and 5 pi/2
+    CHECK(second.event_times == first.event_times);
+    CHECK(second.event_values == first.event_values);
+    // a and b take turns: a sees each sample and event just before b does.
+    REQUIRE(log.size() == 2 * (21 + 2));
+    for (std::size_t k = 0; k < log.size(); k += 2) {
+      CHECK(log[k].substr(0, 2) == "a ");
+      CHECK(log[k + 1] == "b" + log[k].substr(1));
+    }
+  }
+}
+
+TEST_CASE("a stop asked by any one of the observers ends the run at the next step, for all of them") {
+  for (std::size_t asking : {0u, 1u}) {
+    INFO("observer " << asking << " asks");
+    SolverOptions opt;
+    std::vector<std::string> log;
+    LoggingObserver a("a", log, asking == 0 ? 5 : 0), b("b", log, asking == 1 ? 5 : 0);
+    const auto result = simulate(oscillator, {1.0, 0.0}, {0.0, 10.0, 0.1}, opt, {&a, &b});
+    CHECK(result.interrupted);
+    CHECK_FALSE(result.completed);
+    CHECK_FALSE(result.failure);
+    CHECK(a.samples == 5);
+    CHECK(b.samples == 5);
+    CHECK(result.t_final < 1.0);
+  }
+}
+
+TEST_CASE("no observer, one or a list of one run the same simulation, and a null observer in a list is refused") {
+  SolverOptions opt;
+  Recorder alone, listed;
+  const auto none = simulate(oscillator, {1.0, 0.0}, {0.0, 5.0, 0.25}, opt);
+  const auto one = simulate(oscillator, {1.0, 0.0}, {0.0, 5.0, 0.25}, opt, &alone);
+  const auto list = simulate(oscillator, {1.0, 0.0}, {0.0, 5.0, 0.25}, opt, SimulationObservers{&listed});
+  CHECK(one.y_final == none.y_final);
+  CHECK(list.y_final == none.y_final);
+  CHECK(list.stats.steps == none.stats.steps);
+  CHECK(listed.times == alone.times);
+  CHECK(listed.values == alone.values);
+  CHECK_THROWS_AS(simulate(oscillator, {1.0, 0.0}, {0.0, 5.0, 0.25}, opt, {&alone, nullptr}), std::invalid_argument);
+}
+
+TEST_CASE("a simulation reports the CPU time of its thread beside its wall-clock time") {
+  SolverOptions opt;
+  opt.rtol = 1e-12;
+  opt.atol = 1e-14;
+  const auto result = simulate(oscillator, {1.0, 0.0}, {0.0, 200.0, 0.0}, opt);
+  REQUIRE(result.completed);
+  CHECK(result.stats.cpu_s > 0.0);
+  CHECK(result.stats.cpu_s <= result.stats.wall_s + 1e-3);  // one thread cannot use more CPU than time passed
 }
