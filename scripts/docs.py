@@ -292,7 +292,7 @@ def block_tables_4_5(reproduce, plan):
         label = r["run"]
         base = label.split("[")[0]
         name = {"adaptive-pt-ntsmc": "Adaptive PT-NTSMC", "ai-ftsmc": "AI-FTSMC", "ftsmc": "FTSMC"}[base]
-        variant = label[len(base):].replace(";", ", ")
+        variant = label[len(base):].replace(",", ", ")
         iae_p, itae_p = paper_row(plan, "section-5-2", "iae", base), paper_row(plan, "section-5-2", "itae", base)
         if label == base:
             rows.append([name + ", paper"] + ["%.4f" % v for v in iae_p + itae_p])
@@ -307,7 +307,7 @@ def block_windup(reproduce):
     runs = {r["run"]: r for r in read_csv(os.path.join(reproduce, "section-5-2", "metrics.csv"))}
     rows = []
     for label, r in runs.items():
-        rows.append([label.replace(";", ", "), "%.4g" % number(r["peak_tau_commanded_X"]),
+        rows.append([label.replace(",", ", "), "%.4g" % number(r["peak_tau_commanded_X"]),
                      " / ".join("%.0f%%" % (100 * number(r["saturated_fraction_" + a])) for a in "XYN"),
                      " / ".join(g4(number(r["sup_abs_error_after_T_" + d])) for d in DOFS)])
     return table(["run", "peak commanded surge (N)", "time saturated X / Y / N", "sup |eta_e| after T x / y / psi"], rows)

@@ -1,7 +1,7 @@
 # The application library: everything a study command does on top of the simulation library,
 # one folder per concept (docs/ARCHITECTURE.md):
 #   setup/      a scenario from config files and --set, plugins loaded
-#   storage/    files written whole, journals, manifests, JSON, digests, the data files found
+#   storage/    files written whole, journals, manifests, JSON and CSV text, digests, the data files found
 #   execution/  one run, and the runs of a study on threads or MPI ranks
 #   drivers/    compare, sweep, montecarlo, reproduce, work-precision
 #   reports/    tables, statistics, error envelopes, figures
@@ -12,6 +12,7 @@ add_library(usvtrack_studies SHARED
   setup/plugin_loader.cpp
   setup/scenario.cpp
   storage/atomic_file.cpp
+  storage/csv_text.cpp
   storage/data_files.cpp
   storage/file_checksum.cpp
   storage/finished_folder.cpp

@@ -31,8 +31,9 @@ if(Python3_Interpreter_FOUND)
                        PROPERTIES LABELS docs TIMEOUT 900)
 endif()
 
-# Every CSV table loads with numpy and pandas as it is (Debian's python3-numpy and python3-pandas).
-add_test(NAME "every CSV table of a study loads with numpy.genfromtxt and pandas.read_csv as it is"
+# Every CSV table loads with the csv module and pandas as it is, its quoted texts as written, and
+# a table without them with numpy too (Debian's python3-numpy and python3-pandas).
+add_test(NAME "every CSV table of a study loads with the csv module and pandas.read_csv, its quoted texts as written"
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/studies/load_tables.py $<TARGET_FILE:usvtrack_cli>
                  ${PROJECT_SOURCE_DIR})
 

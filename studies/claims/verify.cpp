@@ -2,11 +2,13 @@
 
 #include <cmath>
 #include <filesystem>
+#include <initializer_list>
 #include <sstream>
 
 #include "usvtrack/controllers/manifold_provider.hpp"
 #include "usvtrack/core/errors.hpp"
 #include "usvtrack/core/text.hpp"
+#include "usvtrack/studies/storage/csv_text.hpp"
 #include "usvtrack/studies/storage/data_files.hpp"
 #include "usvtrack/studies/storage/finished_folder.hpp"
 #include "usvtrack/studies/storage/output_dir.hpp"
@@ -105,30 +107,31 @@ std::string verify_timeseries_csv(const LyapunovTrace& trace, const ClaimContext
   for (int i = 0; i < 3; ++i) lemma[i] = lemma2_for_X(ctx.manifold, ctx.solution.a[i], ctx.solution.X0[i]);
   const double layer = ctx.switching == Switching::sat ? ctx.boundary_layer : ctx.sign_s_tolerance;
 
-  std::ostringstream o;
-  o << "t";
+  std::vector<std::string> header{"t"};
   auto head = [&](const std::string& prefix, const char* const* names) {
-    for (int i = 0; i < 3; ++i) o << ',' << prefix << names[i];
+    for (int i = 0; i < 3; ++i) header.push_back(prefix + names[i]);
   };
+  auto names = [&](std::initializer_list<const char*> list) { header.insert(header.end(), list.begin(), list.end()); };
   const char* dof[3] = {"x", "y", "psi"};
   const char* body[3] = {"X", "Y", "N"};
   head("", dof);
-  o << ",x_d,y_d,psi_d";
+  names({"x_d", "y_d", "psi_d"});
   head("e_", dof);
   head("X_", dof);
   head("Xdot_", dof);
   head("s_", dof);
   head("s_dot_", dof);
-  o << ",s_norm,s_abs_max,layer_h,inside_layer,V1,dV1_dt";
+  names({"s_norm", "s_abs_max", "layer_h", "inside_layer", "V1", "dV1_dt"});
   head("d_l_", dof);
-  o << ",d_l_norm,saturation_deficit_norm,H,Minv_norm,d_l_norm_over_H";
+  names({"d_l_norm", "saturation_deficit_norm", "H", "Minv_norm", "d_l_norm_over_H"});
   head("tau_cmd_", body);
   head("tau_", body);
   head("V2_", dof);
   head("dV2_dt_", dof);
   head("lemma2_rhs_", dof);
-  if (adaptive) o << ",l_hat,l_hat_dot,V3,dV3_dt,Upsilon,minus_Upsilon_sqrt_V3";
-  o << '\n';
+  if (adaptive) names({"l_hat", "l_hat_dot", "V3", "dV3_dt", "Upsilon", "minus_Upsilon_sqrt_V3"});
+  std::ostringstream o;
+  o << csv_line(header);
 
   for (std::size_t k = 0; k < trace.samples.size(); ++k) {
     const auto& s = trace.samples[k];

@@ -6,7 +6,6 @@
 #include <cstdlib>
 #include <ctime>
 #include <exception>
-#include <sstream>
 
 #include "usvtrack/core/errors.hpp"
 #include "usvtrack/core/parameters.hpp"
@@ -14,7 +13,7 @@
 #include "usvtrack/integrators/simulator.hpp"
 #include "usvtrack/studies/execution/run.hpp"
 #include "usvtrack/studies/setup/scenario.hpp"
-#include "usvtrack/studies/reports/metrics_table.hpp"
+#include "usvtrack/studies/storage/csv_text.hpp"
 #include "usvtrack/studies/reports/figures.hpp"
 #include "usvtrack/studies/execution/parallel_for.hpp"
 
@@ -219,21 +218,21 @@ WorkPrecisionOutcome run_work_precision(const WorkPrecisionRequest& request) {
 }
 
 std::string work_precision_csv(const WorkPrecisionOutcome& outcome) {
-  std::ostringstream o;
-  o << "method,rtol,atol,step,erk_pair,status,reason,max_eta_error,iae_relative_error,iae_x,iae_y,iae_psi,steps,"
-       "rhs_evals,quadrature_rhs_evals,wall_s,cpu_s\n";
+  std::string csv = csv_line({"method", "rtol", "atol", "step", "erk_pair", "status", "reason", "max_eta_error",
+                              "iae_relative_error", "iae_x", "iae_y", "iae_psi", "steps", "rhs_evals",
+                              "quadrature_rhs_evals", "wall_s", "cpu_s"});
   auto row = [&](const WorkPrecisionPoint& p) {
     const bool measured = p.status == RunStatus::completed;
-    o << p.method << ',' << setting_field(p.rtol) << ',' << setting_field(p.atol) << ',' << setting_field(p.step)
-      << ',' << p.erk_pair << ',' << to_string(p.status) << ',' << csv_text(p.reason) << ',' << (measured ? format_real(p.max_eta_error) : "") << ','
-      << (measured ? format_real(p.iae_relative_error) : "");
-    for (int i = 0; i < 3; ++i) o << ',' << (measured ? format_real(p.iae[i]) : "");
-    o << ',' << p.steps << ',' << p.rhs_evals << ',' << p.quadrature_rhs_evals << ',' << format_real(p.wall_s) << ','
-      << format_real(p.cpu_s) << '\n';
+    const auto error = [&](double v) { return measured ? format_real(v) : std::string(); };
+    csv += csv_line({p.method, setting_field(p.rtol), setting_field(p.atol), setting_field(p.step), p.erk_pair,
+                     to_string(p.status), p.reason, error(p.max_eta_error), error(p.iae_relative_error),
+                     error(p.iae[0]), error(p.iae[1]), error(p.iae[2]), std::to_string(p.steps),
+                     std::to_string(p.rhs_evals), std::to_string(p.quadrature_rhs_evals), format_real(p.wall_s),
+                     format_real(p.cpu_s)});
   };
   row(outcome.reference);
   for (const auto& p : outcome.points) row(p);
-  return o.str();
+  return csv;
 }
 
 }  // namespace usv

@@ -123,8 +123,8 @@ void visit_run_identity(Result& r, Visit&& visit) {
   visit(FieldInfo{"controller", A::none, "", "the controller's registered name"}, r.controller);
   visit(FieldInfo{"status", A::none, "", "completed or failed"}, r.status);  // RunStatus, as its word
   visit(FieldInfo{"reason", A::none, "",
-                  "why the run failed (the solver's flag and message; in a CSV table with ',' as ';' and '\"' as "
-                  "\"'\"); empty when completed"},
+                  "why the run failed (the solver's flag and message; in a CSV table quoted when it holds a ',' or "
+                  "a '\"'); empty when completed"},
         r.reason);
 }
 

@@ -12,6 +12,7 @@
 #include "usvtrack/core/errors.hpp"
 #include "usvtrack/models/waves/wave_kernel.hpp"
 #include "usvtrack/studies/storage/atomic_file.hpp"
+#include "usvtrack/studies/storage/csv_text.hpp"
 #include "usvtrack/studies/storage/file_checksum.hpp"
 #include "usvtrack/studies/storage/json_writer.hpp"
 #include "usvtrack/studies/execution/result_fields.hpp"
@@ -37,7 +38,7 @@ class TimeSeriesWriter final : public SimulationObserver {
         disturbance_signals_(scenario.disturbance().signal_names().size()) {
     if (csv_) write_header();
     if (errors_) {
-      *errors_ << "t,e_x,e_y,e_psi\n";
+      *errors_ << csv_line({"t", "e_x", "e_y", "e_psi"});
       const double interval = scenario.span().output_interval;
       const double wanted = scenario.values().real("output.errors_interval");
       if (interval > 0.0) errors_stride_ = static_cast<std::size_t>(std::max<long>(1, std::lround(wanted / interval)));
@@ -87,11 +88,12 @@ class TimeSeriesWriter final : public SimulationObserver {
   std::size_t samples() const { return samples_; }
 
  private:
+  // The names of the states and signals are the controller's and the disturbance's (a plugin's
+  // or a Python controller's too): csv_line quotes any that needs it.
   void write_header() {
-    std::ostream& o = *csv_;
-    o << "t";
+    std::vector<std::string> header{"t"};
     auto put = [&](const std::string& prefix, const std::array<std::string, 3>& names) {
-      for (const auto& n : names) o << ',' << prefix << n;
+      for (const auto& n : names) header.push_back(prefix + n);
     };
     const std::array<std::string, 3> body{"X", "Y", "N"};
     put("", {"x", "y", "psi"});
@@ -103,10 +105,10 @@ class TimeSeriesWriter final : public SimulationObserver {
     put("tau_", body);
     put("d_", body);
     put("s_", dof_names);
-    for (const auto& n : scenario_.controller().state_names()) o << ",state_" << n;
-    for (const auto& n : scenario_.controller().signal_names()) o << ",ctrl_" << n;
-    for (const auto& n : scenario_.disturbance().signal_names()) o << ",dist_" << n;
-    o << '\n';
+    for (const auto& n : scenario_.controller().state_names()) header.push_back("state_" + n);
+    for (const auto& n : scenario_.controller().signal_names()) header.push_back("ctrl_" + n);
+    for (const auto& n : scenario_.disturbance().signal_names()) header.push_back("dist_" + n);
+    *csv_ << csv_line(header);
   }
 
   void accumulate(const LoopSample& s) {

@@ -80,7 +80,7 @@ std::vector<std::string> parameter_columns(const std::string& key, const Paramet
 std::vector<std::string> parameter_cells(const std::string& key, const std::string& value,
                                          const ParameterSchema& schema) {
   const ParameterSpec* spec = schema.find(key);
-  if (!spec) return {csv_text(value)};
+  if (!spec) return {value};
   switch (spec->kind) {
     case ValueKind::vec3: {
       const auto v = parse_vec3(value);
@@ -100,32 +100,8 @@ std::vector<std::string> parameter_cells(const std::string& key, const std::stri
       return {v ? scalar_text(*v) : std::string()};
     }
     default:
-      return {csv_text(value)};
+      return {value};
   }
-}
-
-std::string csv_text(const std::string& text) {
-  std::string out;
-  out.reserve(text.size());
-  for (char c : text) {
-    switch (c) {
-      case ',': out += ';'; break;
-      case '"': out += '\''; break;
-      case '\n':
-      case '\r': out += ' '; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
-
-std::string csv_line(const std::vector<std::string>& cells) {
-  std::string line;
-  for (std::size_t i = 0; i < cells.size(); ++i) {
-    if (i) line += ',';
-    line += csv_text(cells[i]);
-  }
-  return line + "\n";
 }
 
 std::string timings_header() { return csv_line({"index", "label", "wall_s"}); }

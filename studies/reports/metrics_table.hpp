@@ -3,16 +3,17 @@
 // (the fields of studies/execution/result_fields.hpp), CSV cells that load anywhere, and the Markdown
 // tables in the layout of the paper's Tables 2-5.
 //
-// Every CSV table usvtrack writes loads with numpy.genfromtxt(names=True, delimiter=',') and
-// with pandas as it is: one value per cell, a 3-vector as three columns, no quoting (a ',' in a
-// text becomes ';', a '"' becomes "'", a line break a space), an undefined value an empty cell,
-// a flag 1 or 0. docs/OUTPUTS.md lists the columns.
+// Every CSV table usvtrack writes loads with Python's csv module and pandas as it is: one value
+// per cell, a 3-vector as three columns, a text quoted as RFC 4180 has it when it holds a ',', a
+// '"' or a line break (studies/storage/csv_text.hpp), an undefined value an empty cell, a flag 1
+// or 0. docs/OUTPUTS.md lists the columns.
 #include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "usvtrack/core/parameters.hpp"
+#include "usvtrack/studies/storage/csv_text.hpp"
 #include "usvtrack/studies/execution/study_runner.hpp"
 
 namespace usv {
@@ -31,12 +32,9 @@ std::vector<std::pair<std::string, std::optional<double>>> numeric_metrics(const
 // 3-vector (initial.eta.x, initial.eta.y, initial.eta.psi).
 std::vector<std::string> parameter_columns(const std::string& key, const ParameterSchema& schema);
 // The cells of a value of that key: numbers evaluated ("-pi/6" as -0.5235987755982988), a flag
-// as 1 or 0, other texts as they are (made CSV-safe).
+// as 1 or 0, other texts as they are (csv_line quotes them).
 std::vector<std::string> parameter_cells(const std::string& key, const std::string& value,
                                          const ParameterSchema& schema);
-
-std::string csv_text(const std::string& text);  // ',' -> ';', '"' -> "'", line breaks -> ' '
-std::string csv_line(const std::vector<std::string>& cells);  // csv_text of each cell, joined
 
 // timings.csv: run index, label and wall-clock seconds (the only non-deterministic numbers),
 // a header line and one line per run.

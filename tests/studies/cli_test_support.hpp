@@ -6,10 +6,12 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <stdexcept>
 #include <algorithm>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace usv::testing {
@@ -19,8 +21,9 @@ struct CliResult {
   std::string output;
 };
 
-inline CliResult run_cli(const std::string& args) {
-  const std::string cmd = std::string(USVTRACK_CLI) + " " + args + " 2>&1";
+// Runs a shell command line, its stderr with its stdout.
+inline CliResult run_command(const std::string& command) {
+  const std::string cmd = command + " 2>&1";
   CliResult r;
   FILE* pipe = popen(cmd.c_str(), "r");
   if (!pipe) return r;
@@ -32,6 +35,8 @@ inline CliResult run_cli(const std::string& args) {
   return r;
 }
 
+inline CliResult run_cli(const std::string& args) { return run_command(std::string(USVTRACK_CLI) + " " + args); }
+
 inline std::string read_text(const std::filesystem::path& p) {
   std::ifstream in(p);
   std::ostringstream s;
@@ -39,14 +44,39 @@ inline std::string read_text(const std::filesystem::path& p) {
   return s.str();
 }
 
-// The cells of a line of a usvtrack CSV table (which never quotes: docs/OUTPUTS.md).
-inline std::vector<std::string> split_cells(const std::string& line) {
-  std::vector<std::string> cells(1);
-  for (char c : line) {
-    if (c == ',') cells.emplace_back();
-    else if (c != '\r') cells.back() += c;
+// The records of a CSV text as RFC 4180 has them (studies/storage/csv_text.hpp): a quoted cell
+// may hold ',', '""' (one quote) and line breaks; records end with LF or CRLF.
+inline std::vector<std::vector<std::string>> csv_records(const std::string& text) {
+  std::vector<std::vector<std::string>> records;
+  std::vector<std::string> record(1);
+  bool quoted = false, any = false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    any = true;
+    if (quoted) {
+      if (c != '"') record.back() += c;
+      else if (i + 1 < text.size() && text[i + 1] == '"') record.back() += text[++i];
+      else quoted = false;
+    } else if (c == '"') {
+      quoted = true;
+    } else if (c == ',') {
+      record.emplace_back();
+    } else if (c == '\n') {
+      records.push_back(std::move(record));
+      record.assign(1, std::string());
+      any = false;
+    } else if (c != '\r') {
+      record.back() += c;
+    }
   }
-  return cells;
+  if (any) records.push_back(std::move(record));
+  return records;
+}
+
+// The cells of one line of a usvtrack CSV table (a record without a quoted line break).
+inline std::vector<std::string> split_cells(const std::string& line) {
+  auto records = csv_records(line);
+  return records.empty() ? std::vector<std::string>(1) : records.front();
 }
 
 // A CSV table read by column name.
@@ -64,10 +94,10 @@ struct CsvTable {
 
 inline CsvTable read_csv_table(const std::filesystem::path& p) {
   CsvTable t;
-  std::istringstream in(read_text(p));
-  std::string line;
-  if (std::getline(in, line)) t.header = split_cells(line);
-  while (std::getline(in, line)) t.rows.push_back(split_cells(line));
+  auto records = csv_records(read_text(p));
+  if (records.empty()) return t;
+  t.header = std::move(records.front());
+  t.rows.assign(std::make_move_iterator(records.begin() + 1), std::make_move_iterator(records.end()));
   return t;
 }
 

@@ -68,7 +68,12 @@ TEST_CASE("a run that fails inside a sweep is recorded with its reason and the o
   REQUIRE(lines.size() == 5);
   CHECK_THAT(lines[1], Catch::StartsWith("0,0.05,1,pt-ntsmc,failed,") && Catch::Contains("eq. (41)"));
   CHECK_THAT(lines[2], Catch::StartsWith("1,0.05,100000,pt-ntsmc,failed,") && Catch::Contains("eq. (41)"));
-  CHECK_THAT(lines[3], Catch::StartsWith("2,1,1,pt-ntsmc,failed,CV_TOO_MUCH_WORK"));
+  // CVODE's message has a comma: the reason is quoted (RFC 4180).
+  CHECK_THAT(lines[3], Catch::StartsWith("2,1,1,pt-ntsmc,failed,\"CV_TOO_MUCH_WORK"));
+  const CsvTable table = read_csv_table(out / "runs.csv");
+  REQUIRE(table.rows.size() == 4);
+  CHECK(table.rows[2].size() == table.header.size());
+  CHECK_THAT(table.cell(2, "reason"), Catch::StartsWith("CV_TOO_MUCH_WORK") && Catch::Contains(", mxstep steps"));
   // 0.3 s is shorter than T = 1 s: completed, not converged, and whether it converges within T
   // cannot be told from it (an empty cell).
   CHECK_THAT(lines[4], Catch::StartsWith("3,1,100000,pt-ntsmc,completed,,"));
