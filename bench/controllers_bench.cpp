@@ -21,7 +21,7 @@ void BM_control(benchmark::State& state, const std::string& controller) {
   double t = 0.3;
   for (auto _ : state) {
     const usv::ReferenceSample ref = scenario.reference().at(t);
-    usv::ControlInput in{t, eta, nu, eta_dot, ref, y.data() + usv::ClosedLoop::controller_offset};
+    usv::ControlInput in{t, eta, nu, eta_dot, ref, loop.layout().block(usv::loop_state::controller_state).in(y.data())};
     usv::ControlOutput out;
     out.state_derivative = state_derivative.data();
     scenario.controller().compute(in, out);

@@ -19,6 +19,7 @@ add_library(usvtrack_core OBJECT
   reference_registry.cpp
   vessel_registry.cpp
   closed_loop.cpp
+  state_layout.cpp
   settling.cpp
   text.cpp
   actuator.cpp)

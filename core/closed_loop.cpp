@@ -30,6 +30,13 @@ void write_quadrature_rates(double t, const LoopSample& s, double* q) {
 ClosedLoop::ClosedLoop(ClosedLoopParts parts, ClosedLoopOptions options)
     : parts_(parts), options_(options), controller_states_(parts.controller.state_size()),
       actuator_states_(parts.actuator.state_size()) {
+  layout_.add(loop_state::eta, 3)
+      .add(loop_state::nu, 3)
+      .add(loop_state::controller_state, controller_states_)
+      .add(loop_state::actuator_state, actuator_states_)
+      .add(loop_state::iae, 3)
+      .add(loop_state::itae, 3)
+      .add(loop_state::control_energy, 3);
   witnesses_ = {{"converged.x", Crossing::either}, {"converged.y", Crossing::either},
                 {"converged.psi", Crossing::either}};
 }

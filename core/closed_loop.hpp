@@ -3,7 +3,9 @@
 //   y = [eta (3), nu (3), controller states (n_c), actuator states (n_a), IAE (3), ITAE (3), control energy (3)]
 // so that the metrics of Table 2-5 are integrated to the solver's accuracy, and evaluates
 // plant, disturbance, actuator and controller in one place for both the right-hand side
-// and the recorded outputs.
+// and the recorded outputs. The loop reports that arrangement as its layout (layout(): the
+// blocks of loop_state below by name, with offset and size), so that code reading a state
+// takes a block by name and only this class knows where each one starts.
 #include <cstddef>
 #include <limits>
 #include <string>
@@ -15,10 +17,23 @@
 #include "usvtrack/core/disturbance.hpp"
 #include "usvtrack/core/ode_system.hpp"
 #include "usvtrack/core/reference.hpp"
+#include "usvtrack/core/state_layout.hpp"
 #include "usvtrack/core/vessel.hpp"
 
 USVTRACK_API_BEGIN
 namespace usv {
+
+// The blocks of the closed loop's state, in order (ClosedLoop::layout()); the last three are the
+// integrals (OdeSystem::quadrature_size()).
+namespace loop_state {
+inline constexpr const char* eta = "eta";                            // 3: x, y, psi
+inline constexpr const char* nu = "nu";                              // 3: u, v, r
+inline constexpr const char* controller_state = "controller_state";  // the controller's (n_c, maybe 0)
+inline constexpr const char* actuator_state = "actuator_state";      // the actuator's (n_a, maybe 0)
+inline constexpr const char* iae = "iae";                            // 3: int |eta_e| dt
+inline constexpr const char* itae = "itae";                          // 3: int t |eta_e| dt
+inline constexpr const char* control_energy = "control_energy";      // 3: int tau_applied,i^2 dt
+}  // namespace loop_state
 
 struct ClosedLoopParts {
   const VesselModel& plant;  // the actual vessel (with parameter variations, if any)
@@ -43,21 +58,15 @@ struct LoopSample {
 
 class ClosedLoop final : public OdeSystem {
  public:
-  static constexpr std::size_t eta_offset = 0;
-  static constexpr std::size_t nu_offset = 3;
-  static constexpr std::size_t controller_offset = 6;
-
   ClosedLoop(ClosedLoopParts parts, ClosedLoopOptions options = {});
 
-  std::size_t size() const override { return controller_offset + controller_states_ + actuator_states_ + 9; }
+  std::size_t size() const override { return layout_.size(); }
   // IAE, ITAE and control energy are integrals of the states: the integrator keeps them apart.
   std::size_t quadrature_size() const override { return 9; }
+  // The blocks of the state by name (loop_state), with offset and size.
+  const StateLayout& layout() const { return layout_; }
   std::size_t controller_state_count() const { return controller_states_; }
-  std::size_t actuator_offset() const { return controller_offset + controller_states_; }
   std::size_t actuator_state_count() const { return actuator_states_; }
-  std::size_t iae_offset() const { return actuator_offset() + actuator_states_; }
-  std::size_t itae_offset() const { return iae_offset() + 3; }
-  std::size_t energy_offset() const { return iae_offset() + 6; }
 
   std::vector<double> initial_state(double t0, const Vec3& eta0, const Vec3& nu0) const;
 
@@ -92,12 +101,20 @@ class ClosedLoop final : public OdeSystem {
   // a ClosedLoop serve one simulation at a time (each run builds its own).
   const ReferenceSample& reference_at(double t) const;
 
+  // Where the blocks start, for the right-hand side; layout_ says the same by name.
+  static constexpr std::size_t eta_offset = 0;
+  static constexpr std::size_t nu_offset = 3;
+  static constexpr std::size_t controller_offset = 6;
+  std::size_t actuator_offset() const { return controller_offset + controller_states_; }
+  std::size_t iae_offset() const { return actuator_offset() + actuator_states_; }
+
   ClosedLoopParts parts_;
   ClosedLoopOptions options_;
   mutable double reference_time_ = std::numeric_limits<double>::quiet_NaN();
   mutable ReferenceSample reference_;
   std::size_t controller_states_;
   std::size_t actuator_states_;
+  StateLayout layout_;
   std::vector<WitnessSpec> witnesses_;
 };
 

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "usvtrack/core/api.hpp"
+#include "usvtrack/core/diagnostic.hpp"
 #include "usvtrack/core/types.hpp"
 
 USVTRACK_API_BEGIN
@@ -19,6 +20,9 @@ class Disturbance {
   // parts of a wave load); evaluated only at output samples.
   virtual std::vector<std::string> signal_names() const { return {}; }
   virtual void signals(double /*t*/, const Vec3& /*eta*/, const Vec3& /*nu*/, double* /*out*/) const {}
+  // What the disturbance says about how it runs on this host and what it realised (summary.json
+  // writes the first under "host", the second under "disturbance_diagnostics"); none by default.
+  virtual Diagnostics diagnostics() const { return {}; }
 };
 
 class NoDisturbance final : public Disturbance {

@@ -26,17 +26,18 @@
 //
 // Raise USVTRACK_PLUGIN_ABI_VERSION whenever a type a plugin sees changes its layout or
 // virtual functions: Controller, ControllerSetup, ControlInput, ControlOutput, ControllerFactory,
-// Disturbance, DisturbanceFactory, Reference, ReferenceSample, ReferenceFactory, VesselModel,
+// Disturbance, Diagnostic, DisturbanceFactory, Reference, ReferenceSample, ReferenceFactory, VesselModel,
 // RigidBodyTerms, VesselModels, VesselFactory, ParameterSpec, ParameterView, ParameterValues,
 // ReportValue, TimeEvent, Actuator, ActuatorView; or when an entry point is added or changes.
 //
 // Versions: 1, the first; 2, ControlInput carries the ActuatorView (what the actuators deliver
 // and their limits, for anti-windup) and Actuator has states of its own; 3, plugins offer
 // disturbances, references and vessel models beside controllers (usvtrack_plugin_disturbances,
-// usvtrack_plugin_references, usvtrack_plugin_vessels; every entry point optional but the version).
+// usvtrack_plugin_references, usvtrack_plugin_vessels; every entry point optional but the version);
+// 4, Disturbance reports its diagnostics (Disturbance::diagnostics, core/diagnostic.hpp).
 #include <vector>
 
-#define USVTRACK_PLUGIN_ABI_VERSION 3
+#define USVTRACK_PLUGIN_ABI_VERSION 4
 
 namespace usv {
 

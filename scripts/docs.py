@@ -443,7 +443,7 @@ def documented_columns(outputs_md, tool, reproduce):
         with open(os.path.join(folder, c, "summary.json")) as f:
             s = json.load(f)
         need("summary.json", s.keys())
-        for part in ("final_state", "solver", "timing", "host", "actuator"):
+        for part in ("final_state", "solver", "timing", "host", "disturbance_diagnostics", "actuator"):
             need("summary.json " + part, s[part].keys())
     with open(os.path.join(folder, "metrics.csv")) as f:
         need("metrics.csv", next(csv.reader(f)))

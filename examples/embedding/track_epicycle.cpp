@@ -55,8 +55,9 @@ int main() {
                    result.failure ? result.failure->message.c_str() : "");
       return 1;
     }
-    const double* iae = &result.y_final[loop.iae_offset()];
-    const double* itae = &result.y_final[loop.itae_offset()];
+    // The integrals are blocks of the state, taken by name from the loop's layout.
+    const double* iae = loop.layout().block(loop_state::iae).in(result.y_final.data());
+    const double* itae = loop.layout().block(loop_state::itae).in(result.y_final.data());
     std::printf("iae = %.17g %.17g %.17g\n", iae[0], iae[1], iae[2]);
     std::printf("itae = %.17g %.17g %.17g\n", itae[0], itae[1], itae[2]);
     std::printf("steps = %ld\n", result.stats.steps);

@@ -174,6 +174,15 @@ void WaveDisturbance::signals(double t, const Vec3& eta, const Vec3& nu, double*
   }
 }
 
+Diagnostics WaveDisturbance::diagnostics() const {
+  using About = Diagnostic::About;
+  const bool single = kernel_.precision() == KernelPrecision::single_precision;
+  return {{About::host, "wave_kernel_instruction_set", kernel_.variant()},
+          {About::realisation, "wave_kernel_precision", std::string(single ? "single" : "double")},
+          {About::realisation, "wave_components", static_cast<double>(kernel_.components())},
+          {About::realisation, "wave_active_components", static_cast<double>(kernel_.active_components())}};
+}
+
 namespace {
 
 DisturbanceFactory waves_factory() {

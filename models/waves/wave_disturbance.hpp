@@ -38,6 +38,10 @@ class WaveDisturbance final : public Disturbance {
   // first_order_X/Y/N and drift_X/Y/N (N, N, N m), as selected by the loads setting.
   std::vector<std::string> signal_names() const override;
   void signals(double t, const Vec3& eta, const Vec3& nu, double* out) const override;
+  // On the host: wave_kernel_instruction_set, the kernel's variant (avx512f, avx2, x86-64), which
+  // can move the last bits of the loads. Of the realisation: wave_kernel_precision (double,
+  // single), wave_components and wave_active_components (those kept under waves.skip_tolerance).
+  Diagnostics diagnostics() const override;
 
   WaveLoads loads(double t, const Vec3& eta, const Vec3& nu) const;  // parts zeroed as selected
   const WaveRealization& realization() const { return realization_; }

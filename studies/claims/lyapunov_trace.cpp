@@ -8,20 +8,10 @@
 
 namespace usv {
 
-namespace {
-SettlingTracker make_tracker(const Scenario& scenario) {
-  const auto& loop = scenario.loop();
-  const std::vector<double> y0 = scenario.initial_state();
-  std::vector<double> g(3);
-  loop.witness_values(scenario.span().t0, y0.data(), g.data());
-  return SettlingTracker({"converged.x", "converged.y", "converged.psi"}, {g[0] < 0.0, g[1] < 0.0, g[2] < 0.0},
-                         scenario.settling_options());
-}
-}  // namespace
-
 LyapunovRecorder::LyapunovRecorder(const Scenario& scenario, const PredefinedTimeManifold& manifold)
-    : scenario_(scenario), manifold_(manifold), ydot_(scenario.loop().size()),
-      signals_(scenario.controller().signal_names().size()), tracker_(make_tracker(scenario)) {
+    : scenario_(scenario), manifold_(manifold),
+      controller_state_(scenario.loop().layout().block(loop_state::controller_state)), ydot_(scenario.loop().size()),
+      signals_(scenario.controller().signal_names().size()) {
   const auto names = scenario.controller().state_names();
   for (std::size_t i = 0; i < names.size(); ++i)
     if (names[i] == "l_hat") l_hat_index_ = i;
@@ -35,8 +25,6 @@ void LyapunovRecorder::on_sample(double t, const double* y) {
   loop.evaluate(t, y, ydot_.data(), s, signals_.empty() ? nullptr : signals_.data(), nullptr);
   r.t = t;
   r.eta_e = s.eta_e;
-  tracker_.on_sample(t, s.eta_e);
-  t_last_ = t;
 
   const Mat3 rot = rotation(s.eta[2]);
   // eta_dot = R nu  =>  eta_ddot = R (nu_dot + S(r) nu), since dR/dt = R S(r)
@@ -71,20 +59,11 @@ void LyapunovRecorder::on_sample(double t, const double* y) {
   r.H = disturbance_bound_growth(s.eta_dot);  // eq. (11)
 
   if (l_hat_index_) {
-    r.l_hat = y[ClosedLoop::controller_offset + *l_hat_index_];
-    r.l_hat_dot = ydot_[ClosedLoop::controller_offset + *l_hat_index_];
+    r.l_hat = controller_state_.in(y)[*l_hat_index_];
+    r.l_hat_dot = controller_state_.in(ydot_.data())[*l_hat_index_];
   }
   trace_.samples.push_back(r);
   trace_.controller_signals.push_back(signals_);
-}
-
-void LyapunovRecorder::on_event(const EventRecord& event, const double*) { tracker_.on_event(event); }
-
-LyapunovTrace LyapunovRecorder::take() {
-  const SettlingReport settled = tracker_.finish(t_last_);
-  for (int i = 0; i < 3; ++i) trace_.eta_e_convergence[i] = settled.dof[i].settling_time;
-  trace_.eta_e_convergence_overall = settled.overall;
-  return std::move(trace_);
 }
 
 }  // namespace usv

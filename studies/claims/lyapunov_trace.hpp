@@ -5,14 +5,15 @@
 // growth H of eq. (11). The recorder is a SimulationObserver; the claim evaluators work on
 // the recorded trace alone, so they can be fed synthetic traces too.
 #include <array>
+#include <cmath>
 #include <limits>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "usvtrack/controllers/predefined_time_manifold.hpp"
 #include "usvtrack/core/closed_loop.hpp"
-#include "usvtrack/core/settling.hpp"
 #include "usvtrack/integrators/simulator.hpp"
 
 namespace usv {
@@ -50,31 +51,31 @@ struct LyapunovTrace {
   std::vector<LyapunovSample> samples;
   std::vector<std::string> controller_signal_names;
   std::vector<std::vector<double>> controller_signals;  // per sample
-  std::array<std::optional<double>, 3> eta_e_convergence;  // settling times from the witness crossings (core/settling)
+  // The run's settling times (RunMetrics::convergence_time: the witness crossings, core/settling),
+  // filled in by verify_run from the run the trace was recorded on.
+  std::array<std::optional<double>, 3> eta_e_convergence;
   std::optional<double> eta_e_convergence_overall;
   bool adaptive() const { return !samples.empty() && !std::isnan(samples.front().l_hat); }
 };
 
-// Records a LyapunovSample per output sample. `manifold` is the controller's (see
-// controllers/manifold_provider.hpp); l_hat is read from the controller state named "l_hat"
-// when there is one.
+// Records a LyapunovSample per output sample, as an observer of the run (RunOptions::observers).
+// `manifold` is the controller's (see controllers/manifold_provider.hpp); l_hat is read from the
+// controller state named "l_hat" when there is one.
 class LyapunovRecorder final : public SimulationObserver {
  public:
   LyapunovRecorder(const Scenario& scenario, const PredefinedTimeManifold& manifold);
 
   void on_sample(double t, const double* y) override;
-  void on_event(const EventRecord& event, const double* y) override;
 
-  // Moves the trace out (call once, after simulate()).
-  LyapunovTrace take();
+  // Moves the trace out (call once, after the run).
+  LyapunovTrace take() { return std::move(trace_); }
 
  private:
   const Scenario& scenario_;
   const PredefinedTimeManifold& manifold_;
+  const StateBlock& controller_state_;
   std::optional<std::size_t> l_hat_index_;
   std::vector<double> ydot_, signals_;
-  SettlingTracker tracker_;
-  double t_last_ = 0.0;
   LyapunovTrace trace_;
 };
 

@@ -178,11 +178,15 @@ VerifyRunResult verify_run(const Scenario& scenario, const std::string& out_dir,
   VerifyRunResult result;
   result.context = claim_context(scenario, options);
   LyapunovRecorder recorder(scenario, manifold_of(scenario).manifold());
-  result.simulation =
-      simulate(scenario.loop(), scenario.initial_state(), scenario.span(), scenario.solver_options(), &recorder);
+  RunOptions run_options;
+  run_options.observers = {&recorder};
+  result.run = execute_run(scenario, "", run_options);
+  const SimulationResult& simulation = result.run.simulation;
   result.trace = recorder.take();
-  result.context.t_end = result.simulation.t_final;
-  result.context.completed = result.simulation.completed;
+  result.trace.eta_e_convergence = result.run.metrics.convergence_time;
+  result.trace.eta_e_convergence_overall = result.run.metrics.convergence_time_overall;
+  result.context.t_end = simulation.t_final;
+  result.context.completed = simulation.completed;
   result.claims = evaluate_run_claims(result.trace, result.context);
   if (out_dir.empty()) return result;
 
@@ -190,21 +194,18 @@ VerifyRunResult verify_run(const Scenario& scenario, const std::string& out_dir,
   ClaimsHeader header;
   header.facts = {{"controller", scenario.controller_name()},
                   {"config", options.config_path.empty() ? "(defaults)" : options.config_path},
-                  {"status", result.simulation.completed ? "completed" : "failed"},
+                  {"status", to_string(result.run.status)},
                   {"switching", result.context.switching == Switching::sat ? "sat" : "sign"},
                   {"saturation", scenario.values().text("saturation.enabled")},
                   {"disturbance", scenario.values().text("disturbance.type")},
                   {"initial.eta", scenario.values().text("initial.eta")}};
   const double l_est = estimated_disturbance_bound(result.trace);
-  header.numbers = {{"t_end", result.simulation.t_final},
+  header.numbers = {{"t_end", simulation.t_final},
                     {"predefined_time", result.context.manifold.predefined_time},
                     {"settling_time", result.context.manifold.settling_time},
                     {"boundary_layer_h", result.context.boundary_layer},
                     {"l_estimated_from_run", l_est}};
-  if (result.simulation.failure)
-    header.facts.push_back({"failure", result.simulation.failure->flag_name + " at t = " +
-                                           format_real(result.simulation.failure->time) + ": " +
-                                           result.simulation.failure->message});
+  if (!result.run.failure_reason.empty()) header.facts.push_back({"failure", result.run.failure_reason});
   for (const auto& p : scenario.controller().parameters()) {
     std::string v = p.text;
     for (std::size_t i = 0; i < p.numbers.size(); ++i) v += (i ? ", " : "") + format_real(p.numbers[i]);

@@ -1,13 +1,14 @@
 #pragma once
-// `usvtrack verify`: runs a scenario through simulate() with a LyapunovRecorder, checks the
-// claims of section 4 on the recorded trace and writes DIR/timeseries.csv (the run plus V1,
+// `usvtrack verify`: runs a scenario through execute_run with a LyapunovRecorder among its
+// observers (the run's own settling, metrics and failure handling), checks the claims of
+// section 4 on the recorded trace and writes DIR/timeseries.csv (the run plus V1,
 // dV1/dt, V3, dV3/dt, ||s||, ||dbar_l||, H, ...), DIR/claims.json, DIR/claims.md and, unless
 // disabled, the figures of scripts/plot_claims.py. On a folder of runs it checks the
 // cross-run claim (the predefined-time property).
 #include <string>
 #include <vector>
 
-#include "usvtrack/integrators/simulator.hpp"
+#include "usvtrack/studies/execution/run.hpp"
 #include "usvtrack/studies/claims/claims.hpp"
 #include "usvtrack/studies/claims/cross_run.hpp"
 #include "usvtrack/studies/claims/lyapunov_trace.hpp"
@@ -26,7 +27,7 @@ struct VerifyOptions {
 };
 
 struct VerifyRunResult {
-  SimulationResult simulation;
+  RunRecord run;  // status, failure reason, the simulation and the metrics of the run checked
   LyapunovTrace trace;
   ClaimContext context;
   std::vector<ClaimResult> claims;
@@ -38,7 +39,8 @@ struct VerifyRunResult {
 // the controller is not built on the predefined-time manifold (controllers/manifold_provider.hpp).
 ClaimContext claim_context(const Scenario& scenario, const VerifyOptions& options);
 
-// Simulates, evaluates; with a non-empty out_dir (which must exist) writes the files there.
+// Runs the scenario (execute_run, writing no run files), evaluates; with a non-empty out_dir
+// (which must exist) writes the claim files there.
 VerifyRunResult verify_run(const Scenario& scenario, const std::string& out_dir, const VerifyOptions& options);
 
 // The cross-run claims of the runs below sweep_dir, written to out_dir (claims.json, claims.md).

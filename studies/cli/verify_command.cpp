@@ -106,13 +106,18 @@ int command_verify(int argc, char** argv) {
   prepare_output_dir(out, vm.count("force") > 0);
 
   const VerifyRunResult result = verify_run(scenario, out, options);
-  std::cout << scenario.controller_name() << ": " << (result.simulation.completed ? "completed" : "failed")
-            << " at t = " << result.simulation.t_final << " s; claims (" << out << "/claims.md):\n";
+  const SimulationResult& simulation = result.run.simulation;
+  std::cout << scenario.controller_name() << ": " << to_string(result.run.status) << " at t = " << simulation.t_final
+            << " s; claims (" << out << "/claims.md):\n";
   print_claims(result.claims);
-  if (result.simulation.failure) {
-    const auto& f = *result.simulation.failure;
+  if (simulation.failure) {
+    const auto& f = *simulation.failure;
     std::cerr << "usvtrack: the solver failed at t = " << f.time << " with " << f.flag_name << ": " << f.message
               << " (claims cover the run up to there)\n";
+    return exit_run_failed;
+  }
+  if (result.run.status != RunStatus::completed) {
+    std::cerr << "usvtrack: the run failed: " << result.run.failure_reason << " (claims cover the run up to there)\n";
     return exit_run_failed;
   }
   if (result.figures_failed) {

@@ -4,7 +4,6 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <ctime>
 #include <exception>
 
 #include "usvtrack/core/errors.hpp"
@@ -21,15 +20,19 @@ namespace usv {
 
 namespace {
 
-// eta on the output grid.
+// eta on the output grid, as an observer of the run.
 class EtaRecorder final : public SimulationObserver {
  public:
+  void watch(const ClosedLoop& loop) { eta_block_ = &loop.layout().block(loop_state::eta); }
   void on_sample(double t, const double* y) override {
     times.push_back(t);
-    eta.emplace_back(y[ClosedLoop::eta_offset], y[ClosedLoop::eta_offset + 1], y[ClosedLoop::eta_offset + 2]);
+    eta.push_back(eta_block_->vec3(y));
   }
   std::vector<double> times;
   std::vector<Vec3> eta;
+
+ private:
+  const StateBlock* eta_block_ = nullptr;
 };
 
 struct Setting {
@@ -101,34 +104,29 @@ void check_work_precision_request(const WorkPrecisionRequest& r) {
 
 namespace {
 
-double thread_cpu_seconds() {
-  timespec now{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
-  return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
-}
-
-// Runs one setting into point and trace; failures are recorded, not thrown.
+// Runs one setting into point and trace, through execute_run with the trace as its observer
+// (writing no files): the run's status, reason, IAE, solver statistics and its wall and CPU
+// time (SolverStats::cpu_s, the thread's). Failures are recorded, not thrown.
 void run_setting(const WorkPrecisionRequest& request, const Setting& setting, WorkPrecisionPoint& point,
                  EtaRecorder& trace) {
   point = setting.point;
   try {
     const Scenario scenario(load_scenario_values(request.config, joined(request.overrides, setting.overrides)));
-    const auto& loop = scenario.loop();
-    const double cpu_start = thread_cpu_seconds();
-    const SimulationResult sim =
-        simulate(loop, scenario.initial_state(), scenario.span(), scenario.solver_options(), &trace);
-    point.cpu_s = thread_cpu_seconds() - cpu_start;
-    point.steps = sim.stats.steps;
-    point.rhs_evals = sim.stats.rhs_evals;
-    point.quadrature_rhs_evals = sim.stats.quadrature_rhs_evals;
-    point.wall_s = sim.stats.wall_s;
-    for (int i = 0; i < 3; ++i) point.iae[i] = sim.y_final[loop.iae_offset() + i];
-    if (sim.failure) {
-      point.status = RunStatus::failed;
-      point.reason = sim.failure->flag_name + " at t = " + format_real(sim.failure->time) + ": " + sim.failure->message;
-    } else {
-      point.status = RunStatus::completed;
-    }
+    trace.watch(scenario.loop());
+    RunOptions options;
+    options.observers = {&trace};
+    const RunRecord run = execute_run(scenario, "", options);
+    const SolverStats& stats = run.simulation.stats;
+    point.cpu_s = stats.cpu_s;
+    point.steps = stats.steps;
+    point.rhs_evals = stats.rhs_evals;
+    point.quadrature_rhs_evals = stats.quadrature_rhs_evals;
+    point.wall_s = stats.wall_s;
+    point.iae = run.metrics.iae;
+    point.status = run.status;
+    point.reason = run.failure_reason;
+  } catch (const IoError&) {
+    throw;  // the system failed, not the setting
   } catch (const std::exception& e) {
     point.status = RunStatus::failed;
     point.reason = e.what();

@@ -7,10 +7,10 @@
 #include <cstdio>
 #include <optional>
 #include <sstream>
+#include <variant>
 
 #include "usvtrack/core/settling.hpp"
 #include "usvtrack/core/errors.hpp"
-#include "usvtrack/models/waves/wave_kernel.hpp"
 #include "usvtrack/studies/storage/atomic_file.hpp"
 #include "usvtrack/studies/storage/csv_text.hpp"
 #include "usvtrack/studies/storage/file_checksum.hpp"
@@ -33,7 +33,7 @@ class TimeSeriesWriter final : public SimulationObserver {
   TimeSeriesWriter(const Scenario& scenario, std::ostream* csv, std::ostream* errors, SettlingTracker& tracker,
                    bool stop_on_interrupt)
       : scenario_(scenario), csv_(csv), errors_(errors), stop_on_interrupt_(stop_on_interrupt), tracker_(tracker),
-        ydot_(scenario.loop().size()),
+        controller_state_(scenario.loop().layout().block(loop_state::controller_state)), ydot_(scenario.loop().size()),
         controller_signals_(scenario.controller().signal_names().size()),
         disturbance_signals_(scenario.disturbance().signal_names().size()) {
     if (csv_) write_header();
@@ -69,8 +69,8 @@ class TimeSeriesWriter final : public SimulationObserver {
     put(s.tau_applied);
     put(s.disturbance);
     put(s.sliding);
-    for (std::size_t i = 0; i < loop.controller_state_count(); ++i)
-      o << ',' << format_real(y[ClosedLoop::controller_offset + i]);
+    const double* state = controller_state_.in(y);
+    for (std::size_t i = 0; i < controller_state_.size; ++i) o << ',' << format_real(state[i]);
     for (double v : controller_signals_) o << ',' << format_real(v);
     for (double v : disturbance_signals_) o << ',' << format_real(v);
     o << '\n';
@@ -136,10 +136,22 @@ class TimeSeriesWriter final : public SimulationObserver {
   std::array<std::size_t, 3> saturated_{0, 0, 0};
   std::size_t samples_ = 0;
   SettlingTracker& tracker_;
+  const StateBlock& controller_state_;
   std::vector<double> ydot_, controller_signals_, disturbance_signals_;
 };
 
 void write_vec(JsonWriter& j, const Vec3& v) { j.array({v[0], v[1], v[2]}); }
+
+// The disturbance's diagnostics about one thing (the host, or the realisation), as an object.
+void write_diagnostics(JsonWriter& j, const Diagnostics& diagnostics, Diagnostic::About about) {
+  j.begin_object();
+  for (const Diagnostic& d : diagnostics) {
+    if (d.about != about) continue;
+    j.key(d.name);
+    std::visit([&](const auto& v) { j.value(v); }, d.value);
+  }
+  j.end_object();
+}
 
 void json_scalar(JsonWriter& j, double v) { j.value(v); }
 void json_scalar(JsonWriter& j, const std::optional<double>& v) { v ? j.value(*v) : j.null(); }
@@ -271,10 +283,13 @@ RunRecord execute_run(const Scenario& scenario, const std::string& out_dir, cons
   if (!out_dir.empty() && scenario.values().boolean("output.errors")) errors.emplace(out_dir + "/errors.csv");
   TimeSeriesWriter writer(scenario, csv ? &csv->stream() : nullptr, errors ? &errors->stream() : nullptr, tracker,
                           run_options.stop_on_interrupt);
+  // The run's own recording first, then the caller's observers, on the same samples and events.
+  SimulationObservers observers{&writer};
+  observers.insert(observers.end(), run_options.observers.begin(), run_options.observers.end());
 
   RunRecord record;
   try {
-    record.simulation = simulate(loop, y0, scenario.span(), scenario.solver_options(), &writer);
+    record.simulation = simulate(loop, y0, scenario.span(), scenario.solver_options(), observers);
   } catch (const IoError&) {
     throw;  // the system failed the run (its files), not the run itself
   } catch (const std::exception& e) {
@@ -296,13 +311,12 @@ RunRecord execute_run(const Scenario& scenario, const std::string& out_dir, cons
     record.failure_reason = "the simulation stopped at t = " + format_real(record.simulation.t_final);
   }
 
-  const auto& y = record.simulation.y_final;
+  const double* y = record.simulation.y_final.data();
+  const StateLayout& layout = loop.layout();
   auto& m = record.metrics;
-  for (int i = 0; i < 3; ++i) {
-    m.iae[i] = y[loop.iae_offset() + i];
-    m.itae[i] = y[loop.itae_offset() + i];
-    m.control_energy[i] = y[loop.energy_offset() + i];
-  }
+  m.iae = layout.block(loop_state::iae).vec3(y);
+  m.itae = layout.block(loop_state::itae).vec3(y);
+  m.control_energy = layout.block(loop_state::control_energy).vec3(y);
   m.duration = record.simulation.t_final - scenario.span().t0;
   m.tolerance = tol[0];
   m.settling_hold = settling.hold;
@@ -358,8 +372,9 @@ void write_summary_json(std::ostream& out, const Scenario& scenario, const RunRe
   if (!record.failure_reason.empty()) j.key("failure_reason").value(record.failure_reason);
   if (sim.failure) {
     j.key("failure").begin_object();
-    j.key("cvode_code").value(static_cast<long>(sim.failure->code));
-    j.key("cvode_flag").value(sim.failure->flag_name);
+    j.key("integrator").value(sim.failure->integrator);
+    j.key("code").value(static_cast<long>(sim.failure->code));
+    j.key("flag").value(sim.failure->flag_name);
     j.key("message").value(sim.failure->message);
     j.key("time").value(sim.failure->time);
     j.key("state").array(sim.failure->state);
@@ -400,26 +415,21 @@ void write_summary_json(std::ostream& out, const Scenario& scenario, const RunRe
 
   // Where the run ended (t_final, or the last time the solver reached before a failure).
   {
-    const auto& loop = scenario.loop();
-    const auto& y = sim.y_final;
+    const StateLayout& layout = scenario.loop().layout();
+    const double* y = sim.y_final.data();
     j.key("final_state").begin_object();
     j.key("t").value(sim.t_final);
-    if (y.size() == loop.size()) {
-      const Vec3 eta(y[ClosedLoop::eta_offset], y[ClosedLoop::eta_offset + 1], y[ClosedLoop::eta_offset + 2]);
-      const Vec3 nu(y[ClosedLoop::nu_offset], y[ClosedLoop::nu_offset + 1], y[ClosedLoop::nu_offset + 2]);
+    if (sim.y_final.size() == layout.size()) {
+      const Vec3 eta = layout.block(loop_state::eta).vec3(y);
       j.key("eta");
       write_vec(j, eta);
       j.key("nu");
-      write_vec(j, nu);
+      write_vec(j, layout.block(loop_state::nu).vec3(y));
       j.key("eta_e");
       write_vec(j, eta - scenario.reference().at(sim.t_final).position);
-      j.key("controller_state")
-          .array(std::vector<double>(y.begin() + ClosedLoop::controller_offset,
-                                     y.begin() + ClosedLoop::controller_offset + loop.controller_state_count()));
-      if (loop.actuator_state_count() > 0)
-        j.key("actuator_state")
-            .array(std::vector<double>(y.begin() + loop.actuator_offset(),
-                                       y.begin() + loop.actuator_offset() + loop.actuator_state_count()));
+      j.key("controller_state").array(layout.block(loop_state::controller_state).values(y));
+      const StateBlock& actuator = layout.block(loop_state::actuator_state);
+      if (actuator.size > 0) j.key("actuator_state").array(actuator.values(y));
     }
     j.end_object();
   }
@@ -478,11 +488,14 @@ void write_summary_json(std::ostream& out, const Scenario& scenario, const RunRe
   j.key("timing").begin_object();
   j.key("wall_s").value(st.wall_s);
   j.end_object();
-  // The machine's part: the wave kernel's clone (AVX-512 fuses multiply-adds) can move the last
-  // bits of the wave loads, so summaries from machines of different instruction sets may differ.
-  j.key("host").begin_object();
-  j.key("wave_kernel_instruction_set").value(waves::WaveKernel::variant_in_use());
-  j.end_object();
+  // What the disturbance reports: the machine's part (a wave kernel's clone: AVX-512 fuses
+  // multiply-adds, which can move the last bits of the loads, so summaries from machines of
+  // different instruction sets may differ) and what it realised.
+  const Diagnostics diagnostics = scenario.disturbance().diagnostics();
+  j.key("host");
+  write_diagnostics(j, diagnostics, Diagnostic::About::host);
+  j.key("disturbance_diagnostics");
+  write_diagnostics(j, diagnostics, Diagnostic::About::realisation);
   j.end_object();
 }
 

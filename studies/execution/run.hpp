@@ -69,6 +69,10 @@ struct RunOptions {
   // "interrupted" and writes nothing, its temporary files removed. A study's runs do not: the
   // runs in flight finish and are journaled.
   bool stop_on_interrupt = false;
+  // Observers of the caller (a claim check, a work-precision study) that see every sample and
+  // event of the run after its own recording, so that they measure the very run whose metrics,
+  // settling and failure handling the record holds. Not owned; none may be null.
+  SimulationObservers observers;
 };
 
 RunRecord execute_run(const Scenario& scenario, const std::string& out_dir = "", const RunOptions& options = {});

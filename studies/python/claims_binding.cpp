@@ -78,9 +78,9 @@ py::dict verify(const ScenarioSpec& spec, const std::string& folder, const std::
   for (const auto& claim : result.claims) claims.append(claim_record(claim));
   py::dict out;
   out["controller"] = controller;
-  out["completed"] = result.simulation.completed;
-  out["t_final"] = result.simulation.t_final;
-  out["failure"] = failure_dict(result.simulation);
+  out["completed"] = result.run.simulation.completed;
+  out["t_final"] = result.run.simulation.t_final;
+  out["failure"] = failure_dict(result.run.simulation);
   out["claims"] = claims;
   out["figures"] = result.figures_status;
   return out;

@@ -40,6 +40,7 @@ py::object failure_dict(const SimulationResult& simulation) {
   const auto& f = *simulation.failure;
   py::dict failure;
   failure["t"] = f.time;
+  failure["integrator"] = f.integrator;
   failure["flag"] = f.flag_name;
   failure["code"] = f.code;
   failure["message"] = f.message;

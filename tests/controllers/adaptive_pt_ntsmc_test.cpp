@@ -72,8 +72,10 @@ double spectral_norm_of_inverse(const Mat3& m) {
 }
 
 struct LhatRecorder : SimulationObserver {
+  explicit LhatRecorder(const ClosedLoop& loop) : controller_state(loop.layout().block(loop_state::controller_state)) {}
+  const StateBlock& controller_state;
   std::vector<double> l_hat;
-  void on_sample(double, const double* y) override { l_hat.push_back(y[ClosedLoop::controller_offset]); }
+  void on_sample(double, const double* y) override { l_hat.push_back(controller_state.in(y)[0]); }
 };
 
 }  // namespace
@@ -123,7 +125,7 @@ TEST_CASE("l_hat never decreases: its derivative is non-negative and it rises al
   SimulationSpan span = sc.span();
   span.t_final = 3.0;
   span.output_interval = 0.01;
-  LhatRecorder rec;
+  LhatRecorder rec(sc.loop());
   const SimulationResult result = simulate(sc.loop(), sc.initial_state(), span, sc.solver_options(), &rec);
   REQUIRE(result.completed);
   REQUIRE(rec.l_hat.size() > 100);
@@ -152,8 +154,9 @@ TEST_CASE("with varsigma = 0 and L_0 = 0 the adaptive law is PT-NTSMC with l = l
   const SimulationResult rf = simulate(fixed.loop(), fixed.initial_state(), span, fixed.solver_options());
   REQUIRE(ra.completed);
   REQUIRE(rf.completed);
-  for (int i = 0; i < 3; ++i)
-    CHECK(ra.y_final[adaptive.loop().iae_offset() + i] == Approx(rf.y_final[fixed.loop().iae_offset() + i]).epsilon(1e-6));
+  const Vec3 iae_adaptive = adaptive.loop().layout().block(loop_state::iae).vec3(ra.y_final.data());
+  const Vec3 iae_fixed = fixed.loop().layout().block(loop_state::iae).vec3(rf.y_final.data());
+  for (int i = 0; i < 3; ++i) CHECK(iae_adaptive[i] == Approx(iae_fixed[i]).epsilon(1e-6));
 }
 
 TEST_CASE("eq. (44): L_0 adds -R^T M_n L_0 s and l_hat adds -R^T M_n ||M_n^-1|| l_hat H sw(s)") {

@@ -180,9 +180,11 @@ TEST_CASE("back-calculation with k_b = 0 gives the as-written run under saturati
   const RunRecord fixed = run(paper52, five);
   // As written the integral winds up to hundreds of m/s and the commanded surge force grows past
   // 10^3 N; with back-calculation the command stays within a few times the 50 N limit.
-  const auto& y = as_written.simulation.y_final;
-  const double wound = std::abs(y[ClosedLoop::controller_offset]);
-  const double held = std::abs(fixed.simulation.y_final[ClosedLoop::controller_offset]);
+  // The surge integral is the controller's first state (the same layout in both runs).
+  const Scenario shape(load_scenario_values(paper52, base));
+  const StateBlock& controller_state = shape.loop().layout().block(loop_state::controller_state);
+  const double wound = std::abs(controller_state.in(as_written.simulation.y_final.data())[0]);
+  const double held = std::abs(controller_state.in(fixed.simulation.y_final.data())[0]);
   CHECK(wound > 20.0);
   CHECK(held < 1.0);
   CHECK(fixed.metrics.iae[0] < 0.5 * as_written.metrics.iae[0]);

@@ -23,8 +23,8 @@ CrossCheckRun run_config(const std::string& config, std::vector<std::string> ove
   const Scenario scenario(load_scenario_values(std::string(USVTRACK_SOURCE_DIR) + "/configs/" + config, overrides));
   const RunRecord record = execute_run(scenario, "");
   REQUIRE(record.status == RunStatus::completed);
-  return {record.metrics.iae, record.simulation.y_final,
-          ClosedLoop::controller_offset + scenario.loop().controller_state_count()};
+  const StateBlock& controller_state = scenario.loop().layout().block(loop_state::controller_state);
+  return {record.metrics.iae, record.simulation.y_final, controller_state.offset + controller_state.size};
 }
 
 double max_relative_iae_difference(const CrossCheckRun& a, const CrossCheckRun& b) {

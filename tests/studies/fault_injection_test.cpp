@@ -84,9 +84,11 @@ void check_failure_summary(const FaultRun& r, const std::string& flag) {
   CHECK(r.summary.find("status")->string() == "failed");
   const JsonValue* failure = r.summary.find("failure");
   REQUIRE(failure != nullptr);
-  CHECK(failure->find("cvode_flag")->string() == flag);
-  CHECK(failure->find("cvode_code")->number() == f.code);
-  CHECK(failure->find("cvode_code")->number() < 0);
+  CHECK(f.integrator == "CVODE");  // these runs are CVODE BDF
+  CHECK(failure->find("integrator")->string() == f.integrator);
+  CHECK(failure->find("flag")->string() == flag);
+  CHECK(failure->find("code")->number() == f.code);
+  CHECK(failure->find("code")->number() < 0);
   CHECK(failure->find("time")->number() == f.time);
   CHECK(r.summary.find("final_state")->find("t")->number() == f.time);
   const auto& state = failure->find("state")->items();

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <variant>
 
 #include "usvtrack/core/disturbance_registry.hpp"
 #include "usvtrack/core/errors.hpp"
@@ -157,4 +158,41 @@ TEST_CASE("usvtrack run records waves.kernel_precision, and double gives the sam
   CHECK(dbl.find("\"waves.kernel_precision\": \"double\"") != std::string::npos);
   CHECK(single.find("\"waves.kernel_precision\": \"single\"") != std::string::npos);
   std::filesystem::remove_all(dir);
+}
+
+namespace {
+
+const usv::Diagnostic* diagnostic(const usv::Diagnostics& all, const std::string& name) {
+  for (const auto& d : all)
+    if (d.name == name) return &d;
+  return nullptr;
+}
+
+}  // namespace
+
+TEST_CASE("the waves disturbance reports its kernel's instruction set as the host's and its sea as realised", "[waves]") {
+  using About = usv::Diagnostic::About;
+  const auto sea = make_waves({"waves.kernel_precision=single", "waves.frequency_bands=6", "waves.directions=4",
+                               "waves.skip_tolerance=0.05"});
+  const auto& waves = dynamic_cast<const WaveDisturbance&>(*sea);
+  const usv::Diagnostics all = sea->diagnostics();
+  REQUIRE(all.size() == 4);
+  const auto* variant = diagnostic(all, "wave_kernel_instruction_set");
+  REQUIRE(variant != nullptr);
+  CHECK(variant->about == About::host);
+  CHECK(std::get<std::string>(variant->value) == waves.kernel().variant());
+  CHECK(WaveKernel::variant_supported(std::get<std::string>(variant->value)));
+  const auto* precision = diagnostic(all, "wave_kernel_precision");
+  REQUIRE(precision != nullptr);
+  CHECK(precision->about == About::realisation);
+  CHECK(std::get<std::string>(precision->value) == "single");
+  const auto* components = diagnostic(all, "wave_components");
+  const auto* active = diagnostic(all, "wave_active_components");
+  REQUIRE(components != nullptr);
+  REQUIRE(active != nullptr);
+  CHECK(std::get<double>(components->value) == 24.0);  // 6 bands x 4 directions
+  // The skip tolerance leaves out the weakest: fewer kept, as the kernel counts them.
+  CHECK(std::get<double>(active->value) == static_cast<double>(waves.kernel().active_components()));
+  CHECK(std::get<double>(active->value) < 24.0);
+  CHECK(std::get<std::string>(diagnostic(make_waves({})->diagnostics(), "wave_kernel_precision")->value) == "double");
 }

@@ -208,12 +208,49 @@ TEST_CASE("on a run the solver did not finish no claim holds: they are not reach
   // sign switching (eq. 32 as printed) chatters; one step allowed per output interval stops the solver early
   const Scenario scenario = scenario_51({"simulation.duration=2", "pt-ntsmc.switching=sign", "solver.max_steps=1"});
   const VerifyRunResult r = verify_run(scenario, "", quiet());
-  REQUIRE_FALSE(r.simulation.completed);
+  REQUIRE_FALSE(r.run.simulation.completed);
   for (const auto& c : r.claims) {
     INFO(c.name);
     CHECK(c.verdict != Verdict::holds);
     CHECK(c.verdict != Verdict::holds_within_tolerance);
   }
+}
+
+TEST_CASE("a run that fails where it starts is verified as the run reports it: failed, its reason in the claims") {
+  // The test-only disturbance throws from its first evaluation, the first output sample, outside
+  // the solver's callbacks: the run's failure handling makes that a failed run, not an error.
+  const Scenario scenario =
+      scenario_51({"disturbance.type=fault-injection", "fault-injection.kind=throw", "fault-injection.onset=0",
+                   "simulation.duration=1"});
+  const auto out = usv::testing::scratch_path("verify-failed-at-start");
+  fs::create_directories(out);
+  const VerifyRunResult r = verify_run(scenario, out.string(), quiet());
+  CHECK(r.run.status == RunStatus::failed);
+  CHECK_THAT(r.run.failure_reason, Catch::Contains("injected fault"));
+  CHECK(r.trace.samples.empty());
+  REQUIRE_FALSE(r.claims.empty());
+  for (const auto& c : r.claims) {
+    INFO(c.name);
+    CHECK(c.verdict != Verdict::holds);
+    CHECK(c.verdict != Verdict::holds_within_tolerance);
+  }
+  const JsonValue claims = read_json_file((out / "claims.json").string());
+  CHECK(claims.find("status")->string() == "failed");
+  CHECK_THAT(claims.find("failure")->string(), Catch::Contains("injected fault"));
+}
+
+TEST_CASE("verify takes its settling times from the run it checks: the same as the run's summary") {
+  const Scenario scenario = scenario_51({"simulation.duration=3"});
+  const VerifyRunResult r = verify_run(scenario, "", quiet());
+  const RunRecord alone = execute_run(scenario);
+  REQUIRE(r.run.status == RunStatus::completed);
+  for (int i = 0; i < 3; ++i) {
+    REQUIRE(alone.metrics.convergence_time[i].has_value());
+    CHECK(r.trace.eta_e_convergence[i] == alone.metrics.convergence_time[i]);
+  }
+  CHECK(r.trace.eta_e_convergence_overall == alone.metrics.convergence_time_overall);
+  CHECK(r.run.metrics.iae == alone.metrics.iae);
+  CHECK(r.run.simulation.stats.steps == alone.simulation.stats.steps);
 }
 
 TEST_CASE("verify draws the figures of V1, dV1/dt and |s| against h, and says so in claims.md when matplotlib is missing") {

@@ -10,10 +10,13 @@
 
 #include "usvtrack/studies/execution/run.hpp"
 #include "usvtrack/studies/setup/scenario.hpp"
+#include "usvtrack/studies/storage/json_reader.hpp"
 #include "tests/studies/child_process.hpp"
 #include "tests/studies/cli_test_support.hpp"
 
 using namespace usv::testing;
+using usv::JsonValue;
+using usv::read_json_file;
 namespace fs = std::filesystem;
 
 namespace {
@@ -129,7 +132,7 @@ TEST_CASE("a run writes the time series and a summary with the required fields")
                           "\"status\": \"completed\"", "\"iae\"", "\"itae\"", "\"convergence_time\"", "\"events\"",
                           "\"name\": \"predefined_time\"", "\"controller_parameters\"", "\"chi\"", "\"solver\"",
                           "\"rtol\"", "\"steps\"", "\"rhs_evals\"", "\"wall_s\"", "\"sundials_version\"",
-                          "\"integrator\": \"CVODE\"", "\"wave_kernel_instruction_set\""})
+                          "\"integrator\": \"CVODE\"", "\"host\"", "\"disturbance_diagnostics\""})
     CHECK(summary.find(key) != std::string::npos);
   const std::string csv = read_text(out / "timeseries.csv");
   const std::string header = csv.substr(0, csv.find('\n'));
@@ -169,9 +172,56 @@ TEST_CASE("a solver failure is reported with its CVODE code, time and state, and
   CHECK(r.output.find("CV_TOO_MUCH_WORK") != std::string::npos);
   const std::string summary = read_text(out / "summary.json");
   CHECK(summary.find("\"status\": \"failed\"") != std::string::npos);
-  CHECK(summary.find("\"cvode_flag\": \"CV_TOO_MUCH_WORK\"") != std::string::npos);
-  CHECK(summary.find("\"cvode_code\": -1") != std::string::npos);
-  CHECK(summary.find("\"state\": [") != std::string::npos);
+  const JsonValue failure = *read_json_file((out / "summary.json").string()).find("failure");
+  CHECK(failure.find("integrator")->string() == "CVODE");
+  CHECK(failure.find("flag")->string() == "CV_TOO_MUCH_WORK");
+  CHECK(failure.find("code")->number() == -1);
+  CHECK(failure.find("state")->items().size() > 6);
+  CHECK(failure.find("cvode_flag") == nullptr);
+}
+
+TEST_CASE("an ARKODE failure names ARKODE as the integrator whose flag and code the summary gives") {
+  // RK4 at 0.5 s is far beyond its stability limit on this loop: the state leaves the range of doubles.
+  const fs::path out = scratch_path("arkode-failure");
+  const auto r = run_cli("run " + config + " --controller ai-ftsmc --set solver.method=rk4 --set solver.step=0.5 "
+                         "--set output.timeseries=false --out " + out.string());
+  INFO(r.output);
+  CHECK(r.status == 1);
+  const JsonValue summary = read_json_file((out / "summary.json").string());
+  CHECK(summary.find("status")->string() == "failed");
+  const JsonValue* failure = summary.find("failure");
+  REQUIRE(failure != nullptr);
+  CHECK(failure->find("integrator")->string() == "ARKODE");
+  CHECK(failure->find("flag")->string().rfind("ARK_", 0) == 0);
+  CHECK(failure->find("code")->number() < 0);
+  CHECK(summary.find("failure_reason")->string().find(failure->find("flag")->string()) == 0);
+}
+
+TEST_CASE("the summary writes what the disturbance reports: the wave kernel's on this host and of its sea") {
+  const fs::path waves = scratch_path("diagnostics-waves");
+  auto r = run_cli("run --config " + paper_52 + " --set simulation.duration=0.05 --set output.timeseries=false "
+                   "--set waves.kernel_precision=single --out " + waves.string());
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  const JsonValue sea = read_json_file((waves / "summary.json").string());
+  const std::string variant = sea.find("host")->find("wave_kernel_instruction_set")->string();
+  CHECK((variant == "avx512f" || variant == "avx2" || variant == "x86-64"));
+  CHECK(sea.find("host")->members().size() == 1);
+  const JsonValue* realised = sea.find("disturbance_diagnostics");
+  REQUIRE(realised != nullptr);
+  CHECK(realised->find("wave_kernel_precision")->string() == "single");
+  CHECK(realised->find("wave_components")->number() == 2500);  // 50 frequency bands x 50 directions
+  const double active = realised->find("wave_active_components")->number();
+  CHECK((active > 0 && active <= 2500));
+
+  // The sinusoid runs the same on every machine and realises nothing: both objects are empty.
+  const fs::path sinusoid = scratch_path("diagnostics-sinusoid");
+  r = run_cli("run " + config + " --set simulation.duration=0.05 --set output.timeseries=false --out " +
+              sinusoid.string());
+  REQUIRE(r.status == 0);
+  const JsonValue plain = read_json_file((sinusoid / "summary.json").string());
+  CHECK(plain.find("host")->members().empty());
+  CHECK(plain.find("disturbance_diagnostics")->members().empty());
 }
 
 TEST_CASE("a config with CR LF or lone CR line ends or a byte-order mark runs as written, not as defaults") {
