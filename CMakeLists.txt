@@ -127,7 +127,7 @@ target_link_libraries(usvtrack_cli PRIVATE usvtrack_studies usvtrack_warnings)
 
 # Plugins: a MODULE library linked to usvtrack::plugin, which is the simulation library and
 # nothing of the application. The definition switches the registration macros to plugin mode
-# (core/plugin_registration.hpp, core/plugin_abi.hpp).
+# (core/registry.hpp and the kind headers, core/plugin_abi.hpp).
 add_library(usvtrack_plugin INTERFACE)
 target_link_libraries(usvtrack_plugin INTERFACE usvtrack_simulation)
 target_compile_definitions(usvtrack_plugin INTERFACE USVTRACK_BUILDING_PLUGIN)

@@ -1,6 +1,8 @@
-# Every header is included as <usvtrack/FOLDER/NAME.hpp>, in the tree as from an installed package:
-# the build tree's include root holds usvtrack/ with links to the source folders beside the
-# generated build_info.hpp; the install tree holds include/usvtrack/ with the same layout.
+# Every header is included by its path usvtrack/FOLDER/NAME.hpp, the same in the tree (with quotes:
+# #include "usvtrack/core/closed_loop.hpp") as in a program built against the installed package
+# (which may write <usvtrack/...>): the build tree's include root holds usvtrack/ with links to the
+# source folders beside the generated build_info.hpp; the install tree holds include/usvtrack/ with
+# the same layout.
 add_library(usvtrack_headers INTERFACE)
 foreach(_folder core models controllers integrators studies)
   file(CREATE_LINK ${PROJECT_SOURCE_DIR}/${_folder} ${PROJECT_BINARY_DIR}/generated/usvtrack/${_folder} SYMBOLIC)

@@ -1,7 +1,7 @@
 find_package(Catch2 2 REQUIRED)
 include(Catch)
 
-# Tests mirror the modules: tests/models/waves_test.cpp tests models/waves.cpp.
+# Tests mirror the modules: tests/models/waves/wave_kernel_test.cpp tests models/waves/wave_kernel.cpp.
 file(GLOB_RECURSE USVTRACK_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(usvtrack_tests main.cpp support/fault_injection.cpp ${USVTRACK_TEST_SOURCES})
 target_link_libraries(usvtrack_tests PRIVATE usvtrack_studies usvtrack_warnings Catch2::Catch2

@@ -72,7 +72,7 @@ class StudyInterrupted : public std::runtime_error {
   StudyInterrupted(int signal, std::string out_dir, std::size_t done, std::size_t total);
   int signal;
   std::string out_dir;
-  std::size_t done, total;  // runs journaled (from earlier sessions too) and runs of the study
+  std::size_t done, total;  // runs journaled (by earlier commands too) and runs of the study
 };
 
 }  // namespace usv

@@ -248,8 +248,8 @@ StudyTally execute_study(const std::string& config_path, const std::vector<std::
   if (options.resume && root) {
     std::vector<std::size_t> listed;
     for (std::size_t i = 0; i < runs.size(); ++i)
-      if (!waiting.count(i)) listed.push_back(i);  // not journaled by an earlier session
-    // A run that was in flight when that session died may have left a partial folder. A grid's
+      if (!waiting.count(i)) listed.push_back(i);  // not journaled by an earlier command
+    // A run that was in flight when that command died may have left a partial folder. A grid's
     // folders are found by listing runs/ (not by asking for each of its runs).
     if (!out_dir.empty()) {
       namespace fs = std::filesystem;

@@ -61,7 +61,7 @@ def test_to_pandas_has_the_columns_and_rows_of_the_timeseries(python_run_5_1):
     assert numpy.array_equal(frame["t"].to_numpy(), python_run_5_1.timeseries["t"])
 
 
-def test_the_one_line_of_the_issue_prints_the_iae_of_the_cli(cli_run_5_1):
+def test_the_one_line_of_the_readme_prints_the_iae_of_the_cli(cli_run_5_1):
     _, summary = cli_run_5_1
     line = ("import usvtrack; r = usvtrack.run(usvtrack.Scenario.from_config('configs/paper-5.1.ini')); "
             "print(r.metrics['iae'])")

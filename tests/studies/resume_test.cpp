@@ -110,7 +110,7 @@ TEST_CASE("a sweep killed with SIGKILL part-way and resumed writes the runs.csv 
   REQUIRE(resumed.status == 0);
   CHECK(read_bytes(out / "runs.csv") == read_bytes(reference / "runs.csv"));
   CHECK(read_bytes(out / "study.json") == read_bytes(reference / "study.json"));
-  // Only the missing runs ran again: the journal of the first session is kept as it was
+  // Only the missing runs ran again: the journal of the interrupted command is kept as it was
   // (less a torn last record) and the resumed one appended the others.
   const std::string journal_after = read_bytes(out / "journal");
   CHECK(journal_after.compare(0, before.valid_bytes, journal_before, 0, before.valid_bytes) == 0);
