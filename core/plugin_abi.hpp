@@ -26,7 +26,7 @@
 //
 // Raise USVTRACK_PLUGIN_ABI_VERSION whenever a type a plugin sees changes its layout or
 // virtual functions: Controller, ControllerSetup, ControlInput, ControlOutput, ControllerFactory,
-// Disturbance, DisturbanceFactory, Reference, ReferenceSample, ReferenceFactory, VesselModel,
+// Disturbance, Diagnostic, DisturbanceFactory, Reference, ReferenceSample, ReferenceFactory, VesselModel,
 // RigidBodyTerms, VesselModels, VesselFactory, ParameterSpec, ParameterView, ParameterValues,
 // ReportValue, TimeEvent, Actuator, ActuatorView; or when an entry point is added or changes.
 //
@@ -36,9 +36,11 @@
 // usvtrack_plugin_references, usvtrack_plugin_vessels; every entry point optional but the version);
 // 4, ParameterSpec's conditions are clauses of terms on any key or a property of the run (used_when)
 // and it holds values allowed besides its range (also_allowed).
+// 5, Disturbance reports its diagnostics (Disturbance::diagnostics, core/diagnostic.hpp) and
+// ParameterValues holds each value parsed once, beside its text.
 #include <vector>
 
-#define USVTRACK_PLUGIN_ABI_VERSION 4
+#define USVTRACK_PLUGIN_ABI_VERSION 5
 
 namespace usv {
 

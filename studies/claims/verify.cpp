@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <initializer_list>
 #include <sstream>
 
 #include "usvtrack/controllers/manifold_provider.hpp"
@@ -9,6 +10,7 @@
 #include "usvtrack/core/text.hpp"
 #include "usvtrack/core/user_code.hpp"
 #include "usvtrack/core/user_parts.hpp"
+#include "usvtrack/studies/storage/csv_text.hpp"
 #include "usvtrack/studies/storage/data_files.hpp"
 #include "usvtrack/studies/storage/finished_folder.hpp"
 #include "usvtrack/studies/storage/output_dir.hpp"
@@ -111,30 +113,31 @@ std::string verify_timeseries_csv(const LyapunovTrace& trace, const ClaimContext
   for (int i = 0; i < 3; ++i) lemma[i] = lemma2_for_X(ctx.manifold, ctx.solution.a[i], ctx.solution.X0[i]);
   const double layer = ctx.switching == Switching::sat ? ctx.boundary_layer : ctx.sign_s_tolerance;
 
-  std::ostringstream o;
-  o << "t";
+  std::vector<std::string> header{"t"};
   auto head = [&](const std::string& prefix, const char* const* names) {
-    for (int i = 0; i < 3; ++i) o << ',' << prefix << names[i];
+    for (int i = 0; i < 3; ++i) header.push_back(prefix + names[i]);
   };
+  auto names = [&](std::initializer_list<const char*> list) { header.insert(header.end(), list.begin(), list.end()); };
   const char* dof[3] = {"x", "y", "psi"};
   const char* body[3] = {"X", "Y", "N"};
   head("", dof);
-  o << ",x_d,y_d,psi_d";
+  names({"x_d", "y_d", "psi_d"});
   head("e_", dof);
   head("X_", dof);
   head("Xdot_", dof);
   head("s_", dof);
   head("s_dot_", dof);
-  o << ",s_norm,s_abs_max,layer_h,inside_layer,V1,dV1_dt";
+  names({"s_norm", "s_abs_max", "layer_h", "inside_layer", "V1", "dV1_dt"});
   head("d_l_", dof);
-  o << ",d_l_norm,saturation_deficit_norm,H,Minv_norm,d_l_norm_over_H";
+  names({"d_l_norm", "saturation_deficit_norm", "H", "Minv_norm", "d_l_norm_over_H"});
   head("tau_cmd_", body);
   head("tau_", body);
   head("V2_", dof);
   head("dV2_dt_", dof);
   head("lemma2_rhs_", dof);
-  if (adaptive) o << ",l_hat,l_hat_dot,V3,dV3_dt,Upsilon,minus_Upsilon_sqrt_V3";
-  o << '\n';
+  if (adaptive) names({"l_hat", "l_hat_dot", "V3", "dV3_dt", "Upsilon", "minus_Upsilon_sqrt_V3"});
+  std::ostringstream o;
+  o << csv_line(header);
 
   for (std::size_t k = 0; k < trace.samples.size(); ++k) {
     const auto& s = trace.samples[k];
@@ -181,11 +184,15 @@ VerifyRunResult verify_run(const Scenario& scenario, const std::string& out_dir,
   VerifyRunResult result;
   result.context = claim_context(scenario, options);
   LyapunovRecorder recorder(scenario, manifold_of(scenario));
-  result.simulation =
-      simulate(scenario.loop(), scenario.initial_state(), scenario.span(), scenario.solver_options(), &recorder);
+  RunOptions run_options;
+  run_options.observers = {&recorder};
+  result.run = execute_run(scenario, "", run_options);
+  const SimulationResult& simulation = result.run.simulation;
   result.trace = recorder.take();
-  result.context.t_end = result.simulation.t_final;
-  result.context.completed = result.simulation.completed;
+  result.trace.eta_e_convergence = result.run.metrics.convergence_time;
+  result.trace.eta_e_convergence_overall = result.run.metrics.convergence_time_overall;
+  result.context.t_end = simulation.t_final;
+  result.context.completed = simulation.completed;
   result.claims = evaluate_run_claims(result.trace, result.context);
   if (out_dir.empty()) return result;
 
@@ -193,21 +200,18 @@ VerifyRunResult verify_run(const Scenario& scenario, const std::string& out_dir,
   ClaimsHeader header;
   header.facts = {{"controller", scenario.controller_name()},
                   {"config", options.config_path.empty() ? "(defaults)" : options.config_path},
-                  {"status", result.simulation.completed ? "completed" : "failed"},
+                  {"status", to_string(result.run.status)},
                   {"switching", result.context.switching == Switching::sat ? "sat" : "sign"},
                   {"saturation", scenario.values().text("saturation.enabled")},
                   {"disturbance", scenario.values().text("disturbance.type")},
                   {"initial.eta", scenario.values().text("initial.eta")}};
   const double l_est = estimated_disturbance_bound(result.trace);
-  header.numbers = {{"t_end", result.simulation.t_final},
+  header.numbers = {{"t_end", simulation.t_final},
                     {"predefined_time", result.context.manifold.predefined_time},
                     {"settling_time", result.context.manifold.settling_time},
                     {"boundary_layer_h", result.context.boundary_layer},
                     {"l_estimated_from_run", l_est}};
-  if (result.simulation.failure)
-    header.facts.push_back({"failure", result.simulation.failure->flag_name + " at t = " +
-                                           format_real(result.simulation.failure->time) + ": " +
-                                           result.simulation.failure->message});
+  if (!result.run.failure_reason.empty()) header.facts.push_back({"failure", result.run.failure_reason});
   for (const auto& p : scenario.controller().parameters()) {
     std::string v = p.text;
     for (std::size_t i = 0; i < p.numbers.size(); ++i) v += (i ? ", " : "") + format_real(p.numbers[i]);

@@ -4,9 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <ctime>
 #include <exception>
-#include <sstream>
 
 #include "usvtrack/core/errors.hpp"
 #include "usvtrack/core/parameters.hpp"
@@ -14,23 +12,27 @@
 #include "usvtrack/integrators/simulator.hpp"
 #include "usvtrack/studies/execution/run.hpp"
 #include "usvtrack/studies/setup/scenario.hpp"
-#include "usvtrack/studies/reports/metrics_table.hpp"
+#include "usvtrack/studies/storage/csv_text.hpp"
 #include "usvtrack/studies/reports/figures.hpp"
-#include "usvtrack/studies/execution/thread_pool.hpp"
+#include "usvtrack/studies/execution/parallel_for.hpp"
 
 namespace usv {
 
 namespace {
 
-// eta on the output grid.
+// eta on the output grid, as an observer of the run.
 class EtaRecorder final : public SimulationObserver {
  public:
+  void watch(const ClosedLoop& loop) { eta_block_ = &loop.layout().block(loop_state::eta); }
   void on_sample(double t, const double* y) override {
     times.push_back(t);
-    eta.emplace_back(y[ClosedLoop::eta_offset], y[ClosedLoop::eta_offset + 1], y[ClosedLoop::eta_offset + 2]);
+    eta.push_back(eta_block_->vec3(y));
   }
   std::vector<double> times;
   std::vector<Vec3> eta;
+
+ private:
+  const StateBlock* eta_block_ = nullptr;
 };
 
 struct Setting {
@@ -102,34 +104,29 @@ void check_work_precision_request(const WorkPrecisionRequest& r) {
 
 namespace {
 
-double thread_cpu_seconds() {
-  timespec now{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
-  return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
-}
-
-// Runs one setting into point and trace; failures are recorded, not thrown.
+// Runs one setting into point and trace, through execute_run with the trace as its observer
+// (writing no files): the run's status, reason, IAE, solver statistics and its wall and CPU
+// time (SolverStats::cpu_s, the thread's). Failures are recorded, not thrown.
 void run_setting(const WorkPrecisionRequest& request, const Setting& setting, WorkPrecisionPoint& point,
                  EtaRecorder& trace) {
   point = setting.point;
   try {
     const Scenario scenario(load_scenario_values(request.config, joined(request.overrides, setting.overrides)));
-    const auto& loop = scenario.loop();
-    const double cpu_start = thread_cpu_seconds();
-    const SimulationResult sim =
-        simulate(loop, scenario.initial_state(), scenario.span(), scenario.solver_options(), &trace);
-    point.cpu_s = thread_cpu_seconds() - cpu_start;
-    point.steps = sim.stats.steps;
-    point.rhs_evals = sim.stats.rhs_evals;
-    point.quadrature_rhs_evals = sim.stats.quadrature_rhs_evals;
-    point.wall_s = sim.stats.wall_s;
-    for (int i = 0; i < 3; ++i) point.iae[i] = sim.y_final[loop.iae_offset() + i];
-    if (sim.failure) {
-      point.status = RunStatus::failed;
-      point.reason = sim.failure->flag_name + " at t = " + format_real(sim.failure->time) + ": " + sim.failure->message;
-    } else {
-      point.status = RunStatus::completed;
-    }
+    trace.watch(scenario.loop());
+    RunOptions options;
+    options.observers = {&trace};
+    const RunRecord run = execute_run(scenario, "", options);
+    const SolverStats& stats = run.simulation.stats;
+    point.cpu_s = stats.cpu_s;
+    point.steps = stats.steps;
+    point.rhs_evals = stats.rhs_evals;
+    point.quadrature_rhs_evals = stats.quadrature_rhs_evals;
+    point.wall_s = stats.wall_s;
+    point.iae = run.metrics.iae;
+    point.status = run.status;
+    point.reason = run.failure_reason;
+  } catch (const IoError&) {
+    throw;  // the system failed, not the setting
   } catch (const std::exception& e) {
     point.status = RunStatus::failed;
     point.reason = e.what();
@@ -219,21 +216,21 @@ WorkPrecisionOutcome run_work_precision(const WorkPrecisionRequest& request) {
 }
 
 std::string work_precision_csv(const WorkPrecisionOutcome& outcome) {
-  std::ostringstream o;
-  o << "method,rtol,atol,step,erk_pair,status,reason,max_eta_error,iae_relative_error,iae_x,iae_y,iae_psi,steps,"
-       "rhs_evals,quadrature_rhs_evals,wall_s,cpu_s\n";
+  std::string csv = csv_line({"method", "rtol", "atol", "step", "erk_pair", "status", "reason", "max_eta_error",
+                              "iae_relative_error", "iae_x", "iae_y", "iae_psi", "steps", "rhs_evals",
+                              "quadrature_rhs_evals", "wall_s", "cpu_s"});
   auto row = [&](const WorkPrecisionPoint& p) {
     const bool measured = p.status == RunStatus::completed;
-    o << p.method << ',' << setting_field(p.rtol) << ',' << setting_field(p.atol) << ',' << setting_field(p.step)
-      << ',' << p.erk_pair << ',' << to_string(p.status) << ',' << csv_text(p.reason) << ',' << (measured ? format_real(p.max_eta_error) : "") << ','
-      << (measured ? format_real(p.iae_relative_error) : "");
-    for (int i = 0; i < 3; ++i) o << ',' << (measured ? format_real(p.iae[i]) : "");
-    o << ',' << p.steps << ',' << p.rhs_evals << ',' << p.quadrature_rhs_evals << ',' << format_real(p.wall_s) << ','
-      << format_real(p.cpu_s) << '\n';
+    const auto error = [&](double v) { return measured ? format_real(v) : std::string(); };
+    csv += csv_line({p.method, setting_field(p.rtol), setting_field(p.atol), setting_field(p.step), p.erk_pair,
+                     to_string(p.status), p.reason, error(p.max_eta_error), error(p.iae_relative_error),
+                     error(p.iae[0]), error(p.iae[1]), error(p.iae[2]), std::to_string(p.steps),
+                     std::to_string(p.rhs_evals), std::to_string(p.quadrature_rhs_evals), format_real(p.wall_s),
+                     format_real(p.cpu_s)});
   };
   row(outcome.reference);
   for (const auto& p : outcome.points) row(p);
-  return o.str();
+  return csv;
 }
 
 }  // namespace usv
