@@ -184,14 +184,13 @@ TEST_CASE("a second SIGINT ends a Monte Carlo study at once with status 130, and
   REQUIRE(stopped.exited);
   CHECK(stopped.status == 130);
   CHECK_THAT(stopped.output, Catch::Contains("stopped at once") && Catch::Contains("--resume"));
-  // The runs in flight were discarded: a folder the journal does not record is unfinished
-  // (--resume deletes it and runs it again), and every journaled run has its summary.
+  // The runs in flight were discarded: every journaled run has its summary, and a folder the journal
+  // does not record (unfinished, or finished as the process ended) is deleted and run again by --resume.
   const JournalContents journal = journal_of(out);
   REQUIRE(journal.finished.size() < 16);
   std::set<std::string> journaled;
   for (const auto& [index, label] : journal.labels) journaled.insert(label);
-  for (const auto& name : run_folders(out))
-    CHECK(fs::exists(out / "runs" / name / "summary.json") == (journaled.count(name) == 1));
+  for (const auto& name : journaled) CHECK(fs::exists(out / "runs" / name / "summary.json"));
   CHECK_FALSE(fs::exists(out / "statistics.csv"));
 
   const Ended resumed = run_to_end(with(montecarlo(out), {"--resume"}), log);
