@@ -14,7 +14,8 @@
 #include "usvtrack/studies/execution/run.hpp"
 #include "usvtrack/studies/setup/scenario.hpp"
 #include "usvtrack/studies/execution/grid.hpp"
-#include "usvtrack/studies/drivers/sweep.hpp"
+#include "usvtrack/studies/drivers/study_plans.hpp"
+#include "usvtrack/studies/drivers/study_tables.hpp"
 
 namespace {
 
@@ -71,7 +72,7 @@ void BM_run_peak_heap(benchmark::State& state) {
 }
 BENCHMARK(BM_run_peak_heap)->Arg(50)->Arg(500)->Arg(5000)->Unit(benchmark::kMillisecond)->Iterations(1);
 
-// A sweep of N runs through run_sweep, writing everything a sweep writes (runs.csv, timings.csv,
+// A sweep of N runs through run_planned_study, writing everything a sweep writes (runs.csv, timings.csv,
 // study.json, the journal, a summary.json per run) into a scratch folder.
 long long sweep_peak(const std::string& grid, const std::string& name) {
   namespace fs = std::filesystem;
@@ -81,12 +82,13 @@ long long sweep_peak(const std::string& grid, const std::string& name) {
   usv::SweepRequest request;
   request.config = USVTRACK_SOURCE_DIR "/configs/paper-5.1.ini";
   request.overrides = {"output.timeseries=false", "simulation.duration=0.5"};
-  request.axes = usv::parse_grids({grid}, usv::scenario_schema());
+  request.grids = {grid};
   request.out_dir = dir.string();
   request.options.jobs = 1;
   request.options.progress.quiet = true;
+  const usv::StudyPlan plan = usv::plan_sweep(request);
   const long long base = start_measuring();
-  const usv::StudyTally tally = usv::run_sweep(request);
+  const usv::StudyTally tally = usv::run_planned_study(plan);
   benchmark::DoNotOptimize(tally.failed);
   const long long peak = peak_bytes.load() - base;
   fs::remove_all(dir);

@@ -11,7 +11,8 @@
 #include "usvtrack/core/errors.hpp"
 #include "usvtrack/studies/setup/scenario.hpp"
 #include "usvtrack/studies/execution/grid.hpp"
-#include "usvtrack/studies/drivers/sweep.hpp"
+#include "usvtrack/studies/drivers/study_plans.hpp"
+#include "usvtrack/studies/drivers/study_tables.hpp"
 
 namespace {
 
@@ -23,12 +24,13 @@ void prepare_only(const std::string& grid, benchmark::State& state) {
   usv::SweepRequest request;
   request.config = USVTRACK_SOURCE_DIR "/configs/paper-5.1.ini";
   request.overrides = {"output.timeseries=false", "output.max_bytes=1"};
-  request.axes = usv::parse_grids({grid}, usv::scenario_schema());
+  request.grids = {grid};
   request.out_dir = dir.string();
   request.options.progress.quiet = true;
+  const usv::StudyPlan plan = usv::plan_sweep(request);
   for (auto _ : state) {
     try {
-      usv::run_sweep(request);
+      usv::run_planned_study(plan);
       state.SkipWithError("the study ran: output.max_bytes did not stop it");
     } catch (const usv::ConfigError&) {
       // refused where preparation ends, as intended

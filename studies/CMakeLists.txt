@@ -12,6 +12,7 @@ add_library(usvtrack_studies SHARED
   setup/plugin_loader.cpp
   setup/key_use.cpp
   setup/scenario.cpp
+  setup/scenario_source.cpp
   storage/atomic_file.cpp
   storage/data_files.cpp
   storage/file_checksum.cpp
@@ -33,6 +34,7 @@ add_library(usvtrack_studies SHARED
   execution/run.cpp
   execution/run_dispatch.cpp
   execution/run_list.cpp
+  execution/study_plan.cpp
   execution/study_runner.cpp
   execution/summary_values.cpp
   execution/thread_pool.cpp
@@ -42,6 +44,8 @@ add_library(usvtrack_studies SHARED
   drivers/montecarlo.cpp
   drivers/reproduce.cpp
   drivers/reproduce_plan.cpp
+  drivers/study_plans.cpp
+  drivers/study_tables.cpp
   drivers/sweep.cpp
   drivers/work_precision.cpp
   reports/error_envelope.cpp
@@ -60,6 +64,7 @@ add_library(usvtrack_studies SHARED
   cli/distributed_command.cpp
   cli/montecarlo_command.cpp
   cli/reproduce_command.cpp
+  cli/study_command.cpp
   cli/study_options.cpp
   cli/sweep_command.cpp
   cli/verify_command.cpp

@@ -30,6 +30,7 @@
 #include "usvtrack/studies/execution/run.hpp"
 #include "usvtrack/studies/execution/summary_values.hpp"
 #include "usvtrack/studies/setup/scenario.hpp"
+#include "usvtrack/studies/drivers/study_plans.hpp"
 #include "usvtrack/studies/execution/interrupt.hpp"
 #include "usvtrack/studies/execution/user_exit.hpp"
 #include "usvtrack/build_info.hpp"
@@ -236,18 +237,20 @@ void note_config_source(const ParameterValues& values, const std::string& comman
 namespace {
 
 // A key given twice (--set k=1 --set k=2, or --controller with --set controller.name) is
-// refused: which value was meant cannot be told from the command line.
+// refused: which value was meant cannot be told from the command line. The rule is the study
+// plans' (studies/drivers/study_plans.hpp), for every command.
 void check_repeated_keys(const po::variables_map& vm) {
   if (!vm.count("set")) return;
-  std::map<std::string, std::string> seen;  // key -> the --set item that gave it
-  if (vm.count("controller")) seen["controller.name"] = "--controller " + vm["controller"].as<std::string>();
+  const std::string controller = vm.count("controller") ? vm["controller"].as<std::string>() : "";
+  std::vector<StudyOverride> overrides;
   for (const auto& item : vm["set"].as<std::vector<std::string>>()) {
-    const std::string key = override_key(item);
-    const auto [it, inserted] = seen.emplace(key, "--set " + item);
-    if (!inserted)
-      throw ConfigError("command line: config key '" + printable(key) + "' is given twice ('" + printable(it->second) +
-                        "' and '--set " + printable(item) + "'); allowed: each key once");
+    StudyOverride o;  // as given: an item without '=' is refused, naming it, where it is read
+    o.key = override_key(item);
+    o.value = item.find('=') == std::string::npos ? std::string() : item.substr(item.find('=') + 1);
+    overrides.push_back(std::move(o));
   }
+  for (auto& o : request_overrides({}, controller)) overrides.push_back(std::move(o));
+  refuse_repeated_keys(overrides);
 }
 
 // A Boost.Program_options message quotes the user's words ('--jobs', the value given): each quoted

@@ -1,6 +1,7 @@
 #include "usvtrack/studies/drivers/compare.hpp"
 
 #include <cstdio>
+#include <ostream>
 #include <set>
 
 #include "usvtrack/core/controller_registry.hpp"
@@ -118,46 +119,32 @@ std::string compare_tables_markdown(const StudyOutcome& outcome) {
   return md;
 }
 
-std::vector<ControllerVariant> check_controller_list(const std::vector<std::string>& controllers) {
-  if (controllers.empty()) throw ConfigError("--controllers: name at least one controller");
+std::vector<ControllerVariant> check_controller_list(const std::vector<std::string>& controllers,
+                                                     const std::string& what) {
+  if (controllers.empty()) throw ConfigError(what + ": name at least one controller");
   std::vector<ControllerVariant> variants;
   std::set<std::string> seen, folders;
   for (const auto& text : controllers) {
     ControllerVariant v = parse_controller_variant(text);
     if (!ControllerRegistry::instance().find(v.controller))
-      throw ConfigError("--controllers: unknown controller '" + printable(v.controller) + "'; registered: " +
+      throw ConfigError(what + ": unknown controller '" + printable(v.controller) + "'; registered: " +
                         registered_list());
-    if (!seen.insert(v.label).second) throw ConfigError("--controllers: '" + printable(v.label) + "' is named twice");
+    if (!seen.insert(v.label).second) throw ConfigError(what + ": '" + printable(v.label) + "' is named twice");
     if (!folders.insert(v.folder).second)
-      throw ConfigError("--controllers: '" + printable(v.label) + "' would share its folder " + v.folder +
+      throw ConfigError(what + ": '" + printable(v.label) + "' would share its folder " + v.folder +
                         " with another entry; allowed: entries that differ in more than punctuation");
     variants.push_back(std::move(v));
   }
   return variants;
 }
 
-void check_compare_request(const CompareRequest& request) {
-  if (const std::string* item = find_override(request.overrides, "controller.name"))
-    throw ConfigError("command line: '--set " + *item +
-                      "' would be replaced by each controller of the comparison; allowed: --controllers a,b,c");
-  check_controller_list(request.controllers);
+void CompareTables::add(std::size_t, const StudyRunSpec& spec, const StudyRunResult& result) {
+  outcome_.runs.push_back(spec);
+  outcome_.results.push_back(result);
 }
 
-StudyOutcome run_compare(const CompareRequest& request) {
-  std::vector<StudyRunSpec> runs;
-  for (const auto& v : check_controller_list(request.controllers)) {
-    StudyRunSpec spec;
-    spec.label = v.label;
-    spec.parameters = {{"controller.name", v.controller}};
-    spec.overrides = {"controller.name=" + v.controller};
-    spec.overrides.insert(spec.overrides.end(), v.overrides.begin(), v.overrides.end());
-    spec.subdir = v.folder;
-    runs.push_back(spec);
-  }
-  StudyOptions options = request.options;
-  options.kind = "compare";
-  const StudyOutcome outcome = collect_study(request.config, request.overrides, std::move(runs), request.out_dir, options);
-
+void CompareTables::finish() {
+  const StudyOutcome& outcome = outcome_;
   std::string csv;
   {
     std::vector<std::string> header{"run"};
@@ -171,17 +158,30 @@ StudyOutcome run_compare(const CompareRequest& request) {
     csv += csv_line(row);
     timings += timings_row(i, outcome.runs[i], outcome.results[i]);
   }
-  const std::string dir = request.out_dir + "/";
+  const std::string dir = plan_.out_dir + "/";
+  const std::vector<std::string> overrides = plan_.override_items();
   write_file_atomically(dir + "metrics.csv", csv);
   write_file_atomically(dir + "timings.csv", timings);
-  std::string md = "# Controller comparison\n\nScenario: `" + request.config + "`";
-  for (const auto& o : request.overrides) md += ", `" + o + "`";
+  std::string md = "# Controller comparison\n\nScenario: `" + plan_.config_path() + "`";
+  for (const auto& o : overrides) md += ", `" + o + "`";
   md += "\n\n" + compare_tables_markdown(outcome);
   write_file_atomically(dir + "table.md", md);
-  StudyManifestWriter manifest(dir + "study.json", {"compare", request.config, request.overrides, {}});
+  StudyManifestWriter manifest(dir + "study.json", {"compare", plan_.config_path(), overrides, {}});
   for (std::size_t i = 0; i < outcome.runs.size(); ++i) manifest.add_run(i, outcome.runs[i], outcome.results[i]);
   manifest.commit();
-  return outcome;
+}
+
+void CompareTables::report(std::ostream& out, const StudyTally&) const {
+  for (std::size_t i = 0; i < outcome_.runs.size(); ++i) {
+    const auto& r = outcome_.results[i];
+    out << outcome_.runs[i].label << ": " << to_string(r.status);
+    if (r.status == RunStatus::completed)
+      out << "; IAE = [" << r.metrics.iae.transpose() << "]; ITAE = [" << r.metrics.itae.transpose() << "]";
+    else
+      out << ": " << r.reason;
+    out << "\n";
+  }
+  out << "wrote " << plan_.out_dir << "/metrics.csv and table.md\n";
 }
 
 }  // namespace usv

@@ -7,28 +7,31 @@
 #include <vector>
 
 #include "usvtrack/studies/drivers/controller_variant.hpp"
+#include "usvtrack/studies/drivers/study_tables.hpp"
 #include "usvtrack/studies/execution/study_runner.hpp"
 
 namespace usv {
 
-struct CompareRequest {
-  std::string config;
-  std::vector<std::string> overrides;
-  std::vector<std::string> controllers;  // "name" or "name[key=value,...]", each label at most once
-  std::string out_dir;                   // must exist
-  StudyOptions options;
-};
-
 // Parses and checks the list: throws ConfigError for an empty list, a malformed entry, an
-// unknown controller or a label given twice.
-std::vector<ControllerVariant> check_controller_list(const std::vector<std::string>& controllers);
+// unknown controller or a label given twice, naming the list as `what` ("--controllers").
+std::vector<ControllerVariant> check_controller_list(const std::vector<std::string>& controllers,
+                                                     const std::string& what = "--controllers");
 
-// Checks the request before anything is prepared: its list (check_controller_list), and that no
-// override sets controller.name, which each entry of the list replaces. Throws ConfigError.
-void check_compare_request(const CompareRequest& request);
+// metrics.csv, timings.csv, table.md and study.json of a comparison (its plan: plan_compare,
+// studies/drivers/study_plans.hpp), written when its runs are done; it holds every run's result.
+class CompareTables : public StudyTables {
+ public:
+  explicit CompareTables(const StudyPlan& plan) : plan_(plan) {}
+  void add(std::size_t index, const StudyRunSpec& spec, const StudyRunResult& result) override;
+  void finish() override;
+  void report(std::ostream& out, const StudyTally& tally) const override;
+  std::string listing() const override { return "metrics.csv"; }
+  const StudyOutcome& outcome() const { return outcome_; }
 
-// Throws ConfigError for a bad list or a bad config, before any run.
-StudyOutcome run_compare(const CompareRequest& request);
+ private:
+  const StudyPlan& plan_;
+  StudyOutcome outcome_;
+};
 
 // The tables of table.md for these runs (one row per run, labelled by its spec's label).
 std::string compare_tables_markdown(const StudyOutcome& outcome);

@@ -1,6 +1,7 @@
 #include "usvtrack/studies/drivers/montecarlo.hpp"
 
 #include <algorithm>
+#include <ostream>
 #include <filesystem>
 #include <cstdio>
 #include <limits>
@@ -207,94 +208,32 @@ std::string statistics_markdown(const MetricSamples& samples) {
   return md;
 }
 
-namespace {
-
-// The study sets the seed key itself; a --set of it would be overridden without a word.
-const std::string& refuse_set_seed(const MonteCarloRequest& request, const std::string& key) {
-  if (const std::string* item = find_override(request.overrides, key))
-    throw ConfigError("command line: '--set " + *item + "' sets the seed key '" + key +
-                      "', which the Monte Carlo study varies; allowed: --first-seed to choose the first seed");
-  return key;
+void MonteCarloTables::add(std::size_t index, const StudyRunSpec& spec, const StudyRunResult& result) {
+  SweepTables::add(index, spec, result);
+  samples_.add(result);
 }
 
-}  // namespace
-
-std::string resolve_seed_key(const MonteCarloRequest& request) {
-  const ParameterSchema schema = scenario_schema();
-  if (!request.seed_key.empty()) {
-    if (!schema.find(request.seed_key))
-      throw ConfigError("--seed-key: unknown key '" + printable(request.seed_key) + "' (usvtrack keys lists every key)");
-    return refuse_set_seed(request, request.seed_key);
-  }
-  std::vector<std::string> overrides = request.overrides;
-  if (!request.controller.empty()) overrides.push_back("controller.name=" + request.controller);
-  const ParameterValues values = load_scenario_values(request.config, overrides);
-  const std::string key = values.text("disturbance.type") + ".seed";
-  if (!schema.find(key))
-    throw ConfigError("the disturbance '" + values.text("disturbance.type") + "' has no key '" + key +
-                      "'; a Monte Carlo study needs a random disturbance, or name its seed key with --seed-key");
-  return refuse_set_seed(request, key);
-}
-
-StudyTally run_montecarlo(const MonteCarloRequest& request) {
-  if (request.seeds < 1) throw ConfigError("--seeds: the number of realizations must be at least 1");
-  const ParameterSchema schema = scenario_schema();
-  const std::string seed_key = resolve_seed_key(request);
-  SweepRequest sweep;
-  sweep.config = request.config;
-  sweep.overrides = request.overrides;
-  // The product of a Monte Carlo study is its statistics and the summaries; every realization's
-  // time series (4 MB for 50 s of paper-5.2) only when the config or a --set asks for them.
-  if (!find_override(request.overrides, "output.timeseries") &&
-      (request.config.empty() || !read_ini_file(request.config).values.count("output.timeseries")))
-    sweep.overrides.insert(sweep.overrides.begin(), "output.timeseries=false");
-  // The error envelope over the realizations is drawn from each run's errors.csv.
-  if (!find_override(request.overrides, "output.errors") &&
-      (request.config.empty() || !read_ini_file(request.config).values.count("output.errors")))
-    sweep.overrides.insert(sweep.overrides.begin(), "output.errors=true");
-  sweep.controller = request.controller;
-  sweep.out_dir = request.out_dir;
-  sweep.kind = "montecarlo";
-  sweep.options = request.options;
-  sweep.options.axis_origin = "--seeds (the seed key)";
-  // One range of seeds: the axis holds its two ends, not a text per realization. The ends are
-  // checked against the key's range in the words of the options that gave them.
-  const ParameterSpec* spec = schema.find(seed_key);
-  if (!spec || spec->kind != ValueKind::integer)
-    throw ConfigError("--seed-key '" + printable(seed_key) + "' is not an integer key (it is " +
-                      (spec ? spec->allowed() : std::string("unknown")) + "); allowed: an integer key such as waves.seed");
-  if (request.first_seed > std::numeric_limits<long>::max() - (request.seeds - 1))
-    throw ConfigError("--first-seed: " + std::to_string(request.first_seed) + " + " + std::to_string(request.seeds) +
-                      " seeds pass the largest integer; allowed: a first seed up to " +
-                      std::to_string(std::numeric_limits<long>::max() - (request.seeds - 1)));
-  const long last_seed = request.first_seed + (request.seeds - 1);
-  const auto check_seed = [&](long seed, const std::string& origin) {
-    ParameterValues::resolve(schema, {{seed_key, std::to_string(seed)}}, {{seed_key, origin}});
-  };
-  check_seed(request.first_seed, "--first-seed " + std::to_string(request.first_seed));
-  check_seed(last_seed, "--seeds " + std::to_string(request.seeds) + " from --first-seed " +
-                            std::to_string(request.first_seed) + " (the last seed, " + std::to_string(last_seed) + ")");
-  GridAxis seeds;
-  seeds.key = seed_key;
-  seeds.add_range(request.first_seed, last_seed);
-  sweep.axes = {seeds};
-  MetricSamples samples;
-  const StudyTally tally =
-      run_sweep(sweep, [&](std::size_t, const StudyRunSpec&, const StudyRunResult& result) { samples.add(result); });
-  const std::string dir = request.out_dir + "/";
-  write_file_atomically(dir + "statistics.csv", statistics_csv(samples));
+void MonteCarloTables::finish() {
+  SweepTables::finish();
+  const StudyPlan& plan = plan_;
+  const SeedRange& seeds = *plan.seeds;
+  const std::string dir = plan.out_dir + "/";
+  write_file_atomically(dir + "statistics.csv", statistics_csv(samples_));
   // The envelope of the errors, one run's errors.csv at a time (a failed run's file covers the
   // time up to its failure; a run without one adds nothing).
   ErrorEnvelope envelope;
-  const StudyRuns runs = StudyRuns::grid(sweep.axes);
-  for (std::size_t i = 0; i < runs.size(); ++i)
-    envelope.add_file((std::filesystem::path(request.out_dir) / runs.at(i).subdir / "errors.csv").string());
+  for (std::size_t i = 0; i < plan.runs.size(); ++i)
+    envelope.add_file((std::filesystem::path(plan.out_dir) / plan.runs.at(i).subdir / "errors.csv").string());
   if (envelope.runs() > 0) write_file_atomically(dir + "envelope.csv", envelope.csv());
-  std::string md = "# Monte Carlo study\n\nScenario: `" + request.config + "`, " + std::to_string(request.seeds) +
-                   " realizations of " + seed_key + " from " + std::to_string(request.first_seed) + ", controller " +
-                   (request.controller.empty() ? std::string("of the config") : request.controller) + ".\n\n";
-  write_file_atomically(dir + "statistics.md", md + statistics_markdown(samples));
-  return tally;
+  std::string md = "# Monte Carlo study\n\nScenario: `" + plan.config_path() + "`, " + std::to_string(seeds.count) +
+                   " realizations of " + seeds.key + " from " + std::to_string(seeds.first) + ", controller " +
+                   (plan.controller.empty() ? std::string("of the config") : plan.controller) + ".\n\n";
+  write_file_atomically(dir + "statistics.md", md + statistics_markdown(samples_));
+}
+
+void MonteCarloTables::report(std::ostream& out, const StudyTally& tally) const {
+  out << "montecarlo: " << tally.runs << " realizations, " << tally.failed << " failed; wrote " << plan_.out_dir
+      << "/statistics.csv\n";
 }
 
 }  // namespace usv

@@ -1,6 +1,6 @@
 #pragma once
 // montecarlo: N realizations of the disturbance (seeds first .. first + N - 1 of a seed key)
-// for one controller. Writes what a sweep over the seed writes, plus statistics.csv and
+// for one controller (its plan: plan_montecarlo, studies/drivers/study_plans.hpp). Writes what a sweep over the seed writes, plus statistics.csv and
 // statistics.md: per DOF the settled fraction with its 95% interval, the settling times of the
 // settled runs and the Kaplan-Meier median over all runs; then the mean with its 95% interval,
 // standard deviation, quantiles and extremes of every other metric over the completed runs; and
@@ -16,23 +16,6 @@
 #include "usvtrack/studies/drivers/sweep.hpp"
 
 namespace usv {
-
-struct MonteCarloRequest {
-  std::string config;
-  std::vector<std::string> overrides;
-  std::string controller;
-  std::string seed_key;  // empty: "<disturbance.type>.seed"
-  long seeds = 0;
-  long first_seed = 1;
-  std::string out_dir;
-  StudyOptions options;
-};
-
-// The seed key of the request (its own, or "<disturbance.type>.seed"); throws ConfigError
-// when the key does not exist.
-std::string resolve_seed_key(const MonteCarloRequest& request);
-
-StudyTally run_montecarlo(const MonteCarloRequest& request);
 
 // What a Monte Carlo study keeps of its runs for its statistics: every numeric column of
 // studies/execution/result_fields.hpp over the completed runs (exact quantiles need the whole sample, 8
@@ -74,5 +57,18 @@ class MetricSamples {
 
 std::string statistics_csv(const MetricSamples& samples);
 std::string statistics_markdown(const MetricSamples& samples);
+
+// What a sweep over the seed writes (SweepTables), then statistics.csv, statistics.md and
+// envelope.csv from the realizations. The plan is plan_montecarlo's (studies/drivers/study_plans.hpp).
+class MonteCarloTables : public SweepTables {
+ public:
+  explicit MonteCarloTables(const StudyPlan& plan) : SweepTables(plan) {}
+  void add(std::size_t index, const StudyRunSpec& spec, const StudyRunResult& result) override;
+  void finish() override;
+  void report(std::ostream& out, const StudyTally& tally) const override;
+
+ private:
+  MetricSamples samples_;
+};
 
 }  // namespace usv

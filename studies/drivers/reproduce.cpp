@@ -16,6 +16,8 @@
 #include "usvtrack/studies/execution/thread_pool.hpp"
 #include "usvtrack/studies/storage/journal.hpp"
 #include "usvtrack/studies/storage/manifest.hpp"
+#include "usvtrack/studies/drivers/compare.hpp"
+#include "usvtrack/studies/drivers/study_plans.hpp"
 #include "usvtrack/studies/drivers/sweep.hpp"
 #include "usvtrack/studies/claims/claims_report.hpp"
 #include "usvtrack/build_info.hpp"
@@ -44,13 +46,14 @@ const std::map<std::string, std::string>& figure_captions() {
 // The comparison of a compare study repeated on `seeds` seas (seed_key = 1 .. seeds) in dir/seas,
 // one realization per seed, each run labelled "seed K: LABEL" and written without its time series;
 // dir/seas/runs.csv lists them.
-std::vector<ComparisonRuns> run_seas(const PlannedStudy& plan, const std::vector<std::string>& variants,
-                                     const std::string& dir, const StudyOptions& base, StudyReport& report) {
+std::vector<ComparisonRuns> run_seas(const PlannedStudy& plan, const std::shared_ptr<const ScenarioSource>& source,
+                                     const std::vector<std::string>& variants, const std::string& dir,
+                                     const StudyOptions& base, StudyReport& report) {
   std::string key = plan.claims.seed_key;
   if (key.empty()) {
     std::vector<std::string> overrides = plan.overrides;
     overrides.push_back("controller.name=" + variant_controller(variants.front()));
-    key = load_scenario_values(plan.config, overrides).text("disturbance.type") + ".seed";
+    key = source->resolve(overrides).text("disturbance.type") + ".seed";
   }
   std::vector<StudyRunSpec> specs;
   std::vector<ControllerVariant> parsed;
@@ -73,7 +76,7 @@ std::vector<ComparisonRuns> run_seas(const PlannedStudy& plan, const std::vector
   StudyOptions options = base;
   options.label = base.label + " seas";
   options.kind = "compare-seas";
-  const StudyOutcome outcome = collect_study(plan.config, plan.overrides, std::move(specs), seas_dir, options);
+  const StudyOutcome outcome = collect_study(listed_study_plan(source, plan.overrides, std::move(specs), seas_dir, options));
   std::string csv;
   {
     std::vector<std::string> header{"seed", "run"};
@@ -115,22 +118,32 @@ void run_study(const PlannedStudy& plan, const ReproduceRequest& request, StudyR
   }
   const std::string dir = (fs::path(request.out_dir) / plan.name).string();
   try {
-    // Loading the scenario once up front turns a bad config into a reason, not a crash.
+    // The config is read once for the study; resolving it up front turns a bad config into a
+    // reason, not a crash.
+    const auto source = std::make_shared<const ScenarioSource>(plan.config);
     std::vector<std::string> overrides = plan.overrides;
     overrides.push_back("controller.name=" + variant_controller(available.front()));
-    load_scenario_values(plan.config, overrides);
+    source->resolve(overrides);
     fs::create_directories(dir);
     StudyOptions options = request.options;
     options.label = "reproduce " + plan.name;
     if (plan.kind == "compare") {
-      CompareRequest compare{plan.config, plan.overrides, available, dir, options};
-      report.outcome = run_compare(compare);
+      CompareRequest compare;
+      compare.source = source;
+      compare.overrides = plan.overrides;
+      compare.controllers = available;
+      compare.out_dir = dir;
+      compare.options = options;
+      const StudyPlan study = plan_compare(compare);
+      CompareTables tables(study);
+      run_planned_study(study, tables);
+      report.outcome = tables.outcome();
       if (!plan.claims.empty()) {
         ComparisonRuns sea;
         for (std::size_t i = 0; i < report.outcome.runs.size(); ++i)
           sea.emplace_back(report.outcome.runs[i].label, report.outcome.results[i]);
         const std::vector<ComparisonRuns> seas =
-            plan.claims.seeds > 0 ? run_seas(plan, available, dir, options, report) : std::vector<ComparisonRuns>{};
+            plan.claims.seeds > 0 ? run_seas(plan, source, available, dir, options, report) : std::vector<ComparisonRuns>{};
         report.reduction_claims = evaluate_reduction_claims(plan.claims, sea, seas);
         ClaimsHeader header;
         header.facts = {{"study", plan.name}, {"proposed", plan.claims.proposed}, {"config", plan.config_name}};
@@ -144,14 +157,18 @@ void run_study(const PlannedStudy& plan, const ReproduceRequest& request, StudyR
       }
     } else {
       SweepRequest sweep;
-      sweep.config = plan.config;
+      sweep.source = source;
       sweep.overrides = plan.overrides;
       sweep.controller = available.front();
-      sweep.axes = parse_grids({plan.grid}, scenario_schema(), plan.grid_origin);
+      sweep.grids = {plan.grid};
       sweep.out_dir = dir;
       sweep.options = options;
-      report.axes = sweep.axes;
-      run_sweep(sweep, collect_into(report.outcome));
+      PlanWords words;
+      words.grid = plan.grid_origin;
+      const StudyPlan study = plan_sweep(sweep, words);
+      report.axes = study.runs.axes();
+      SweepTables tables(study);
+      run_planned_study(study, tables, collect_into(report.outcome));
     }
     report.ran = true;
   } catch (const JournalMismatch&) {

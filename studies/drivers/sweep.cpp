@@ -1,21 +1,10 @@
 #include "usvtrack/studies/drivers/sweep.hpp"
 
-#include "usvtrack/core/controller_registry.hpp"
-#include "usvtrack/core/errors.hpp"
-#include "usvtrack/studies/storage/atomic_file.hpp"
-#include "usvtrack/studies/execution/run.hpp"
-#include "usvtrack/studies/setup/scenario.hpp"
+#include <ostream>
+
 #include "usvtrack/studies/reports/metrics_table.hpp"
-#include "usvtrack/studies/storage/manifest.hpp"
 
 namespace usv {
-
-void check_sweep_request(const SweepRequest& request) {
-  for (const auto& axis : request.axes)
-    if (const std::string* item = find_override(request.overrides, axis.key))
-      throw ConfigError("command line: config key '" + axis.key + "' is given by --grid and by '--set " + *item +
-                        "'; allowed: one of them");
-}
 
 namespace {
 
@@ -36,39 +25,38 @@ std::string runs_row(std::size_t index, const StudyRunSpec& spec, const StudyRun
   return csv_line(row);
 }
 
+std::vector<std::string> axis_keys(const StudyRuns& runs) {
+  std::vector<std::string> keys;
+  for (const auto& a : runs.axes()) keys.push_back(a.key);
+  return keys;
+}
+
 }  // namespace
 
-StudyTally run_sweep(const SweepRequest& request, const StudyRowSink& rows) {
-  std::vector<std::string> overrides = request.overrides;
-  if (!request.controller.empty()) {
-    if (!ControllerRegistry::instance().find(request.controller))
-      throw ConfigError("--controller: unknown controller '" + request.controller + "' (usvtrack list names them)");
-    overrides.push_back("controller.name=" + request.controller);
-  }
-  const StudyRuns runs = StudyRuns::grid(request.axes);
-  StudyOptions options = request.options;
-  options.kind = request.kind;
+SweepTables::SweepTables(const StudyPlan& plan)
+    : plan_(plan),
+      schema_(plan.config->schema()),
+      runs_csv_(plan.out_dir + "/runs.csv"),
+      timings_csv_(plan.out_dir + "/timings.csv"),
+      manifest_(plan.out_dir + "/study.json", {plan.kind, plan.config_path(), plan.override_items(), axis_keys(plan.runs)}) {
+  runs_csv_.write(runs_header(plan.runs.axes(), schema_));
+  timings_csv_.write(timings_header());
+}
 
-  const std::string dir = request.out_dir + "/";
-  std::vector<std::string> keys;
-  for (const auto& a : request.axes) keys.push_back(a.key);
-  AtomicFile runs_csv(dir + "runs.csv"), timings_csv(dir + "timings.csv");
-  StudyManifestWriter manifest(dir + "study.json", {request.kind, request.config, overrides, keys});
-  const ParameterSchema schema = scenario_schema();
-  runs_csv.write(runs_header(request.axes, schema));
-  timings_csv.write(timings_header());
-  const StudyTally tally = execute_study(
-      request.config, overrides, runs, request.out_dir, options,
-      [&](std::size_t i, const StudyRunSpec& spec, const StudyRunResult& result) {
-        runs_csv.write(runs_row(i, spec, result, schema));
-        timings_csv.write(timings_row(i, spec, result));
-        manifest.add_run(i, spec, result);
-        if (rows) rows(i, spec, result);
-      });
-  runs_csv.commit();
-  timings_csv.commit();
-  manifest.commit();
-  return tally;
+void SweepTables::add(std::size_t i, const StudyRunSpec& spec, const StudyRunResult& result) {
+  runs_csv_.write(runs_row(i, spec, result, schema_));
+  timings_csv_.write(timings_row(i, spec, result));
+  manifest_.add_run(i, spec, result);
+}
+
+void SweepTables::finish() {
+  runs_csv_.commit();
+  timings_csv_.commit();
+  manifest_.commit();
+}
+
+void SweepTables::report(std::ostream& out, const StudyTally& tally) const {
+  out << "sweep: " << tally.runs << " runs, " << tally.failed << " failed; wrote " << plan_.out_dir << "/runs.csv\n";
 }
 
 }  // namespace usv

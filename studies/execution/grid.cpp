@@ -128,13 +128,26 @@ void GridAxis::add_range(long first, long last) {
   size_ += static_cast<std::size_t>(static_cast<unsigned long>(last) - static_cast<unsigned long>(first)) + 1;
 }
 
+namespace {
+
+// The last piece that starts at or before i.
+const GridAxis::Piece& piece_of(const std::vector<GridAxis::Piece>& pieces, std::size_t i) {
+  const auto it = std::upper_bound(pieces.begin(), pieces.end(), i,
+                                   [](std::size_t at, const GridAxis::Piece& p) { return at < p.start; });
+  return *std::prev(it);
+}
+
+}  // namespace
+
+std::optional<long> GridAxis::integer(std::size_t i) const {
+  const Piece& piece = piece_of(pieces_, i);
+  if (!piece.range) return std::nullopt;
+  return static_cast<long>(static_cast<unsigned long>(piece.first) + (i - piece.start));
+}
+
 std::string GridAxis::value(std::size_t i) const {
-  // The last piece that starts at or before i.
-  const auto it = std::upper_bound(pieces_.begin(), pieces_.end(), i,
-                                   [](std::size_t at, const Piece& p) { return at < p.start; });
-  const Piece& piece = *std::prev(it);
-  if (!piece.range) return piece.text;
-  return std::to_string(static_cast<long>(static_cast<unsigned long>(piece.first) + (i - piece.start)));
+  if (const auto v = integer(i)) return std::to_string(*v);
+  return piece_of(pieces_, i).text;
 }
 
 std::vector<std::string> GridAxis::values() const {

@@ -8,6 +8,7 @@
 //     --grid 'initial.eta=-1,-2,-pi/6; -0.5,-6,pi/6'
 // An integer key also takes an inclusive range FIRST..LAST (--grid waves.seed=1..100).
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -28,6 +29,9 @@ class GridAxis {
 
   std::size_t size() const { return size_; }
   std::string value(std::size_t i) const;  // i < size()
+  // Value i when it belongs to a range: the integer itself, first + offset computed as an integer,
+  // so that a run sets it exactly (a seed near 2^53); nullopt for a listed value.
+  std::optional<long> integer(std::size_t i) const;
   std::vector<std::string> values() const;  // every value, for small axes and tests
 
   // The pieces in order, for the study messages: a listed value (text), or a range.

@@ -140,6 +140,11 @@ void append_spec(std::string& bytes, const StudyRunSpec& run) {
     append_text(bytes, value);
   }
   append_texts(bytes, run.overrides);
+  append_raw<std::uint64_t>(bytes, run.integers.size());
+  for (const auto& [key, value] : run.integers) {
+    append_text(bytes, key);
+    append_raw<std::int64_t>(bytes, value);
+  }
   append_text(bytes, run.subdir);
 }
 
@@ -154,6 +159,13 @@ StudyRunSpec read_spec(std::string_view bytes, std::size_t& offset) {
     value = read_text(bytes, offset);
   }
   run.overrides = read_texts(bytes, offset);
+  const auto integers = read_raw<std::uint64_t>(bytes, offset);
+  if (integers > (bytes.size() - offset) / 16) throw std::runtime_error("study message: more integers than the message can hold");
+  run.integers.resize(integers);
+  for (auto& [key, value] : run.integers) {
+    key = read_text(bytes, offset);
+    value = static_cast<long>(read_raw<std::int64_t>(bytes, offset));
+  }
   run.subdir = read_text(bytes, offset);
   return run;
 }
@@ -189,8 +201,8 @@ StudyRuns read_runs(std::string_view bytes, std::size_t& offset) {
   const auto form = read_raw<std::uint8_t>(bytes, offset);
   const auto count = read_raw<std::uint64_t>(bytes, offset);
   if (form == runs_listed) {
-    // Each run takes at least its four counts: a count beyond that is a corrupt message.
-    if (count > (bytes.size() - offset) / 32) throw std::runtime_error("study message: more runs than the message can hold");
+    // Each run takes at least its five counts: a count beyond that is a corrupt message.
+    if (count > (bytes.size() - offset) / 40) throw std::runtime_error("study message: more runs than the message can hold");
     std::vector<StudyRunSpec> runs;
     runs.reserve(count);
     for (std::uint64_t i = 0; i < count; ++i) runs.push_back(read_spec(bytes, offset));
@@ -219,29 +231,85 @@ StudyRuns read_runs(std::string_view bytes, std::size_t& offset) {
   return StudyRuns::grid(std::move(axes));
 }
 
+// An override travels with its origins and whether the study implied it.
+void append_override(std::string& bytes, const StudyOverride& o) {
+  append_text(bytes, o.key);
+  append_text(bytes, o.value);
+  append_text(bytes, o.option);
+  append_text(bytes, o.origin);
+  append_raw<std::uint8_t>(bytes, o.implied ? 1 : 0);
+}
+
+StudyOverride read_override(std::string_view bytes, std::size_t& offset) {
+  StudyOverride o;
+  o.key = read_text(bytes, offset);
+  o.value = read_text(bytes, offset);
+  o.option = read_text(bytes, offset);
+  o.origin = read_text(bytes, offset);
+  const auto implied = read_raw<std::uint8_t>(bytes, offset);
+  if (implied > 1) throw std::runtime_error("study message: a malformed override");
+  o.implied = implied == 1;
+  return o;
+}
+
 }  // namespace
 
-std::string encode_study(const StudyArguments& study, const std::vector<std::string>& plugins) {
+StudyPlan StudyDefinition::plan() const {
+  StudyPlan plan;
+  plan.config = std::make_shared<const ScenarioSource>(ScenarioSource::from_text(config_path, config_text));
+  plan.overrides = overrides;
+  plan.runs = runs;
+  plan.out_dir = out_dir;
+  plan.options = options;
+  return plan;
+}
+
+StudyDefinition study_definition(const StudyPlan& plan, const std::vector<std::string>& plugins) {
+  StudyDefinition study;
+  study.config_path = plan.config_path();
+  study.config_text = plan.config ? plan.config->text() : std::string();
+  study.overrides = plan.overrides;
+  study.runs = plan.runs;
+  study.out_dir = plan.out_dir;
+  study.options = plan.options;
+  study.plugins = plugins;
+  return study;
+}
+
+std::string encode_study(const StudyDefinition& study) {
   std::string bytes;
   append_text(bytes, study.config_path);
-  append_texts(bytes, study.base_overrides);
+  append_text(bytes, study.config_text);
+  append_raw<std::uint64_t>(bytes, study.overrides.size());
+  for (const auto& o : study.overrides) append_override(bytes, o);
   append_runs(bytes, study.runs);
   append_text(bytes, study.out_dir);
   append_raw<std::uint32_t>(bytes, study.options.jobs);
   append_text(bytes, study.options.label);
-  append_texts(bytes, plugins);
+  append_text(bytes, study.options.axis_origin);
+  append_texts(bytes, study.plugins);
   return bytes;
+}
+
+std::string encode_study(const StudyPlan& plan, const std::vector<std::string>& plugins) {
+  return encode_study(study_definition(plan, plugins));
 }
 
 StudyDefinition decode_study(std::string_view bytes) {
   std::size_t offset = 0;
   StudyDefinition study;
   study.config_path = read_text(bytes, offset);
-  study.base_overrides = read_texts(bytes, offset);
+  study.config_text = read_text(bytes, offset);
+  const auto overrides = read_raw<std::uint64_t>(bytes, offset);
+  // Each override takes at least its four lengths and its flag.
+  if (overrides > (bytes.size() - offset) / 33) throw std::runtime_error("study message: more overrides than the message can hold");
+  study.overrides.reserve(overrides);
+  for (std::uint64_t k = 0; k < overrides; ++k) study.overrides.push_back(read_override(bytes, offset));
   study.runs = read_runs(bytes, offset);
   study.out_dir = read_text(bytes, offset);
   study.options.jobs = read_raw<std::uint32_t>(bytes, offset);
   study.options.label = read_text(bytes, offset);
+  study.options.axis_origin = read_text(bytes, offset);
   study.options.progress.quiet = true;
   study.plugins = read_texts(bytes, offset);
   if (offset != bytes.size()) throw std::runtime_error("study message: bytes after the study");

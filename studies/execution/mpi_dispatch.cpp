@@ -129,7 +129,7 @@ class Coordinator {
   std::exception_ptr failure_;
 };
 
-void coordinate(const StudyArguments& study, const PendingRuns& pending, const RunTask& task,
+void coordinate(const StudyPlan& study, const PendingRuns& pending, const RunTask& task,
                 const RunFinished& finished) {
   MPI_Comm comm = study_communicator();
   const int ranks = MpiSession::size();
@@ -214,7 +214,7 @@ void coordinate(const StudyArguments& study, const PendingRuns& pending, const R
   coordinator.rethrow_failure();
 }
 
-void work(const StudyArguments& study, const RunTask& task) {
+void work(const StudyPlan& study, const RunTask& task) {
   took_part = true;
   MPI_Comm comm = study_communicator();
   const unsigned threads = MpiSession::threads_may_communicate() ? threads_per_rank(study.options.jobs) : 1;
@@ -253,7 +253,7 @@ void work(const StudyArguments& study, const RunTask& task) {
 
 }  // namespace
 
-void dispatch_mpi(const StudyArguments& study, const PendingRuns& pending, const RunTask& task,
+void dispatch_mpi(const StudyPlan& study, const PendingRuns& pending, const RunTask& task,
                   const RunFinished& finished) {
   if (!MpiSession::is_root()) {
     work(study, task);
@@ -263,7 +263,7 @@ void dispatch_mpi(const StudyArguments& study, const PendingRuns& pending, const
   coordinate(study, pending, task, finished);
 }
 
-void dispatch_study(const StudyArguments& study, const PendingRuns& pending, const RunTask& task,
+void dispatch_study(const StudyPlan& study, const PendingRuns& pending, const RunTask& task,
                     const RunFinished& finished) {
   if (MpiSession::size() > 1)
     dispatch_mpi(study, pending, task, finished);
@@ -287,7 +287,8 @@ int serve_studies() {
       const StudyDefinition study = decode_study(payload);
       load_plugins(study.plugins);  // before the values: a plugin's controllers have keys of their own
       if (!study.plugins.empty()) watch_user_code_exits();
-      execute_study(study.config_path, study.base_overrides, study.runs, study.out_dir, study.options, {});
+      // The config as rank 0 read it: this rank opens no config file.
+      execute_study(study.plan(), {});
     } catch (const std::exception& e) {
       std::cerr << "usvtrack: rank " << MpiSession::rank() << ": " << e.what() << "\n";
       // Once its threads took indices, rank 0 counts on their results: the job cannot go on.

@@ -21,12 +21,12 @@ namespace usv {
 // runs what rank 0 hands out with `task`; `pending` and `finished` are not used there. An
 // exception thrown by `finished` stops the handing out; the runs already handed out finish,
 // then it is rethrown.
-void dispatch_mpi(const StudyArguments& study, const PendingRuns& pending, const RunTask& task,
+void dispatch_mpi(const StudyPlan& study, const PendingRuns& pending, const RunTask& task,
                   const RunFinished& finished);
 
 // What execute_study calls: dispatch_mpi inside an MPI job of more than one process, else
 // dispatch_threaded.
-void dispatch_study(const StudyArguments& study, const PendingRuns& pending, const RunTask& task,
+void dispatch_study(const StudyPlan& study, const PendingRuns& pending, const RunTask& task,
                     const RunFinished& finished);
 
 // On a rank other than 0: takes part in every study rank 0 announces, until rank 0 ends the

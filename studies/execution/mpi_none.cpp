@@ -33,12 +33,12 @@ bool MpiSession::threads_may_communicate() { return false; }
 
 unsigned threads_per_rank(unsigned jobs) { return resolve_jobs(jobs); }
 
-void dispatch_mpi(const StudyArguments& study, const PendingRuns& pending, const RunTask& task,
+void dispatch_mpi(const StudyPlan& study, const PendingRuns& pending, const RunTask& task,
                   const RunFinished& finished) {
   dispatch_threaded(pending, study.options.jobs, task, finished);
 }
 
-void dispatch_study(const StudyArguments& study, const PendingRuns& pending, const RunTask& task,
+void dispatch_study(const StudyPlan& study, const PendingRuns& pending, const RunTask& task,
                     const RunFinished& finished) {
   dispatch_threaded(pending, study.options.jobs, task, finished);
 }

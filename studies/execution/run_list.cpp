@@ -1,5 +1,7 @@
 #include "usvtrack/studies/execution/run_list.hpp"
 
+#include <optional>
+
 namespace usv {
 
 StudyRuns StudyRuns::listed(std::vector<StudyRunSpec> runs) {
@@ -24,7 +26,17 @@ StudyRunSpec StudyRuns::at(std::size_t i) const {
   const std::string index = std::to_string(i);
   spec.label = std::string(label_width_ > index.size() ? label_width_ - index.size() : 0, '0') + index;
   spec.parameters = grid_point(axes_, i);
-  for (const auto& [key, value] : spec.parameters) spec.overrides.push_back(key + "=" + value);
+  std::size_t rest = i;
+  std::vector<std::optional<long>> integers(axes_.size());
+  for (std::size_t k = axes_.size(); k-- > 0;) {  // as grid_point: the last axis varies fastest
+    integers[k] = axes_[k].integer(rest % axes_[k].size());
+    rest /= axes_[k].size();
+  }
+  for (std::size_t k = 0; k < axes_.size(); ++k) {
+    const auto& [key, value] = spec.parameters[k];
+    if (integers[k]) spec.integers.emplace_back(key, *integers[k]);
+    else spec.overrides.push_back(key + "=" + value);
+  }
   spec.subdir = "runs/" + spec.label;
   return spec;
 }

@@ -15,6 +15,9 @@ struct StudyRunSpec {
   std::string label;                                            // "pt-ntsmc", "case 3", "17"
   std::vector<std::pair<std::string, std::string>> parameters;  // the grid point, reported as columns
   std::vector<std::string> overrides;                           // "key=value" on top of the study's own
+  // Keys set to integers of a grid's range (a Monte Carlo study's seed), applied after the overrides
+  // as those integers (studies/setup/scenario_source.hpp, IntegerSetting).
+  std::vector<std::pair<std::string, long>> integers;
   std::string subdir;                                           // relative to the study folder; empty: no files
 };
 
@@ -24,8 +27,8 @@ class StudyRuns {
   // These runs, in this order.
   static StudyRuns listed(std::vector<StudyRunSpec> runs);
   // The points of the grid's product (grid_point order). Run i is labelled i, zero-padded to
-  // the width of the last index ("007" of 1000 runs), sets the point's keys and writes into
-  // runs/<label>/.
+  // the width of the last index ("007" of 1000 runs), sets the point's keys (a listed value as an
+  // override, a range's value as an integer) and writes into runs/<label>/.
   static StudyRuns grid(std::vector<GridAxis> axes);
 
   std::size_t size() const { return size_; }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <functional>
 #include <charconv>
 #include <chrono>
 #include <filesystem>
@@ -17,6 +18,7 @@
 #include "usvtrack/studies/execution/mpi_dispatch.hpp"
 #include "usvtrack/studies/execution/mpi_session.hpp"
 #include "usvtrack/studies/execution/run_dispatch.hpp"
+#include "usvtrack/studies/execution/study_plan.hpp"
 #include "usvtrack/studies/execution/user_exit.hpp"
 #include "usvtrack/studies/storage/journal.hpp"
 #include "usvtrack/studies/storage/output_dir.hpp"
@@ -155,87 +157,122 @@ std::size_t count_failed(const std::vector<StudyRunResult>& results) {
   return n;
 }
 
-StudyTally execute_study(const std::string& config_path, const std::vector<std::string>& base_overrides,
-                         const StudyRuns& runs, const std::string& out_dir, const StudyOptions& options,
-                         const StudyRowSink& rows) {
-  const ScenarioSource source(config_path);
-  auto run_overrides = [&](const StudyRunSpec& spec) {
-    std::vector<std::string> overrides = base_overrides;
+namespace {
+
+// A run's values from the plan: the config, the study's overrides, the run's own.
+class RunResolver {
+ public:
+  explicit RunResolver(const StudyPlan& plan)
+      : plan_(plan), base_(plan.override_items()), origins_(plan.override_origins()) {}
+
+  ParameterValues operator()(const StudyRunSpec& spec) const {
+    std::vector<std::string> overrides = base_;
     overrides.insert(overrides.end(), spec.overrides.begin(), spec.overrides.end());
-    return overrides;
-  };
-  auto resolve_run = [&](const StudyRunSpec& spec) {
+    std::vector<IntegerSetting> integers;
+    for (const auto& [key, value] : spec.integers)
+      integers.push_back({key, value, plan_.options.axis_origin + " " + key});
     try {
-      return source.resolve(run_overrides(spec));
+      return plan_.config->resolve(overrides, origins_, integers);
     } catch (const ConfigError& e) {
       throw ConfigError("run '" + printable(spec.label) + "': " + e.what());
     }
+  }
+  ParameterValues base() const { return plan_.config->resolve(base_, origins_); }
+
+ private:
+  const StudyPlan& plan_;
+  std::vector<std::string> base_;
+  OverrideOrigins origins_;
+};
+
+std::string plan_kind(const StudyPlan& plan) {
+  if (!plan.kind.empty()) return plan.kind;
+  return plan.options.kind.empty() ? plan.options.label : plan.options.kind;
+}
+
+// The study is checked and identified before anything runs, in a time that does not grow with the
+// number of runs of a grid: a listed study (compare, reproduce: a few runs) resolves every run; a
+// grid study resolves the representative points of its grid (each axis's values in turn with the
+// other axes at their first value, a range by its two ends), so that a bad value, a key that acts
+// on no run or an output too large stops it at once. A run resolves its values again when it
+// starts. check_interrupt is called before each resolution (a signal stops the study there too).
+std::string check_plan(const StudyPlan& plan, const RunResolver& resolve_run, const std::function<void()>& check_interrupt) {
+  const ScenarioSource& source = *plan.config;
+  const StudyRuns& runs = plan.runs;
+  const StudyOptions& options = plan.options;
+  StudyFingerprint fingerprint(plan_kind(plan));
+  // --set and the grid's keys must act on some run of the study; a listed run's own keys on it.
+  OverrideUse study_keys;
+  for (const auto& o : plan.overrides)
+    if (!o.implied && o.key != "controller.name") study_keys.add(o.item(), o.option);
+  OutputEstimate per_run, listed_runs;  // per_run: the largest of a grid's representative runs
+  std::optional<ParameterValues> any_values;
+  const auto examine = [&](const StudyRunSpec& spec, bool listed) {
+    check_interrupt();
+    const ParameterValues values = resolve_run(spec);
+    if (listed) {
+      fingerprint.add_run(spec, &values);
+      OverrideUse own;
+      for (const auto& item : spec.overrides) own.add(item, "run '" + printable(spec.label) + "', override");
+      own.record(source.schema(), values);
+      own.refuse_unused();
+      listed_runs.add(estimated_run_output(values));
+    } else {
+      for (const auto& item : spec.overrides) study_keys.add(item, options.axis_origin);
+      for (const auto& [key, value] : spec.integers) study_keys.add(key + "=" + std::to_string(value), options.axis_origin);
+      const OutputEstimate e = estimated_run_output(values);
+      if (e.total() > per_run.total()) per_run = e;
+    }
+    study_keys.record(source.schema(), values);
+    if (!any_values) any_values = values;
   };
-  const std::string kind = options.kind.empty() ? options.label : options.kind;
+  if (!runs.is_grid()) {
+    for (std::size_t i = 0; i < runs.size(); ++i) examine(runs.at(i), true);
+  } else {
+    fingerprint.add_grid(resolve_run.base(), runs.axes());
+    std::size_t stride = runs.size();
+    for (const auto& axis : runs.axes()) {
+      stride /= axis.size();
+      for (const auto& piece : axis.pieces()) {
+        examine(runs.at(piece.start * stride), false);
+        if (piece.range && piece.last > piece.first)
+          examine(runs.at((piece.start + static_cast<std::size_t>(piece.last - piece.first)) * stride), false);
+      }
+    }
+    if (runs.axes().empty() && runs.size() > 0) examine(runs.at(0), false);
+  }
+  study_keys.refuse_unused();
+  // Each run's folder, and its rows of runs.csv, timings.csv, study.json and the journal.
+  constexpr double table_bytes_per_run = 6e3;
+  OutputEstimate study = listed_runs;
+  if (runs.is_grid()) study.add(per_run, static_cast<double>(runs.size()));
+  study.tables = table_bytes_per_run * static_cast<double>(runs.size());
+  if (any_values) check_output_size(*any_values, study, "the study of " + std::to_string(runs.size()) + " runs");
+  return fingerprint.finish();
+}
+
+}  // namespace
+
+std::string check_study(const StudyPlan& plan) {
+  return check_plan(plan, RunResolver(plan), [] {});
+}
+
+StudyTally execute_study(const StudyPlan& plan, const StudyRowSink& rows) {
+  const StudyRuns& runs = plan.runs;
+  const std::string& out_dir = plan.out_dir;
+  const StudyOptions& options = plan.options;
+  const RunResolver resolve_run(plan);
+  const std::string kind = plan_kind(plan);
   const bool root = MpiSession::is_root();  // in an MPI job, rank 0 checks, journals and reports
 
   // Finished runs not yet handed to `rows`, by index: the journaled ones of a resumed study, and
   // runs that finished before an earlier one.
   std::map<std::size_t, StudyRunResult> waiting;
-  // The study is checked and identified before anything runs, in a time that does not grow with the
-  // number of runs of a grid: a listed study (compare, reproduce: a few runs) resolves every run; a
-  // grid study resolves the representative points of its grid (each axis's values in turn with the
-  // other axes at their first value, a range by its two ends), so that a bad value, a key that acts
-  // on no run or an output too large stops it at once. A run resolves its values again when it
-  // starts. Other ranks of an MPI job leave this to rank 0. A signal here stops the study too.
+  // Other ranks of an MPI job leave the checks to rank 0. A signal here stops the study too.
   const auto check_interrupt = [&] {
     if (interrupt_requested()) throw StudyInterrupted(interrupt_signal(), out_dir, 0, runs.size());
   };
-  const auto prepare = [&] {
-    StudyFingerprint fingerprint(kind);
-    // --set and the grid's keys must act on some run of the study; a listed run's own keys on it.
-    OverrideUse study_keys;
-    for (const auto& item : base_overrides)
-      if (override_key(item) != "controller.name") study_keys.add(item, "--set");
-    OutputEstimate per_run, listed_runs;  // per_run: the largest of a grid's representative runs
-    std::optional<ParameterValues> any_values;
-    const auto examine = [&](const StudyRunSpec& spec, bool listed) {
-      check_interrupt();
-      const ParameterValues values = resolve_run(spec);
-      if (listed) {
-        fingerprint.add_run(spec, &values);
-        OverrideUse own;
-        for (const auto& item : spec.overrides) own.add(item, "run '" + printable(spec.label) + "', override");
-        own.record(source.schema(), values);
-        own.refuse_unused();
-        listed_runs.add(estimated_run_output(values));
-      } else {
-        for (const auto& item : spec.overrides) study_keys.add(item, options.axis_origin);
-        const OutputEstimate e = estimated_run_output(values);
-        if (e.total() > per_run.total()) per_run = e;
-      }
-      study_keys.record(source.schema(), values);
-      if (!any_values) any_values = values;
-    };
-    if (!runs.is_grid()) {
-      for (std::size_t i = 0; i < runs.size(); ++i) examine(runs.at(i), true);
-    } else {
-      fingerprint.add_grid(source.resolve(base_overrides), runs.axes());
-      std::size_t stride = runs.size();
-      for (const auto& axis : runs.axes()) {
-        stride /= axis.size();
-        for (const auto& piece : axis.pieces()) {
-          examine(runs.at(piece.start * stride), false);
-          if (piece.range && piece.last > piece.first)
-            examine(runs.at((piece.start + static_cast<std::size_t>(piece.last - piece.first)) * stride), false);
-        }
-      }
-      if (runs.axes().empty() && runs.size() > 0) examine(runs.at(0), false);
-    }
-    study_keys.refuse_unused();
-    // Each run's folder, and its rows of runs.csv, timings.csv, study.json and the journal.
-    constexpr double table_bytes_per_run = 6e3;
-    OutputEstimate study = listed_runs;
-    if (runs.is_grid()) study.add(per_run, static_cast<double>(runs.size()));
-    study.tables = table_bytes_per_run * static_cast<double>(runs.size());
-    if (any_values) check_output_size(*any_values, study, "the study of " + std::to_string(runs.size()) + " runs");
-    return fingerprint.finish();
-  };
+  const auto prepare = [&] { return check_plan(plan, resolve_run, check_interrupt); };
   // The fingerprint (which throws on a bad run) is made before the header: GCC 12 destroys the
   // members of a braced temporary twice when a later initializer throws (ASan: stack-use-after-scope).
   const std::string fingerprint = root ? prepare() : std::string();
@@ -301,7 +338,7 @@ StudyTally execute_study(const std::string& config_path, const std::vector<std::
   ProgressLine progress(options.label, pending.size(), progress_enabled(options.progress, pending.size()), std::cerr,
                         stderr_is_terminal());
   dispatch_study(
-      {config_path, base_overrides, runs, out_dir, options}, pending,
+      plan, pending,
       [&](std::size_t i) {
         StudyRunResult result;
         // "not run": the study is stopping, or user code is ending the process (user_exit.hpp)
@@ -360,14 +397,27 @@ StudyRowSink collect_into(StudyOutcome& outcome) {
   };
 }
 
+StudyTally execute_study(const std::string& config_path, const std::vector<std::string>& base_overrides,
+                         const StudyRuns& runs, const std::string& out_dir, const StudyOptions& options,
+                         const StudyRowSink& rows) {
+  StudyPlan plan = listed_study_plan(std::make_shared<const ScenarioSource>(config_path), base_overrides, {}, out_dir,
+                                     options);
+  plan.runs = runs;
+  return execute_study(plan, rows);
+}
+
+StudyOutcome collect_study(const StudyPlan& plan) {
+  StudyOutcome outcome;
+  outcome.runs.reserve(plan.runs.size());
+  outcome.results.reserve(plan.runs.size());
+  execute_study(plan, collect_into(outcome));
+  return outcome;
+}
+
 StudyOutcome collect_study(const std::string& config_path, const std::vector<std::string>& base_overrides,
                            std::vector<StudyRunSpec> runs, const std::string& out_dir, const StudyOptions& options) {
-  StudyOutcome outcome;
-  outcome.runs.reserve(runs.size());
-  outcome.results.reserve(runs.size());
-  execute_study(config_path, base_overrides, StudyRuns::listed(std::move(runs)), out_dir, options,
-                collect_into(outcome));
-  return outcome;
+  return collect_study(listed_study_plan(std::make_shared<const ScenarioSource>(config_path), base_overrides,
+                                         std::move(runs), out_dir, options));
 }
 
 }  // namespace usv

@@ -52,8 +52,8 @@ std::string path_text(const py::object& path) {
 // The checks of `usvtrack run` before anything is written: the values resolved against the
 // schema, every override acting on the run, the run's objects buildable (PT-NTSMC's eq. 41 has a
 // solution, a wave file reads).
-ScenarioSpec checked_spec(const std::string& config_path, const std::vector<std::string>& overrides) {
-  ScenarioSpec spec{config_path, overrides, load_scenario_values(config_path, overrides)};
+ScenarioSpec checked_spec(std::shared_ptr<const ScenarioSource> source, const std::vector<std::string>& overrides) {
+  ScenarioSpec spec{source->path(), overrides, source->resolve(overrides), source};
   refuse_unused_overrides(scenario_schema(), spec.values, overrides, "--set");
   const Scenario built(spec.values);
   return spec;
@@ -71,7 +71,7 @@ void bind_scenario(py::module_& m) {
             const std::string config = path_text(path);
             const std::vector<std::string> items = override_items(overrides);
             py::gil_scoped_release release;  // a wave file may take a while to read
-            return checked_spec(config, items);
+            return checked_spec(std::make_shared<const ScenarioSource>(config), items);
           },
           py::arg("path") = py::none(), py::arg("overrides") = py::none(),
           "A scenario from a config file (a path, or a bundled config's name such as 'paper-5.1'; None: every "
@@ -88,9 +88,11 @@ void bind_scenario(py::module_& m) {
               items.push_back(item);
             }
             py::gil_scoped_release release;
-            return checked_spec(self.config_path, items);
+            return checked_spec(self.source, items);
           },
-          py::arg("overrides"), "This scenario with more overrides {key: value}; a key given again takes the new value.")
+          py::arg("overrides"),
+          "This scenario with more overrides {key: value}; a key given again takes the new value. The config is the "
+          "one this scenario read (the file is not read again).")
       .def_property_readonly("config_path", [](const ScenarioSpec& self) { return self.config_path; })
       .def_property_readonly("overrides", [](const ScenarioSpec& self) { return self.overrides; },
                              "The overrides as the command line would take them: [\"key=value\", ...].")

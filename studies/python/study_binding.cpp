@@ -1,6 +1,7 @@
 // The study drivers from Python: run_sweep, run_compare and run_montecarlo, the code behind
-// `usvtrack sweep`, `compare` and `montecarlo`, with the same grid and controller-list syntax and
-// checks, journal, jobs, resumption and outputs (their tables byte for byte the command line's for
+// `usvtrack sweep`, `compare` and `montecarlo`: the same plan functions (studies/drivers/
+// study_plans.hpp, with the Python keywords in their messages) over the config the Scenario read,
+// and the same tables, journal, jobs, resumption and outputs (their tables byte for byte the command line's for
 // any jobs). The GIL is released for the whole study: its runs go on the driver's threads, and only
 // a controller written in Python takes the GIL, for its compute() calls.
 #include "bindings.hpp"
@@ -14,10 +15,8 @@
 #include "output_session.hpp"
 #include "scenario_spec.hpp"
 #include "usvtrack/core/errors.hpp"
-#include "usvtrack/studies/drivers/compare.hpp"
-#include "usvtrack/studies/drivers/montecarlo.hpp"
-#include "usvtrack/studies/drivers/sweep.hpp"
-#include "usvtrack/studies/execution/grid.hpp"
+#include "usvtrack/studies/drivers/study_plans.hpp"
+#include "usvtrack/studies/drivers/study_tables.hpp"
 #include "usvtrack/studies/reports/figures.hpp"
 #include "usvtrack/studies/storage/data_files.hpp"
 #include "usvtrack/studies/storage/finished_folder.hpp"
@@ -29,15 +28,6 @@ namespace py = pybind11;
 namespace usv::python {
 
 namespace {
-
-// The options of a study as `--jobs N [--quiet]` gives them.
-StudyOptions study_options(const std::string& label, int jobs, bool quiet) {
-  StudyOptions options;
-  options.jobs = study_jobs(jobs, "jobs =");
-  options.progress.quiet = quiet;
-  options.label = label;
-  return options;
-}
 
 // The study's folder and how it is made ready (output_session.hpp).
 struct StudyFolder {
@@ -56,75 +46,73 @@ StudyFolder study_folder(const std::string& path, const std::string& word) {
   return {path, false, StudyFolderMode::resume};
 }
 
-// Runs a driver with the GIL released, as one command (output_session.hpp), with the study's signal
-// handling installed for the call; an interruption becomes usvtrack.Interrupted (interruption.hpp).
-template <class Driver>
-auto run_study(const StudyFolder& folder, StudyOptions& options, Driver&& driver) {
-  options.resume = folder.mode == StudyFolderMode::resume;
+// Runs the plan into its kind's tables with the GIL released, as one command (output_session.hpp),
+// with the study's signal handling installed for the call; an interruption becomes
+// usvtrack.Interrupted (interruption.hpp).
+StudyTally run_study(const StudyFolder& folder, const StudyPlan& plan) {
   py::gil_scoped_release release;
   return in_output_session([&] {
     ScopedInterruptHandlers handlers(InterruptScope::study);  // before the folder, as on the command line
     try {
       if (!folder.owned)
         prepare_study_folder(folder.path, folder.mode, false, python_folder_words("out"));
-      return driver();
+      return run_planned_study(plan);
     } catch (const StudyInterrupted& e) {
       throw_study_interrupted(e, folder.path, folder.owned);
     }
   });
 }
 
-py::dict tally_dict(std::size_t runs, std::size_t failed) {
+py::dict tally_dict(const StudyTally& tally) {
   py::dict out;
-  out["runs"] = runs;
-  out["failed"] = failed;
+  out["runs"] = tally.runs;
+  out["failed"] = tally.failed;
   return out;
+}
+
+// What every study of a Scenario is given: its config as the Scenario read it, its overrides,
+// the folder and the options as `--jobs N [--quiet]` (and --resume) give them.
+template <class Request>
+Request study_request(const ScenarioSpec& spec, const std::string& label, const StudyFolder& folder, int jobs,
+                      bool quiet) {
+  Request request;
+  request.source = spec.source;
+  request.overrides = spec.overrides;
+  request.out_dir = folder.path;
+  request.options.jobs = study_jobs(jobs, "jobs =");
+  request.options.progress.quiet = quiet;
+  request.options.label = label;
+  request.options.resume = folder.mode == StudyFolderMode::resume;
+  return request;
 }
 
 // grids: "KEY=VALUES" items as `--grid` takes them.
 py::dict sweep(const ScenarioSpec& spec, const std::vector<std::string>& grids, const std::string& path,
                const std::string& mode, int jobs, bool quiet) {
-  SweepRequest request;
-  request.config = spec.config_path;
-  request.overrides = spec.overrides;
-  request.axes = parse_grids(grids, scenario_schema());
-  check_sweep_request(request);
-  request.out_dir = path;
-  request.options = study_options("sweep", jobs, quiet);
-  const StudyTally tally = run_study(study_folder(path, mode), request.options, [&] { return run_sweep(request); });
-  return tally_dict(tally.runs, tally.failed);
+  const StudyFolder folder = study_folder(path, mode);
+  auto request = study_request<SweepRequest>(spec, "sweep", folder, jobs, quiet);
+  request.grids = grids;
+  return tally_dict(run_study(folder, plan_sweep(request, python_plan_words())));
 }
 
 // controllers: entries as `--controllers` lists them, NAME or NAME[key=value,...].
 py::dict compare(const ScenarioSpec& spec, const std::vector<std::string>& controllers, const std::string& path,
                  const std::string& mode, int jobs, bool quiet) {
-  CompareRequest request;
-  request.config = spec.config_path;
-  request.overrides = spec.overrides;
+  const StudyFolder folder = study_folder(path, mode);
+  auto request = study_request<CompareRequest>(spec, "compare", folder, jobs, quiet);
   request.controllers = controllers;
-  request.out_dir = path;
-  request.options = study_options("compare", jobs, quiet);
-  check_compare_request(request);
-  const StudyOutcome outcome =
-      run_study(study_folder(path, mode), request.options, [&] { return run_compare(request); });
-  return tally_dict(outcome.results.size(), count_failed(outcome.results));
+  return tally_dict(run_study(folder, plan_compare(request, python_plan_words())));
 }
 
 // seeds realizations first_seed, first_seed + 1, ... of the seed key (empty: <disturbance.type>.seed).
 py::dict montecarlo(const ScenarioSpec& spec, long seeds, long first_seed, const std::string& seed_key,
                     const std::string& path, const std::string& mode, int jobs, bool quiet) {
-  MonteCarloRequest request;
-  request.config = spec.config_path;
-  request.overrides = spec.overrides;
-  request.seed_key = seed_key;
+  const StudyFolder folder = study_folder(path, mode);
+  auto request = study_request<MonteCarloRequest>(spec, "montecarlo", folder, jobs, quiet);
   request.seeds = seeds;
   request.first_seed = first_seed;
-  request.out_dir = path;
-  request.options = study_options("montecarlo", jobs, quiet);
-  if (request.seeds < 1) throw ConfigError("seeds = " + std::to_string(seeds) + ": the number of realizations must be at least 1");
-  resolve_seed_key(request);
-  const StudyTally tally = run_study(study_folder(path, mode), request.options, [&] { return run_montecarlo(request); });
-  return tally_dict(tally.runs, tally.failed);
+  request.seed_key = seed_key;
+  return tally_dict(run_study(folder, plan_montecarlo(request, python_plan_words())));
 }
 
 // The figures of a study or run folder, drawn by scripts/plot.py (or script) as the commands draw

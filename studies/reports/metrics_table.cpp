@@ -91,9 +91,9 @@ std::vector<std::string> parameter_cells(const std::string& key, const std::stri
       const auto v = parse_real(value);
       return {v ? format_real(*v) : std::string()};
     }
-    case ValueKind::integer: {
-      const auto v = parse_real(value);
-      return {v ? std::to_string(static_cast<long long>(*v)) : std::string()};
+    case ValueKind::integer: {  // read exactly, never through a double (a seed near 2^53)
+      const auto v = parse_integer(value);
+      return {v ? std::to_string(*v) : std::string()};
     }
     case ValueKind::boolean: {
       const auto v = parse_bool(value);

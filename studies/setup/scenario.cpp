@@ -213,30 +213,6 @@ ParameterValues load_scenario_values(const std::string& config_path, const std::
   return ScenarioSource(config_path).resolve(overrides, origins);
 }
 
-ScenarioSource::ScenarioSource(const std::string& config_path) : config_path_(config_path), schema_(scenario_schema()) {
-  if (!config_path.empty()) ini_ = read_ini_file(config_path);
-}
-
-ParameterValues ScenarioSource::resolve(const std::vector<std::string>& overrides, const OverrideOrigins& origins) const {
-  IniContents ini = ini_;
-  for (const auto& item : overrides) {
-    const auto eq = item.find('=');
-    if (eq == std::string::npos || eq == 0)
-      throw ConfigError("--set '" + printable(item) + "': expected key=value, for example --set pt-ntsmc.predefined_time=2");
-    const std::string key = item.substr(0, eq);
-    ini.values[key] = item.substr(eq + 1);
-    const auto origin = origins.find(key);
-    ini.origins[key] = origin != origins.end() ? origin->second : "--set " + printable(key);
-  }
-  ParameterValues values = ParameterValues::resolve(schema_, ini.values, ini.origins);
-  ValuesProvenance provenance;
-  provenance.config_file = config_path_;
-  provenance.keys_from_file = ini_.values.size();
-  provenance.keys_from_command_line = overrides.size();
-  values.set_provenance(provenance);
-  return values;
-}
-
 std::string config_source_note(const ParameterValues& values) {
   return values.provenance().summary_file.empty() ? config_source_note(values.provenance()) : std::string();
 }

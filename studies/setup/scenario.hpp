@@ -20,16 +20,13 @@
 #include "usvtrack/integrators/simulator.hpp"
 #include "usvtrack/studies/setup/ini.hpp"
 #include "usvtrack/studies/setup/key_use.hpp"  // why_unused, OverrideUse: the keys that act on a run
+#include "usvtrack/studies/setup/scenario_source.hpp"  // ScenarioSource: a config read once
 
 namespace usv {
 
 // The schema of every key: the scenario's own and those of every registered controller
 // and disturbance (each under its own section).
 ParameterSchema scenario_schema();
-
-// Where an override came from, by key, when not --set: {"controller.name", "--controller"}, so
-// that a message names the option the user gave.
-using OverrideOrigins = std::map<std::string, std::string>;
 
 // Config file plus "key=value" overrides, resolved and checked. config_path is a path as
 // config_path_argument (studies/storage/data_files.hpp) resolved what the user gave, or empty
@@ -48,20 +45,6 @@ std::string config_source_note(const ValuesProvenance& provenance);
 std::string override_key(const std::string& item);
 // The first item of overrides that sets key, or nullptr.
 const std::string* find_override(const std::vector<std::string>& overrides, const std::string& key);
-
-// A config file read and parsed once, and the schema built once, to resolve the values of many
-// runs that differ only in their overrides (a study's). resolve() is const and thread-safe.
-class ScenarioSource {
- public:
-  explicit ScenarioSource(const std::string& config_path);  // empty: no file; throws ConfigError
-  ParameterValues resolve(const std::vector<std::string>& overrides, const OverrideOrigins& origins = {}) const;
-  const ParameterSchema& schema() const { return schema_; }
-
- private:
-  std::string config_path_;
-  IniContents ini_;
-  ParameterSchema schema_;
-};
 
 class Scenario {
  public:

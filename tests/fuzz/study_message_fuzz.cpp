@@ -1,5 +1,5 @@
 // Fuzzes the decoders of the messages the processes of an MPI study send each other (a study's
-// definition, the results of its runs). The only allowed outcomes are a decoded value or a
+// plan with its config's text, the results of its runs). The only allowed outcomes are a decoded value or a
 // std::runtime_error; anything else (another exception, a crash, a sanitizer report, an
 // allocation the message cannot hold) is a finding. A decoded study is encoded again and must give
 // the same bytes.
@@ -18,9 +18,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     if (data[0] & 1) {
       const usv::StudyDefinition study = usv::decode_study(bytes);
-      const usv::StudyArguments arguments{study.config_path, study.base_overrides, study.runs, study.out_dir,
-                                          study.options};
-      if (usv::encode_study(arguments, study.plugins) != bytes) std::abort();
+      if (usv::encode_study(study) != bytes) std::abort();
     } else {
       std::size_t offset = 0;
       while (offset < bytes.size()) {

@@ -54,3 +54,25 @@ def test_bad_counts_and_seed_keys_are_refused_before_anything_runs(tmp_path):
     with pytest.raises(usvtrack.ConfigError, match="unknown key .no-such.seed."):
         usvtrack.montecarlo(scenario, 2, seed_key="no-such.seed", out=tmp_path / "b")
     assert not (tmp_path / "a").exists() and not (tmp_path / "b").exists()
+
+
+def test_a_refusal_names_the_keyword_that_gave_the_value(tmp_path):
+    scenario = usvtrack.Scenario.from_config(config("paper-5.2.ini"), overrides=BASE)
+    with pytest.raises(usvtrack.ConfigError, match="^seeds = 0: "):
+        usvtrack.montecarlo(scenario, 0, out=tmp_path / "a")
+    with pytest.raises(usvtrack.ConfigError, match="first_seed = -5"):
+        usvtrack.montecarlo(scenario, 2, first_seed=-5, out=tmp_path / "a")
+    with pytest.raises(usvtrack.ConfigError, match=r"seeds = 2 from first_seed = 9007199254740992 \(the last seed"):
+        usvtrack.montecarlo(scenario, 2, first_seed=2**53, out=tmp_path / "a")
+    with pytest.raises(usvtrack.ConfigError, match="^seed_key 'waves.peak_period' is not an integer key"):
+        usvtrack.montecarlo(scenario, 2, seed_key="waves.peak_period", out=tmp_path / "a")
+    assert not (tmp_path / "a").exists()
+
+
+def test_the_top_seed_reaches_the_runs_exactly(tmp_path):
+    scenario = usvtrack.Scenario.from_config(config("paper-5.2.ini"), overrides={"simulation.duration": 0.05})
+    study = usvtrack.montecarlo(scenario, 2, first_seed=2**53 - 1, out=tmp_path / "mc")
+    with open(tmp_path / "mc" / "runs.csv") as f:
+        seeds = [line.split(",")[1] for line in f.read().splitlines()[1:]]
+    assert seeds == ["9007199254740991", "9007199254740992"]
+    assert study.failed == 0

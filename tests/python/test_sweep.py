@@ -45,3 +45,15 @@ def test_a_grid_key_also_overridden_is_refused_as_by_the_cli(tmp_path):
     assert str(caught.value) == cli_error("sweep", "--config", config("paper-5.1.ini"), "--set",
                                           "pt-ntsmc.predefined_time=2", "--grid", "pt-ntsmc.predefined_time=1,2,3",
                                           "--out", str(tmp_path / "out"))
+
+
+def test_a_study_runs_the_config_its_scenario_read_not_the_file_as_it_is_now(tmp_path):
+    path = tmp_path / "edited.ini"
+    path.write_text("[simulation]\nduration = 0.3\n[output]\ntimeseries = false\n")
+    scenario = usvtrack.Scenario.from_config(path)
+    path.write_text("[simulation]\nduration = 5\n")
+    study = usvtrack.sweep(scenario, {"pt-ntsmc.predefined_time": [1, 2]})
+    assert list(study.runs["duration"]) == [0.3, 0.3]
+    path.unlink()  # with_overrides reads no file either
+    shorter = usvtrack.sweep(scenario.with_overrides({"simulation.duration": 0.2}), {"pt-ntsmc.predefined_time": [1]})
+    assert list(shorter.runs["duration"]) == [0.2]

@@ -77,7 +77,9 @@ TEST_CASE("the runs of a grid study are built by index with zero-padded labels a
   const StudyRunSpec first = runs.at(0), later = runs.at(537);
   CHECK(first.label == "000");
   CHECK(first.subdir == "runs/000");
-  CHECK(first.overrides == std::vector<std::string>{"pt-ntsmc.predefined_time=1", "waves.seed=1"});
+  // A listed value is set as its text, a range's value as its integer.
+  CHECK(first.overrides == std::vector<std::string>{"pt-ntsmc.predefined_time=1"});
+  CHECK(first.integers == std::vector<std::pair<std::string, long>>{{"waves.seed", 1}});
   CHECK(later.label == "537");
   CHECK(later.subdir == "runs/537");
   // 537 = 1 x 500 + 37: the second predefined time, the 38th seed.
