@@ -20,3 +20,8 @@ set(_name "a bad value under mpirun exits with status 2, is reported once and wr
 add_test(NAME "${_name}" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bad_input.sh ${_cli} ${PROJECT_SOURCE_DIR}
   ${MPIEXEC_EXECUTABLE})
 set_tests_properties("${_name}" PROPERTIES TIMEOUT 120 LABELS mpi)
+
+set(_name "the ranks of an MPI study run the config rank 0 read and open no config file themselves")
+add_test(NAME "${_name}" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/config_from_rank0.sh ${_cli} ${PROJECT_SOURCE_DIR}
+  ${MPIEXEC_EXECUTABLE})
+set_tests_properties("${_name}" PROPERTIES TIMEOUT 300 LABELS mpi)
