@@ -17,10 +17,12 @@ namespace {
 
 int command_compare(int argc, char** argv) {
   po::options_description desc("options");
-  desc.add_options()("help,h", "show this help")(
-      "controllers", po::value<std::string>()->required(),
-      "comma-separated controllers (usvtrack list), each NAME or NAME[key=value,...] with keys of its own section");
-  add_study_command_options(desc, true, false);
+  desc.add_options()("help,h", "show this help");
+  add_study_input_options(desc, true, false);
+  desc.add_options()("controllers", po::value<std::string>()->required(),
+                     "comma-separated controllers (usvtrack list), each NAME or NAME[key=value,...] with keys of its "
+                     "own section");
+  add_study_output_options(desc);
   po::variables_map vm;
   if (!parse_study_command(argc, argv, desc, vm,
                      "usage: usvtrack compare --config FILE --controllers a,b,c [--set key=value ...] --out DIR\n"

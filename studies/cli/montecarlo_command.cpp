@@ -17,10 +17,12 @@ namespace {
 
 int command_montecarlo(int argc, char** argv) {
   po::options_description desc("options");
-  desc.add_options()("help,h", "show this help")("seeds", po::value<long>()->required(), "number of realizations N")(
+  desc.add_options()("help,h", "show this help");
+  add_study_input_options(desc, false, true);
+  desc.add_options()("seeds", po::value<long>()->required(), "number of realizations N")(
       "first-seed", po::value<long>()->default_value(1), "the first seed (seeds first .. first + N - 1)")(
       "seed-key", po::value<std::string>(), "the config key of the seed (default: <disturbance.type>.seed)");
-  add_study_command_options(desc, false, true);
+  add_study_output_options(desc);
   po::variables_map vm;
   if (!parse_study_command(argc, argv, desc, vm,
                      "usage: usvtrack montecarlo --config FILE --controller NAME --seeds N --out DIR\n"

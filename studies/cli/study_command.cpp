@@ -14,12 +14,15 @@ namespace po = boost::program_options;
 
 namespace usv::cli {
 
-void add_study_command_options(po::options_description& desc, bool config_required, bool with_controller) {
+void add_study_input_options(po::options_description& desc, bool config_required, bool with_controller) {
   const char* config_help = "scenario INI file, or the name of a bundled one (paper-5.1)";
   if (config_required) desc.add_options()("config,c", po::value<std::string>()->required(), config_help);
   else desc.add_options()("config,c", po::value<std::string>(), config_help);
   if (with_controller)
     desc.add_options()("controller", po::value<std::string>(), "controller name (overrides controller.name)");
+}
+
+void add_study_output_options(po::options_description& desc) {
   desc.add_options()("set", po::value<std::vector<std::string>>()->composing(),
                      "override a config key for every run: --set key=value")(
       "out,o", po::value<std::string>()->required(), "output directory");

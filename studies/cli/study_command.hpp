@@ -12,10 +12,13 @@
 
 namespace usv::cli {
 
-// --config (required or not), --set, --out, the study options (--jobs, --progress, --quiet,
-// --force, --resume), --no-figures, --plot-script and --plugin; --controller when with_controller.
-void add_study_command_options(boost::program_options::options_description& desc, bool config_required,
-                               bool with_controller);
+// The options all three declare, in two groups around a command's own (so that --help lists them
+// as before): --config (required or not) and --controller when with_controller; then --set, --out,
+// the study options (--jobs, --progress, --quiet, --force, --resume), --no-figures, --plot-script
+// and --plugin.
+void add_study_input_options(boost::program_options::options_description& desc, bool config_required,
+                             bool with_controller);
+void add_study_output_options(boost::program_options::options_description& desc);
 
 // Parses argv with desc and the shared options (the caller's own declared first), loads the
 // plugins; false when --help was given (the usage was printed).

@@ -17,9 +17,10 @@ namespace {
 
 int command_sweep(int argc, char** argv) {
   po::options_description desc("options");
-  desc.add_options()("help,h", "show this help")("grid", po::value<std::vector<std::string>>()->composing(),
-                                                 "KEY=VALUES, repeatable (syntax below)");
-  add_study_command_options(desc, false, true);
+  desc.add_options()("help,h", "show this help");
+  add_study_input_options(desc, false, true);
+  desc.add_options()("grid", po::value<std::vector<std::string>>()->composing(), "KEY=VALUES, repeatable (syntax below)");
+  add_study_output_options(desc);
   po::variables_map vm;
   const std::string usage =
       std::string("usage: usvtrack sweep --config FILE --controller NAME --grid KEY=VALUES [--grid ...] --out DIR\n"
