@@ -31,7 +31,9 @@ add_library(usvtrack_studies SHARED
   execution/interrupt.cpp
   execution/messages.cpp
   execution/progress.cpp
-  execution/result_fields.cpp
+  execution/study_fingerprint.cpp
+  records/result_fields.cpp
+  records/run_metrics.cpp
   execution/run.cpp
   execution/run_dispatch.cpp
   execution/run_list.cpp

@@ -20,7 +20,7 @@ struct RunSummary {
   std::string initial_eta;  // the scenario's initial.eta, as written
   double duration = 0.0;
   std::optional<double> convergence_time_overall;
-  std::optional<bool> converged_within_T;  // empty: the run cannot tell (studies/execution/result_fields.hpp)
+  std::optional<bool> converged_within_T;  // empty: the run cannot tell (studies/records/result_fields.hpp)
   std::optional<double> predefined_time;  // T
   std::optional<double> settling_time;    // T_c, when the controller reports it
   bool has_summary = true;  // false: a study's run that failed before writing its summary.json

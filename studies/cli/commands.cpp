@@ -26,7 +26,7 @@
 #include "usvtrack/studies/storage/data_files.hpp"
 #include "usvtrack/studies/storage/output_dir.hpp"
 #include "usvtrack/studies/setup/plugin_loader.hpp"
-#include "usvtrack/studies/execution/result_fields.hpp"
+#include "usvtrack/studies/records/result_fields.hpp"
 #include "usvtrack/studies/execution/run.hpp"
 #include "usvtrack/studies/execution/summary_values.hpp"
 #include "usvtrack/studies/setup/scenario.hpp"

@@ -8,7 +8,7 @@
 #include <type_traits>
 
 #include "usvtrack/core/errors.hpp"
-#include "usvtrack/studies/execution/result_fields.hpp"
+#include "usvtrack/studies/records/result_fields.hpp"
 #include "usvtrack/studies/reports/error_envelope.hpp"
 #include "usvtrack/studies/execution/run.hpp"
 #include "usvtrack/studies/setup/scenario.hpp"

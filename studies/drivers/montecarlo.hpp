@@ -18,7 +18,7 @@
 namespace usv {
 
 // What a Monte Carlo study keeps of its runs for its statistics: every numeric column of
-// studies/execution/result_fields.hpp over the completed runs (exact quantiles need the whole sample, 8
+// studies/records/result_fields.hpp over the completed runs (exact quantiles need the whole sample, 8
 // bytes per column and realization), and per DOF the settling times as observed or censored
 // (censored at t_end - settling_hold, the latest settling a run could have confirmed).
 class MetricSamples {

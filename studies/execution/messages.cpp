@@ -6,7 +6,7 @@
 #include <optional>
 #include <stdexcept>
 
-#include "usvtrack/studies/execution/result_fields.hpp"
+#include "usvtrack/studies/records/result_fields.hpp"
 
 namespace usv {
 
@@ -29,7 +29,7 @@ T read_raw(std::string_view bytes, std::size_t& offset) {
   return value;
 }
 
-// The scalars of a result (studies/execution/result_fields.hpp) as bytes.
+// The scalars of a result (studies/records/result_fields.hpp) as bytes.
 void append_scalar(std::string& bytes, double v) { append_raw(bytes, v); }
 void append_scalar(std::string& bytes, const std::optional<double>& v) {
   append_raw<std::uint8_t>(bytes, v.has_value() ? 1 : 0);

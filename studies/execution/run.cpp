@@ -17,7 +17,7 @@
 #include "usvtrack/studies/storage/csv_text.hpp"
 #include "usvtrack/studies/storage/file_checksum.hpp"
 #include "usvtrack/studies/storage/json_writer.hpp"
-#include "usvtrack/studies/execution/result_fields.hpp"
+#include "usvtrack/studies/records/result_fields.hpp"
 #include "usvtrack/studies/setup/plugin_loader.hpp"
 #include "usvtrack/studies/execution/interrupt.hpp"
 #include "usvtrack/studies/execution/user_exit.hpp"
@@ -175,7 +175,7 @@ void json_scalar(JsonWriter& j, const std::optional<bool>& v) { v ? j.value(*v) 
 void json_scalar(JsonWriter& j, int v) { j.value(v); }
 void json_scalar(JsonWriter& j, std::size_t v) { j.value(static_cast<long>(v)); }
 
-// summary.json's "metrics": every field of studies/execution/result_fields.hpp, a 3-component field as an array.
+// summary.json's "metrics": every field of studies/records/result_fields.hpp, a 3-component field as an array.
 void write_metrics_json(JsonWriter& j, const RunMetrics& m) {
   visit_run_metrics(m, [&](const FieldInfo& field, const auto& value) {
     j.key(field.name);
@@ -196,38 +196,6 @@ std::vector<std::string> input_file_keys(const ParameterValues& values) {
     if (it != values.all().end() && !it->second.empty()) keys.push_back(key);
   }
   return keys;
-}
-
-std::string non_finite_metrics(const RunMetrics& metrics) {
-  std::string names;
-  visit_run_metrics(metrics, [&](const FieldInfo& field, const auto& value) {
-    for_each_column(field, value, [&](const Column& column, const auto& scalar) {
-      using Scalar = std::decay_t<decltype(scalar)>;
-      bool finite = true;
-      if constexpr (std::is_same_v<Scalar, double>) finite = std::isfinite(scalar);
-      else if constexpr (std::is_same_v<Scalar, std::optional<double>>) finite = !scalar || std::isfinite(*scalar);
-      if (!finite) names += (names.empty() ? "" : ", ") + column.name();
-    });
-  });
-  return names;
-}
-
-const char* to_string(RunStatus status) {
-  switch (status) {
-    case RunStatus::not_run: return "not run";
-    case RunStatus::completed: return "completed";
-    case RunStatus::failed: return "failed";
-    case RunStatus::interrupted: return "interrupted";
-    case RunStatus::not_written: return "not written";
-  }
-  return "not run";
-}
-
-std::optional<RunStatus> run_status_named(const std::string& word) {
-  for (const RunStatus s :
-       {RunStatus::not_run, RunStatus::completed, RunStatus::failed, RunStatus::interrupted, RunStatus::not_written})
-    if (word == to_string(s)) return s;
-  return std::nullopt;
 }
 
 void OutputEstimate::add(const OutputEstimate& other, double times) {

@@ -8,18 +8,10 @@
 #include <vector>
 
 #include "usvtrack/studies/execution/grid.hpp"
+#include "usvtrack/studies/records/study_run.hpp"
 
 namespace usv {
 
-struct StudyRunSpec {
-  std::string label;                                            // "pt-ntsmc", "case 3", "17"
-  std::vector<std::pair<std::string, std::string>> parameters;  // the grid point, reported as columns
-  std::vector<std::string> overrides;                           // "key=value" on top of the study's own
-  // Keys set to integers of a grid's range (a Monte Carlo study's seed), applied after the overrides
-  // as those integers (studies/setup/scenario_source.hpp, IntegerSetting).
-  std::vector<std::pair<std::string, long>> integers;
-  std::string subdir;                                           // relative to the study folder; empty: no files
-};
 
 class StudyRuns {
  public:

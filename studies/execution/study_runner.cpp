@@ -20,6 +20,7 @@
 #include "usvtrack/studies/execution/run_dispatch.hpp"
 #include "usvtrack/studies/execution/study_plan.hpp"
 #include "usvtrack/studies/execution/user_exit.hpp"
+#include "usvtrack/studies/execution/study_fingerprint.hpp"
 #include "usvtrack/studies/storage/journal.hpp"
 #include "usvtrack/studies/storage/output_dir.hpp"
 #include "usvtrack/studies/storage/output_record.hpp"

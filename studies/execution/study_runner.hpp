@@ -11,21 +11,12 @@
 #include <vector>
 
 #include "usvtrack/studies/execution/run.hpp"
+#include "usvtrack/studies/records/study_run.hpp"
 #include "usvtrack/studies/execution/progress.hpp"
 #include "usvtrack/studies/execution/run_list.hpp"
 
 namespace usv {
 
-struct StudyRunResult {
-  RunStatus status = RunStatus::not_run;
-  std::string reason;              // why a run failed
-  std::string controller;
-  RunMetrics metrics;
-  double t_final = 0.0;
-  long steps = 0;
-  long rhs_evals = 0;
-  double wall_s = 0.0;  // kept apart from the deterministic outputs (timings.csv)
-};
 
 // A requested number of worker threads, checked: 0 (every core) to 4096. Throws ConfigError naming
 // it as `what` ("--jobs", "jobs =").

@@ -2,7 +2,7 @@
 
 #include <optional>
 
-#include "usvtrack/studies/execution/result_fields.hpp"
+#include "usvtrack/studies/records/result_fields.hpp"
 
 namespace py = pybind11;
 

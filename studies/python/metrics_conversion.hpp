@@ -1,6 +1,6 @@
 #pragma once
 // A run's metrics as a Python dict, walked from the one list of result fields
-// (studies/execution/result_fields.hpp) as summary.json's "metrics" is: the same keys, a
+// (studies/records/result_fields.hpp) as summary.json's "metrics" is: the same keys, a
 // 3-component field as a list of three, an empty value as None; the doubles themselves, not text.
 // And how a run failed, as summary.json's "failure".
 #include <pybind11/pybind11.h>

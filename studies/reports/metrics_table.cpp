@@ -4,7 +4,7 @@
 #include <sstream>
 #include <type_traits>
 
-#include "usvtrack/studies/execution/result_fields.hpp"
+#include "usvtrack/studies/records/result_fields.hpp"
 
 namespace usv {
 

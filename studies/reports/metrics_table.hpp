@@ -1,6 +1,6 @@
 #pragma once
 // The per-run columns shared by metrics.csv, runs.csv and the statistics of a Monte Carlo study
-// (the fields of studies/execution/result_fields.hpp), CSV cells that load anywhere, and the Markdown
+// (the fields of studies/records/result_fields.hpp), CSV cells that load anywhere, and the Markdown
 // tables in the layout of the paper's Tables 2-5.
 //
 // Every CSV table usvtrack writes loads with Python's csv module and pandas as it is: one value

@@ -17,8 +17,9 @@
 #include "usvtrack/core/errors.hpp"
 #include "usvtrack/core/input_file.hpp"
 #include "usvtrack/core/text.hpp"
-#include "usvtrack/studies/execution/result_fields.hpp"
+#include "usvtrack/studies/records/result_fields.hpp"
 #include "usvtrack/studies/storage/atomic_file.hpp"
+#include "usvtrack/studies/storage/record_text.hpp"
 #include "usvtrack/studies/storage/write_scope.hpp"
 #include "usvtrack/studies/storage/output_record.hpp"
 
@@ -26,40 +27,12 @@ namespace usv {
 
 namespace {
 
+using record_text::escape;
+using record_text::fnv1a;
+using record_text::hex16;
+
 constexpr const char* magic = "usvtrack-journal";
-constexpr const char* version = "2";  // 2: the fields of studies/execution/result_fields.hpp
-
-constexpr std::uint64_t fnv1a_basis = 14695981039346656037ull;
-
-std::uint64_t fnv1a_update(std::uint64_t h, const std::string& text) {
-  for (unsigned char c : text) {
-    h ^= c;
-    h *= 1099511628211ull;
-  }
-  return h;
-}
-
-std::uint64_t fnv1a(const std::string& text) { return fnv1a_update(fnv1a_basis, text); }
-
-std::string hex16(std::uint64_t v) {
-  char buffer[17];
-  std::snprintf(buffer, sizeof buffer, "%016llx", static_cast<unsigned long long>(v));
-  return buffer;
-}
-
-std::string escape(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '\\': out += "\\\\"; break;
-      case '\t': out += "\\t"; break;
-      case '\n': out += "\\n"; break;
-      case '\r': out += "\\r"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
+constexpr const char* version = "2";  // 2: the fields of studies/records/result_fields.hpp
 
 std::optional<std::string> unescape(const std::string& text) {
   std::string out;
@@ -187,34 +160,6 @@ void sync_directory_of(const std::string& path) {
 }  // namespace
 
 std::string journal_path(const std::string& out_dir) { return (std::filesystem::path(out_dir) / "journal").string(); }
-
-StudyFingerprint::StudyFingerprint(const std::string& kind) : hash_(fnv1a_update(fnv1a_basis, kind + "\n")) {}
-
-void StudyFingerprint::add_run(const StudyRunSpec& run, const ParameterValues* values) {
-  hash_ = fnv1a_update(hash_, "run\t" + escape(run.label) + "\t" + escape(run.subdir) + "\n");
-  if (!values) return;
-  for (const auto& [key, value] : values->all()) hash_ = fnv1a_update(hash_, escape(key) + "=" + escape(value) + "\n");
-}
-
-void StudyFingerprint::add_grid(const ParameterValues& base, const std::vector<GridAxis>& axes) {
-  hash_ = fnv1a_update(hash_, "grid\n");
-  for (const auto& [key, value] : base.all()) hash_ = fnv1a_update(hash_, escape(key) + "=" + escape(value) + "\n");
-  for (const auto& axis : axes) {
-    hash_ = fnv1a_update(hash_, "axis\t" + escape(axis.key) + "\n");
-    for (const auto& piece : axis.pieces())
-      hash_ = fnv1a_update(hash_, piece.range ? "range\t" + std::to_string(piece.first) + "\t" + std::to_string(piece.last) + "\n"
-                                              : "value\t" + escape(piece.text) + "\n");
-  }
-}
-
-std::string StudyFingerprint::finish() const { return hex16(hash_); }
-
-std::string study_fingerprint(const std::string& kind, const std::vector<StudyRunSpec>& runs,
-                              const std::vector<ParameterValues>& values) {
-  StudyFingerprint fingerprint(kind);
-  for (std::size_t i = 0; i < runs.size(); ++i) fingerprint.add_run(runs[i], i < values.size() ? &values[i] : nullptr);
-  return fingerprint.finish();
-}
 
 std::string journal_header_line(const JournalHeader& header) {
   return RecordWriter()

@@ -9,7 +9,7 @@
 // lacks its newline or its hash is torn (the process died while writing it); the last line
 // may be torn and is then dropped, any other damaged line is an error.
 //   usvtrack-journal  1  KIND  RUNS  FINGERPRINT  HASH
-//   run  INDEX  LABEL  <every field of studies/execution/result_fields.hpp, in its order>  HASH
+//   run  INDEX  LABEL  <every field of studies/records/result_fields.hpp, in its order>  HASH
 // Numbers are written in their shortest exact form (format_real), so they read back to the
 // same doubles; an undefined optional value is an empty field, a bool 1 or 0.
 #include <chrono>
@@ -21,7 +21,7 @@
 
 #include "usvtrack/core/errors.hpp"
 #include "usvtrack/core/parameters.hpp"
-#include "usvtrack/studies/execution/study_runner.hpp"
+#include "usvtrack/studies/records/study_run.hpp"
 
 namespace usv {
 
@@ -47,26 +47,6 @@ struct JournalContents {
   std::map<std::size_t, std::string> labels;       // the label each record was written with
   std::size_t valid_bytes = 0;  // length of the intact lines; what follows is a torn tail
   bool torn_tail = false;
-};
-
-// 16 hex digits identifying a study: its kind and, for every run in order, its label, its
-// folder and every resolved value (the config file's contents, --set, the grid point).
-std::string study_fingerprint(const std::string& kind, const std::vector<StudyRunSpec>& runs,
-                              const std::vector<ParameterValues>& values);
-
-// The same fingerprint, built one run at a time, so that a study need not keep every run's
-// values (a study of 10^5 runs would hold gigabytes of them).
-class StudyFingerprint {
- public:
-  explicit StudyFingerprint(const std::string& kind);
-  void add_run(const StudyRunSpec& run, const ParameterValues* values);
-  // A grid study by its definition: the values every run starts from and the axes (their keys and
-  // pieces), which fix every run's values, in a time that does not grow with the number of runs.
-  void add_grid(const ParameterValues& base, const std::vector<GridAxis>& axes);
-  std::string finish() const;
-
- private:
-  std::uint64_t hash_;
 };
 
 std::string journal_header_line(const JournalHeader& header);

@@ -7,7 +7,7 @@
 
 #include "usvtrack/studies/storage/atomic_file.hpp"
 #include "usvtrack/studies/storage/json_writer.hpp"
-#include "usvtrack/studies/execution/study_runner.hpp"
+#include "usvtrack/studies/records/study_run.hpp"
 
 namespace usv {
 

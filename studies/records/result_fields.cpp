@@ -1,4 +1,4 @@
-#include "usvtrack/studies/execution/result_fields.hpp"
+#include "usvtrack/studies/records/result_fields.hpp"
 
 #include <algorithm>
 #include <charconv>

@@ -15,7 +15,7 @@
 #include <type_traits>
 #include <vector>
 
-#include "usvtrack/studies/execution/study_runner.hpp"
+#include "usvtrack/studies/records/study_run.hpp"
 
 namespace usv {
 
