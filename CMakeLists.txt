@@ -78,6 +78,28 @@ include(GNUInstallDirs)
 # Code of the simulation library is compiled with hidden visibility: only what its public headers
 # declare between USVTRACK_API_BEGIN and USVTRACK_API_END (core/api.hpp) is exported.
 set(USVTRACK_SIMULATION_FOLDERS core models controllers integrators)
+
+# The layers the build enforces (docs/ARCHITECTURE.md, the folder table): each folder compiles with
+# an include root of its own, generated/layers/<folder>/usvtrack/, which holds links to the folders
+# it may use and no others, so that an #include of any other folder does not compile. The table is
+# written to generated/layers.txt for scripts/check_layers.py, which checks the headers no source
+# includes and the document against it.
+set_property(GLOBAL PROPERTY USVTRACK_LAYERS "")
+function(usvtrack_layer target layer)
+  string(REPLACE "/" "_" _id "${layer}")
+  set(_root ${PROJECT_BINARY_DIR}/generated/layers/${_id})
+  file(REMOVE_RECURSE ${_root})
+  file(MAKE_DIRECTORY ${_root}/usvtrack/studies)
+  file(CREATE_LINK ${PROJECT_BINARY_DIR}/generated/usvtrack/build_info.hpp ${_root}/usvtrack/build_info.hpp SYMBOLIC)
+  foreach(_allowed ${layer} ${ARGN})
+    file(CREATE_LINK ${PROJECT_SOURCE_DIR}/${_allowed} ${_root}/usvtrack/${_allowed} SYMBOLIC)
+  endforeach()
+  target_include_directories(${target} PRIVATE ${_root})
+  target_link_libraries(${target} PRIVATE Eigen3::Eigen)
+  list(JOIN ARGN " " _text)
+  set_property(GLOBAL APPEND_STRING PROPERTY USVTRACK_LAYERS "${layer}: ${layer} ${_text}\n")
+endfunction()
+
 foreach(_folder ${USVTRACK_SIMULATION_FOLDERS})
   add_subdirectory(${_folder})
   set_target_properties(usvtrack_${_folder} PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
@@ -96,6 +118,8 @@ set_target_properties(usvtrack_simulation PROPERTIES EXPORT_NAME simulation
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 
 add_subdirectory(studies)
+get_property(_layers GLOBAL PROPERTY USVTRACK_LAYERS)
+file(WRITE ${PROJECT_BINARY_DIR}/generated/layers.txt "# folder: the folders it may include\n${_layers}")
 
 # The Python module usvtrack (studies/python, docs/PYTHON.md): the same application library behind
 # a Python front end, like the executable. On when pybind11 is found for Debian's Python (the one

@@ -9,4 +9,5 @@ add_library(usvtrack_controllers OBJECT
   ftsmc.cpp
   ai_ftsmc.cpp
   anti_windup.cpp)
-target_link_libraries(usvtrack_controllers PRIVATE usvtrack_headers usvtrack_warnings)
+target_link_libraries(usvtrack_controllers PRIVATE usvtrack_warnings)
+usvtrack_layer(usvtrack_controllers controllers core)

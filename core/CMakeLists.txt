@@ -30,4 +30,5 @@ add_library(usvtrack_core OBJECT
   user_parts.cpp
   actuator.cpp
   input_file.cpp)
-target_link_libraries(usvtrack_core PRIVATE usvtrack_headers usvtrack_warnings)
+target_link_libraries(usvtrack_core PRIVATE usvtrack_warnings)
+usvtrack_layer(usvtrack_core core)

@@ -3,5 +3,6 @@ add_library(usvtrack_integrators OBJECT
   arkode_erk_solver.cpp
   simulator.cpp
   solver_options.cpp)
-target_link_libraries(usvtrack_integrators PRIVATE usvtrack_headers usvtrack_warnings
+usvtrack_layer(usvtrack_integrators integrators core)
+target_link_libraries(usvtrack_integrators PRIVATE usvtrack_warnings
   SUNDIALS::cvodes SUNDIALS::arkode SUNDIALS::nvecserial SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense)

@@ -79,29 +79,43 @@ def check_includes(root, layers):
 
 
 def check_document(root, layers):
+    """The "depends on" column names a folder's direct dependencies; what they depend on in turn
+    is implied, so the folders a row allows are the closure of its names over the other rows."""
     problems = []
     path = os.path.join(root, "docs", "ARCHITECTURE.md")
     with open(path) as f:
         lines = f.readlines()
     studies = {name for name in layers if name.startswith("studies/")}
-    seen = set()
+    simulation = {name for name in layers if "/" not in name}
+    rows = {}
     for number, line in enumerate(lines, 1):
-        m = re.match(r"^\| `(studies/[a-z_]+)/` \|.*\| ([^|]*) \|\s*$", line)
-        if not m or m.group(1) not in studies:
+        m = re.match(r"^\| `([a-z_]+(?:/[a-z_]+)?)/` \|.*\| ([^|]*) \|\s*$", line)
+        if not m or m.group(1) not in layers:
             continue
-        folder = m.group(1)
-        seen.add(folder)
-        column = m.group(2)
-        if "all of studies" in column:
+        folder, column = m.group(1), m.group(2)
+        if folder in simulation:
+            named = set(re.findall(r"[a-z_]+", column)) & simulation
+        elif "all of studies" in column:
             named = studies - {folder}
         else:
             named = {"studies/" + w for w in re.findall(r"[a-z_]+", column)} & studies
-        allowed = layers[folder] & studies
-        if named != allowed:
-            problems.append("docs/ARCHITECTURE.md:%d: %s depends on %s by the document, %s by the build" % (
-                number, folder, ", ".join(sorted(named)) or "no studies folder",
-                ", ".join(sorted(allowed)) or "no studies folder"))
-    for folder in sorted(studies - seen):
+        rows[folder] = (number, named - {folder})
+
+    def closure(folder, seen):
+        found = set()
+        for used in rows.get(folder, (0, set()))[1]:
+            if used not in seen:
+                found |= {used} | closure(used, seen | {used})
+        return found
+
+    for folder, (number, _) in sorted(rows.items()):
+        scope = simulation if folder in simulation else studies
+        by_document = closure(folder, {folder}) & scope
+        by_build = (layers[folder] - {folder}) & scope
+        if by_document != by_build:
+            problems.append("docs/ARCHITECTURE.md:%d: %s may use %s by the document, %s by the build" % (
+                number, folder, ", ".join(sorted(by_document)) or "nothing", ", ".join(sorted(by_build)) or "nothing"))
+    for folder in sorted(set(layers) - set(rows)):
         problems.append("docs/ARCHITECTURE.md: no row for %s" % folder)
     return problems
 
@@ -116,10 +130,13 @@ def self_test():
         with open(os.path.join(root, "studies", "high", "b.hpp"), "w") as f:
             f.write('#include "usvtrack/studies/low/a.hpp"\n')
         with open(os.path.join(root, "docs", "ARCHITECTURE.md"), "w") as f:
-            f.write("| `studies/low/` | x | nothing |\n| `studies/high/` | y | low, high |\n")
-        layers = {"studies/low": set(), "studies/high": {"studies/low"}}
+            f.write("| `studies/low/` | x | nothing |\n| `studies/high/` | y | low |\n"
+                    "| `studies/top/` | z | high |\n| `studies/odd/` | w | low |\n")
+        # top's row names high only and may use low through it; odd's row lacks high
+        layers = {"studies/low": set(), "studies/high": {"studies/low"}, "studies/top": {"studies/high", "studies/low"},
+                  "studies/odd": {"studies/high", "studies/low"}}
         found = check_includes(root, layers) + check_document(root, layers)
-        wanted = ["studies/low/a.hpp:1: studies/low includes studies/high", "docs/ARCHITECTURE.md:2: studies/high"]
+        wanted = ["studies/low/a.hpp:1: studies/low includes studies/high", "docs/ARCHITECTURE.md:4: studies/odd"]
         missing = [w for w in wanted if not any(p.startswith(w) for p in found)]
         if missing or len(found) != 2:
             print("check_layers self-test: expected exactly %s, found %s" % (wanted, found))

@@ -1,18 +1,41 @@
 # The application library: everything a study command does on top of the simulation library,
 # one folder per concept (docs/ARCHITECTURE.md):
-#   setup/      a scenario from config files and --set, plugins loaded
+#   records/    the records several folders share: a run of a study and its result, its metrics
+#   setup/      a scenario from config files and --set, controller variants, plugins loaded
 #   storage/    files written whole, journals, manifests, JSON and CSV text, digests, the data files found
 #   execution/  one run, and the runs of a study on threads or MPI ranks
 #   drivers/    compare, sweep, montecarlo, reproduce, work-precision
 #   reports/    tables, statistics, error envelopes, figures
 #   claims/     the Lyapunov and comparative claims of the paper checked on runs
 #   cli/        the commands of the usvtrack executable
-add_library(usvtrack_studies SHARED
+# Each folder is an object library compiled with the include root of the folders it may use
+# (usvtrack_layer, CMakeLists.txt): the whole simulation library and the studies/ folders below it
+# in this order, each folder using only those before it.
+#   records    -
+#   setup      -
+#   storage    records
+#   execution  records setup storage
+#   reports    records setup storage execution
+#   claims     records setup storage execution reports
+#   drivers    records setup storage execution reports claims
+#   cli        all of studies
+add_library(usvtrack_studies_dependencies INTERFACE)
+target_link_libraries(usvtrack_studies_dependencies INTERFACE usvtrack_warnings SUNDIALS::cvodes
+  Boost::program_options Threads::Threads OpenSSL::Crypto nlohmann_json::nlohmann_json)
+set(USVTRACK_STUDIES_FOLDERS records setup storage execution reports claims drivers cli)
+add_library(usvtrack_studies_records OBJECT
+  records/result_fields.cpp
+  records/run_metrics.cpp)
+usvtrack_layer(usvtrack_studies_records studies/records core models controllers integrators)
+add_library(usvtrack_studies_setup OBJECT
+  setup/controller_variant.cpp
   setup/ini.cpp
-  setup/plugin_loader.cpp
   setup/key_use.cpp
+  setup/plugin_loader.cpp
   setup/scenario.cpp
-  setup/scenario_source.cpp
+  setup/scenario_source.cpp)
+usvtrack_layer(usvtrack_studies_setup studies/setup core models controllers integrators)
+add_library(usvtrack_studies_storage OBJECT
   storage/atomic_file.cpp
   storage/csv_text.cpp
   storage/data_files.cpp
@@ -25,42 +48,49 @@ add_library(usvtrack_studies SHARED
   storage/output_dir.cpp
   storage/output_record.cpp
   storage/study_folder.cpp
-  storage/write_scope.cpp
+  storage/write_scope.cpp)
+usvtrack_layer(usvtrack_studies_storage studies/storage core models controllers integrators studies/records)
+add_library(usvtrack_studies_execution OBJECT
   execution/child_process.cpp
   execution/grid.cpp
   execution/interrupt.cpp
   execution/messages.cpp
+  execution/parallel_for.cpp
   execution/progress.cpp
-  execution/study_fingerprint.cpp
-  records/result_fields.cpp
-  records/run_metrics.cpp
   execution/run.cpp
   execution/run_dispatch.cpp
   execution/run_list.cpp
+  execution/study_fingerprint.cpp
   execution/study_plan.cpp
   execution/study_runner.cpp
   execution/summary_values.cpp
-  execution/parallel_for.cpp
-  execution/user_exit.cpp
+  execution/user_exit.cpp)
+usvtrack_layer(usvtrack_studies_execution studies/execution core models controllers integrators studies/records studies/setup studies/storage)
+add_library(usvtrack_studies_reports OBJECT
+  reports/error_envelope.cpp
+  reports/figures.cpp
+  reports/metrics_table.cpp
+  reports/statistics.cpp)
+usvtrack_layer(usvtrack_studies_reports studies/reports core models controllers integrators studies/records studies/setup studies/storage studies/execution)
+add_library(usvtrack_studies_claims OBJECT
+  claims/claims.cpp
+  claims/claims_report.cpp
+  claims/comparative_claims.cpp
+  claims/cross_run.cpp
+  claims/lyapunov_trace.cpp
+  claims/verify.cpp)
+usvtrack_layer(usvtrack_studies_claims studies/claims core models controllers integrators studies/records studies/setup studies/storage studies/execution studies/reports)
+add_library(usvtrack_studies_drivers OBJECT
   drivers/compare.cpp
-  drivers/controller_variant.cpp
   drivers/montecarlo.cpp
   drivers/reproduce.cpp
   drivers/reproduce_plan.cpp
   drivers/study_plans.cpp
   drivers/study_tables.cpp
   drivers/sweep.cpp
-  drivers/work_precision.cpp
-  reports/error_envelope.cpp
-  reports/figures.cpp
-  reports/metrics_table.cpp
-  reports/statistics.cpp
-  claims/claims.cpp
-  claims/claims_report.cpp
-  claims/comparative_claims.cpp
-  claims/cross_run.cpp
-  claims/lyapunov_trace.cpp
-  claims/verify.cpp
+  drivers/work_precision.cpp)
+usvtrack_layer(usvtrack_studies_drivers studies/drivers core models controllers integrators studies/records studies/setup studies/storage studies/execution studies/reports studies/claims)
+add_library(usvtrack_studies_cli OBJECT
   cli/command_registry.cpp
   cli/commands.cpp
   cli/compare_command.cpp
@@ -73,17 +103,25 @@ add_library(usvtrack_studies SHARED
   cli/verify_command.cpp
   cli/waves_command.cpp
   cli/work_precision_command.cpp)
+usvtrack_layer(usvtrack_studies_cli studies/cli core models controllers integrators studies/records studies/setup studies/storage studies/execution studies/reports studies/claims studies/drivers)
+foreach(_folder ${USVTRACK_STUDIES_FOLDERS})
+  target_link_libraries(usvtrack_studies_${_folder} PRIVATE usvtrack_studies_dependencies)
+endforeach()
+add_library(usvtrack_studies SHARED)
+foreach(_folder ${USVTRACK_STUDIES_FOLDERS})
+  target_sources(usvtrack_studies PRIVATE $<TARGET_OBJECTS:usvtrack_studies_${_folder}>)
+endforeach()
 target_link_libraries(usvtrack_studies PUBLIC usvtrack_simulation
-  PRIVATE usvtrack_warnings SUNDIALS::cvodes Boost::program_options Threads::Threads OpenSSL::Crypto
-          nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
+  PRIVATE usvtrack_studies_dependencies ${CMAKE_DL_LIBS})
 set_target_properties(usvtrack_studies PROPERTIES EXPORT_NAME studies INSTALL_RPATH "$ORIGIN"
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 # The MPI dispatcher, or its stand-in for a build without MPI (a job of one process).
 if(USVTRACK_MPI)
-  target_sources(usvtrack_studies PRIVATE execution/mpi_session.cpp execution/mpi_dispatch.cpp)
+  target_sources(usvtrack_studies_execution PRIVATE execution/mpi_session.cpp execution/mpi_dispatch.cpp)
+  target_link_libraries(usvtrack_studies_execution PRIVATE MPI::MPI_CXX)
   target_link_libraries(usvtrack_studies PRIVATE MPI::MPI_CXX)
 else()
-  target_sources(usvtrack_studies PRIVATE execution/mpi_none.cpp)
+  target_sources(usvtrack_studies_execution PRIVATE execution/mpi_none.cpp)
 endif()
 
 # The data folder relative to the installed library (studies/storage/data_files.cpp): a relative

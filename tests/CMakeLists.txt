@@ -37,6 +37,27 @@ add_test(NAME "every CSV table of a study loads with the csv module and pandas.r
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/studies/load_tables.py $<TARGET_FILE:usvtrack_cli>
                  ${PROJECT_SOURCE_DIR})
 
+# The layers (docs/ARCHITECTURE.md): every file includes only the folders its layer may use and
+# the document's table is the build's (scripts/check_layers.py); a file compiled with a layer's
+# include root cannot include a folder above it (the two probes of tests/layers: the same root
+# compiles an include of a folder below and fails on one above).
+add_test(NAME "no file includes a folder its layer may not use and docs/ARCHITECTURE.md draws the layers the build has"
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/check_layers.py
+                 --layers ${PROJECT_BINARY_DIR}/generated/layers.txt --source ${PROJECT_SOURCE_DIR})
+add_test(NAME "the layer check finds a forbidden include and a row of the document that differs from the build"
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/check_layers.py --self-test)
+get_target_property(_eigen_include Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
+set(_storage_probe ${CMAKE_CXX_COMPILER} -std=c++20 -fsyntax-only -I${PROJECT_BINARY_DIR}/generated/layers/studies_storage)
+foreach(_dir ${_eigen_include})
+  list(APPEND _storage_probe -I${_dir})
+endforeach()
+add_test(NAME "a file of studies/storage compiles with the records below it"
+         COMMAND ${_storage_probe} ${CMAKE_CURRENT_SOURCE_DIR}/layers/storage_includes_records.cpp)
+add_test(NAME "a file of studies/storage that includes studies/execution does not compile"
+         COMMAND ${_storage_probe} ${CMAKE_CURRENT_SOURCE_DIR}/layers/storage_includes_execution.cpp)
+set_tests_properties("a file of studies/storage that includes studies/execution does not compile" PROPERTIES
+  PASS_REGULAR_EXPRESSION "usvtrack/studies/execution/study_fingerprint.hpp: No such file")
+
 # Regression answers change only with a recorded reason (scripts/update_regression_answers.sh).
 add_test(NAME "an update of the regression answers prints each moved number and records its reason and digest"
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/regression/regression_answers_test.py ${PROJECT_SOURCE_DIR})

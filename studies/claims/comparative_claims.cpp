@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <map>
 
-#include "usvtrack/studies/drivers/controller_variant.hpp"
+#include "usvtrack/studies/setup/controller_variant.hpp"
 #include "usvtrack/studies/reports/metrics_table.hpp"
 
 namespace usv {

@@ -1,12 +1,12 @@
 #pragma once
 // compare: one scenario (same disturbance realization, same initial state) for each of
-// several controllers, or variants of one (studies/drivers/controller_variant.hpp). Writes
+// several controllers, or variants of one (studies/setup/controller_variant.hpp). Writes
 // metrics.csv (one row per run), table.md (the layout of the paper's Tables 2-5), timings.csv,
 // study.json and one run folder per run.
 #include <string>
 #include <vector>
 
-#include "usvtrack/studies/drivers/controller_variant.hpp"
+#include "usvtrack/studies/setup/controller_variant.hpp"
 #include "usvtrack/studies/drivers/study_tables.hpp"
 #include "usvtrack/studies/execution/study_runner.hpp"
 

@@ -9,7 +9,7 @@
 #include "usvtrack/core/names.hpp"
 #include "usvtrack/core/parameters.hpp"
 #include "usvtrack/studies/setup/ini.hpp"
-#include "usvtrack/studies/drivers/controller_variant.hpp"
+#include "usvtrack/studies/setup/controller_variant.hpp"
 
 namespace usv {
 

@@ -7,7 +7,7 @@
 #include "usvtrack/core/errors.hpp"
 #include "usvtrack/core/text.hpp"
 #include "usvtrack/studies/drivers/compare.hpp"
-#include "usvtrack/studies/drivers/controller_variant.hpp"
+#include "usvtrack/studies/setup/controller_variant.hpp"
 #include "usvtrack/studies/execution/grid.hpp"
 
 namespace usv {

@@ -1,19 +1,7 @@
 #include "usvtrack/studies/storage/manifest.hpp"
 
-#include <cctype>
 
 namespace usv {
-
-std::string display_name(const std::string& controller) {
-  std::string rest = controller, prefix;
-  const std::string adaptive = "adaptive-";
-  if (rest.rfind(adaptive, 0) == 0) {
-    prefix = "Adaptive ";
-    rest = rest.substr(adaptive.size());
-  }
-  for (auto& c : rest) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-  return prefix + rest;
-}
 
 StudyManifestWriter::StudyManifestWriter(const std::string& path, const StudyManifest& manifest)
     : file_(path), json_(file_.stream()) {

@@ -31,8 +31,4 @@ class StudyManifestWriter {
   JsonWriter json_;
 };
 
-// Display name of a controller in tables: "pt-ntsmc" -> "PT-NTSMC",
-// "adaptive-pt-ntsmc" -> "Adaptive PT-NTSMC".
-std::string display_name(const std::string& controller);
-
 }  // namespace usv

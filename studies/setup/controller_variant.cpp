@@ -1,11 +1,10 @@
-#include "usvtrack/studies/drivers/controller_variant.hpp"
+#include "usvtrack/studies/setup/controller_variant.hpp"
 
 #include <cctype>
 
 #include "usvtrack/core/errors.hpp"
 #include "usvtrack/core/names.hpp"
 #include "usvtrack/core/parameters.hpp"
-#include "usvtrack/studies/storage/manifest.hpp"
 
 namespace usv {
 
@@ -112,6 +111,20 @@ std::string variant_controller(const std::string& label) {
   const auto open = label.find('[');
   return trim(open == std::string::npos ? label : label.substr(0, open));
 }
+
+namespace {
+// The name the tables give a controller: "PT-NTSMC", "Adaptive PT-NTSMC".
+std::string display_name(const std::string& controller) {
+  std::string rest = controller, prefix;
+  const std::string adaptive = "adaptive-";
+  if (rest.rfind(adaptive, 0) == 0) {
+    prefix = "Adaptive ";
+    rest = rest.substr(adaptive.size());
+  }
+  for (auto& c : rest) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  return prefix + rest;
+}
+}  // namespace
 
 std::string variant_display_name(const std::string& label) {
   const auto open = label.find('[');
