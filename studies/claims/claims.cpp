@@ -64,6 +64,7 @@ const char* verdict_name(Verdict v) {
     case Verdict::inconclusive: return "inconclusive";
     case Verdict::not_reached: return "not reached";
     case Verdict::not_applicable: return "not applicable";
+    case Verdict::numerical: return "numerical";
   }
   return "?";
 }

@@ -8,6 +8,7 @@
 //   Theorem 3 (eqs. 45-52): dV3/dt <= -Upsilon V3^{1/2}, T_1 <= 2 V3^{1/2}(0) / Upsilon, with l
 //     estimated from the run as the largest ||dbar_l|| / H
 // Every claim gets a verdict; a claim that fails is reported with its margin, not hidden.
+#include <limits>
 #include <optional>
 #include <string>
 #include <utility>
@@ -24,7 +25,9 @@ namespace usv {
 // checks was weaker than trivial, or infinite); not exercised: the condition it speaks of never
 // arose (s never left the layer), so it was not tested at all; violated: at the stated time and
 // margin; inconclusive: a statistical claim whose confidence interval straddles its bound; not
-// reached: the run ended before the claim could be decided; not applicable: the law has no such part.
+// reached: the run ended before the claim could be decided; not applicable: the law has no such part;
+// numerical: violated in the run as asked, but the excess shrinks (or vanishes) as the run is repeated
+// at tighter solver settings, so it is the numerics' and not the method's (verify's confirmation).
 enum class Verdict {
   holds,
   holds_within_tolerance,
@@ -33,12 +36,32 @@ enum class Verdict {
   violated,
   inconclusive,
   not_reached,
-  not_applicable
+  not_applicable,
+  numerical
 };
-inline constexpr int verdict_count = 8;
+inline constexpr int verdict_count = 9;
 const char* verdict_name(Verdict v);  // "holds", "holds within tolerance", ...
 // Whether the verdict says the claim held (holds, within tolerance, vacuously).
 bool verdict_holds(Verdict v);
+
+// One run of a violated claim's confirmation: the solver settings it ran at and what the claim
+// gave there. The first is the run as asked.
+struct ConfirmationRun {
+  double rtol = 0.0, atol = 0.0;
+  double step = 0.0;             // solver.step (the fixed step of rk4; the adaptive methods ignore it)
+  double output_interval = 0.0;  // simulation.output_interval: the sampling of the signals checked
+  std::string status;            // "completed", or why the run did not give a verdict
+  std::optional<Verdict> verdict;
+  double excess = std::numeric_limits<double>::quiet_NaN();  // -margin while violated, 0 once it holds
+};
+
+// A violated verdict confirmed, or shown numerical, by repeating the run at tighter settings.
+struct Confirmation {
+  std::string rule;                   // how the conclusion follows from the runs
+  std::vector<ConfirmationRun> runs;  // as asked, then tighter
+  std::string conclusion;             // "numerical", "confirmed" or "unconfirmed" (no tighter run gave a verdict)
+  std::string summary;                // in words, with the excesses and the tolerances
+};
 
 struct ClaimResult {
   std::string name;        // e.g. "theorem1.sliding_mode"
@@ -53,6 +76,7 @@ struct ClaimResult {
   std::optional<double> time;  // where the worst case occurred (or when it was reached)
   std::string tolerance;       // which numerical tolerance a "holds within tolerance" used
   std::string note;
+  std::optional<Confirmation> confirmation;  // for a claim violated in the run as asked
 };
 
 // Everything about the run that the claims need besides the trace.

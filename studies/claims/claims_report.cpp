@@ -8,16 +8,19 @@
 
 namespace usv {
 
-namespace {
-
-// Numbers for reading: 4 significant digits ("18.02" for 18.02499999999997); claims.json keeps them exact.
-std::string num(double v) {
+std::string claim_number(double v) {
   if (std::isnan(v)) return "-";
   if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.4g", v);
+  // A value that rounds to zero is 0, whatever its sign ("-0" says nothing a reader can use).
+  if (std::string(buf).find_first_of("123456789") == std::string::npos) return "0";
   return buf;
 }
+
+namespace {
+
+std::string num(double v) { return claim_number(v); }
 
 // A fact as text with every number in it rounded the same way ("2.863953597688812, 3.1" -> "2.864, 3.1").
 std::string rounded_text(const std::string& text) {
@@ -88,6 +91,28 @@ void write_claims_json(std::ostream& out, const ClaimsHeader& header, const std:
     c.time ? j.value(*c.time) : j.null();
     if (!c.tolerance.empty()) j.key("tolerance").value(c.tolerance);
     if (!c.note.empty()) j.key("note").value(c.note);
+    if (c.confirmation) {
+      const Confirmation& conf = *c.confirmation;
+      j.key("confirmation").begin_object();
+      j.key("conclusion").value(conf.conclusion);
+      j.key("summary").value(conf.summary);
+      j.key("rule").value(conf.rule);
+      j.key("runs").begin_array();
+      for (const auto& r : conf.runs) {
+        j.begin_object();
+        j.key("rtol").value(r.rtol);
+        j.key("atol").value(r.atol);
+        j.key("step").value(r.step);
+        j.key("output_interval").value(r.output_interval);
+        j.key("status").value(r.status);
+        j.key("verdict");
+        r.verdict ? j.value(std::string(verdict_name(*r.verdict))) : j.null();
+        j.key("excess").value(r.excess);  // null when unknown
+        j.end_object();
+      }
+      j.end_array();
+      j.end_object();
+    }
     j.end_object();
   }
   j.end_array();
@@ -114,7 +139,8 @@ void write_claims_markdown(std::ostream& out, const std::string& title, const Cl
          "holds with that much room; negative, it is violated by that much (at the time shown); \"-\", not known (a run that did not settle "
          "is late by an amount it does not show). \"holds "
          "vacuously\": it held, but in a form that said nothing on this run; \"not exercised\": what it speaks of "
-         "never happened, so it was not tested.\n\n";
+         "never happened, so it was not tested; \"numerical\": violated in the run as asked, but the excess "
+         "shrinks or vanishes as the run is repeated at tighter solver settings (its confirmation shows each).\n\n";
   out << "| claim | verdict | margin | at t (s) |\n|---|---|---|---|\n";
   for (const auto& c : claims)
     out << "| [" << cell(c.name) << "](#" << c.name << ") | **" << verdict_name(c.verdict) << "** | "
@@ -132,6 +158,13 @@ void write_claims_markdown(std::ostream& out, const std::string& title, const Cl
           << (c.time ? " at t = " + num(*c.time) + " s" : "") << ".\n";
     if (!c.tolerance.empty()) out << "- Tolerance: " << rounded_text(c.tolerance) << ".\n";
     if (!c.note.empty()) out << "- Note: " << rounded_text(c.note) << ".\n";
+    if (c.confirmation) {
+      out << "- Confirmation (" << c.confirmation->rule << "):\n";
+      for (const auto& r : c.confirmation->runs)
+        out << "  - rtol " << num(r.rtol) << ", atol " << num(r.atol) << ", step " << num(r.step) << " s, output every "
+            << num(r.output_interval) << " s: "
+            << (r.verdict ? std::string(verdict_name(*r.verdict)) + ", excess " + num(r.excess) : r.status) << "\n";
+    }
   }
   if (!header.notes.empty()) {
     out << "\n## Notes\n\n";

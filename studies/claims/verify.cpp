@@ -1,6 +1,8 @@
 #include "usvtrack/studies/claims/verify.hpp"
 
 #include <cmath>
+#include <cstdio>
+#include <limits>
 #include <filesystem>
 #include <initializer_list>
 #include <sstream>
@@ -180,7 +182,10 @@ std::string verify_timeseries_csv(const LyapunovTrace& trace, const ClaimContext
   return o.str();
 }
 
-VerifyRunResult verify_run(const Scenario& scenario, const std::string& out_dir, const VerifyOptions& options) {
+namespace {
+
+// The run and its claims, the part of verify that a confirmation repeats.
+VerifyRunResult evaluate_scenario(const Scenario& scenario, const VerifyOptions& options) {
   VerifyRunResult result;
   result.context = claim_context(scenario, options);
   LyapunovRecorder recorder(scenario, manifold_of(scenario));
@@ -194,6 +199,139 @@ VerifyRunResult verify_run(const Scenario& scenario, const std::string& out_dir,
   result.context.t_end = simulation.t_final;
   result.context.completed = simulation.completed;
   result.claims = evaluate_run_claims(result.trace, result.context);
+  return result;
+}
+
+double excess_of(const ClaimResult& c) {
+  if (c.verdict != Verdict::violated) return 0.0;
+  return std::isfinite(c.margin) ? -c.margin : std::numeric_limits<double>::quiet_NaN();
+}
+
+std::string short_number(double v) {
+  if (v == 0.0) return "0";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3g", v);
+  return buf;
+}
+
+// The settings of confirmation level k: rtol and atol (and rk4's step) divided by 10^k, the
+// output interval by 2^k, so that a sampled signal is also looked at between the samples it had.
+ConfirmationRun level_settings(const ParameterValues& values, int k) {
+  ConfirmationRun run;
+  const double f = std::pow(10.0, -k);
+  run.rtol = values.real("solver.rtol") * f;
+  run.atol = values.real("solver.atol") * f;
+  run.step = values.real("solver.step") * f;
+  run.output_interval = values.real("simulation.output_interval") / std::pow(2.0, k);
+  return run;
+}
+
+// Repeats the run at tighter settings for every claim violated in it (docs/OUTPUTS.md, claims.json's
+// "confirmation"): a violation whose excess falls to 0, or by confirmation_shrink, at every level is
+// numerical; one that stays, or comes back at a finer sampling, is confirmed.
+void confirm_violations(const Scenario& scenario, VerifyRunResult& result, const VerifyOptions& options) {
+  std::vector<ClaimResult*> violated;
+  for (auto& c : result.claims)
+    if (c.verdict == Verdict::violated) violated.push_back(&c);
+  if (violated.empty() || options.confirmation_levels <= 0) return;
+  const ParameterValues& values = scenario.values();
+  const ParameterSchema schema = scenario_schema();
+  const bool fixed_step = values.text("solver.method") == "rk4";
+  std::vector<ConfirmationRun> levels;
+  std::vector<std::vector<ClaimResult>> level_claims;
+  for (int k = 0; k <= options.confirmation_levels; ++k) {
+    ConfirmationRun run = level_settings(values, k);
+    if (k == 0) {
+      run.status = to_string(result.run.status);
+      levels.push_back(run);
+      level_claims.push_back(result.claims);
+      continue;
+    }
+    try {
+      ParameterValues tighter = values.with("solver.rtol", format_real(run.rtol), schema)
+                                    .with("solver.atol", format_real(run.atol), schema);
+      if (fixed_step) tighter = tighter.with("solver.step", format_real(run.step), schema);
+      if (run.output_interval > 0.0)
+        tighter = tighter.with("simulation.output_interval", format_real(run.output_interval), schema);
+      const Scenario repeated(tighter);
+      VerifyRunResult again = evaluate_scenario(repeated, options);
+      run.status = again.run.status == RunStatus::completed ? std::string("completed")
+                                                           : std::string(to_string(again.run.status)) + ": " + again.run.failure_reason;
+      levels.push_back(run);
+      level_claims.push_back(again.run.status == RunStatus::completed ? std::move(again.claims) : std::vector<ClaimResult>{});
+    } catch (const ConfigError& e) {
+      run.status = std::string("not run: ") + e.what();
+      levels.push_back(run);
+      level_claims.emplace_back();
+    }
+  }
+  const std::string setting = fixed_step ? "step" : "rtol";
+  auto setting_of = [&](const ConfirmationRun& r) { return short_number(fixed_step ? r.step : r.rtol); };
+  for (ClaimResult* c : violated) {
+    Confirmation conf;
+    conf.rule = "repeated with rtol and atol" + std::string(fixed_step ? " and the rk4 step" : "") +
+                " divided by 10 and the output interval by 2 at each of " + std::to_string(options.confirmation_levels) +
+                " levels; numerical when at every level the excess falls to 0 or by a factor " +
+                short_number(options.confirmation_shrink) +
+                " or more (it vanishes like an integration error), confirmed otherwise";
+    conf.runs.reserve(levels.size());
+    const ConfirmationRun* last = nullptr;  // the tightest run that gave a verdict
+    for (std::size_t k = 0; k < levels.size(); ++k) {
+      ConfirmationRun r = levels[k];
+      for (const auto& other : level_claims[k])
+        if (other.name == c->name) {
+          r.verdict = other.verdict;
+          r.excess = excess_of(other);
+        }
+      conf.runs.push_back(r);
+      if (r.verdict) last = &conf.runs.back();
+    }
+    const ConfirmationRun& first = conf.runs.front();
+    // Shrinking at every tightening that ran, by confirmation_shrink or more (an excess that
+    // vanishes and comes back at a finer sampling is not shrinking).
+    bool shrinking = true;
+    const ConfirmationRun* previous = &first;
+    for (const auto& r : conf.runs) {
+      if (&r == &first || !r.verdict) continue;
+      const bool falls = r.excess == 0.0 || (std::isfinite(previous->excess) && std::isfinite(r.excess) &&
+                                             r.excess * options.confirmation_shrink <= previous->excess);
+      shrinking = shrinking && falls;
+      previous = &r;
+    }
+    const std::string unit = c->margin_unit.empty() ? "" : " " + c->margin_unit;
+    std::string trail;
+    for (const auto& r : conf.runs)
+      if (r.verdict) trail += (trail.empty() ? "" : ", ") + short_number(r.excess);
+    if (!last || last == &conf.runs.front()) {
+      conf.conclusion = "unconfirmed";
+      conf.summary = "unconfirmed: no run at tighter settings gave a verdict (" + conf.runs.back().status + ")";
+    } else if (*last->verdict != Verdict::violated && shrinking) {
+      conf.conclusion = "numerical";
+      conf.summary = "numerical: the claim " + std::string(verdict_name(*last->verdict)) + " at " + setting + " " +
+                     setting_of(*last) + " (excess " + trail + unit + " as " + setting + " goes from " +
+                     setting_of(first) + " to " + setting_of(*last) + ")";
+    } else if (shrinking) {
+      conf.conclusion = "numerical";
+      conf.summary = "numerical: the excess shrinks from " + short_number(first.excess) + " to " +
+                     short_number(last->excess) + unit + " as " + setting + " goes from " + setting_of(first) +
+                     " to " + setting_of(*last) + " (" + trail + ")";
+    } else {
+      conf.conclusion = "confirmed";
+      conf.summary = "violated, confirmed at " + setting + " " + setting_of(*last) + ": the excess is " + trail + unit +
+                     " as " + setting + " goes from " + setting_of(first) + " to " + setting_of(*last);
+    }
+    if (conf.conclusion == "numerical") c->verdict = Verdict::numerical;
+    c->note += (c->note.empty() ? "" : "; ") + conf.summary;
+    c->confirmation = std::move(conf);
+  }
+}
+
+}  // namespace
+
+VerifyRunResult verify_run(const Scenario& scenario, const std::string& out_dir, const VerifyOptions& options) {
+  VerifyRunResult result = evaluate_scenario(scenario, options);
+  confirm_violations(scenario, result, options);
+  const SimulationResult& simulation = result.run.simulation;
   if (out_dir.empty()) return result;
 
   write_file_atomically(out_dir + "/timeseries.csv", verify_timeseries_csv(result.trace, result.context));

@@ -24,6 +24,11 @@ struct VerifyOptions {
   std::string plot_script;         // empty: scripts/plot_claims.py of the source tree
   std::string python = "/usr/bin/python3";
   std::string config_path;         // recorded in the report
+  // A claim violated in the run is repeated at this many levels of tighter settings (0: reported
+  // as found, unconfirmed), and is numerical when at every level its excess falls to 0 or by
+  // confirmation_shrink or more: sqrt(10) per tenfold rtol, an error of order 1/2 in rtol at least.
+  int confirmation_levels = 2;
+  double confirmation_shrink = 3.1622776601683795;
 };
 
 struct VerifyRunResult {

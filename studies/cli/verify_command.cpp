@@ -13,6 +13,7 @@
 #include "usvtrack/studies/storage/finished_folder.hpp"
 #include "usvtrack/studies/storage/output_dir.hpp"
 #include "usvtrack/studies/setup/scenario.hpp"
+#include "usvtrack/studies/claims/claims_report.hpp"
 #include "usvtrack/studies/claims/verify.hpp"
 
 namespace po = boost::program_options;
@@ -21,7 +22,8 @@ namespace usv::cli {
 
 namespace {
 
-// verify --strict: exit status 3 when a claim is violated (and the run did not fail).
+// verify --strict: exit status 3 when a claim is violated (and the run did not fail). A violation
+// shown numerical by its confirmation does not count; one that could not be repeated does.
 int strict_status(bool strict, const std::vector<ClaimResult>& claims) {
   if (!strict) return exit_ok;
   std::size_t violated = 0;
@@ -34,7 +36,9 @@ int strict_status(bool strict, const std::vector<ClaimResult>& claims) {
 void print_claims(const std::vector<ClaimResult>& claims) {
   for (const auto& c : claims) {
     std::cout << "  " << c.name << ": " << verdict_name(c.verdict);
-    if (std::isfinite(c.margin)) std::cout << " (margin " << c.margin << (c.margin_unit.empty() ? "" : " " + c.margin_unit) << ")";
+    if (std::isfinite(c.margin))
+      std::cout << " (margin " << claim_number(c.margin) << (c.margin_unit.empty() ? "" : " " + c.margin_unit) << ")";
+    if (c.confirmation) std::cout << "; " << c.confirmation->summary;
     std::cout << "\n";
   }
 }
@@ -48,7 +52,11 @@ int command_verify(int argc, char** argv) {
       "sweep", po::value<std::string>(), "a folder of run sub-folders (each with summary.json): cross-run claims")(
       "force", "write into an existing, non-empty output directory")(
       "no-figures", "do not draw the figures (scripts/plot_claims.py)")(
-      "strict", "exit with status 3 when any claim is violated (the report is written all the same)")(
+      "strict", "exit with status 3 when any claim is violated (the report is written all the same); a violation "
+      "its confirmation shows numerical does not count")(
+      "confirm", po::value<int>()->default_value(2),
+      "repeat a run with a violated claim at this many levels of tighter solver settings (rtol, atol / 10, output "
+      "interval / 2 each) to tell a numerical excess from a violation (0: report violations unconfirmed)")(
       "s-tolerance", po::value<double>()->default_value(1e-6),
       "|s_i| that reads as 0 when the law switches with sign (sat uses its boundary layer h)")(
       "plot-script", po::value<std::string>(), "plotting script (default: scripts/plot_claims.py of the source tree)");
@@ -94,6 +102,10 @@ int command_verify(int argc, char** argv) {
   options.config_path = config_option(vm);
   options.figures = vm.count("no-figures") == 0;
   options.sign_s_tolerance = s_tol;
+  const int confirm = vm["confirm"].as<int>();
+  if (confirm < 0 || confirm > 4)
+    throw ConfigError("--confirm = " + std::to_string(confirm) + "; allowed: 0 (no confirmation) to 4 levels");
+  options.confirmation_levels = confirm;
   if (vm.count("plot-script")) options.plot_script = vm["plot-script"].as<std::string>();
 
   // Everything is checked and built before the output directory is touched.

@@ -49,19 +49,45 @@ py::dict claim_record(const ClaimResult& claim) {
   out["time"] = claim.time ? py::object(py::float_(*claim.time)) : py::object(py::none());
   out["tolerance"] = claim.tolerance;
   out["note"] = claim.note;
+  if (claim.confirmation) {
+    const Confirmation& conf = *claim.confirmation;
+    py::list runs;
+    for (const auto& r : conf.runs) {
+      py::dict run;
+      run["rtol"] = r.rtol;
+      run["atol"] = r.atol;
+      run["step"] = r.step;
+      run["output_interval"] = r.output_interval;
+      run["status"] = r.status;
+      run["verdict"] = r.verdict ? py::object(py::str(verdict_name(*r.verdict))) : py::object(py::none());
+      run["excess"] = r.excess;  // NaN when unknown
+      runs.append(run);
+    }
+    py::dict c;
+    c["conclusion"] = conf.conclusion;
+    c["summary"] = conf.summary;
+    c["rule"] = conf.rule;
+    c["runs"] = runs;
+    out["confirmation"] = c;
+  } else {
+    out["confirmation"] = py::none();
+  }
   return out;
 }
 
 // mode as run_scenario's (run_binding.cpp): owned, fresh or replace.
 py::dict verify(const ScenarioSpec& spec, const std::string& folder, const std::string& mode, bool figures,
-                double s_tolerance) {
+                double s_tolerance, int confirm) {
   if (!(s_tolerance > 0.0))
     throw ConfigError("s_tolerance = " + format_real(s_tolerance) + "; allowed: a value > 0");
+  if (confirm < 0 || confirm > 4)
+    throw ConfigError("confirm = " + std::to_string(confirm) + "; allowed: 0 (no confirmation) to 4 levels");
   const FolderMode folder_mode = folder_mode_named(mode, false);
   VerifyOptions options;
   options.config_path = spec.config_path;
   options.figures = figures;
   options.sign_s_tolerance = s_tolerance;
+  options.confirmation_levels = confirm;
   VerifyRunResult result;
   std::string controller;
   {
@@ -107,7 +133,7 @@ py::dict verify_runs(const std::string& sweep_folder, const std::string& out, co
 
 void bind_claims(py::module_& m) {
   m.def("verify_run", &verify, py::arg("scenario"), py::arg("folder"), py::arg("mode"), py::arg("figures") = false,
-        py::arg("s_tolerance") = 1e-6, "Checks the claims of section 4 on a run as `usvtrack verify`; "
+        py::arg("s_tolerance") = 1e-6, py::arg("confirm") = 2, "Checks the claims of section 4 on a run as `usvtrack verify`; "
         "usvtrack.verify() wraps it.");
   m.def("verify_sweep", &verify_runs, py::arg("folder"), py::arg("out"), py::arg("mode"),
         "The cross-run claims of the runs of a sweep folder, as `usvtrack verify --sweep`.");

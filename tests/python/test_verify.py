@@ -104,3 +104,25 @@ def test_a_sweep_still_being_written_or_unfinished_is_not_read(tmp_path):
         usvtrack.verify_sweep(folder)
     with pytest.raises(usvtrack.ConfigError, match="did not finish"):
         usvtrack.draw_figures(folder)
+
+
+def test_a_violated_claim_carries_its_confirmation_as_claims_json_does(tmp_path):
+    loose = dict(BASE, **{"solver.rtol": 1e-3, "solver.atol": 1e-6})
+    v = usvtrack.verify(usvtrack.Scenario.from_config(config("paper-5.1.ini"), overrides=loose), out=tmp_path / "v")
+    with open(tmp_path / "v" / "claims.json") as f:
+        written = {c["name"]: c for c in json.load(f)["claims"]}
+    repeated = [c for c in v.claims if c["confirmation"] is not None]
+    assert repeated, "a loose run violates some claim"
+    for c in repeated:
+        conf = c["confirmation"]
+        assert conf["conclusion"] in ("numerical", "confirmed", "unconfirmed")
+        assert (c["verdict"] == "numerical") == (conf["conclusion"] == "numerical")
+        assert [r["rtol"] for r in conf["runs"]] == pytest.approx([1e-3, 1e-4, 1e-5])
+        assert conf["summary"] == written[c["name"]]["confirmation"]["summary"]
+        assert [r["excess"] for r in conf["runs"]] == pytest.approx(
+            [r["excess"] for r in written[c["name"]]["confirmation"]["runs"]])
+    held = usvtrack.verify(usvtrack.Scenario.from_config(config("paper-5.1.ini"), overrides=loose), confirm=0)
+    assert all(c["confirmation"] is None for c in held.claims)
+    assert all(c["verdict"] != "numerical" for c in held.claims)
+    with pytest.raises(usvtrack.ConfigError, match="confirm = 7; allowed"):
+        usvtrack.verify(usvtrack.Scenario.from_config(config("paper-5.1.ini"), overrides=BASE), confirm=7)

@@ -12,9 +12,11 @@ class Verification:
 
     claims: one record per claim, as claims.json holds them: name, statement, inequality,
         equations, verdict ("holds", "holds within tolerance", "holds vacuously", "not exercised",
-        "violated", "inconclusive", "not reached", "not applicable"), holds (the verdict says it
-        held), measured and bound ({name: value}), margin (bound - measured, < 0 when violated),
-        margin_unit, time (where the worst case occurred), tolerance, note.
+        "violated", "inconclusive", "not reached", "not applicable", "numerical"), holds (the
+        verdict says it held), measured and bound ({name: value}), margin (bound - measured, < 0
+        when violated), margin_unit, time (where the worst case occurred), tolerance, note, and
+        confirmation (None, or for a claim violated in the run: conclusion, summary, rule and runs,
+        each with rtol, atol, step, output_interval, status, verdict and excess).
     trace: the run's timeseries.csv with the Lyapunov signals (V1, dV1/dt, V3, ||s||, H, ...), as
         {column: numpy array}.
     completed, t_final, failure: how the run ended (the claims cover it up to there).
@@ -46,22 +48,23 @@ class Verification:
         return f"<usvtrack.Verification {self.controller}: {held} of {len(self.claims)} claims hold>"
 
 
-def verify(scenario, out=None, force=False, figures=False, s_tolerance=1e-6):
+def verify(scenario, out=None, force=False, figures=False, s_tolerance=1e-6, confirm=2):
     """Runs the scenario with the Lyapunov recorder and checks the claims of section 4 on it.
 
     The scenario's controller must be built on the predefined-time manifold (PT-NTSMC, adaptive
     PT-NTSMC); another raises ConfigError before anything is written. out, force: as run()'s.
     figures=True draws scripts/plot_claims.py's figures into out/figures/ (needs out). s_tolerance:
-    the |s_i| that reads as 0 when the switching function is sign, as --s-tolerance.
+    the |s_i| that reads as 0 when the switching function is sign, as --s-tolerance. confirm: the
+    levels of tighter settings a violated claim is repeated at, as --confirm (0: none).
     """
     if out is None:
         if figures:
             raise _core.ConfigError("figures=True: the figures are drawn into the run's folder; allowed: out=DIR")
         with tempfile.TemporaryDirectory(prefix="usvtrack-verify-") as folder:
-            record = _core.verify_run(scenario, folder, "owned", False, s_tolerance)
+            record = _core.verify_run(scenario, folder, "owned", False, s_tolerance, confirm)
             return Verification(record, read_timeseries(os.path.join(folder, "timeseries.csv")), None)
     folder = os.fspath(out)
-    record = _core.verify_run(scenario, folder, "replace" if force else "fresh", figures, s_tolerance)
+    record = _core.verify_run(scenario, folder, "replace" if force else "fresh", figures, s_tolerance, confirm)
     return Verification(record, read_timeseries(os.path.join(folder, "timeseries.csv")), folder)
 
 

@@ -379,3 +379,86 @@ TEST_CASE("verify --sweep of a sweep still running is refused naming its pid and
   CHECK(stopped.output.find("--resume") != std::string::npos);
   CHECK_FALSE(fs::exists(sweep / "claims.json"));
 }
+
+TEST_CASE("a claim violated by the integration error alone is reported numerical, with its excess at each tolerance tried") {
+  // At rtol 1e-3 the loop leaves the boundary layer and X_x settles late; at 1e-4 and 1e-5 (and
+  // half, then a quarter, of the output interval) both claims hold.
+  VerifyOptions options = quiet();
+  const Scenario loose = scenario_51({"solver.rtol=1e-3", "solver.atol=1e-6", "pt-ntsmc.disturbance_bound_l=40"});
+  const VerifyRunResult r = verify_run(loose, "", options);
+  for (const char* name : {"theorem1.sliding_mode", "theorem2.X_settling.x"}) {
+    INFO(name);
+    const ClaimResult& c = find_claim(r.claims, name);
+    CHECK(c.verdict == Verdict::numerical);
+    REQUIRE(c.confirmation);
+    const Confirmation& conf = *c.confirmation;
+    CHECK(conf.conclusion == "numerical");
+    REQUIRE(conf.runs.size() == 3);
+    CHECK(conf.runs[0].rtol == Approx(1e-3));
+    CHECK(conf.runs[1].rtol == Approx(1e-4));
+    CHECK(conf.runs[2].rtol == Approx(1e-5));
+    CHECK(conf.runs[1].atol == Approx(1e-7));
+    CHECK(conf.runs[2].output_interval == Approx(conf.runs[0].output_interval / 4));
+    CHECK(conf.runs[0].excess == Approx(-c.margin));
+    CHECK(conf.runs[0].excess > 0.0);
+    CHECK(conf.runs[2].excess == 0.0);
+    CHECK(verdict_holds(*conf.runs[2].verdict));
+    CHECK_THAT(c.note, Catch::Contains("numerical: the claim"));
+  }
+  // The controller's l below the disturbance it meets is the setting's, not the numerics': the
+  // excess stays, and the violation is confirmed.
+  const ClaimResult& bound = find_claim(r.claims, "assumption2.disturbance_bound");
+  CHECK(bound.verdict == Verdict::violated);
+  REQUIRE(bound.confirmation);
+  CHECK(bound.confirmation->conclusion == "confirmed");
+  const auto& runs = bound.confirmation->runs;
+  CHECK(runs[2].excess > 1.0);
+  CHECK(runs[2].excess * options.confirmation_shrink > runs[1].excess);
+  // Lemma 2 for psi: the large excess of the loose run goes, but at the finest sampling a small
+  // one just after t = 0 comes back; that is not an excess that vanishes with the numerics.
+  const ClaimResult& lemma = find_claim(r.claims, "lemma2.V2.psi");
+  REQUIRE(lemma.confirmation);
+  CHECK(lemma.confirmation->runs[0].excess > 0.1);
+  CHECK(lemma.confirmation->runs[2].excess > 0.0);
+  CHECK(lemma.verdict == Verdict::violated);
+  CHECK(lemma.confirmation->conclusion == "confirmed");
+  // Claims that held are not repeated.
+  CHECK_FALSE(find_claim(r.claims, "theorem1.initial_sliding").confirmation);
+  // Without confirmation the same excesses are reported as found.
+  options.confirmation_levels = 0;
+  const VerifyRunResult unconfirmed = verify_run(loose, "", options);
+  CHECK(find_claim(unconfirmed.claims, "theorem1.sliding_mode").verdict == Verdict::violated);
+  CHECK_FALSE(find_claim(unconfirmed.claims, "theorem1.sliding_mode").confirmation);
+}
+
+TEST_CASE("verify --strict counts confirmed violations only, and claims.json holds each confirmation's runs and rule") {
+  const fs::path out = usv::testing::scratch_path("verify-confirm");
+  const auto ran = usv::testing::run_cli("verify --config " + paper51 +
+                                         " --controller pt-ntsmc --set solver.rtol=1e-3 --set solver.atol=1e-6"
+                                         " --set pt-ntsmc.disturbance_bound_l=40 --no-figures --strict --out " + out.string());
+  INFO(ran.output);
+  CHECK(ran.status == 3);
+  const JsonValue claims = read_json_file((out / "claims.json").string());
+  int violated = 0, numerical = 0;
+  for (const auto& c : claims.find("claims")->items()) {
+    const std::string verdict = c.find("verdict")->string();
+    violated += verdict == "violated";
+    numerical += verdict == "numerical";
+    if (verdict == "violated" || verdict == "numerical") {
+      const JsonValue& conf = *c.find("confirmation");
+      CHECK(conf.find("conclusion")->string() == (verdict == "numerical" ? "numerical" : "confirmed"));
+      CHECK_THAT(conf.find("rule")->string(), Catch::Contains("divided by 10"));
+      CHECK(conf.find("runs")->items()[0].find("rtol")->number() == Approx(1e-3));
+      CHECK(conf.find("runs")->items().size() == 3);
+    }
+  }
+  CHECK(numerical >= 1);
+  CHECK(claims.find("verdict_counts")->find("numerical")->number() == numerical);
+  CHECK_THAT(ran.output, Catch::Contains("--strict: " + std::to_string(violated) + " of"));
+  CHECK_THAT(ran.output, Catch::Contains("; numerical: the claim"));
+  CHECK_THAT(ran.output, Catch::Contains("violated, confirmed at rtol"));
+  const auto refused = usv::testing::run_cli("verify --config " + paper51 + " --confirm 9 --no-figures --out " +
+                                             usv::testing::scratch_path("verify-confirm-bad").string());
+  CHECK(refused.status == 2);
+  CHECK_THAT(refused.output, Catch::Contains("--confirm = 9; allowed: 0"));
+}
