@@ -21,6 +21,9 @@ namespace usv {
 
 enum class AdaptiveSwitching { smooth, sign, sat };  // smooth: s / (||s|| + gamma) of eq. (59)
 
+// The words of AI-FTSMC's key switching.
+const Choices<AdaptiveSwitching>& adaptive_switching_choices();
+
 struct AdaptiveGainParameters {
   double zeta1 = 2.0;
   double zeta2 = 0.01;
@@ -28,6 +31,36 @@ struct AdaptiveGainParameters {
   double b_hat0 = 0.0;  // b_hat(0) (not given by the paper)
   AdaptiveSwitching kind = AdaptiveSwitching::smooth;
   double boundary_layer = 0.01;  // h of eq. (53) when kind = sat
+
+  template <class Archive>
+  void serialize(Archive& a) {
+    a.real("zeta1", zeta1, "2", "zeta_1 of the b_hat law under eq. (59), section 5.1").above(0.0);
+    a.real("zeta2", zeta2, "0.01", "zeta_2 of the b_hat law under eq. (59), section 5.1").above(0.0);
+    a.real("phi", phi, "0.1", "phi of gamma = phi / (1 + G) under eq. (59) (not given by the paper)").above(0.0);
+    a.real("b_hat0", b_hat0, "0", "b_hat(0) (not given by the paper)").at_least(0.0);
+    a.choice("switching", kind, "smooth", adaptive_switching_choices(),
+             "switching of eq. (59): smooth s / (||s|| + gamma) as printed, or sign, or sat of eq. (53)");
+    a.real("boundary_layer", boundary_layer, "0.01", "h of the sat function, eq. (53), used with switching = sat")
+        .above(0.0)
+        .used_when("switching", {"sat"});
+  }
+};
+
+// AI-FTSMC's section [ai-ftsmc].
+struct AiFtsmcParameters {
+  IntegralManifoldParameters manifold;
+  FastTerminalGains gains;
+  AdaptiveGainParameters adaptive;
+  AntiWindupParameters anti_windup;  // for the integral of eq. (57) and the estimate b_hat
+
+  template <class Archive>
+  void serialize(Archive& a) {
+    manifold.serialize(a);
+    gains.serialize(a);
+    adaptive.serialize(a);
+    anti_windup.serialize(a, {.integral = true, .estimate = true});
+  }
+  void check(const std::string& prefix) const { anti_windup.check(prefix); }
 };
 
 // G of eq. (59) for alpha2 of eq. (57).
@@ -35,8 +68,7 @@ double adaptive_gain_growth(const Vec3& eta_dot, double alpha2);
 
 class AiFtsmc final : public Controller {
  public:
-  AiFtsmc(const ControllerSetup& setup, const IntegralManifoldParameters& manifold, const FastTerminalGains& gains,
-          const AdaptiveGainParameters& adaptive, const AntiWindupParameters& anti_windup = {});
+  AiFtsmc(const ControllerSetup& setup, const AiFtsmcParameters& parameters);
 
   std::size_t state_size() const override { return 4; }
   std::vector<std::string> state_names() const override {
@@ -52,10 +84,8 @@ class AiFtsmc final : public Controller {
 
  private:
   const VesselModel& nominal_;
+  AiFtsmcParameters p_;
   SlidingIntegralManifold manifold_;
-  FastTerminalGains gains_;
-  AdaptiveGainParameters adaptive_;
-  AntiWindupParameters anti_windup_;
 };
 
 }  // namespace usv

@@ -26,11 +26,13 @@
 // Adaptive estimates: `continue` (as written) or `freeze`: the estimate does not grow while an axis
 // is saturated (a positive rate is scaled by 1 - sigma), since what the actuators withhold then
 // enters the lumped disturbance the estimate is driven by, and a larger estimate only commands more.
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "usvtrack/core/actuator.hpp"
 #include "usvtrack/core/api.hpp"
+#include "usvtrack/core/parameter_struct.hpp"
 #include "usvtrack/core/parameters.hpp"
 #include "usvtrack/core/types.hpp"
 
@@ -40,26 +42,81 @@ namespace usv {
 enum class AntiWindupScheme { none, conditional, back_calculation, clamp };
 enum class EstimateUnderSaturation { keep_adapting, freeze };
 
+// The words of the keys anti_windup and adaptation_when_saturated.
+const Choices<AntiWindupScheme>& anti_windup_scheme_choices();
+const Choices<EstimateUnderSaturation>& estimate_policy_choices();
+
+// Which states of its law a controller's anti-windup keys are for: the keys of its section are
+// anti_windup, anti_windup_gain, integral_limit (a law with an integral state),
+// adaptation_when_saturated (a law with an adaptive estimate) and saturation_threshold,
+// saturation_band (either).
+struct WindupStates {
+  bool integral = false;  // an integral state (eq. 57's, a PID's)
+  bool estimate = false;  // an adaptive estimate (b_hat, l_hat)
+  // What adaptation_when_saturated needs besides actuator limits to act (adaptive PT-NTSMC: a
+  // non-zero varsigma, without which there is no adaptation to freeze).
+  std::vector<UseTerm> estimate_acts_also_when = {};
+};
+
 struct AntiWindupParameters {
   AntiWindupScheme scheme = AntiWindupScheme::none;
   double gain = 5.0;                 // k_b of back_calculation, 1/s
   double saturation_threshold = 1.0;  // c: axis i saturated when |tau_cmd,i| > c tau_lim,i
   double saturation_band = 0.1;       // w: depth 1 from |tau_cmd,i| = (c + w) tau_lim,i on
-  Vec3 integral_limit = Vec3::Constant(std::numeric_limits<double>::infinity());  // x_lim of clamp
+  std::optional<Vec3> integral_limit;  // x_lim of clamp; unset: no limit
   EstimateUnderSaturation estimate = EstimateUnderSaturation::keep_adapting;
+
+  // The keys for the law's states. Each declares what it acts through (used_when): the depth of
+  // saturation needs actuator limits, back-calculation limits or a lag (run_property), so that a
+  // value given for a run without them is refused; "none" is a choice among schemes only where
+  // another scheme would act.
+  template <class Archive>
+  void serialize(Archive& a, const WindupStates& states) {
+    if (states.integral) {
+      a.choice("anti_windup", scheme, "none", anti_windup_scheme_choices(),
+               "anti-windup of the integral state: none (as written), conditional integration, back-calculation or a "
+               "clamp (controllers/anti_windup.hpp); conditional acts only with actuator limits, back_calculation with "
+               "limits or a thruster lag")
+          .used_when({{when("anti_windup", {"clamp"})},
+                      {property(run_property::actuator_limits)},
+                      {when("anti_windup", {"none", "back_calculation"}), property(run_property::actuator_lag)}});
+      a.real("anti_windup_gain", gain, "5",
+             "k_b of back-calculation: the integral is driven back at rate k_b toward the value consistent with the "
+             "delivered force (0: none)",
+             "1/s")
+          .at_least(0.0)
+          .used_when("anti_windup", {"back_calculation"});
+      a.optional_vec3("integral_limit", integral_limit, "|integral_i| <= integral_limit_i with anti_windup = clamp",
+                      "m/s, m/s, rad/s")
+          .above(0.0)
+          .used_when("anti_windup", {"clamp"});
+    }
+    if (states.estimate) {
+      Field policy = a.choice("adaptation_when_saturated", estimate, "continue", estimate_policy_choices(),
+                              "continue (as written), or freeze: the adaptive estimate does not grow while an axis is "
+                              "saturated (acts only with actuator limits)");
+      policy.used_when({{property(run_property::actuator_limits)}});
+      for (const auto& term : states.estimate_acts_also_when) policy.also_needs(term);
+    }
+    // The depth of saturation enters conditional integration and the freeze of an estimate only.
+    std::vector<UseClause> depth_users;
+    if (states.integral) depth_users.push_back({when("anti_windup", {"conditional"})});
+    if (states.estimate) depth_users.push_back({when("adaptation_when_saturated", {"freeze"})});
+    a.real("saturation_threshold", saturation_threshold, "1",
+           "c: axis i counts as saturated when |tau_cmd,i| > c tau_lim,i (for anti_windup = conditional and "
+           "adaptation_when_saturated = freeze)")
+        .above(0.0)
+        .used_when(depth_users);
+    a.real("saturation_band", saturation_band, "0.1",
+           "w: the depth of saturation rises from 0 at c tau_lim to 1 at (c + w) tau_lim (0: a step)")
+        .at_least(0.0)
+        .used_when(depth_users);
+  }
+  // clamp needs integral_limit: throws ConfigError naming prefix + "anti_windup" otherwise.
+  void check(const std::string& prefix) const;
 };
 
 const char* scheme_name(AntiWindupScheme scheme);
-
-// The keys of a controller's section: anti_windup, anti_windup_gain, integral_limit (a law with
-// an integral state), adaptation_when_saturated (a law with an adaptive estimate) and
-// saturation_threshold, saturation_band (either). Each declares what it acts through
-// (ParameterSpec::used_when): the depth of saturation needs actuator limits, back-calculation
-// limits or a lag (run_property), so that a value given for a run without them is refused.
-std::vector<ParameterSpec> anti_windup_parameter_specs(bool integral, bool estimate);
-// Throws ConfigError for clamp without integral_limit.
-AntiWindupParameters read_anti_windup_parameters(const ParameterView& p, bool integral, bool estimate);
-ParameterReport anti_windup_report(const AntiWindupParameters& p, bool integral, bool estimate);
 
 // sigma_i of each axis for this command (0 without a limit).
 Vec3 saturation_depth(const AntiWindupParameters& p, const ActuatorView& actuator, const Vec3& tau_commanded);

@@ -30,6 +30,13 @@ const char* dof_name(int i) { return i == 0 ? "x" : i == 1 ? "y" : "psi"; }
 
 }  // namespace
 
+void ManifoldParameters::check(const std::string& prefix) const {
+  if (settling_time < predefined_time)
+    throw ConfigError("key '" + prefix + "settling_time' = " + format_real(settling_time) +
+                      " is below predefined_time = " + format_real(predefined_time) +
+                      "; allowed: settling_time >= predefined_time (Theorem 2: T_c = max(T_0, T))");
+}
+
 double PredefinedTimeManifold::settling_time(const ManifoldParameters& p, double a, double X0) {
   const double gamma = p.gamma();
   return p.alpha * (std::exp(p.b / p.alpha * std::pow(std::abs(X0), gamma)) - 1.0) /

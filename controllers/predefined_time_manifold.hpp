@@ -9,11 +9,14 @@
 #include <string>
 
 #include "usvtrack/core/api.hpp"
+#include "usvtrack/core/parameter_struct.hpp"
 #include "usvtrack/core/types.hpp"
 
 USVTRACK_API_BEGIN
 namespace usv {
 
+// The keys of the manifold in a law's section. T's default differs per law (section 5.1 uses
+// T = 1 s, section 5.2 T = 3 s), so it is an argument of serialize.
 struct ManifoldParameters {
   double predefined_time = 1.0;  // T
   double settling_time = 1.0;    // T_c (the paper sets T_c = T)
@@ -22,6 +25,20 @@ struct ManifoldParameters {
   double kappa = 0.008;
   double delta = 4.1;            // > 4
   double gamma() const { return (alpha - 1.0) / alpha; }  // gamma = (alpha - 1) / alpha
+
+  template <class Archive>
+  void serialize(Archive& a, const char* default_T) {
+    a.real("predefined_time", predefined_time, default_T, "T of eq. (27): Gamma(t) vanishes from T on", "s").above(0.0);
+    a.real_or("settling_time", settling_time, predefined_time, "T_c of eq. (41); empty means T_c = T, as in section 5",
+              "s")
+        .above(0.0);
+    a.real("alpha", alpha, "27/19", "alpha of eq. (25)").above(1.0).below(2.0);
+    a.real("b", b, "0.005", "b of eq. (25): rate of the variable gain").above(0.0);
+    a.real("kappa", kappa, "0.008", "kappa of eq. (27)").above(0.0);
+    a.real("delta", delta, "4.1", "delta of eq. (27)").above(4.0);
+  }
+  // Theorem 2 needs T_c >= T; throws ConfigError naming prefix + "settling_time" otherwise.
+  void check(const std::string& prefix) const;
 };
 
 struct ManifoldSolution {

@@ -8,6 +8,7 @@
 #include "usvtrack/controllers/inertia_norm.hpp"
 #include "usvtrack/controllers/manifold_provider.hpp"
 #include "usvtrack/controllers/predefined_time_manifold.hpp"
+#include "usvtrack/controllers/switching_choices.hpp"
 #include "usvtrack/core/api.hpp"
 #include "usvtrack/core/controller.hpp"
 #include "usvtrack/core/notation.hpp"
@@ -15,16 +16,41 @@
 USVTRACK_API_BEGIN
 namespace usv {
 
+// The switching term of the PT-NTSMC family: rho of eq. (32) and sw(s) of eq. (53).
 struct SwitchingParameters {
   double rho = 0.01;      // rho of eq. (32)
   double boundary_layer = 0.01;  // h of eq. (53)
   Switching kind = Switching::sat;
+
+  template <class Archive>
+  void serialize(Archive& a) {
+    a.real("rho", rho, "0.01", "rho of eq. (32): margin over the disturbance bound").above(0.0);
+    a.real("boundary_layer", boundary_layer, "0.01", "h of the sat function, eq. (53)")
+        .above(0.0)
+        .used_when("switching", {"sat"});
+    a.choice("switching", kind, "sat", switching_choices(), "switching function: sat of eq. (53) or sign");
+  }
+};
+
+// PT-NTSMC's section [pt-ntsmc].
+struct PtNtsmcParameters {
+  ManifoldParameters manifold;
+  double disturbance_bound_l = 20.0;  // l of eq. (11)
+  SwitchingParameters switching;
+
+  template <class Archive>
+  void serialize(Archive& a) {
+    manifold.serialize(a, "1");
+    a.real("disturbance_bound_l", disturbance_bound_l, "20", "l of eq. (11): D_l = l H bounds the lumped disturbance")
+        .at_least(0.0);
+    switching.serialize(a);
+  }
+  void check(const std::string& prefix) const { manifold.check(prefix); }
 };
 
 class PtNtsmc final : public Controller, public ManifoldProvider {
  public:
-  PtNtsmc(const ControllerSetup& setup, const ManifoldParameters& manifold, double disturbance_bound_l,
-          const SwitchingParameters& switching);
+  PtNtsmc(const ControllerSetup& setup, const PtNtsmcParameters& parameters);
 
   void compute(const ControlInput& in, ControlOutput& out) const override;
   std::vector<std::string> signal_names() const override;
@@ -35,29 +61,22 @@ class PtNtsmc final : public Controller, public ManifoldProvider {
 
  private:
   const VesselModel& nominal_;
+  PtNtsmcParameters p_;
   PredefinedTimeManifold manifold_;
-  double l_;
-  SwitchingParameters switching_;
   InverseInertiaNorm inverse_inertia_norm_;
 };
 
-// Parameter declarations shared by the PT-NTSMC family.
-std::vector<ParameterSpec> manifold_parameter_specs(const std::string& default_T);
-ManifoldParameters read_manifold_parameters(const ParameterView& p);
-std::vector<ParameterSpec> switching_parameter_specs();
-SwitchingParameters read_switching_parameters(const ParameterView& p);
 // Initial tracking errors eta_e(0), omega_e(0) from the setup.
 void initial_errors(const ControllerSetup& setup, Vec3& e0, Vec3& w0);
 // The manifold with a and chi solved by eq. (41) from the setup's initial state.
 PredefinedTimeManifold manifold_from_setup(const ControllerSetup& setup, const ManifoldParameters& params);
-// Report entries rho, boundary_layer and switching.
-ParameterReport switching_report(const SwitchingParameters& s);
 // Time-series channels shared by the PT-NTSMC family: X, X_dot, Gamma per DOF and the
 // switching gain (D_1 or D1_hat).
 std::vector<std::string> manifold_signal_names(const std::string& gain_name);
 void write_manifold_signals(const ManifoldSample& m, double switching_gain, double* signals);
-// Report entries of the manifold (T, T_c, a, chi, ...).
-ParameterReport manifold_report(const PredefinedTimeManifold& manifold);
+// The values the manifold derives from its keys and the initial state (gamma, and a, chi, X(0),
+// X_dot(0), T_0 of eq. 41 and Theorem 2), for a law's report after parameter_report of its keys.
+ParameterReport manifold_derived_report(const PredefinedTimeManifold& manifold);
 // H = 1 + ||eta_dot|| + ||eta_dot||^2 of eq. (11): the growth of the disturbance bound.
 double disturbance_bound_growth(const Vec3& eta_dot);
 // tau_eq of eq. (31) (and of eq. 44) in the body frame for the earth-frame acceleration

@@ -28,7 +28,9 @@
 // virtual functions: Controller, ControllerSetup, ControlInput, ControlOutput, ControllerFactory,
 // Disturbance, Diagnostic, DisturbanceFactory, Reference, ReferenceSample, ReferenceFactory, VesselModel,
 // RigidBodyTerms, VesselModels, VesselFactory, ParameterSpec, ParameterView, ParameterValues,
-// ReportValue, TimeEvent, Actuator, ActuatorView; or when an entry point is added or changes.
+// ReportValue, TimeEvent, Actuator, ActuatorView, and the controllers' parameter groups a plugin may
+// hold (ManifoldParameters, SwitchingParameters, AntiWindupParameters, ...); or when an entry point is
+// added or changes.
 //
 // Versions: 1, the first; 2, ControlInput carries the ActuatorView (what the actuators deliver
 // and their limits, for anti-windup) and Actuator has states of its own; 3, plugins offer
@@ -38,9 +40,11 @@
 // and it holds values allowed besides its range (also_allowed).
 // 5, Disturbance reports its diagnostics (Disturbance::diagnostics, core/diagnostic.hpp) and
 // ParameterValues holds each value parsed once, beside its text.
+// 6, the controllers' parameter groups are structs that declare their keys (serialize), and
+// AntiWindupParameters::integral_limit is optional (unset: no limit).
 #include <vector>
 
-#define USVTRACK_PLUGIN_ABI_VERSION 5
+#define USVTRACK_PLUGIN_ABI_VERSION 6
 
 namespace usv {
 

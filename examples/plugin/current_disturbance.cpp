@@ -15,6 +15,8 @@
 #include <cmath>
 #include <memory>
 #include <numbers>
+#include <string>
+#include <vector>
 
 #include "usvtrack/core/disturbance.hpp"
 #include "usvtrack/core/disturbance_registry.hpp"
@@ -22,14 +24,35 @@
 
 namespace {
 
+// The section [current], one declaration per field.
+struct CurrentParameters {
+  double speed = 0.2, direction = 0.0, variation = 0.0, period = 600.0;
+  usv::Vec3 drag;
+
+  template <class Archive>
+  void serialize(Archive& a) {
+    a.real("speed", speed, "0.2", "V: the current's mean speed", "m/s").at_least(0.0);
+    a.real("direction", direction, "0", "beta: the earth-frame direction it flows toward", "deg")
+        .at_least(-360.0)
+        .at_most(360.0);
+    a.real("variation", variation, "0", "a: relative amplitude of V's slow variation (0: constant)")
+        .at_least(0.0)
+        .at_most(1.0);
+    a.real("period", period, "600", "T: the period of V's variation", "s").above(0.0);
+    a.vec3("drag", drag, "0.72253, 0.88965, -0.03130",
+           "d_u, d_v, d_N: the linear damping the current acts through (-X_u, -Y_v, -N_v)", "N s/m, N s/m, N s")
+        .components({"u", "v", "N"});
+  }
+};
+
 class CurrentDisturbance final : public usv::Disturbance {
  public:
-  CurrentDisturbance(double speed, double direction_deg, double variation, double period, const usv::Vec3& drag)
-      : speed_(speed),
-        direction_(direction_deg * std::numbers::pi / 180.0),
-        variation_(variation),
-        period_(period),
-        drag_(drag) {}
+  explicit CurrentDisturbance(const CurrentParameters& p)
+      : speed_(p.speed),
+        direction_(p.direction * std::numbers::pi / 180.0),
+        variation_(p.variation),
+        period_(p.period),
+        drag_(p.drag) {}
 
   // Called from the ODE right-hand side: no allocation here.
   usv::Vec3 force(double t, const usv::Vec3& eta, const usv::Vec3&) const override {
@@ -57,25 +80,10 @@ class CurrentDisturbance final : public usv::Disturbance {
 };
 
 usv::DisturbanceFactory current_factory() {
-  usv::DisturbanceFactory f;
-  f.name = "current";  // the value of disturbance.type and the config section [current]
-  f.summary = "a uniform ocean current, constant or slowly varying, on the linear damping";
-  auto speed = usv::real_param("speed", "0.2", "V: the current's mean speed", "m/s");
-  auto direction = usv::real_param("direction", "0", "beta: the earth-frame direction it flows toward", "deg");
-  auto variation = usv::real_param("variation", "0", "a: relative amplitude of V's slow variation (0: constant)");
-  auto period = usv::real_param("period", "600", "T: the period of V's variation", "s");
-  auto drag = usv::vec3_param("drag", "0.72253, 0.88965, -0.03130",
-                              "d_u, d_v, d_N: the linear damping the current acts through (-X_u, -Y_v, -N_v)",
-                              "N s/m, N s/m, N s");
-  drag.components = {"u", "v", "N"};
-  f.parameters = {usv::above(speed, 0.0, false), usv::below(usv::above(direction, -360.0, false), 360.0, false),
-                  usv::below(usv::above(variation, 0.0, false), 1.0, false),
-                  usv::above(period, 0.0), drag};
-  f.create = [](const usv::ParameterView& p) -> std::unique_ptr<usv::Disturbance> {
-    return std::make_unique<CurrentDisturbance>(p.real("speed"), p.real("direction"), p.real("variation"),
-                                                p.real("period"), p.vec3("drag"));
-  };
-  return f;
+  // "current": the value of disturbance.type and the config section [current].
+  return usv::disturbance_factory<CurrentParameters>(
+      "current", "a uniform ocean current, constant or slowly varying, on the linear damping",
+      [](const CurrentParameters& p) { return std::make_unique<CurrentDisturbance>(p); });
 }
 
 }  // namespace

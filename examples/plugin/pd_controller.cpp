@@ -13,6 +13,8 @@
 // what the actuators deliver for the command, which every ControlInput carries (in.actuator,
 // plugin ABI 2): the law asks for it and records it as the signals applied_X, applied_Y, applied_N.
 #include <memory>
+#include <string>
+#include <vector>
 
 #include "usvtrack/controllers/anti_windup.hpp"
 #include "usvtrack/core/controller.hpp"
@@ -21,11 +23,27 @@
 
 namespace {
 
+// The section [pd]: each field is declared once, in serialize, and its key, default, description,
+// unit and bounds (usvtrack keys), its reading, its report in summary.json and its typed value in
+// Python all come from that line.
+struct PdParameters {
+  usv::Vec3 kp, kd, ki;
+  usv::AntiWindupParameters anti_windup;  // the framework's keys for an integral state
+
+  template <class Archive>
+  void serialize(Archive& a) {
+    a.vec3("kp", kp, "25, 25, 25", "proportional gains Kp per axis x, y, psi", "1/s^2").above(0.0);
+    a.vec3("kd", kd, "10, 10, 10", "derivative gains Kd per axis x, y, psi", "1/s").above(0.0);
+    a.vec3("ki", ki, "0, 0, 0", "integral gains Ki per axis x, y, psi (0: a PD law)", "1/s^3").at_least(0.0);
+    anti_windup.serialize(a, {.integral = true});
+  }
+  // Conditions between fields: anti_windup = clamp needs integral_limit.
+  void check(const std::string& prefix) const { anti_windup.check(prefix); }
+};
+
 class PdController final : public usv::Controller {
  public:
-  PdController(const usv::ControllerSetup& setup, const usv::Vec3& kp, const usv::Vec3& kd, const usv::Vec3& ki,
-               const usv::AntiWindupParameters& anti_windup)
-      : nominal_(setup.nominal), kp_(kp), kd_(kd), ki_(ki), anti_windup_(anti_windup) {}
+  PdController(const usv::ControllerSetup& setup, const PdParameters& p) : nominal_(setup.nominal), p_(p) {}
 
   std::size_t state_size() const override { return 3; }
   std::vector<std::string> state_names() const override { return {"z_x", "z_y", "z_psi"}; }
@@ -36,9 +54,9 @@ class PdController final : public usv::Controller {
     const usv::Vec3 eta_e = in.eta - in.ref.position;
     const usv::Vec3 omega_e = in.eta_dot - in.ref.velocity;
     const usv::Vec3 state(in.state[0], in.state[1], in.state[2]);
-    const usv::Vec3 z = usv::effective_integral(anti_windup_, state);
+    const usv::Vec3 z = usv::effective_integral(p_.anti_windup, state);
     const usv::Vec3 accel =
-        in.ref.acceleration - kp_.cwiseProduct(eta_e) - kd_.cwiseProduct(omega_e) - ki_.cwiseProduct(z);
+        in.ref.acceleration - p_.kp.cwiseProduct(eta_e) - p_.kd.cwiseProduct(omega_e) - p_.ki.cwiseProduct(z);
     usv::RigidBodyTerms n;
     nominal_.evaluate(in.t, in.nu, n);
     const usv::Mat3 rot = usv::rotation(in.eta[2]);
@@ -50,14 +68,14 @@ class PdController final : public usv::Controller {
     const usv::ActuatorView& actuator = usv::actuator_of(in);
     const usv::Vec3 applied = actuator.applied(out.tau);
     usv::Vec3 rate = eta_e;  // z_dot as written
-    if (anti_windup_.scheme != usv::AntiWindupScheme::none && ki_.minCoeff() > 0.0) {
+    if (p_.anti_windup.scheme != usv::AntiWindupScheme::none && p_.ki.minCoeff() > 0.0) {
       // The change of z that moves the command by the deficit: d tau = -M_n R^T Ki dz.
-      const usv::Vec3 depth = usv::saturation_depth(anti_windup_, actuator, out.tau);
+      const usv::Vec3 depth = usv::saturation_depth(p_.anti_windup, actuator, out.tau);
       auto correction_for = [&](const usv::Vec3& deficit) -> usv::Vec3 {
-        return -(rot * n.inertia.partialPivLu().solve(deficit)).cwiseQuotient(ki_);
+        return -(rot * n.inertia.partialPivLu().solve(deficit)).cwiseQuotient(p_.ki);
       };
       const usv::Vec3 deficit = applied - out.tau;
-      rate = usv::integral_rate(anti_windup_, state, eta_e, correction_for(deficit),
+      rate = usv::integral_rate(p_.anti_windup, state, eta_e, correction_for(deficit),
                                 correction_for(depth.cwiseProduct(deficit)), depth.maxCoeff());
     }
     for (int i = 0; i < 3; ++i) out.state_derivative[i] = rate[i];
@@ -65,34 +83,19 @@ class PdController final : public usv::Controller {
       for (int i = 0; i < 3; ++i) out.signals[i] = applied[i];
   }
 
-  usv::ParameterReport parameters() const override {
-    usv::ParameterReport r{{"kp", {kp_[0], kp_[1], kp_[2]}, "", "proportional gains, 1/s^2"},
-                           {"kd", {kd_[0], kd_[1], kd_[2]}, "", "derivative gains, 1/s"},
-                           {"ki", {ki_[0], ki_[1], ki_[2]}, "", "integral gains, 1/s^3"}};
-    for (auto& entry : usv::anti_windup_report(anti_windup_, true, false)) r.push_back(std::move(entry));
-    return r;
-  }
+  // Every resolved key of [pd] (summary.json's controller_parameters).
+  usv::ParameterReport parameters() const override { return usv::parameter_report(p_); }
 
  private:
   const usv::VesselModel& nominal_;
-  usv::Vec3 kp_, kd_, ki_;
-  usv::AntiWindupParameters anti_windup_;
+  PdParameters p_;
 };
 
 usv::ControllerFactory pd_factory() {
-  usv::ControllerFactory f;
-  f.name = "pd";
-  f.summary = "PD tracking with nominal-model feedforward and optional integral action (example plugin)";
-  auto kp = usv::vec3_param("kp", "25, 25, 25", "proportional gains Kp per axis x, y, psi", "1/s^2");
-  auto kd = usv::vec3_param("kd", "10, 10, 10", "derivative gains Kd per axis x, y, psi", "1/s");
-  auto ki = usv::vec3_param("ki", "0, 0, 0", "integral gains Ki per axis x, y, psi (0: a PD law)", "1/s^3");
-  f.parameters = {usv::above(kp, 0.0), usv::above(kd, 0.0), usv::above(ki, 0.0, false)};
-  for (auto& spec : usv::anti_windup_parameter_specs(true, false)) f.parameters.push_back(spec);
-  f.create = [](const usv::ControllerSetup& setup, const usv::ParameterView& p) -> std::unique_ptr<usv::Controller> {
-    return std::make_unique<PdController>(setup, p.vec3("kp"), p.vec3("kd"), p.vec3("ki"),
-                                          usv::read_anti_windup_parameters(p, true, false));
-  };
-  return f;
+  // The factory's keys come from PdParameters; create reads them once and hands them over.
+  return usv::controller_factory<PdParameters>(
+      "pd", "PD tracking with nominal-model feedforward and optional integral action (example plugin)",
+      [](const usv::ControllerSetup& setup, const PdParameters& p) { return std::make_unique<PdController>(setup, p); });
 }
 
 }  // namespace

@@ -100,14 +100,20 @@ class ThrowingConstructor final : public usv::Controller {
   usv::ParameterReport parameters() const override { return {}; }
 };
 
+// The one key of a faulty part: when its fault begins.
+struct Onset {
+  double onset = 0.0;
+
+  template <class Archive>
+  void serialize(Archive& a) {
+    a.real("onset", onset, "0", "when the fault begins", "s");
+  }
+};
+
 usv::ControllerFactory law(const std::string& name, const std::string& summary,
                            std::function<std::unique_ptr<usv::Controller>(double onset)> make) {
-  usv::ControllerFactory f;
-  f.name = name;
-  f.summary = summary;
-  f.parameters = {usv::real_param("onset", "0", "when the fault begins", "s")};
-  f.create = [make](const usv::ControllerSetup&, const usv::ParameterView& p) { return make(p.real("onset")); };
-  return f;
+  return usv::controller_factory<Onset>(name, summary,
+                                        [make](const usv::ControllerSetup&, const Onset& p) { return make(p.onset); });
 }
 
 usv::ControllerFactory in_compute(const std::string& name, Fault fault) {
@@ -163,12 +169,8 @@ class ThrowingLoad final : public usv::Disturbance {
 };
 
 usv::DisturbanceFactory throwing_load() {
-  usv::DisturbanceFactory f;
-  f.name = "fault-throwing-load";
-  f.summary = "throws from onset on";
-  f.parameters = {usv::real_param("onset", "0", "when the fault begins", "s")};
-  f.create = [](const usv::ParameterView& p) { return std::make_unique<ThrowingLoad>(p.real("onset")); };
-  return f;
+  return usv::disturbance_factory<Onset>("fault-throwing-load", "throws from onset on",
+                                         [](const Onset& p) { return std::make_unique<ThrowingLoad>(p.onset); });
 }
 
 usv::ReferenceFactory null_reference() {
@@ -194,16 +196,21 @@ class NanInertia final : public usv::VesselModel {
   double onset_;
 };
 
+// A vessel model's keys share the section [vessel]: its onset has a name of its own there.
+struct VesselOnset {
+  double fault_onset = 0.0;
+
+  template <class Archive>
+  void serialize(Archive& a) {
+    a.real("fault_onset", fault_onset, "0", "when the fault begins", "s");
+  }
+};
+
 usv::VesselFactory nan_vessel() {
-  usv::VesselFactory f;
-  f.name = "fault-nan-vessel";
-  f.summary = "its plant's inertia turns NaN";
-  f.parameters = {usv::real_param("fault_onset", "0", "when the fault begins", "s")};
-  f.create = [](const usv::ParameterView& p) {
-    return usv::VesselModels{std::make_unique<NanInertia>(p.real("fault_onset")),
+  return usv::vessel_factory<VesselOnset>("fault-nan-vessel", "its plant's inertia turns NaN", [](const VesselOnset& p) {
+    return usv::VesselModels{std::make_unique<NanInertia>(p.fault_onset),
                              std::make_unique<NanInertia>(std::numeric_limits<double>::infinity())};
-  };
-  return f;
+  });
 }
 
 }  // namespace

@@ -22,16 +22,22 @@ std::string from_environment(const char* variable, const char* otherwise) {
   return value ? value : otherwise;
 }
 
+// One key, named by the environment when its specs are made.
+struct EnvironmentNamedParameters {
+  double gain = 1.0;
+
+  template <class Archive>
+  void serialize(Archive& a) {
+    const char* key = std::getenv("USVTRACK_TEST_PLUGIN_KEY");
+    a.real(key ? key : "gain", gain, "1", "unused");
+  }
+};
+
 usv::ControllerFactory named_by_environment() {
   if (std::getenv("USVTRACK_TEST_PLUGIN_THROW")) throw 42;
-  usv::ControllerFactory f;
-  f.name = from_environment("USVTRACK_TEST_PLUGIN_NAME", "env-named");
-  f.summary = "zero force, named by the environment";
-  f.parameters = {usv::real_param(from_environment("USVTRACK_TEST_PLUGIN_KEY", "gain"), "1", "unused")};
-  f.create = [](const usv::ControllerSetup&, const usv::ParameterView&) -> std::unique_ptr<usv::Controller> {
-    return std::make_unique<ZeroForce>();
-  };
-  return f;
+  return usv::controller_factory<EnvironmentNamedParameters>(
+      from_environment("USVTRACK_TEST_PLUGIN_NAME", "env-named"), "zero force, named by the environment",
+      [](const usv::ControllerSetup&, const EnvironmentNamedParameters&) { return std::make_unique<ZeroForce>(); });
 }
 
 }  // namespace

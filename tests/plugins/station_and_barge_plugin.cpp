@@ -18,16 +18,21 @@ class Station final : public usv::Reference {
   usv::Vec3 pose_;
 };
 
+struct StationParameters {
+  double x = 1.0, y = 2.0, heading = 0.5;
+
+  template <class Archive>
+  void serialize(Archive& a) {
+    a.real("station_x", x, "1", "station: x", "m");
+    a.real("station_y", y, "2", "station: y", "m");
+    a.real("station_heading", heading, "0.5", "station: heading", "rad");
+  }
+};
+
 usv::ReferenceFactory station_factory() {
-  usv::ReferenceFactory f;
-  f.name = "station";
-  f.summary = "hold a point and a heading";
-  f.parameters = {usv::real_param("station_x", "1", "station: x", "m"), usv::real_param("station_y", "2", "station: y", "m"),
-                  usv::real_param("station_heading", "0.5", "station: heading", "rad")};
-  f.create = [](const usv::ParameterView& p) -> std::unique_ptr<usv::Reference> {
-    return std::make_unique<Station>(usv::Vec3(p.real("station_x"), p.real("station_y"), p.real("station_heading")));
-  };
-  return f;
+  return usv::reference_factory<StationParameters>("station", "hold a point and a heading", [](const StationParameters& p) {
+    return std::make_unique<Station>(usv::Vec3(p.x, p.y, p.heading));
+  });
 }
 
 // M = diag(m, m, I_z), C(nu) of a hull with its centre of gravity at the origin, D = diag(d).
@@ -45,21 +50,28 @@ class Barge final : public usv::VesselModel {
   usv::Vec3 damping_;
 };
 
+struct BargeParameters {
+  double mass = 50.0, yaw_inertia = 5.0;
+  usv::Vec3 linear_damping;
+
+  template <class Archive>
+  void serialize(Archive& a) {
+    a.real("mass", mass, "50", "test-barge: mass", "kg").above(0.0);
+    a.real("yaw_inertia", yaw_inertia, "5", "test-barge: yaw moment of inertia", "kg m^2").above(0.0);
+    a.vec3("linear_damping", linear_damping, "5, 10, 2", "test-barge: linear damping", "N s/m, N s/m, N m s").above(0.0);
+  }
+};
+
 usv::VesselFactory barge_factory() {
-  usv::VesselFactory f;
-  f.name = "test-barge";
-  f.summary = "a symmetric hull with linear damping";
-  auto mass = usv::real_param("mass", "50", "test-barge: mass", "kg");
-  auto inertia = usv::real_param("yaw_inertia", "5", "test-barge: yaw moment of inertia", "kg m^2");
-  auto damping = usv::vec3_param("linear_damping", "5, 10, 2", "test-barge: linear damping", "N s/m, N s/m, N m s");
-  f.parameters = {usv::above(mass, 0.0), usv::above(inertia, 0.0), usv::above(damping, 0.0)};
-  f.create = [](const usv::ParameterView& p) {
-    usv::VesselModels models;
-    models.plant = std::make_unique<Barge>(p.real("mass"), p.real("yaw_inertia"), p.vec3("linear_damping"));
-    models.nominal = std::make_unique<Barge>(p.real("mass"), p.real("yaw_inertia"), p.vec3("linear_damping"));
-    return models;
-  };
-  return f;
+  return usv::vessel_factory<BargeParameters>("test-barge", "a symmetric hull with linear damping",
+                                              [](const BargeParameters& p) {
+                                                usv::VesselModels models;
+                                                models.plant = std::make_unique<Barge>(p.mass, p.yaw_inertia,
+                                                                                       p.linear_damping);
+                                                models.nominal = std::make_unique<Barge>(p.mass, p.yaw_inertia,
+                                                                                         p.linear_damping);
+                                                return models;
+                                              });
 }
 
 }  // namespace
