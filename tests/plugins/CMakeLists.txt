@@ -38,11 +38,21 @@ target_link_libraries(usvtrack_test_env_named_plugin PRIVATE usvtrack_plugin usv
 # The framework's PT-NTSMC made by a plugin: a ManifoldProvider behind the guard, for verify.
 add_library(usvtrack_test_manifold_plugin MODULE manifold_law_plugin.cpp)
 target_link_libraries(usvtrack_test_manifold_plugin PRIVATE usvtrack_plugin usvtrack_warnings)
+# One source built twice: the law of a parameter struct, and the same law with one field more
+# (tests/cli/plugin_struct_test.cpp, tests/python/test_parameters.py).
+add_library(usvtrack_test_typed_plugin MODULE typed_law_plugin.cpp)
+target_link_libraries(usvtrack_test_typed_plugin PRIVATE usvtrack_plugin usvtrack_warnings)
+target_compile_definitions(usvtrack_test_typed_plugin PRIVATE USVTRACK_TEST_LAW_NAME="typed-law")
+add_library(usvtrack_test_typed_plus_plugin MODULE typed_law_plugin.cpp)
+target_link_libraries(usvtrack_test_typed_plus_plugin PRIVATE usvtrack_plugin usvtrack_warnings)
+target_compile_definitions(usvtrack_test_typed_plus_plugin PRIVATE USVTRACK_TEST_LAW_NAME="typed-law-plus"
+  USVTRACK_TEST_EXTRA_FIELD)
 
 set(_plugins usvtrack_test_pd_plugin usvtrack_test_current_plugin usvtrack_test_station_plugin
   usvtrack_test_wrong_abi_plugin usvtrack_test_no_entry_plugin usvtrack_test_duplicate_plugin
   usvtrack_test_duplicate_disturbance_plugin usvtrack_test_data_entry_plugin usvtrack_test_data_kind_entry_plugin
-  usvtrack_test_faulty_plugin usvtrack_test_env_named_plugin usvtrack_test_manifold_plugin)
+  usvtrack_test_faulty_plugin usvtrack_test_env_named_plugin usvtrack_test_manifold_plugin
+  usvtrack_test_typed_plugin usvtrack_test_typed_plus_plugin)
 add_dependencies(usvtrack_tests ${_plugins})
 target_compile_definitions(usvtrack_tests PRIVATE
   USVTRACK_TEST_PD_PLUGIN="$<TARGET_FILE:usvtrack_test_pd_plugin>"
@@ -56,7 +66,9 @@ target_compile_definitions(usvtrack_tests PRIVATE
   USVTRACK_TEST_DATA_KIND_ENTRY_PLUGIN="$<TARGET_FILE:usvtrack_test_data_kind_entry_plugin>"
   USVTRACK_TEST_FAULTY_PLUGIN="$<TARGET_FILE:usvtrack_test_faulty_plugin>"
   USVTRACK_TEST_ENV_NAMED_PLUGIN="$<TARGET_FILE:usvtrack_test_env_named_plugin>"
-  USVTRACK_TEST_MANIFOLD_PLUGIN="$<TARGET_FILE:usvtrack_test_manifold_plugin>")
+  USVTRACK_TEST_MANIFOLD_PLUGIN="$<TARGET_FILE:usvtrack_test_manifold_plugin>"
+  USVTRACK_TEST_TYPED_PLUGIN="$<TARGET_FILE:usvtrack_test_typed_plugin>"
+  USVTRACK_TEST_TYPED_PLUS_PLUGIN="$<TARGET_FILE:usvtrack_test_typed_plus_plugin>")
 
 # End to end, against the installed tree: install, build examples/plugin as an outside
 # project with find_package(usvtrack), run its plugins with the installed CLI.
