@@ -12,6 +12,7 @@ pybind11_add_module(usvtrack_python_module
   interruption.cpp
   catalog_binding.cpp
   scenario_binding.cpp
+  typed_parameters.cpp
   metrics_conversion.cpp
   run_binding.cpp
   python_controller.cpp

@@ -28,7 +28,19 @@ py::dict names_and_summaries(const Registry<Factory>& registry) {
   return out;
 }
 
-// One key as `usvtrack keys` describes it.
+const char* kind_word(ValueKind kind) {
+  switch (kind) {
+    case ValueKind::real: return "real";
+    case ValueKind::integer: return "integer";
+    case ValueKind::boolean: return "boolean";
+    case ValueKind::choice: return "choice";
+    case ValueKind::vec3: return "vec3";
+    case ValueKind::text: return "text";
+  }
+  return "?";
+}
+
+// One key as `usvtrack keys` describes it, with its kind.
 py::dict key_record(const ParameterSpec& spec) {
   py::dict record;
   record["key"] = spec.key;
@@ -37,6 +49,9 @@ py::dict key_record(const ParameterSpec& spec) {
   record["unit"] = spec.unit;
   record["allowed"] = spec.allowed();
   record["acts_when"] = use_conditions_text(spec);  // empty: always
+  record["kind"] = kind_word(spec.kind);             // what Scenario.parameters() gives for it
+  record["choices"] = spec.choices;
+  record["optional"] = spec.optional;
   return record;
 }
 
@@ -58,7 +73,9 @@ void bind_catalog(py::module_& m) {
         return out;
       },
       "Every config key, in the order of `usvtrack keys`: dicts of key, default, description, unit, allowed, "
-      "acts_when (the conditions under which the key acts; empty: always).");
+      "acts_when (the conditions under which the key acts; empty: always), kind (real, integer, boolean, choice, "
+      "vec3, text: the Python type Scenario.parameters() gives, float, int, bool, str, tuple, str), choices (the "
+      "words of a choice) and optional (the key may be unset: None).");
   m.def("load_plugins",
         [](const std::vector<std::string>& paths) {
           load_plugins(paths);

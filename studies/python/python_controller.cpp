@@ -6,6 +6,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "typed_parameters.hpp"
 #include "usvtrack/core/controller_registry.hpp"
 #include "usvtrack/core/errors.hpp"
 #include "usvtrack/core/names.hpp"
@@ -129,19 +130,10 @@ ParameterSpec spec_of(const PythonParameter& p) {
   return spec;
 }
 
-// The checked values of the controller's section, as Python numbers, lists and text.
-py::dict parameter_values(const std::vector<PythonParameter>& parameters, const ParameterView& view) {
+// The checked values of the controller's section, typed by its keys' kinds (typed_parameters.hpp).
+py::dict parameter_values(const std::vector<ParameterSpec>& specs, const ParameterView& view) {
   py::dict out;
-  for (const auto& p : parameters) {
-    if (p.kind == "real") out[py::str(p.name)] = view.real(p.name);
-    else if (p.kind == "vec3") {
-      const Vec3 v = view.vec3(p.name);
-      out[py::str(p.name)] = std::vector<double>{v[0], v[1], v[2]};
-    }
-    else if (p.kind == "int") out[py::str(p.name)] = view.integer(p.name);
-    else if (p.kind == "bool") out[py::str(p.name)] = view.boolean(p.name);
-    else out[py::str(p.name)] = view.text(p.name);
-  }
+  for (const auto& spec : specs) out[py::str(spec.key)] = typed_value(spec, view.values(), view.prefix() + spec.key);
   return out;
 }
 
@@ -196,11 +188,11 @@ void register_python_controller(const std::string& name, const std::string& summ
   // The registry lives as long as the process, past the interpreter: the class is kept by a
   // reference it never gives back, so that nothing of Python is released after Python ends.
   PyObject* held = cls.release().ptr();
-  factory.create = [held, parameters](const ControllerSetup& setup,
-                                      const ParameterView& view) -> std::unique_ptr<Controller> {
+  factory.create = [held, parameters, specs = factory.parameters](
+                       const ControllerSetup& setup, const ParameterView& view) -> std::unique_ptr<Controller> {
     py::gil_scoped_acquire gil;
     try {
-      py::object instance = py::reinterpret_borrow<py::object>(held)(setup_dict(setup), parameter_values(parameters, view));
+      py::object instance = py::reinterpret_borrow<py::object>(held)(setup_dict(setup), parameter_values(specs, view));
       return std::make_unique<PythonController>(std::move(instance), setup, parameter_report(parameters, view));
     } catch (const py::error_already_set& e) {
       // A ValueError (usvtrack.ConfigError is one) from __init__ refuses values that do not go

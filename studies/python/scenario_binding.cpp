@@ -10,6 +10,8 @@
 #include <vector>
 
 #include "scenario_spec.hpp"
+#include "typed_parameters.hpp"
+#include "usvtrack/core/errors.hpp"
 #include "usvtrack/studies/setup/scenario.hpp"
 #include "usvtrack/studies/storage/data_files.hpp"
 
@@ -59,6 +61,40 @@ ScenarioSpec checked_spec(const std::string& config_path, const std::vector<std:
   return spec;
 }
 
+// The scenario with more overrides ("key=value"); a key given again replaces its earlier value (the
+// command line refuses a key twice).
+ScenarioSpec with_items(const ScenarioSpec& self, const std::vector<std::string>& more) {
+  std::vector<std::string> items = self.overrides;
+  for (const auto& item : more) {
+    const std::string key = override_key(item);
+    std::erase_if(items, [&](const std::string& old) { return override_key(old) == key; });
+    items.push_back(item);
+  }
+  py::gil_scoped_release release;
+  return checked_spec(self.config_path, items);
+}
+
+// Keyword values of one section as overrides, each typed by its key's kind in the schema; a name
+// the section lacks goes on as given, to be refused as --set refuses it.
+std::vector<std::string> typed_items(const std::string& section, const py::kwargs& values) {
+  const ParameterSchema schema = scenario_schema();
+  std::vector<std::string> items;
+  for (const auto& [name, value] : values) {
+    const std::string key = section + "." + py::str(name).cast<std::string>();
+    const ParameterSpec* spec = schema.find(key);
+    if (!spec) {
+      items.push_back(key + "=" + override_text(value));
+      continue;
+    }
+    try {
+      items.push_back(key + "=" + typed_override_text(*spec, value));
+    } catch (const ConfigError& e) {
+      throw ConfigError("--set " + key + ": " + e.what());
+    }
+  }
+  return items;
+}
+
 }  // namespace
 
 void bind_scenario(py::module_& m) {
@@ -79,18 +115,28 @@ void bind_scenario(py::module_& m) {
           "key=value`. Raises ConfigError (a ValueError) naming the key, the value and what is allowed.")
       .def(
           "with_overrides",
-          [](const ScenarioSpec& self, const py::object& overrides) {
-            std::vector<std::string> items = self.overrides;
-            for (const auto& item : override_items(overrides)) {
-              // A key given again replaces its earlier value (the command line refuses a key twice).
-              const std::string key = override_key(item);
-              std::erase_if(items, [&](const std::string& old) { return override_key(old) == key; });
-              items.push_back(item);
-            }
-            py::gil_scoped_release release;
-            return checked_spec(self.config_path, items);
-          },
+          [](const ScenarioSpec& self, const py::object& overrides) { return with_items(self, override_items(overrides)); },
           py::arg("overrides"), "This scenario with more overrides {key: value}; a key given again takes the new value.")
+      .def(
+          "parameters",
+          [](const ScenarioSpec& self, const std::string& section) {
+            return section_values(scenario_schema(), self.values, section);
+          },
+          py::arg("section"),
+          "The resolved keys of one config section ('pt-ntsmc', 'solver', a plugin's controller) as {name: value}, "
+          "typed by what the schema declares: an integer as int, a real as float, a boolean as bool, a vector as a "
+          "tuple of three floats, a choice as its word, text as str, an unset optional as None. Raises ConfigError "
+          "for a section without keys.")
+      .def(
+          "with_parameters",
+          [](const ScenarioSpec& self, const std::string& section, const py::kwargs& values) {
+            return with_items(self, typed_items(section, values));
+          },
+          py::arg("section"),
+          "This scenario with keys of one section set from typed values, with_parameters('pt-ntsmc', "
+          "predefined_time=2.0, switching='sign'): each value must be of its key's kind (an int for an integer, an int "
+          "or a float for a real, a bool, three numbers for a vector, a str for a choice or text, None to unset an "
+          "optional key), and is then checked as any override is. Raises ConfigError naming the key.")
       .def_property_readonly("config_path", [](const ScenarioSpec& self) { return self.config_path; })
       .def_property_readonly("overrides", [](const ScenarioSpec& self) { return self.overrides; },
                              "The overrides as the command line would take them: [\"key=value\", ...].")
