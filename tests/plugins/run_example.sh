@@ -95,6 +95,10 @@ if s["status"] != "completed": problems.append("status is %r" % s["status"])
 if not m["converged"]: problems.append("the tracking error did not converge to 0.01")
 elif m["convergence_time_overall"] > 4.0: problems.append("converged only at t = %g s" % m["convergence_time_overall"])
 if s["controller_parameters"].get("kp") != [25, 25, 25]: problems.append("kp not reported as 25, 25, 25")
+# The report is the parameter struct's (parameter_report): every key of [pd] the run resolved, by name.
+for key, text in s["scenario"].items():
+    if key.startswith("pd.") and text and key[3:] not in s["controller_parameters"]:
+        problems.append("controller_parameters lacks %s" % key[3:])
 if problems:
     print("\n".join(problems)); sys.exit(1)
 print("pd plugin: completed, converged at t = %.3f s, IAE = %s" % (m["convergence_time_overall"], m["iae"]))
