@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "tests/controllers/reported_keys.hpp"
 #include "usvtrack/controllers/adaptive_pt_ntsmc.hpp"
 #include "usvtrack/core/closed_loop.hpp"
 #include "usvtrack/core/notation.hpp"
@@ -191,4 +192,8 @@ TEST_CASE("the adaptive law's sign and sat switching agree while every |s_i| exc
     CHECK((a.tau - b.tau).norm() <= 1e-12 * (1.0 + a.tau.norm()));
   }
   REQUIRE(compared >= 2);
+}
+
+TEST_CASE("adaptive PT-NTSMC reports every resolved key of its section with the value it was given") {
+  usv::testing::check_reported_keys("adaptive-pt-ntsmc", {"adaptive-pt-ntsmc.predefined_time=2", "adaptive-pt-ntsmc.L0=15", "saturation.enabled=true", "adaptive-pt-ntsmc.adaptation_when_saturated=freeze"});
 }

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "tests/controllers/reported_keys.hpp"
 #include "usvtrack/controllers/ai_ftsmc.hpp"
 #include "usvtrack/core/notation.hpp"
 #include "usvtrack/studies/execution/run.hpp"
@@ -165,4 +166,8 @@ TEST_CASE("mass-scaled AI-FTSMC reproduces Table 2's IAE on section 5.1 within 1
   REQUIRE(run.status == RunStatus::completed);
   const Vec3 table2(0.5402, 0.9785, 0.2748);  // Table 2, AI-FTSMC: x, y, psi
   for (int i = 0; i < 3; ++i) CHECK(run.metrics.iae[i] == Approx(table2[i]).epsilon(0.01));
+}
+
+TEST_CASE("AI-FTSMC reports every resolved key of its section with the value it was given") {
+  usv::testing::check_reported_keys("ai-ftsmc", {"ai-ftsmc.switching=sat", "ai-ftsmc.boundary_layer=0.02", "saturation.enabled=true", "ai-ftsmc.anti_windup=back_calculation", "ai-ftsmc.anti_windup_gain=2"});
 }

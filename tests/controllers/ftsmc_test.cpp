@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "tests/controllers/reported_keys.hpp"
 #include "usvtrack/controllers/ftsmc.hpp"
 #include "usvtrack/core/errors.hpp"
 #include "usvtrack/core/notation.hpp"
@@ -163,4 +164,8 @@ TEST_CASE("mass-scaled FTSMC brings the section 5.1 errors below 1e-2 within 5 s
   };
   CHECK(final_errors("mass_scaled").maxCoeff() < 1e-2);
   CHECK(final_errors("literal").maxCoeff() > 5e-2);  // PAPER-NOTES note 5: the literal loop oscillates
+}
+
+TEST_CASE("FTSMC reports every resolved key of its section with the value it was given") {
+  usv::testing::check_reported_keys("ftsmc", {"ftsmc.K1=19,18,17", "ftsmc.form=literal", "saturation.enabled=true", "ftsmc.anti_windup=clamp", "ftsmc.integral_limit=1,2,0.5"});
 }

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <vector>
 
+#include "tests/controllers/reported_keys.hpp"
 #include "usvtrack/controllers/pt_ntsmc.hpp"
 #include "usvtrack/integrators/simulator.hpp"
 #include "usvtrack/studies/execution/run.hpp"
@@ -83,4 +84,8 @@ TEST_CASE("on paper-5.1 PT-NTSMC reproduces Table 2's IAE within 2%") {
   REQUIRE(r.status == RunStatus::completed);
   const Vec3 table2(0.4090, 0.6701, 0.2006);
   for (int i = 0; i < 3; ++i) CHECK(std::abs(r.metrics.iae[i] / table2[i] - 1.0) < 0.02);
+}
+
+TEST_CASE("PT-NTSMC reports every resolved key of its section with the value it was given") {
+  usv::testing::check_reported_keys("pt-ntsmc", {"pt-ntsmc.settling_time=1.5", "pt-ntsmc.switching=sign", "pt-ntsmc.rho=0.02"});
 }
