@@ -110,6 +110,20 @@ def test_a_typed_value_out_of_range_or_unknown_is_refused_as_the_command_line_re
                                                f"{section}.{name}={text}", "--out", os.devnull + "/x")
 
 
+def test_typed_values_are_resolved_from_the_config_the_scenario_read_not_the_file_as_it_is_now(tmp_path):
+    path = tmp_path / "edited.ini"
+    path.write_text("[pt-ntsmc]\nrho = 0.03\n[simulation]\nduration = 0.3\n")
+    scenario = usvtrack.Scenario.from_config(path)
+    path.write_text("[pt-ntsmc]\nrho = 0.05\n[simulation]\nduration = 5\n")
+    edited = scenario.with_parameters("pt-ntsmc", predefined_time=2.0)
+    assert edited.parameters("pt-ntsmc")["rho"] == 0.03
+    assert edited.parameters("simulation")["duration"] == 0.3
+    path.unlink()
+    shorter = scenario.with_parameters("simulation", duration=0.2)
+    assert shorter.parameters("simulation")["duration"] == 0.2
+    assert shorter.parameters("pt-ntsmc")["rho"] == 0.03
+
+
 def test_a_field_added_to_a_plugins_struct_is_seen_typed_and_the_struct_without_it_shows_none(typed_plugins):
     plus = usvtrack.Scenario.from_config(config("paper-5.1.ini"), {"controller.name": "typed-law-plus"})
     base = usvtrack.Scenario.from_config(config("paper-5.1.ini"), {"controller.name": "typed-law"})
