@@ -163,7 +163,9 @@ void report(const UserCall& call, const char* how, const char* ends) {
 
 extern "C" void on_exit_call(int status, void*) {
   const UserCall* call = current_user_call();
-  if (!call || ending.exchange(true)) return;  // the program's own exit, or one already reported
+  if (!call) return;  // the program's own exit
+  close_output_writes();  // before `ending`: a run that sees it ending sees the writes closed (~RunInProgress)
+  if (ending.exchange(true)) return;  // one already reported
   Text how;
   how << "called exit(" << static_cast<long>(status) << ")";
   Text ends;
@@ -174,7 +176,9 @@ extern "C" void on_exit_call(int status, void*) {
 
 extern "C" void on_quick_exit_call() {
   const UserCall* call = current_user_call();
-  if (!call || ending.exchange(true)) return;
+  if (!call) return;
+  close_output_writes();
+  if (ending.exchange(true)) return;
   Text ends;
   ends << "the process ends with status " << static_cast<long>(exit_user_code_ended);
   end_from_exit_handler(*call, "called quick_exit()", ends.c_str());
@@ -201,6 +205,7 @@ std::size_t fatal_index(int signal) {
 extern "C" void on_fatal_signal(int signal, siginfo_t* info, void* context) {
   const std::size_t i = fatal_index(signal);
   const UserCall* call = current_user_call();
+  if (call) close_output_writes();
   if (call && !ending.exchange(true)) {
     Text how, ends;
     how << "raised " << fatal_signals[i].name;
@@ -269,9 +274,13 @@ RunInProgress::RunInProgress(std::string folder_, std::string label_)
 RunInProgress::~RunInProgress() {
   innermost_run = outer;
   if (slot_ < 0) return;
-  // A run that ends while user code ends the process wrote nothing it keeps (no file can be made
-  // then): its folder goes if it is empty.
-  if (ending.load()) ::rmdir(folder.c_str());
+  // A run that ends once the writes are closed is never journaled, yet may have committed some of its
+  // files before they closed (timeseries.csv, not summary.json): it stays listed, so that the last pass
+  // of a thread that user code's exit ends removes them; its folder goes now if it is empty.
+  if (output_writes_closed() || ending.load()) {
+    if (ending.load()) ::rmdir(folder.c_str());
+    return;
+  }
   runs_in_flight[static_cast<std::size_t>(slot_)].state.store(0);
 }
 

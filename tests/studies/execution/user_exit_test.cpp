@@ -187,6 +187,9 @@ TEST_CASE("a study whose plugin law calls exit() stops with status 5, keeps its 
     } else if (fs::exists(out / folders[i])) {
       // A run in flight on the other worker, made before the writes closed: its record alone, or whole.
       const auto left = entries_of(out / folders[i]);
+      std::string listed;
+      for (const auto& name : left) listed += " " + name;
+      INFO("left:" << listed);
       CHECK((left == whole || left == std::set<std::string>{output_record_name}));
     }
   }
