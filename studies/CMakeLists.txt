@@ -3,7 +3,7 @@
 #   setup/      a scenario from config files and --set, plugins loaded
 #   storage/    files written whole, journals, manifests, JSON and CSV text, digests, the data files found
 #   execution/  one run, and the runs of a study on threads or MPI ranks
-#   drivers/    compare, sweep, montecarlo, reproduce, work-precision
+#   drivers/    compare, sweep, montecarlo, ensemble, reproduce, work-precision
 #   reports/    tables, statistics, error envelopes, figures
 #   claims/     the Lyapunov and comparative claims of the paper checked on runs
 #   cli/        the commands of the usvtrack executable
@@ -44,6 +44,8 @@ add_library(usvtrack_studies SHARED
   execution/user_exit.cpp
   drivers/compare.cpp
   drivers/controller_variant.cpp
+  drivers/ensemble_design.cpp
+  drivers/ensemble_draws.cpp
   drivers/montecarlo.cpp
   drivers/reproduce.cpp
   drivers/reproduce_plan.cpp
