@@ -47,6 +47,7 @@ add_library(usvtrack_studies SHARED
   drivers/ensemble_design.cpp
   drivers/ensemble_draws.cpp
   drivers/montecarlo.cpp
+  drivers/paired_comparison.cpp
   drivers/reproduce.cpp
   drivers/reproduce_plan.cpp
   drivers/study_plans.cpp

@@ -42,6 +42,13 @@ std::string pct(std::optional<double> v) {
 
 }  // namespace
 
+Verdict mean_at_least(const SampleStatistics& values, double threshold) {
+  if (!values.mean_low || !values.mean_high) return Verdict::not_reached;
+  if (*values.mean_low >= threshold) return Verdict::holds;
+  if (*values.mean_high < threshold) return Verdict::violated;
+  return Verdict::inconclusive;
+}
+
 std::vector<ReductionClaim> evaluate_reduction_claims(const ComparativeClaimPlan& plan, const ComparisonRuns& sea,
                                                       const std::vector<ComparisonRuns>& seas) {
   std::vector<ReductionClaim> out;
@@ -70,11 +77,7 @@ std::vector<ReductionClaim> evaluate_reduction_claims(const ComparativeClaimPlan
         c.seas = values.size();
         c.over_seas = describe(values);
         c.better = wilson_interval(better, values.size());
-        if (c.over_seas.mean_low) {
-          if (*c.over_seas.mean_low >= c.claimed - rounding) c.verdict_over_seas = Verdict::holds;
-          else if (*c.over_seas.mean_high < c.claimed - rounding) c.verdict_over_seas = Verdict::violated;
-          else c.verdict_over_seas = Verdict::inconclusive;
-        }
+        c.verdict_over_seas = mean_at_least(c.over_seas, c.claimed - rounding);
         out.push_back(c);
       }
     }

@@ -44,6 +44,12 @@ struct ReductionClaim {
   Verdict verdict_over_seas = Verdict::not_reached;
 };
 
+// The verdict of "the mean is at least `threshold`" from the 95% Student-t interval of the mean, the
+// rule every comparative claim over many seas or members is judged by: holds when the interval lies
+// at or above the threshold, violated when it lies below, inconclusive when it straddles it;
+// not_reached without an interval (fewer than two values).
+Verdict mean_at_least(const SampleStatistics& values, double threshold);
+
 // One realization of the comparison: the label of each run and its result.
 using ComparisonRuns = std::vector<std::pair<std::string, StudyRunResult>>;
 
