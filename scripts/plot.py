@@ -5,7 +5,7 @@ usage: scripts/plot.py FOLDER [FOLDER ...] [--out DIR] [--formats png,svg] [--zo
                       [--jobs N]
 
 Each FOLDER is a run folder (timeseries.csv, summary.json, as `usvtrack run` writes it) or a study
-folder (study.json, from compare, sweep or montecarlo). Figures go to FOLDER/figures/NAME.{png,svg}
+folder (study.json, from compare, sweep, montecarlo or ensemble). Figures go to FOLDER/figures/NAME.{png,svg}
 (or --out, with one FOLDER). Several folders are drawn by one process, which imports matplotlib
 once: that import costs 0.6-0.8 s of CPU, a third of a small study's figures. With --log NAME, each
 folder's output (the files written, or why it could not be drawn) goes to FOLDER/figures/NAME and
@@ -420,12 +420,45 @@ def montecarlo_figures(folder):
     return figures
 
 
+def ensemble_figures(folder):
+    """ensemble_iae: the IAE of each DOF over the members, one histogram per controller on shared axes."""
+    path = os.path.join(folder, "runs.csv")
+    if not os.path.exists(path):
+        return {}
+    table = read_table(path)
+    completed = np.array([s == "completed" for s in table.get("status", [])])
+    variants = list(table["variant"]) if "variant" in table else list(table.get("controller", []))
+    labels = list(dict.fromkeys(variants))
+    members = len(set(table.get("member", [])))
+    fig, axes = plt.subplots(1, 3, figsize=(10.0, 3.6))
+    for ax, dof, unit in zip(axes, DOFS, ["m s", "m s", "rad s"]):
+        values = numbers(table.get("iae_" + dof, []))
+        finite = values[completed & np.isfinite(values)] if len(values) else values
+        bins = np.histogram_bin_edges(finite, bins=max(5, min(40, int(math.sqrt(max(1, members))) + 1))) \
+            if len(finite) else 10
+        for label in labels:
+            pick = np.array([v == label for v in variants]) & completed
+            v = values[pick]
+            v = v[np.isfinite(v)]
+            if len(v):
+                ax.hist(v, bins=bins, alpha=0.55, label="%s (mean %.4g)" % (display_name(label), np.mean(v)))
+        ax.set_xlabel("IAE_%s (%s)" % (dof, unit))
+        ax.grid(True, alpha=0.3)
+        ax.legend(fontsize=7)
+    axes[0].set_ylabel("members")
+    fig.suptitle("IAE over %d members" % members)
+    fig.tight_layout()
+    return {"ensemble_iae": fig}
+
+
 def draw_folder(folder, out, formats, zoom, log):
     """Writes the figures of one folder; prints each path to log."""
     runs, kind, study = load_runs(folder)
     figures = {}
     if kind == "montecarlo":
         figures.update(montecarlo_figures(folder))
+    elif kind == "ensemble":
+        figures.update(ensemble_figures(folder))
     elif runs:
         figures.update(time_series_figures(runs, study, zoom))
     if kind == "sweep":

@@ -44,8 +44,10 @@ add_library(usvtrack_studies SHARED
   execution/user_exit.cpp
   drivers/compare.cpp
   drivers/controller_variant.cpp
+  drivers/ensemble.cpp
   drivers/ensemble_design.cpp
   drivers/ensemble_draws.cpp
+  drivers/ensemble_members.cpp
   drivers/montecarlo.cpp
   drivers/paired_comparison.cpp
   drivers/reproduce.cpp
@@ -68,6 +70,7 @@ add_library(usvtrack_studies SHARED
   cli/commands.cpp
   cli/compare_command.cpp
   cli/distributed_command.cpp
+  cli/ensemble_command.cpp
   cli/montecarlo_command.cpp
   cli/reproduce_command.cpp
   cli/study_command.cpp

@@ -119,10 +119,13 @@ std::vector<std::pair<std::string, double>> MetricSamples::constants() const {
   return out;
 }
 
-std::string statistics_csv(const MetricSamples& samples) {
-  std::string csv = csv_line({"metric", "kind", "runs", "n", "fraction", "fraction_low", "fraction_high", "mean",
-                              "mean_low", "mean_high", "std", "min", "q05", "q25", "median", "q75", "q95", "max",
-                              "km_median"});
+std::vector<std::string> statistics_columns() {
+  return {"metric", "kind", "runs", "n", "fraction", "fraction_low", "fraction_high", "mean", "mean_low", "mean_high",
+          "std", "min", "q05", "q25", "median", "q75", "q95", "max", "km_median"};
+}
+
+std::vector<std::vector<std::string>> statistics_cells(const MetricSamples& samples) {
+  std::vector<std::vector<std::string>> rows;
   for (const auto& r : samples.rows()) {
     const char* kind = r.kind == MetricSamples::Kind::flag            ? "flag"
                        : r.kind == MetricSamples::Kind::settling_time ? "settling_time"
@@ -139,8 +142,14 @@ std::string statistics_csv(const MetricSamples& samples) {
     else
       row.insert(row.end(), 11, "");
     row.push_back(r.survival ? cell(r.survival->median) : "");
-    csv += csv_line(row);
+    rows.push_back(std::move(row));
   }
+  return rows;
+}
+
+std::string statistics_csv(const MetricSamples& samples) {
+  std::string csv = csv_line(statistics_columns());
+  for (const auto& row : statistics_cells(samples)) csv += csv_line(row);
   return csv;
 }
 

@@ -56,6 +56,9 @@ class MetricSamples {
 };
 
 std::string statistics_csv(const MetricSamples& samples);
+// statistics.csv's columns and its rows' cells, for a table that puts columns before them (an ensemble's controller).
+std::vector<std::string> statistics_columns();
+std::vector<std::vector<std::string>> statistics_cells(const MetricSamples& samples);
 std::string statistics_markdown(const MetricSamples& samples);
 
 // What a sweep over the seed writes (SweepTables), then statistics.csv, statistics.md and

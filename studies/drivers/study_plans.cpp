@@ -8,6 +8,9 @@
 #include "usvtrack/core/text.hpp"
 #include "usvtrack/studies/drivers/compare.hpp"
 #include "usvtrack/studies/drivers/controller_variant.hpp"
+#include "usvtrack/studies/drivers/ensemble_members.hpp"
+#include "usvtrack/studies/drivers/paired_comparison.hpp"
+#include "usvtrack/core/input_file.hpp"
 #include "usvtrack/studies/execution/grid.hpp"
 
 namespace usv {
@@ -42,6 +45,16 @@ StudyPlan plan_common(const StudyRequest& request, const std::string& kind, cons
   return plan;
 }
 
+// A key the study sets itself unless the config or an override does (output.timeseries = false).
+void imply_override(StudyPlan& plan, const std::string& key, const std::string& value) {
+  if (given_override(plan.overrides, key) || plan.config->sets(key)) return;
+  StudyOverride o;
+  o.key = key;
+  o.value = value;
+  o.implied = true;
+  plan.overrides.insert(plan.overrides.begin(), std::move(o));
+}
+
 }  // namespace
 
 PlanWords python_plan_words() {
@@ -49,6 +62,11 @@ PlanWords python_plan_words() {
   words.seeds = "seeds";
   words.first_seed = "first_seed";
   words.seed_key = "seed_key";
+  words.vary = "vary";
+  words.members = "members";
+  words.design = "design";
+  words.study_seed = "seed";
+  words.claim = "claims";
   words.assign = " = ";
   return words;
 }
@@ -163,16 +181,8 @@ StudyPlan plan_montecarlo(const MonteCarloRequest& request, const PlanWords& wor
   // The product of a Monte Carlo study is its statistics and the summaries; every realization's
   // time series (4 MB for 50 s of paper-5.2) only when the config or an override asks for them. The
   // error envelope over the realizations is drawn from each run's errors.csv.
-  const auto imply = [&](const std::string& key, const std::string& value) {
-    if (given_override(plan.overrides, key) || plan.config->sets(key)) return;
-    StudyOverride o;
-    o.key = key;
-    o.value = value;
-    o.implied = true;
-    plan.overrides.insert(plan.overrides.begin(), std::move(o));
-  };
-  imply("output.timeseries", "false");
-  imply("output.errors", "true");
+  imply_override(plan, "output.timeseries", "false");
+  imply_override(plan, "output.errors", "true");
 
   GridAxis axis;
   axis.key = seed_key;
@@ -180,6 +190,96 @@ StudyPlan plan_montecarlo(const MonteCarloRequest& request, const PlanWords& wor
   plan.runs = StudyRuns::grid({axis});
   plan.seeds = seeds;
   plan.options.axis_origin = words.seeds + " (the seed key)";
+  return plan;
+}
+
+StudyPlan plan_ensemble(const EnsembleRequest& request, const PlanWords& words) {
+  if (request.members < 1)
+    throw ConfigError(words.given(words.members, std::to_string(request.members)) +
+                      ": the number of members must be at least 1");
+  const EnsembleDesign design = parse_ensemble_design(request.design, words.design);
+  const bool paired = !request.controllers.empty();
+  if (paired && !request.controller.empty())
+    throw ConfigError(words.conflict + ": " + words.controller + " and " + words.controllers +
+                      " exclude each other; allowed: " + words.controller + " NAME for one controller, " +
+                      words.controllers + " A,B for a paired comparison");
+  if (paired)
+    if (const std::string* item = find_override(request.overrides, "controller.name"))
+      throw ConfigError(words.conflict + ": '" + words.set + " " + printable(*item) +
+                        "' would be replaced by each controller of the paired comparison; allowed: " +
+                        words.controllers + " a,b");
+  std::vector<ControllerVariant> variants;
+  if (paired) {
+    variants = check_controller_list(request.controllers, words.controllers);
+    if (variants.size() < 2)
+      throw ConfigError(words.controllers + ": a paired comparison needs at least two controllers, given " +
+                        std::to_string(variants.size()) + "; allowed: " + words.controllers +
+                        " A,B,... (or " + words.controller + " NAME for one)");
+  }
+
+  // The config's [ensemble] section holds draws too; the scenario reads the rest of the file.
+  StudyRequest common = request;
+  std::vector<std::pair<std::string, std::string>> draws;  // text, origin
+  if (!common.source && !common.config.empty()) {
+    EnsembleSection section = split_ensemble_section(
+        read_input_file(common.config, {"config file", "an INI file", config_file_max_bytes, ""}), common.config);
+    common.source = std::make_shared<const ScenarioSource>(
+        ScenarioSource::from_text(common.config, std::move(section.scenario_text)));
+    draws = std::move(section.items);
+  }
+  for (const auto& v : request.vary) draws.emplace_back(v, words.vary + " '" + printable(v) + "'");
+  StudyPlan plan = plan_common(common, "ensemble", words);
+  const ParameterSchema& schema = plan.config->schema();
+  if (draws.empty())
+    throw ConfigError("an ensemble draws at least one key; allowed: " + words.vary +
+                      " 'KEY ~ DISTRIBUTION' or a line KEY ~ DISTRIBUTION in the config's [ensemble] section, with "
+                      "DISTRIBUTION one of " + distribution_forms());
+
+  EnsembleSpec spec;
+  spec.design = design;
+  spec.members = static_cast<std::size_t>(request.members);
+  spec.seed = static_cast<std::uint64_t>(request.seed);
+  spec.controllers = variants;
+  std::map<std::string, std::string> drawn_at;  // name -> origin
+  for (const auto& [text, origin] : draws) {
+    DrawnKey d = parse_drawn_key(text, schema, origin);
+    if (const auto [it, inserted] = drawn_at.emplace(d.name, origin); !inserted)
+      throw ConfigError(origin + ": '" + d.name + "' is drawn twice (first by " + it->second +
+                        "); allowed: one distribution per key");
+    if (d.key == "controller.name")
+      throw ConfigError(origin + ": the controller is not drawn; allowed: " + words.controllers +
+                        " A,B for a paired comparison of controllers on the same members");
+    if (const StudyOverride* o = given_override(plan.overrides, d.key))
+      throw ConfigError(words.conflict + ": config key '" + d.key + "' is drawn by " + origin + " and set by '" +
+                        given_text(*o) + "'; allowed: one of them");
+    if (d.distribution.kind == DistributionKind::sequence &&
+        d.distribution.first > std::numeric_limits<long>::max() - (request.members - 1))
+      throw ConfigError(origin + ": '" + d.name + "': " + d.distribution.text + " over " +
+                        std::to_string(request.members) + " members passes the largest integer; allowed: a first "
+                        "value up to " + std::to_string(std::numeric_limits<long>::max() - (request.members - 1)));
+    spec.drawn.push_back(std::move(d));
+  }
+
+  EnsembleLayout layout;
+  layout.members = spec.members;
+  for (const auto& v : variants) layout.controllers.push_back(v.label);
+  for (const auto& d : spec.drawn) layout.drawn.push_back(d.name);
+  layout.design = design_name(design);
+  layout.seed = spec.seed;
+  for (std::size_t k = 0; k < request.claims.size(); ++k) {
+    const std::string origin = words.claim;
+    if (!paired)
+      throw ConfigError(origin + " '" + printable(request.claims[k]) + "': a claim compares controllers; allowed: " +
+                        words.controllers + " A,B with the claim");
+    parse_paired_claim(request.claims[k], layout.controllers, paired_metric_names(), origin);
+    layout.claims.push_back(request.claims[k]);
+  }
+
+  // As a Monte Carlo study's: the statistics and the summaries, no time series unless asked for.
+  imply_override(plan, "output.timeseries", "false");
+  plan.runs = StudyRuns::listed(ensemble_runs(spec, *plan.config, plan.override_items(), plan.override_origins()));
+  plan.ensemble = std::move(layout);
+  plan.options.axis_origin = words.vary;
   return plan;
 }
 

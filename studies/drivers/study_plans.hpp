@@ -21,6 +21,11 @@ struct PlanWords {
   std::string seeds = "--seeds";
   std::string first_seed = "--first-seed";
   std::string seed_key = "--seed-key";
+  std::string vary = "--vary";                // an ensemble's draws
+  std::string members = "--members";
+  std::string design = "--design";
+  std::string study_seed = "--seed";          // the seed an ensemble's design follows from
+  std::string claim = "--claim";
   std::string assign = " ";                   // between a word and its value: "--seeds 0", "seeds = 0"
   std::string conflict = "command line";      // what a key given twice is said of
 
@@ -55,6 +60,18 @@ struct MonteCarloRequest : StudyRequest {
   std::string seed_key;  // empty: "<disturbance.type>.seed"
 };
 
+// An ensemble: `members` members, each drawing the keys of `vary` (and of the config's [ensemble]
+// section) by the design, run for the one controller or for each of `controllers` on the same
+// draws (a paired comparison), whose `claims` are judged (studies/drivers/paired_comparison.hpp).
+struct EnsembleRequest : StudyRequest {
+  std::vector<std::string> vary;         // "KEY ~ DISTRIBUTION" (studies/drivers/ensemble_draws.hpp)
+  long members = 0;
+  std::string design = "random";         // random, lhs, sobol
+  long seed = 1;                         // the study seed
+  std::vector<std::string> controllers;  // "name" or "name[key=value,...]"; empty: one controller
+  std::vector<std::string> claims;       // "A reduces METRIC by at least P% against B"
+};
+
 // Each throws ConfigError for a request that cannot make a study: a config that does not read, a
 // value a key refuses, a key given twice (two overrides, an override and a grid axis, the
 // controller list's or the seed key set by an override), an empty or bad controller list, a bad
@@ -65,6 +82,10 @@ struct MonteCarloRequest : StudyRequest {
 StudyPlan plan_compare(const CompareRequest& request, const PlanWords& words = {});
 StudyPlan plan_sweep(const SweepRequest& request, const PlanWords& words = {});
 StudyPlan plan_montecarlo(const MonteCarloRequest& request, const PlanWords& words = {});
+// Also refuses: fewer than one member or draw, a bad draw or design (naming the key, what is wrong
+// and the allowed forms), a key drawn twice or drawn and set by an override, --controller with
+// --controllers, a claim without a paired comparison or naming what it does not hold.
+StudyPlan plan_ensemble(const EnsembleRequest& request, const PlanWords& words = {});
 
 // Throws ConfigError when two overrides set one key, naming both as they were given.
 void refuse_repeated_keys(const std::vector<StudyOverride>& overrides, const PlanWords& words = {});

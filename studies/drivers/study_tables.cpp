@@ -2,6 +2,7 @@
 
 #include "usvtrack/core/errors.hpp"
 #include "usvtrack/studies/drivers/compare.hpp"
+#include "usvtrack/studies/drivers/ensemble.hpp"
 #include "usvtrack/studies/drivers/montecarlo.hpp"
 #include "usvtrack/studies/drivers/sweep.hpp"
 
@@ -11,6 +12,7 @@ std::unique_ptr<StudyTables> study_tables(const StudyPlan& plan) {
   if (plan.kind == "compare") return std::make_unique<CompareTables>(plan);
   if (plan.kind == "montecarlo") return std::make_unique<MonteCarloTables>(plan);
   if (plan.kind == "sweep") return std::make_unique<SweepTables>(plan);
+  if (plan.kind == "ensemble") return std::make_unique<EnsembleTables>(plan);
   throw std::logic_error("study_tables: no tables for a study of kind '" + plan.kind + "'");
 }
 

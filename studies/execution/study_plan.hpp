@@ -40,13 +40,27 @@ struct SeedRange {
   long last() const { return first + (count - 1); }  // checked not to overflow by the plan
 };
 
+// An ensemble's members (plan_ensemble, studies/drivers/study_plans.hpp): its runs are member-major,
+// every controller of a paired comparison on each member in turn (run i: member i / C, controller
+// i % C), and each run's spec lists its member, its controller and the values it drew as parameters.
+struct EnsembleLayout {
+  std::size_t members = 0;
+  std::vector<std::string> controllers;  // the labels of a paired comparison, the first the reference; empty: one
+  std::vector<std::string> drawn;        // the drawn names ("initial.eta.x"), runs.csv's columns
+  std::vector<std::string> claims;       // "A reduces METRIC by at least P% against B", as given
+  std::string design;                    // "random", "lhs", "sobol"
+  unsigned long long seed = 0;           // the study seed the design follows from
+  std::size_t controller_count() const { return controllers.empty() ? 1 : controllers.size(); }
+};
+
 struct StudyPlan {
-  std::string kind;  // "compare", "sweep", "montecarlo" (reproduce: "compare-seas", ...)
+  std::string kind;  // "compare", "sweep", "montecarlo", "ensemble" (reproduce: "compare-seas", ...)
   std::shared_ptr<const ScenarioSource> config;
   std::vector<StudyOverride> overrides;  // in the order study.json lists them
   std::string controller;                // a sweep's or Monte Carlo study's one controller (empty: the config's)
   StudyRuns runs;
   std::optional<SeedRange> seeds;        // a Monte Carlo study's
+  std::optional<EnsembleLayout> ensemble;  // an ensemble's
   std::string out_dir;
   StudyOptions options;
 

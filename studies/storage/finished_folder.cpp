@@ -28,6 +28,7 @@ const std::vector<StudyTables>& study_tables() {
   static const std::vector<StudyTables> tables{
       {"sweep", {"runs.csv", "timings.csv", "study.json"}},
       {"montecarlo", {"runs.csv", "timings.csv", "study.json", "statistics.csv", "statistics.md"}},
+      {"ensemble", {"runs.csv", "timings.csv", "study.json", "statistics.csv", "statistics.md"}},
       {"compare", {"metrics.csv", "timings.csv", "table.md", "study.json"}},
       {"compare-seas", {"runs.csv"}},  // reproduce's comparison over seas (studies/drivers/reproduce.cpp)
   };
