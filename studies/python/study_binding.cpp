@@ -1,5 +1,5 @@
-// The study drivers from Python: run_sweep, run_compare and run_montecarlo, the code behind
-// `usvtrack sweep`, `compare` and `montecarlo`: the same plan functions (studies/drivers/
+// The study drivers from Python: run_sweep, run_compare, run_montecarlo and run_ensemble, the code
+// behind `usvtrack sweep`, `compare`, `montecarlo` and `ensemble`: the same plan functions (studies/drivers/
 // study_plans.hpp, with the Python keywords in their messages) over the config the Scenario read,
 // and the same tables, journal, jobs, resumption and outputs (their tables byte for byte the command line's for
 // any jobs). The GIL is released for the whole study: its runs go on the driver's threads, and only
@@ -115,6 +115,22 @@ py::dict montecarlo(const ScenarioSpec& spec, long seeds, long first_seed, const
   return tally_dict(run_study(folder, plan_montecarlo(request, python_plan_words())));
 }
 
+// members drawing the keys of vary ("KEY ~ DISTRIBUTION") by design from seed, for the scenario's
+// controller or, as a paired comparison, for each of controllers, whose claims are judged.
+py::dict ensemble(const ScenarioSpec& spec, long members, const std::vector<std::string>& vary, const std::string& design,
+                  long seed, const std::vector<std::string>& controllers, const std::vector<std::string>& claims,
+                  const std::string& path, const std::string& mode, int jobs, bool quiet) {
+  const StudyFolder folder = study_folder(path, mode);
+  auto request = study_request<EnsembleRequest>(spec, "ensemble", folder, jobs, quiet);
+  request.members = members;
+  request.vary = vary;
+  request.design = design;
+  request.seed = seed;
+  request.controllers = controllers;
+  request.claims = claims;
+  return tally_dict(run_study(folder, plan_ensemble(request, python_plan_words())));
+}
+
 // The figures of a study or run folder, drawn by scripts/plot.py (or script) as the commands draw
 // them. Returns None when drawn, else why not (no Python with matplotlib); a script that ran and
 // failed raises.
@@ -164,6 +180,10 @@ void bind_studies(py::module_& m) {
   m.def("run_montecarlo", &montecarlo, py::arg("scenario"), py::arg("seeds"), py::arg("first_seed"),
         py::arg("seed_key"), py::arg("folder"), py::arg("mode"), py::arg("jobs") = 0, py::arg("quiet") = true,
         "Runs a Monte Carlo study as `usvtrack montecarlo` into folder; usvtrack.montecarlo() wraps it.");
+  m.def("run_ensemble", &ensemble, py::arg("scenario"), py::arg("members"), py::arg("vary"), py::arg("design"),
+        py::arg("seed"), py::arg("controllers"), py::arg("claims"), py::arg("folder"), py::arg("mode"),
+        py::arg("jobs") = 0, py::arg("quiet") = true,
+        "Runs an ensemble as `usvtrack ensemble` into folder; usvtrack.ensemble() wraps it.");
   m.def("open_finished_folder", &open_folder, py::arg("folder"),
         "Checks that a folder is finished and not being written (else ConfigError says why); returns its kind.");
   m.def("draw_figures", &draw_figures, py::arg("folder"), py::arg("script") = "",

@@ -4,7 +4,7 @@
 # summary.json apart from its wall-clock times. Only rank 0 reports (one summary line on stdout),
 # and rank 0's closing line on stderr counts the runs of every rank: they add up to the study, and
 # the other ranks ran some of them (each run takes ~20 ms, the other ranks start ~2 ms per run later).
-# usage: same_as_threads.sh USVTRACK SOURCE_DIR MPIEXEC RANKS sweep|montecarlo
+# usage: same_as_threads.sh USVTRACK SOURCE_DIR MPIEXEC RANKS sweep|montecarlo|ensemble
 set -euo pipefail
 cli=$1
 source=$2
@@ -27,6 +27,13 @@ case $kind in
     study=(montecarlo --no-figures --config "$source/configs/paper-5.2.ini" --controller pt-ntsmc --seeds 12 --first-seed 5
            --set simulation.duration=0.5 --set output.timeseries=false)
     outputs=(runs.csv study.json statistics.csv envelope.csv)
+    runs=12 ;;
+  ensemble)  # a paired comparison of two controllers over 6 members of a Latin hypercube
+    study=(ensemble --no-figures --config "$source/configs/paper-5.2.ini" --members 6 --design lhs --seed 5
+           --vary "initial.eta.x ~ uniform(-3, 3)" --vary "waves.seed ~ integer(1, 1000000)"
+           --controllers "pt-ntsmc,ftsmc[anti_windup=conditional]" --claim "pt-ntsmc reduces iae_x by at least 5%"
+           --set simulation.duration=0.5 --set output.timeseries=false)
+    outputs=(runs.csv study.json statistics.csv comparison.csv claims.csv)
     runs=12 ;;
   *) echo "unknown study kind '$kind'"; exit 2 ;;
 esac

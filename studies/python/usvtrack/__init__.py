@@ -10,9 +10,9 @@ from .claims import Verification, verify, verify_sweep
 from .controller import Controller, Parameter, register_controller
 from .result import Result
 from .runs import run
-from .studies import Study, compare, draw_figures, montecarlo, sweep
+from .studies import Study, compare, draw_figures, ensemble, montecarlo, sweep
 
 __all__ = ["ConfigError", "ControlInput", "Controller", "Interrupted", "IoError", "Parameter", "Result", "Scenario",
-           "SolverError", "Study", "UserCodeError", "Verification", "compare", "controllers", "disturbances", "draw_figures",
+           "SolverError", "Study", "UserCodeError", "Verification", "compare", "controllers", "disturbances", "draw_figures", "ensemble",
            "git_revision", "keys", "load_plugins", "loaded_plugins", "montecarlo", "references",
            "register_controller", "run", "sweep", "verify", "verify_sweep", "vessel_models"]
