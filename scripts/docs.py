@@ -457,6 +457,13 @@ def documented_columns(outputs_md, tool, reproduce):
         study = json.load(f)
     need("study.json", study.keys())
     need("study.json runs", study["runs"][0].keys())
+    ensemble = tool.folder("outputs-ensemble")
+    tool("ensemble", "--config", os.path.join(CONFIGS, "paper-5.2.ini"), "--members", "2", "--vary",
+         "waves.seed ~ sequence(1)", "--controllers", "pt-ntsmc,ftsmc", "--claim", "pt-ntsmc reduces iae_x by at least 1%",
+         "--set", "simulation.duration=0.5", "--no-figures", "--quiet", "--out", ensemble)
+    for name in ("runs.csv", "statistics.csv", "comparison.csv", "claims.csv"):
+        with open(os.path.join(ensemble, name)) as f:
+            need("ensemble " + name if name != "runs.csv" else name, next(csv.reader(f)))
     claims = tool.verify("outputs-claims", "paper-5.2.ini", "simulation.duration=1", controller="adaptive-pt-ntsmc")
     need("claims.json", [k for k in claims.keys() if not k.startswith("controller.")])
     need("claims.json claims", claims["claims"][0].keys())

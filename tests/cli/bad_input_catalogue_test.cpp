@@ -592,6 +592,16 @@ TEST_CASE("conflicting, repeated, incomplete or stray command-line options are r
       {"--seed-key", "'waves.sed'"});
   add("--seed-key a key that is not a seed", {"montecarlo", "--config", paper51, "--seeds", "2", "--seed-key", "pt-ntsmc.alpha", "--out", "OUT"},
       {"pt-ntsmc.alpha", "allowed"});
+  add("an ensemble draw without '~'", {"ensemble", "--config", paper52, "--members", "2", "--vary",
+      "waves.seed=3", "--out", "OUT"}, {"--vary 'waves.seed=3'", "KEY ~ DISTRIBUTION"});
+  add("an ensemble draw of an unknown distribution", {"ensemble", "--config", paper52, "--members", "2", "--vary",
+      "waves.significant_height ~ beta(1, 2)", "--out", "OUT"}, {"'waves.significant_height'", "'beta'", "uniform(LOW, HIGH)"});
+  add("an ensemble draw of reals for an integer key", {"ensemble", "--config", paper52, "--members", "2", "--vary",
+      "waves.seed ~ normal(5, 1)", "--out", "OUT"}, {"'waves.seed'", "integer key", "integer(FIRST, LAST)"});
+  add("an ensemble without members", {"ensemble", "--config", paper52, "--members", "0", "--vary",
+      "waves.seed ~ sequence(1)", "--out", "OUT"}, {"--members 0", "at least 1"});
+  add("an ensemble of one controller to compare", {"ensemble", "--config", paper52, "--members", "2", "--vary",
+      "waves.seed ~ sequence(1)", "--controllers", "ftsmc", "--out", "OUT"}, {"--controllers", "at least two"});
   add("verify --sweep with --config", {"verify", "--sweep", dir.string(), "--config", paper51, "--out", "OUT"},
       {"--sweep", "--config"});
   add("compare without --controllers", {"compare", "--config", paper51, "--out", "OUT"}, {"'--controllers'", "required"});
