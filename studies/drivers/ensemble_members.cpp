@@ -2,9 +2,12 @@
 
 #include <array>
 #include <map>
+#include <optional>
+#include <set>
 
 #include "usvtrack/core/errors.hpp"
 #include "usvtrack/core/text.hpp"
+#include "usvtrack/studies/setup/key_use.hpp"
 
 namespace usv {
 
@@ -62,6 +65,8 @@ std::vector<StudyRunSpec> ensemble_runs(const EnsembleSpec& spec, const Scenario
   OverrideOrigins member_origins = origins;
   for (const auto& [key, origin] : drawn_origins) member_origins[key] = origin;
 
+  std::set<std::string> used;                 // drawn keys that act on some run
+  std::map<std::string, std::string> unused;  // drawn key -> why it acts on the first run it does not
   const std::size_t width = std::to_string(spec.members == 0 ? 0 : spec.members - 1).size();
   const bool paired = !spec.controllers.empty();
   std::vector<StudyRunSpec> runs;
@@ -92,21 +97,39 @@ std::vector<StudyRunSpec> ensemble_runs(const EnsembleSpec& spec, const Scenario
     }
     for (const auto& [key, c] : vectors) member.overrides.push_back(key + "=" + c[0] + "," + c[1] + "," + c[2]);
 
-    // The member's values, checked once for all its controllers, its draws named in the words that gave them.
-    std::vector<std::string> items = base_overrides;
-    items.insert(items.end(), member.overrides.begin(), member.overrides.end());
-    std::vector<IntegerSetting> integers;
-    for (const auto& [key, value] : member.integers) integers.push_back({key, value, member_origins[key]});
-    try {
-      config.resolve(items, member_origins, integers);
-    } catch (const ConfigError& e) {
-      throw ConfigError("ensemble member " + std::to_string(i) + ": " + e.what());
-    }
+    // Each run: the member's draws that act on it (a gain of one controller acts on that controller's
+    // runs alone), resolved here with the draws named in the words that gave them.
+    const auto add_run = [&](StudyRunSpec run, const std::vector<std::string>& own) {
+      std::vector<std::string> items = base_overrides;
+      items.insert(items.end(), own.begin(), own.end());
+      items.insert(items.end(), run.overrides.begin(), run.overrides.end());
+      std::vector<IntegerSetting> integers;
+      for (const auto& [key, value] : run.integers) integers.push_back({key, value, member_origins[key]});
+      const ParameterValues values = [&] {
+        try {
+          return config.resolve(items, member_origins, integers);
+        } catch (const ConfigError& e) {
+          throw ConfigError("ensemble member " + std::to_string(i) + ": " + e.what());
+        }
+      }();
+      const auto acts = [&](const std::string& key) {
+        std::optional<std::string> reason = why_unused(schema, values, key);
+        if (!reason) used.insert(key);
+        else unused.try_emplace(key, "on run '" + run.label + "' " + *reason);
+        return !reason;
+      };
+      std::vector<std::string> overrides = own;
+      for (const auto& item : run.overrides)
+        if (acts(item.substr(0, item.find('=')))) overrides.push_back(item);
+      run.overrides = std::move(overrides);
+      std::erase_if(run.integers, [&](const auto& setting) { return !acts(setting.first); });
+      runs.push_back(std::move(run));
+    };
 
     if (!paired) {
       member.parameters.insert(member.parameters.end(), drawn_values.begin(), drawn_values.end());
       member.subdir = "runs/" + member.label;
-      runs.push_back(std::move(member));
+      add_run(std::move(member), {});
       continue;
     }
     for (const auto& variant : spec.controllers) {
@@ -114,12 +137,17 @@ std::vector<StudyRunSpec> ensemble_runs(const EnsembleSpec& spec, const Scenario
       run.label = member.label + " " + variant.label;
       run.parameters.emplace_back("controller", variant.label);
       run.parameters.insert(run.parameters.end(), drawn_values.begin(), drawn_values.end());
-      run.overrides.push_back("controller.name=" + variant.controller);
-      run.overrides.insert(run.overrides.end(), variant.overrides.begin(), variant.overrides.end());
       run.subdir = "runs/" + member.label + "/" + variant.folder;
-      runs.push_back(std::move(run));
+      std::vector<std::string> own{"controller.name=" + variant.controller};
+      own.insert(own.end(), variant.overrides.begin(), variant.overrides.end());
+      add_run(std::move(run), own);
     }
   }
+  // A draw that acts on no run at all is a mistake, as an explicit key that acts on nothing is.
+  for (const auto& d : spec.drawn)
+    if (!used.count(d.key))
+      throw ConfigError(d.origin + ": '" + d.name + "' acts on no run of the ensemble: " + unused[d.key] +
+                        "; allowed: keys that act on some run (usvtrack keys says when each acts)");
   return runs;
 }
 

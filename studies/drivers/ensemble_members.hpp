@@ -38,9 +38,11 @@ struct EnsembleSpec {
 // ("007"), with the controller's label after a space in a paired comparison; its folder runs/007/
 // (runs/007/<controller folder>/ in a paired comparison). Each run's parameters are member,
 // controller (paired) and the drawn values by name; a drawn integer is set as that integer, a
-// component of a 3-vector with the vector's other components as `base` has them. Every member's
-// values are resolved here, so a drawn value a key refuses is a ConfigError naming the draw and
-// the member before anything runs.
+// component of a 3-vector with the vector's other components as `base` has them. A run sets the
+// draws that act on it (why_unused): a gain of one controller acts on that controller's runs, and
+// the other controllers run at their own. Every run's values are resolved here, so a drawn value a
+// key refuses, or a draw that acts on no run at all, is a ConfigError naming the draw (and the
+// member) before anything runs.
 std::vector<StudyRunSpec> ensemble_runs(const EnsembleSpec& spec, const ScenarioSource& config,
                                         const std::vector<std::string>& base_overrides, const OverrideOrigins& origins);
 

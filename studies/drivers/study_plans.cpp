@@ -252,6 +252,12 @@ StudyPlan plan_ensemble(const EnsembleRequest& request, const PlanWords& words) 
     if (const StudyOverride* o = given_override(plan.overrides, d.key))
       throw ConfigError(words.conflict + ": config key '" + d.key + "' is drawn by " + origin + " and set by '" +
                         given_text(*o) + "'; allowed: one of them");
+    for (const auto& v : variants)
+      for (const auto& item : v.overrides)
+        if (item.substr(0, item.find('=')) == d.key)
+          throw ConfigError(words.conflict + ": config key '" + d.key + "' is drawn by " + origin +
+                            " and set by the controller '" + v.label + "' of " + words.controllers +
+                            "; allowed: one of them");
     if (d.distribution.kind == DistributionKind::sequence &&
         d.distribution.first > std::numeric_limits<long>::max() - (request.members - 1))
       throw ConfigError(origin + ": '" + d.name + "': " + d.distribution.text + " over " +

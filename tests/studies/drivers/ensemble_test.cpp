@@ -158,7 +158,26 @@ TEST_CASE("an ensemble refuses what cannot make one, naming the option, and writ
   refused("--members 2 --vary 'waves.seed ~ sequence(1)' --controllers pt-ntsmc,ftsmc"
           " --claim 'pt-ntsmc reduces iae_x by at least 1% against smc'",
           "'smc' is not among the controllers");
+  refused("--members 2 --vary 'ftsmc.anti_windup_gain ~ uniform(1, 3)'"
+          " --controllers 'pt-ntsmc,ftsmc[anti_windup=back_calculation,anti_windup_gain=2]'",
+          "drawn by --vary 'ftsmc.anti_windup_gain ~ uniform(1, 3)' and set by the controller");
+  refused("--members 2 --vary 'sinusoid.amplitude ~ uniform(1, 3)'", "acts on no run of the ensemble");
   // A value the key refuses, drawn for some member, is named with its draw before anything runs.
   refused("--members 3 --vary 'saturation.limits.X ~ uniform(-5, 5)'",
           "ensemble member 0: --vary 'saturation.limits.X ~ uniform(-5, 5)'");
+}
+
+TEST_CASE("a drawn key of one controller acts on that controller's runs of a paired comparison alone") {
+  const auto out = scratch_path("ensemble-own-gain");
+  const auto r = run_cli(std::string("ensemble --no-figures --quiet --config ") + USVTRACK_SOURCE_DIR +
+                         "/configs/paper-5.2.ini --members 2 --vary 'pt-ntsmc.predefined_time ~ uniform(1, 3)'"
+                         " --controllers pt-ntsmc,ftsmc --set simulation.duration=0.2 --out " + out.string());
+  REQUIRE(r.status == 0);
+  const CsvTable runs = read_csv_table(out / "runs.csv");
+  const std::string drawn = runs.cell(0, "pt-ntsmc.predefined_time");
+  CHECK(runs.cell(1, "pt-ntsmc.predefined_time") == drawn);  // the member's draw, on both rows
+  CHECK_THAT(read_text(out / "runs/0/pt-ntsmc/summary.json"),
+             Catch::Contains("\"pt-ntsmc.predefined_time\": \"" + drawn + "\""));
+  // The FTSMC run has no key of PT-NTSMC set: it runs as the config has it.
+  CHECK_THAT(read_text(out / "runs/0/ftsmc/summary.json"), !Catch::Contains(drawn));
 }
