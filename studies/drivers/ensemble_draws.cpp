@@ -154,8 +154,9 @@ std::pair<double, double> support(const Distribution& d) {
   }
 }
 
-// A numeric distribution must stay within the key's range, else some member would be refused
-// only when drawn (an untruncated normal on a bounded key, a uniform past a bound).
+// A numeric distribution must stay within the key's range (a 3-vector's bounds hold for each
+// component), else some member would be refused only when drawn (an untruncated normal on a
+// bounded key, a uniform past a bound).
 void check_support(const Distribution& d, const ParameterSpec& spec, const std::string& name, const Refusal& refuse) {
   const auto [low, high] = support(d);
   // A uniform draws from the open interval (LOW, HIGH), a log-normal above 0: uniform(0, 360) suits a
@@ -287,7 +288,7 @@ DrawnKey parse_drawn_key(const std::string& text, const ParameterSchema& schema,
         refuse("'" + drawn.name + "' takes " + spec->allowed() + ", not numbers drawn from " + d.text,
                "choice(A, B, ...) of its values");
   }
-  if (d.kind != DistributionKind::choice && d.kind != DistributionKind::sequence && drawn.component < 0)
+  if (d.kind != DistributionKind::choice && d.kind != DistributionKind::sequence)
     check_support(d, *spec, drawn.name, refuse);
   return drawn;
 }

@@ -93,4 +93,5 @@ TEST_CASE("bad distribution text is refused naming the key, what is wrong and th
   refused("waves.significant_height ~ normal(0.02, 0.01)", "no lower bound");
   refused("waves.significant_height ~ uniform(-0.01, 0.04)", "reaches -0.01");
   refused("waves.seed ~ integer(-5, 5)", "reaches -5");
+  refused("saturation.limits.X ~ normal(50, 10)", "no lower bound");  // a 3-vector's bounds hold per component
 }

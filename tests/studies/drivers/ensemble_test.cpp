@@ -163,8 +163,12 @@ TEST_CASE("an ensemble refuses what cannot make one, naming the option, and writ
           "drawn by --vary 'ftsmc.anti_windup_gain ~ uniform(1, 3)' and set by the controller");
   refused("--members 2 --vary 'sinusoid.amplitude ~ uniform(1, 3)'", "acts on no run of the ensemble");
   // A value the key refuses, drawn for some member, is named with its draw before anything runs.
-  refused("--members 3 --vary 'saturation.limits.X ~ uniform(-5, 5)'",
-          "ensemble member 0: --vary 'saturation.limits.X ~ uniform(-5, 5)'");
+  refused("--members 2 --design lhs --vary 'waves.spectrum ~ choice(ittc, nosuch)'",
+          "--vary 'waves.spectrum ~ choice(ittc, nosuch)'");
+  refused("--members 2 --design lhs --vary 'waves.spectrum ~ choice(ittc, nosuch)'", "'nosuch'");
+  refused("--members 2 --design lhs --vary 'waves.spectrum ~ choice(ittc, nosuch)'", "ensemble member ");
+  // A 3-vector's bounds hold for each component drawn.
+  refused("--members 3 --vary 'saturation.limits.X ~ uniform(-5, 5)'", "reaches -5");
 }
 
 TEST_CASE("a drawn key of one controller acts on that controller's runs of a paired comparison alone") {
