@@ -7,7 +7,7 @@ usage: load_tables.py USVTRACK SOURCE_DIR
 
 Writes a sweep with a 3-vector grid key and a run that fails with commas in its reason, a comparison with
 a controller variant whose label has commas, a sweep over wave files whose paths have quotes and a comma,
-and a Monte Carlo study; loads each table with the csv module and pandas and checks that every record has
+a Monte Carlo study and an ensemble comparing a controller with that variant; loads each table with the csv module and pandas and checks that every record has
 the header's number of cells, that the numbers read back as numbers and the texts as the texts the run
 folders' summary.json and the command line hold.
 """
@@ -57,7 +57,13 @@ run("sweep", "--config", paper52, "--controller", "pt-ntsmc", "--grid", "waves.f
 run("montecarlo", "--config", paper52, "--seeds", "3", "--set", "simulation.duration=0.5", "--no-figures", "--quiet",
     "--out", os.path.join(work, "mc"))
 
-tables = ["sweep/runs.csv", "sweep/timings.csv", "compare/metrics.csv", "compare/timings.csv", "seas/runs.csv",
+run("ensemble", "--config", paper52, "--members", "2", "--vary", "initial.eta.x ~ uniform(-2, 2)", "--vary",
+    "waves.seed ~ sequence(3)", "--controllers", "ftsmc," + variant, "--claim",
+    variant + " reduces iae_x by at least 1% against ftsmc", "--set", "simulation.duration=0.3", "--no-figures",
+    "--quiet", "--out", os.path.join(work, "ensemble"))
+
+tables = ["ensemble/runs.csv", "ensemble/statistics.csv", "ensemble/comparison.csv", "ensemble/claims.csv",
+          "sweep/runs.csv", "sweep/timings.csv", "compare/metrics.csv", "compare/timings.csv", "seas/runs.csv",
           "mc/runs.csv", "mc/statistics.csv", "mc/envelope.csv", "mc/runs/0/errors.csv"]
 # The tables none of whose texts holds a ',' or a '"': numpy.genfromtxt, which does not read quotes, loads them.
 unquoted = ["sweep/timings.csv", "mc/runs.csv", "mc/statistics.csv", "mc/envelope.csv",
@@ -118,6 +124,9 @@ same_texts("sweep/runs.csv", "reason",
            [summary(os.path.join("sweep", "runs", str(i))).get("failure_reason", "") for i in range(len(runs))])
 # The variant's label, commas included, as it was given.
 same_texts("compare/metrics.csv", "run", ["ftsmc", variant])
+same_texts("ensemble/runs.csv", "variant", ["ftsmc", variant] * 2)
+same_texts("ensemble/comparison.csv", "b", [variant] * len(pd.read_csv(os.path.join(work, "ensemble", "comparison.csv"))))
+same_texts("ensemble/claims.csv", "claim", [variant + " reduces iae_x by at least 1% against ftsmc"])
 # The paths, quotes included, as the runs read them.
 same_texts("seas/runs.csv", "waves.file", seas)
 same_texts("seas/runs.csv", "waves.file",
