@@ -23,7 +23,7 @@ bool register_command(const std::string& name, const std::string& summary, int (
 inline constexpr int exit_ok = 0;
 inline constexpr int exit_run_failed = 1;
 inline constexpr int exit_bad_input = 2;
-inline constexpr int exit_claim_violated = 3;  // verify --strict: a claim is violated
+inline constexpr int exit_claim_violated = 3;  // verify --strict, ensemble --strict: a claim is violated
 inline constexpr int exit_io_error = 4;        // the system failed a valid request (IoError: disk full, ...)
 
 }  // namespace usv::cli

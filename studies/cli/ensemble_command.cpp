@@ -30,7 +30,8 @@ int command_ensemble(int argc, char** argv) {
       "controllers", po::value<std::string>(),
       "a paired comparison: each controller (NAME or NAME[key=value,...]) on every member's same draws")(
       "claim", po::value<std::vector<std::string>>()->composing(),
-      "a claim to judge: --claim 'A reduces iae_x by at least 10% against B' (repeatable)");
+      "a claim to judge: --claim 'A reduces iae_x by at least 10% against B' (repeatable)")(
+      "strict", "exit with status 3 when any claim is violated (the tables are written all the same)");
   add_study_output_options(desc);
   po::variables_map vm;
   if (!parse_study_command(
@@ -49,7 +50,8 @@ int command_ensemble(int argc, char** argv) {
           "the first: the paired difference, ratio and reduction with their 95% Student-t intervals and the win\n"
           "rate (lower is better) with its 95% Wilson interval; each --claim 'A reduces METRIC by at least P%\n"
           "against B' is judged in DIR/claims.csv as section 5.2's claims are (holds: the interval of the mean\n"
-          "reduction at or above P; violated: below; else inconclusive).\n"
+          "reduction at or above P; violated: below; else inconclusive); with --strict a violated claim makes the\n"
+          "exit status 3.\n"
           "Writes DIR/runs.csv (index, member, variant, the drawn values by name, the result columns; the same for\n"
           "any --jobs or MPI ranks), timings.csv, study.json, runs/NNN/ (runs/NNN/<controller>/ when paired) and\n"
           "DIR/statistics.csv and statistics.md (the statistics of montecarlo, per controller). The runs write no\n"

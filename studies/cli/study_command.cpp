@@ -63,7 +63,15 @@ int run_planned_study_command(const StudyPlan& plan, const po::variables_map& vm
   tables->report(std::cout, tally);
   const bool figures = draw_study_figures(vm, plan.out_dir, plan.kind);
   const int status = report_failed_runs(tally.failed, tally.runs, tables->listing());
-  return status != exit_ok ? status : figures ? exit_ok : exit_run_failed;
+  if (status != exit_ok) return status;
+  if (!figures) return exit_run_failed;
+  // --strict (a study that judges claims): a violated claim is the exit status, once the rest succeeded.
+  const auto [violated, claims] = tables->violated_claims();
+  if (vm.count("strict") && violated > 0) {
+    std::cerr << "usvtrack: --strict: " << violated << " of " << claims << " claims are violated\n";
+    return exit_claim_violated;
+  }
+  return exit_ok;
 }
 
 }  // namespace usv::cli

@@ -106,6 +106,12 @@ void EnsembleTables::finish() {
                                                    ".\n\n" + comparison_markdown(comparisons, judgements_));
 }
 
+std::pair<std::size_t, std::size_t> EnsembleTables::violated_claims() const {
+  std::size_t violated = 0;
+  for (const auto& j : judgements_) violated += j.verdict == Verdict::violated;
+  return {violated, judgements_.size()};
+}
+
 void EnsembleTables::report(std::ostream& out, const StudyTally& tally) const {
   out << "ensemble: " << layout_.members << " members";
   if (!layout_.controllers.empty()) out << " x " << layout_.controllers.size() << " controllers";

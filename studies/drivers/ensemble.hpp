@@ -33,6 +33,7 @@ class EnsembleTables : public StudyTables {
   void report(std::ostream& out, const StudyTally& tally) const override;
   std::string listing() const override { return "runs.csv"; }
 
+  std::pair<std::size_t, std::size_t> violated_claims() const override;
   // The claims' verdicts, once finished (empty without claims).
   const std::vector<ClaimJudgement>& judgements() const { return judgements_; }
 

@@ -7,6 +7,7 @@
 #include <iosfwd>
 #include <memory>
 #include <string>
+#include <utility>
 
 #include "usvtrack/studies/execution/study_plan.hpp"
 
@@ -23,6 +24,8 @@ class StudyTables {
   virtual void report(std::ostream& out, const StudyTally& tally) const = 0;
   // The table that says why a run failed ("runs.csv", "metrics.csv").
   virtual std::string listing() const = 0;
+  // After finish(): how many of the study's claims are violated, of how many (an ensemble's --claim).
+  virtual std::pair<std::size_t, std::size_t> violated_claims() const { return {0, 0}; }
 };
 
 // The tables of the plan's kind (compare, sweep, montecarlo), opened in its folder, which must

@@ -185,3 +185,18 @@ TEST_CASE("a drawn key of one controller acts on that controller's runs of a pai
   // The FTSMC run has no key of PT-NTSMC set: it runs as the config has it.
   CHECK_THAT(read_text(out / "runs/0/ftsmc/summary.json"), !Catch::Contains(drawn));
 }
+
+TEST_CASE("ensemble --strict exits with status 3 when a claim is violated, its tables written all the same") {
+  const auto out = scratch_path("ensemble-strict");
+  const std::string args = std::string("ensemble --no-figures --quiet --config ") + USVTRACK_SOURCE_DIR +
+                           "/configs/paper-5.2.ini --members 3 --vary 'waves.seed ~ sequence(1)'"
+                           " --controllers pt-ntsmc,ftsmc --set simulation.duration=0.2 --strict";
+  const auto violated = run_cli(args + " --claim 'pt-ntsmc reduces iae_x by at least 90%' --out " + out.string());
+  CHECK(violated.status == 3);
+  CHECK_THAT(violated.output, Catch::Contains("--strict: 1 of 1 claims are violated"));
+  CHECK(read_csv_table(out / "claims.csv").cell(0, "verdict") == "violated");
+  // A claim that holds (ftsmc's IAE_x is not 90% above pt-ntsmc's): status 0.
+  const auto held = run_cli(args + " --claim 'pt-ntsmc reduces iae_x by at least -90%' --force --out " + out.string());
+  CHECK(held.status == 0);
+  CHECK(read_csv_table(out / "claims.csv").cell(0, "verdict") == "holds");
+}
