@@ -26,7 +26,7 @@ int command_ensemble(int argc, char** argv) {
       "a drawn key: --vary 'KEY ~ DISTRIBUTION' (repeatable; also the config's [ensemble] section)")(
       "design", po::value<std::string>()->default_value("random"),
       "where the members' draws fall: random, lhs (Latin hypercube) or sobol")(
-      "seed", po::value<long>()->default_value(1), "the study seed the design follows from")(
+      "seed", po::value<long>()->default_value(1), "the study seed the design follows from (0 or more)")(
       "controllers", po::value<std::string>(),
       "a paired comparison: each controller (NAME or NAME[key=value,...]) on every member's same draws")(
       "claim", po::value<std::vector<std::string>>()->composing(),

@@ -197,6 +197,9 @@ StudyPlan plan_ensemble(const EnsembleRequest& request, const PlanWords& words) 
   if (request.members < 1)
     throw ConfigError(words.given(words.members, std::to_string(request.members)) +
                       ": the number of members must be at least 1");
+  if (request.seed < 0)
+    throw ConfigError(words.given(words.study_seed, std::to_string(request.seed)) +
+                      ": the study seed must be a whole number from 0");
   const EnsembleDesign design = parse_ensemble_design(request.design, words.design);
   const bool paired = !request.controllers.empty();
   if (paired && !request.controller.empty())

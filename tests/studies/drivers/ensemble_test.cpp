@@ -148,6 +148,7 @@ TEST_CASE("an ensemble refuses what cannot make one, naming the option, and writ
   };
   refused("--members 0 --vary 'waves.seed ~ sequence(1)'", "--members 0");
   refused("--members 2", "draws at least one key");
+  refused("--members 2 --vary 'waves.seed ~ sequence(1)' --seed -1", "--seed -1");
   refused("--members 2 --vary 'waves.seed ~ sequence(1)' --vary 'waves.seed ~ integer(1, 9)'", "drawn twice");
   refused("--members 2 --vary 'waves.seed ~ sequence(1)' --set waves.seed=4", "drawn by --vary");
   refused("--members 2 --vary 'waves.seed ~ sequence(1)' --design grid", "--design 'grid'");
