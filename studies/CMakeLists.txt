@@ -4,7 +4,7 @@
 #   setup/      a scenario from config files and --set, controller variants, plugins loaded
 #   storage/    files written whole, journals, manifests, JSON and CSV text, digests, the data files found
 #   execution/  one run, and the runs of a study on threads or MPI ranks
-#   drivers/    compare, sweep, montecarlo, reproduce, work-precision
+#   drivers/    compare, sweep, montecarlo, ensemble, reproduce, work-precision
 #   reports/    tables, statistics, error envelopes, figures
 #   claims/     the Lyapunov and comparative claims of the paper checked on runs
 #   cli/        the commands of the usvtrack executable
@@ -82,7 +82,12 @@ add_library(usvtrack_studies_claims OBJECT
 usvtrack_layer(usvtrack_studies_claims studies/claims core models controllers integrators studies/records studies/setup studies/storage studies/execution studies/reports)
 add_library(usvtrack_studies_drivers OBJECT
   drivers/compare.cpp
+  drivers/ensemble.cpp
+  drivers/ensemble_design.cpp
+  drivers/ensemble_draws.cpp
+  drivers/ensemble_members.cpp
   drivers/montecarlo.cpp
+  drivers/paired_comparison.cpp
   drivers/reproduce.cpp
   drivers/reproduce_plan.cpp
   drivers/study_plans.cpp
@@ -95,6 +100,7 @@ add_library(usvtrack_studies_cli OBJECT
   cli/commands.cpp
   cli/compare_command.cpp
   cli/distributed_command.cpp
+  cli/ensemble_command.cpp
   cli/montecarlo_command.cpp
   cli/reproduce_command.cpp
   cli/study_command.cpp
