@@ -40,10 +40,19 @@ void AdaptivePtNtsmc::compute(const ControlInput& in, ControlOutput& out) const 
                            ? saturation_depth(anti_windup, actuator_of(in), out.tau).maxCoeff()
                            : 0.0;
   out.state_derivative[0] = estimate_rate(anti_windup, l_hat_rate, depth);
-  if (out.signals) write_manifold_signals(m, D1_hat, out.signals);
+  if (out.signals) {
+    write_manifold_signals(m, D1_hat, out.signals);
+    if (anti_windup.estimate == EstimateUnderSaturation::freeze)
+      out.signals[manifold_signal_count] = std::abs(out.state_derivative[0] - l_hat_rate);
+  }
 }
 
-std::vector<std::string> AdaptivePtNtsmc::signal_names() const { return manifold_signal_names("D1_hat"); }
+// The manifold's signals, then what the freeze of l_hat did (core/windup_signals.hpp) when in use.
+std::vector<std::string> AdaptivePtNtsmc::signal_names() const {
+  std::vector<std::string> names = manifold_signal_names("D1_hat");
+  for (auto& n : windup_signal_names(p_.anti_windup, {.estimate = true})) names.push_back(n);
+  return names;
+}
 
 std::vector<TimeEvent> AdaptivePtNtsmc::time_events() const {
   return {{"predefined_time", manifold_.parameters().predefined_time}};

@@ -59,7 +59,17 @@ void AiFtsmc::compute(const ControlInput& in, ControlOutput& out) const {
   if (out.signals) {
     out.signals[0] = G;
     out.signals[1] = gamma;
+    double* windup = out.signals + 2;
+    if (anti_windup.scheme != AntiWindupScheme::none) *windup++ = windup_correction(rate, integrand);
+    if (anti_windup.estimate == EstimateUnderSaturation::freeze)
+      *windup = std::abs(out.state_derivative[3] - b_hat_rate);
   }
+}
+
+std::vector<std::string> AiFtsmc::signal_names() const {
+  std::vector<std::string> names{"G", "gamma"};
+  for (auto& n : windup_signal_names(p_.anti_windup, {.integral = true, .estimate = true})) names.push_back(n);
+  return names;
 }
 
 ParameterReport AiFtsmc::parameters() const {

@@ -77,7 +77,8 @@ class AiFtsmc final : public Controller {
   void initial_state(double* state) const override;
 
   void compute(const ControlInput& in, ControlOutput& out) const override;
-  std::vector<std::string> signal_names() const override { return {"G", "gamma"}; }
+  // G and gamma of eq. (59), then what its anti-windup did (core/windup_signals.hpp).
+  std::vector<std::string> signal_names() const override;
   ParameterReport parameters() const override;
 
   const SlidingIntegralManifold& manifold() const { return manifold_; }

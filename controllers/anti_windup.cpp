@@ -86,6 +86,15 @@ Vec3 integral_rate(const AntiWindupParameters& p, const Vec3& state, const Vec3&
   return out;
 }
 
+std::vector<std::string> windup_signal_names(const AntiWindupParameters& p, const WindupStates& states) {
+  std::vector<std::string> names;
+  if (states.integral && p.scheme != AntiWindupScheme::none) names.push_back(windup_signal::integral);
+  if (states.estimate && p.estimate == EstimateUnderSaturation::freeze) names.push_back(windup_signal::estimate);
+  return names;
+}
+
+double windup_correction(const Vec3& applied, const Vec3& written) { return (applied - written).cwiseAbs().maxCoeff(); }
+
 double estimate_rate(const AntiWindupParameters& p, double rate, double depth) {
   if (p.estimate == EstimateUnderSaturation::freeze && rate > 0.0) return (1.0 - depth) * rate;
   return rate;

@@ -35,6 +35,7 @@
 #include "usvtrack/core/parameter_struct.hpp"
 #include "usvtrack/core/parameters.hpp"
 #include "usvtrack/core/types.hpp"
+#include "usvtrack/core/windup_signals.hpp"
 
 USVTRACK_API_BEGIN
 namespace usv {
@@ -132,6 +133,13 @@ Vec3 integral_rate(const AntiWindupParameters& p, const Vec3& state, const Vec3&
 
 // The rate of an adaptive estimate under the policy, at depth max_i sigma_i.
 double estimate_rate(const AntiWindupParameters& p, double rate, double depth);
+
+// The signals of what the scheme did (core/windup_signals.hpp) a law with these settings writes:
+// the integral's when its scheme is not none, the estimate's when it is frozen under saturation;
+// none when the law runs as written.
+std::vector<std::string> windup_signal_names(const AntiWindupParameters& p, const WindupStates& states);
+// The largest change the scheme made to a rate: max_j |applied_j - written_j|.
+double windup_correction(const Vec3& applied, const Vec3& written);
 
 }  // namespace usv
 USVTRACK_API_END

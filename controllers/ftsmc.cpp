@@ -70,7 +70,10 @@ void Ftsmc::compute(const ControlInput& in, ControlOutput& out) const {
   const Vec3 rate =
       baseline_integral_rate(p_.anti_windup, in, p_.gains.form, n.inertia, p_.gains.K1, state, integrand, out.tau);
   for (int i = 0; i < 3; ++i) out.state_derivative[i] = rate[i];
+  if (out.signals && p_.anti_windup.scheme != AntiWindupScheme::none) out.signals[0] = windup_correction(rate, integrand);
 }
+
+std::vector<std::string> Ftsmc::signal_names() const { return windup_signal_names(p_.anti_windup, {.integral = true}); }
 
 ParameterReport Ftsmc::parameters() const {
   ParameterReport r = parameter_report(p_);

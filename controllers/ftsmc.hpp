@@ -94,6 +94,8 @@ class Ftsmc final : public Controller {
   void initial_state(double* state) const override;  // the integral of eq. (57) starts at 0
 
   void compute(const ControlInput& in, ControlOutput& out) const override;
+  // What its anti-windup did (core/windup_signals.hpp), when a scheme is in use.
+  std::vector<std::string> signal_names() const override;
   ParameterReport parameters() const override;
 
   const SlidingIntegralManifold& manifold() const { return manifold_; }

@@ -73,6 +73,7 @@ PredefinedTimeManifold manifold_from_setup(const ControllerSetup& setup, const M
 // Time-series channels shared by the PT-NTSMC family: X, X_dot, Gamma per DOF and the
 // switching gain (D_1 or D1_hat).
 std::vector<std::string> manifold_signal_names(const std::string& gain_name);
+inline constexpr std::size_t manifold_signal_count = 10;
 void write_manifold_signals(const ManifoldSample& m, double switching_gain, double* signals);
 // The values the manifold derives from its keys and the initial state (gamma, and a, chi, X(0),
 // X_dot(0), T_0 of eq. 41 and Theorem 2), for a law's report after parameter_report of its keys.

@@ -108,7 +108,9 @@ int ClosedLoop::quadrature_rhs(double t, const double* y, double* qdot) const {
   return all_finite(qdot, quadrature_size()) ? rhs_ok : rhs_recoverable;
 }
 
-int ClosedLoop::control(double t, const double* y, LoopSample& sample) const {
+int ClosedLoop::control(double t, const double* y, LoopSample& sample) const { return control(t, y, sample, nullptr); }
+
+int ClosedLoop::control(double t, const double* y, LoopSample& sample, double* controller_signals) const {
   if (!all_finite(y, size() - quadrature_size())) return rhs_unrecoverable;
   // The controller states' derivatives are not wanted here; a controller has few states.
   std::array<double, 16> small{};
@@ -118,7 +120,7 @@ int ClosedLoop::control(double t, const double* y, LoopSample& sample) const {
     large.resize(controller_states_);
     state_derivative = large.data();
   }
-  control_part(t, y, sample, state_derivative, nullptr, nullptr);
+  control_part(t, y, sample, state_derivative, nullptr, controller_signals);
   return rhs_ok;
 }
 

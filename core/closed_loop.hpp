@@ -77,6 +77,8 @@ class ClosedLoop final : public OdeSystem {
   // The control part alone at (t, y): eta_e, omega_e, reference, tau commanded and applied,
   // sliding variable (the fields of sample the plant and the disturbance do not set).
   int control(double t, const double* y, LoopSample& sample) const;
+  // The same, and the controller's signals (signal_names().size() entries).
+  int control(double t, const double* y, LoopSample& sample, double* controller_signals) const;
   // Fills sample (and controller/disturbance signals when non-null); same code path as rhs.
   int evaluate(double t, const double* y, double* ydot, LoopSample& sample, double* controller_signals,
                double* disturbance_signals) const;

@@ -48,7 +48,13 @@ class PdController final : public usv::Controller {
   std::size_t state_size() const override { return 3; }
   std::vector<std::string> state_names() const override { return {"z_x", "z_y", "z_psi"}; }
   void initial_state(double* z) const override { z[0] = z[1] = z[2] = 0.0; }
-  std::vector<std::string> signal_names() const override { return {"applied_X", "applied_Y", "applied_N"}; }
+  // What the actuators deliver, then what the anti-windup did (usv::windup_signal::integral, when a
+  // scheme is in use): with it the run's summary reports how often and how hard the scheme acted.
+  std::vector<std::string> signal_names() const override {
+    std::vector<std::string> names{"applied_X", "applied_Y", "applied_N"};
+    for (auto& n : usv::windup_signal_names(p_.anti_windup, {.integral = true})) names.push_back(n);
+    return names;
+  }
 
   void compute(const usv::ControlInput& in, usv::ControlOutput& out) const override {
     const usv::Vec3 eta_e = in.eta - in.ref.position;
@@ -79,8 +85,10 @@ class PdController final : public usv::Controller {
                                 correction_for(depth.cwiseProduct(deficit)), depth.maxCoeff());
     }
     for (int i = 0; i < 3; ++i) out.state_derivative[i] = rate[i];
-    if (out.signals)
+    if (out.signals) {
       for (int i = 0; i < 3; ++i) out.signals[i] = applied[i];
+      if (p_.anti_windup.scheme != usv::AntiWindupScheme::none) out.signals[3] = usv::windup_correction(rate, eta_e);
+    }
   }
 
   // Every resolved key of [pd] (summary.json's controller_parameters).

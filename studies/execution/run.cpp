@@ -12,6 +12,7 @@
 
 #include "usvtrack/core/settling.hpp"
 #include "usvtrack/core/errors.hpp"
+#include "usvtrack/core/windup_signals.hpp"
 #include "usvtrack/core/user_code.hpp"
 #include "usvtrack/studies/storage/atomic_file.hpp"
 #include "usvtrack/studies/storage/csv_text.hpp"
@@ -39,6 +40,10 @@ class TimeSeriesWriter final : public SimulationObserver {
         controller_state_(scenario.loop().layout().block(loop_state::controller_state)), ydot_(scenario.loop().size()),
         controller_signals_(scenario.controller().signal_names().size()),
         disturbance_signals_(scenario.disturbance().signal_names().size()) {
+    const auto names = scenario.controller().signal_names();
+    for (std::size_t k = 0; k < names.size(); ++k)
+      for (int w = 0; w < 2; ++w)
+        if (names[k] == windup_names[w]) windup_[w].index = k;
     if (csv_) write_header();
     if (errors_) {
       *errors_ << csv_line({"t", "e_x", "e_y", "e_psi"});
@@ -54,7 +59,8 @@ class TimeSeriesWriter final : public SimulationObserver {
     const auto& loop = scenario_.loop();
     try {
       if (!csv_) {  // only the control part is kept: the plant and the disturbance (the wave loads) are not needed
-        loop.control(t, y, s);
+        const bool windup = windup_[0].index || windup_[1].index;
+        loop.control(t, y, s, windup ? controller_signals_.data() : nullptr);
         accumulate(s);
         return;
       }
@@ -101,7 +107,17 @@ class TimeSeriesWriter final : public SimulationObserver {
   const std::array<std::size_t, 3>& saturated_samples() const { return saturated_; }
   std::size_t samples() const { return samples_; }
 
+  // What the law's anti-windup did (core/windup_signals.hpp), for the integral [0] and the
+  // estimate [1]: present when the law writes that signal.
+  struct WindupActivity {
+    std::optional<std::size_t> index;  // of the signal among the controller's
+    std::size_t active_samples = 0;    // samples with a non-zero correction
+    double largest = 0.0;
+  };
+  const std::array<WindupActivity, 2>& windup() const { return windup_; }
+
  private:
+  static constexpr std::array<const char*, 2> windup_names{windup_signal::integral, windup_signal::estimate};
   // The names of the states and signals are the controller's and the disturbance's (a plugin's
   // or a Python controller's too): csv_line quotes any that needs it.
   void write_header() {
@@ -137,6 +153,12 @@ class TimeSeriesWriter final : public SimulationObserver {
     const Vec3 limits = scenario_.loop().parts().actuator.limits();
     for (int i = 0; i < 3; ++i) saturated_[i] += std::abs(s.tau_commanded[i]) > limits[i];
     previous_tau_ = tau;
+    for (auto& w : windup_)
+      if (w.index) {
+        const double correction = controller_signals_[*w.index];
+        w.active_samples += correction > 0.0;
+        w.largest = std::max(w.largest, correction);
+      }
     ++samples_;
   }
 
@@ -153,6 +175,7 @@ class TimeSeriesWriter final : public SimulationObserver {
   const StateBlock& controller_state_;
   std::vector<double> ydot_, controller_signals_, disturbance_signals_;
   std::optional<std::string> user_fault_;
+  std::array<WindupActivity, 2> windup_;
 };
 
 void write_vec(JsonWriter& j, const Vec3& v) { j.array({v[0], v[1], v[2]}); }
@@ -369,6 +392,15 @@ RunRecord execute_run(const Scenario& scenario, const std::string& out_dir, cons
   for (int i = 0; i < 3; ++i)
     if (std::isfinite(limits[i]) && m.samples > 0)
       m.saturated_fraction[i] = static_cast<double>(writer.saturated_samples()[i]) / static_cast<double>(m.samples);
+  const auto& windup = writer.windup();
+  if (windup[0].index && m.samples > 0) {
+    m.anti_windup_active_fraction = static_cast<double>(windup[0].active_samples) / static_cast<double>(m.samples);
+    m.anti_windup_largest_correction = windup[0].largest;
+  }
+  if (windup[1].index && m.samples > 0) {
+    m.estimate_freeze_active_fraction = static_cast<double>(windup[1].active_samples) / static_cast<double>(m.samples);
+    m.estimate_freeze_largest_correction = windup[1].largest;
+  }
 
   // A run that reached t_end with a metric that is not a number measured nothing: it failed.
   if (record.status == RunStatus::completed) {

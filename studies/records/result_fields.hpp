@@ -111,6 +111,22 @@ void visit_run_metrics(Metrics& m, Visit&& visit) {
                   "the fraction of the output samples with |tau_commanded,i| above the actuator's limit; empty "
                   "without a limit"},
         m.saturated_fraction);
+  visit(FieldInfo{"anti_windup_active_fraction", A::none, "",
+                  "the fraction of the output samples at which the law's anti-windup changed the rate of its integral "
+                  "state; empty when the law reports no such scheme (core/windup_signals.hpp)"},
+        m.anti_windup_active_fraction);
+  visit(FieldInfo{"anti_windup_largest_correction", A::none, "",
+                  "the largest change the anti-windup made to one component of the integral's rate over the output "
+                  "samples, in the integral's unit per second"},
+        m.anti_windup_largest_correction);
+  visit(FieldInfo{"estimate_freeze_active_fraction", A::none, "",
+                  "the fraction of the output samples at which the freeze of the adaptive estimate under saturation "
+                  "slowed its growth; empty when not in use"},
+        m.estimate_freeze_active_fraction);
+  visit(FieldInfo{"estimate_freeze_largest_correction", A::none, "",
+                  "the largest change the freeze made to the estimate's rate over the output samples, in the "
+                  "estimate's unit per second"},
+        m.estimate_freeze_largest_correction);
   visit(FieldInfo{"input_statistics_samples", A::none, "", "the output samples the peak, variation and saturated "
                                                            "fraction were taken from"},
         m.samples);
@@ -163,6 +179,8 @@ struct RunMetricsMirror {
   std::array<std::optional<double>, 3> fraction_in_band_after_T, sup_abs_error_after_T;
   Vec3 peak_tau, peak_tau_commanded, tau_total_variation, chattering_index;
   std::array<std::optional<double>, 3> saturated_fraction;
+  std::optional<double> anti_windup_active_fraction, anti_windup_largest_correction;
+  std::optional<double> estimate_freeze_active_fraction, estimate_freeze_largest_correction;
   std::size_t samples;
 };
 struct StudyRunResultMirror {

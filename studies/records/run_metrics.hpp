@@ -38,6 +38,10 @@ struct RunMetrics {
   Vec3 tau_total_variation = Vec3::Zero();  // sum |tau_i(t_k+1) - tau_i(t_k)| over the samples
   Vec3 chattering_index = Vec3::Zero();     // total variation per second of simulated time
   std::array<std::optional<double>, 3> saturated_fraction;  // of the samples with |tau_cmd,i| > tau_lim,i
+  // What the law's anti-windup did (core/windup_signals.hpp), when the law reports it: the fraction
+  // of the samples at which the scheme changed a rate, and the largest change.
+  std::optional<double> anti_windup_active_fraction, anti_windup_largest_correction;
+  std::optional<double> estimate_freeze_active_fraction, estimate_freeze_largest_correction;
   std::size_t samples = 0;                  // output samples these were taken from
 };
 

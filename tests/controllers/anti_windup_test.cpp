@@ -206,3 +206,17 @@ TEST_CASE("clamp needs its limit and every anti-windup key is reported in the co
   CHECK(gain_seen);
   CHECK(freeze_seen);
 }
+
+TEST_CASE("a law names the signals of what its anti-windup did only for the schemes it has in use") {
+  AntiWindupParameters p;
+  CHECK(windup_signal_names(p, {.integral = true, .estimate = true}).empty());  // as written: nothing to report
+  p.scheme = AntiWindupScheme::back_calculation;
+  CHECK(windup_signal_names(p, {.integral = true}) == std::vector<std::string>{"anti_windup_correction"});
+  CHECK(windup_signal_names(p, {.estimate = true}).empty());  // a law without an integral state has no such scheme
+  p.estimate = EstimateUnderSaturation::freeze;
+  CHECK(windup_signal_names(p, {.integral = true, .estimate = true}) ==
+        std::vector<std::string>{"anti_windup_correction", "estimate_freeze_correction"});
+  // The correction is the largest change of one component of the rate, whatever its sign.
+  CHECK(windup_correction(Vec3(1.0, -2.0, 0.5), Vec3(1.0, 1.0, 0.0)) == Approx(3.0));
+  CHECK(windup_correction(Vec3(1.0, 2.0, 3.0), Vec3(1.0, 2.0, 3.0)) == 0.0);
+}
