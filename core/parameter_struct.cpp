@@ -78,6 +78,12 @@ Field SchemaArchive::text(const char* name, std::string&, std::string default_te
   return add(text_param(prefix_ + name, std::move(default_text), std::move(description)));
 }
 
+Field SchemaArchive::optional_text(const char* name, std::optional<std::string>&, std::string description) {
+  ParameterSpec spec = text_param(prefix_ + name, "", std::move(description));
+  spec.optional = true;
+  return add(std::move(spec));
+}
+
 Field SchemaArchive::choice(const char* name, std::string&, std::string default_text, std::vector<std::string> words,
                             std::string description) {
   return add(choice_param(prefix_ + name, std::move(default_text), std::move(words), std::move(description)));

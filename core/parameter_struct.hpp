@@ -78,6 +78,8 @@ class SchemaArchive {
   Field vec3(const char* name, Vec3&, std::string default_text, std::string description, std::string unit = "");
   Field optional_vec3(const char* name, std::optional<Vec3>&, std::string description, std::string unit = "");
   Field text(const char* name, std::string&, std::string default_text, std::string description);
+  // A text that may be left empty (unset): a file to read instead of generating something.
+  Field optional_text(const char* name, std::optional<std::string>&, std::string description);
   Field choice(const char* name, std::string&, std::string default_text, std::vector<std::string> words,
                std::string description);
   template <class T, std::enable_if_t<std::is_enum_v<T>, int> = 0>
@@ -130,6 +132,10 @@ class ReadArchive {
   }
   Field text(const char* name, std::string& field, const std::string&, const std::string&) {
     field = values_.text(prefix_ + name);
+    return Field();
+  }
+  Field optional_text(const char* name, std::optional<std::string>& field, const std::string&) {
+    field = values_.is_set(prefix_ + name) ? std::optional<std::string>(values_.text(prefix_ + name)) : std::nullopt;
     return Field();
   }
   Field choice(const char* name, std::string& field, const std::string&, const std::vector<std::string>&,
@@ -190,6 +196,10 @@ class ReportArchive {
     report_.push_back({name, {}, field, ""});
     return Field();
   }
+  Field optional_text(const char* name, std::optional<std::string>& field, const std::string&) {
+    if (field) report_.push_back({name, {}, *field, ""});
+    return Field();
+  }
   Field choice(const char* name, std::string& field, const std::string&, const std::vector<std::string>&,
                const std::string&) {
     report_.push_back({name, {}, field, ""});
@@ -236,6 +246,9 @@ class TextArchive {
     return put(name, field ? vec3_text(*field) : std::string());
   }
   Field text(const char* name, std::string& field, const std::string&, const std::string&) { return put(name, field); }
+  Field optional_text(const char* name, std::optional<std::string>& field, const std::string&) {
+    return put(name, field.value_or(std::string()));
+  }
   Field choice(const char* name, std::string& field, const std::string&, const std::vector<std::string>&,
                const std::string&) {
     return put(name, field);
