@@ -67,22 +67,14 @@ namespace {
 // vessel.model = cybership2: the plant with the variations of eq. (56) when vessel.uncertainty =
 // eq56, the nominal model (what the controllers know) without them.
 VesselFactory cybership2_factory() {
-  VesselFactory f;
-  f.name = "cybership2";
-  f.summary = "Cybership II, eqs. (1)-(5), with the parameter variations of eq. (56)";
-  auto scale = real_param("uncertainty_scale", "0.2", "relative amplitude of eq. (56)'s variations");
-  f.parameters = {choice_param("uncertainty", "eq56", {"eq56", "none"}, "parameter variations of the plant, eq. (56)"),
-                  used_when(above(scale, 0.0, false), "uncertainty", {"eq56"})};
-  f.create = [](const ParameterView& p) {
-    ParameterVariation variation;
-    variation.enabled = p.text("uncertainty") == "eq56";
-    variation.scale = p.real("uncertainty_scale");
-    VesselModels models;
-    models.plant = std::make_unique<CybershipII>(CybershipParameters{}, variation);
-    models.nominal = std::make_unique<CybershipII>(CybershipParameters{});
-    return models;
-  };
-  return f;
+  return vessel_factory<CybershipVesselParameters>(
+      "cybership2", "Cybership II, eqs. (1)-(5), with the parameter variations of eq. (56)",
+      [](const CybershipVesselParameters& p) {
+        VesselModels models;
+        models.plant = std::make_unique<CybershipII>(CybershipParameters{}, p.variation());
+        models.nominal = std::make_unique<CybershipII>(CybershipParameters{});
+        return models;
+      });
 }
 
 }  // namespace

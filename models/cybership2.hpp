@@ -2,6 +2,7 @@
 // Cybership II, eqs. (1)-(5), with the parameter set of Skjetne, Fossen and Kokotovic
 // (docs/PAPER-NOTES.md) and, switchable, the time-varying parameter variations of eq. (56).
 #include "usvtrack/core/api.hpp"
+#include "usvtrack/core/parameter_struct.hpp"
 #include "usvtrack/core/vessel.hpp"
 
 USVTRACK_API_BEGIN
@@ -22,6 +23,24 @@ struct CybershipParameters {
 struct ParameterVariation {
   bool enabled = false;
   double scale = 0.2;
+};
+
+// The [vessel] keys of vessel.model = cybership2: whether the plant varies as eq. (56) has it
+// (the nominal model never does), and by how much.
+enum class Uncertainty { eq56, none };
+struct CybershipVesselParameters {
+  Uncertainty uncertainty = Uncertainty::eq56;
+  double uncertainty_scale = 0.2;
+
+  template <class Archive>
+  void serialize(Archive& a) {
+    a.choice("uncertainty", uncertainty, "eq56", {{"eq56", Uncertainty::eq56}, {"none", Uncertainty::none}},
+             "parameter variations of the plant, eq. (56)");
+    a.real("uncertainty_scale", uncertainty_scale, "0.2", "relative amplitude of eq. (56)'s variations")
+        .at_least(0)
+        .used_when("uncertainty", {"eq56"});
+  }
+  ParameterVariation variation() const { return {uncertainty == Uncertainty::eq56, uncertainty_scale}; }
 };
 
 class CybershipII final : public VesselModel {

@@ -8,9 +8,9 @@
 
 namespace usv {
 
-EpicycleReference::EpicycleReference(double scale, double a1, double a2, double w1, double w2)
-    : s_(scale), a1_(a1), a2_(a2), w1_(w1), w2_(w2), q_(a2 * w2 / (a1 * w1)) {
-  if (!(scale > 0.0 && a1 > 0.0 && w1 > 0.0 && a2 >= 0.0 && w2 >= 0.0))
+EpicycleReference::EpicycleReference(const EpicycleParameters& p)
+    : s_(p.scale), a1_(p.a1), a2_(p.a2), w1_(p.w1), w2_(p.w2), q_(p.a2 * p.w2 / (p.a1 * p.w1)) {
+  if (!(s_ > 0.0 && a1_ > 0.0 && w1_ > 0.0 && a2_ >= 0.0 && w2_ >= 0.0))
     throw std::invalid_argument("epicycle reference needs scale, A1, w1 > 0 and A2, w2 >= 0");
   if (!(q_ < 1.0))
     throw std::invalid_argument("epicycle reference needs A2 w2 < A1 w1 so that its speed never vanishes");
@@ -42,9 +42,9 @@ ReferenceSample EpicycleReference::at(double t) const {
   return r;
 }
 
-CircleReference::CircleReference(double cx, double cy, double radius, double omega, double phase)
-    : cx_(cx), cy_(cy), radius_(radius), omega_(omega), phase_(phase) {
-  if (!(radius > 0.0) || omega == 0.0) throw std::invalid_argument("circle reference needs radius > 0, omega != 0");
+CircleReference::CircleReference(const CircleParameters& p)
+    : cx_(p.center_x), cy_(p.center_y), radius_(p.radius), omega_(p.omega), phase_(p.phase) {
+  if (!(radius_ > 0.0) || omega_ == 0.0) throw std::invalid_argument("circle reference needs radius > 0, omega != 0");
 }
 
 ReferenceSample CircleReference::at(double t) const {
@@ -57,8 +57,8 @@ ReferenceSample CircleReference::at(double t) const {
   return r;
 }
 
-StraightLineReference::StraightLineReference(double x0, double y0, double heading, double speed)
-    : x0_(x0), y0_(y0), heading_(heading), speed_(speed) {}
+StraightLineReference::StraightLineReference(const LineParameters& p)
+    : x0_(p.x0), y0_(p.y0), heading_(p.heading), speed_(p.speed) {}
 
 ReferenceSample StraightLineReference::at(double t) const {
   const double c = std::cos(heading_), s = std::sin(heading_);
@@ -74,52 +74,24 @@ namespace {
 // reference.type = epicycle, circle, line: registered in this order, which is the order of the
 // choices of reference.type.
 ReferenceFactory epicycle_factory() {
-  ReferenceFactory f;
-  f.name = "epicycle";
-  f.summary = "the epicycle of eq. (55)";
-  auto scale = real_param("scale", "0.2", "epicycle: overall scale (0.2 in eq. 55)", "m");
-  auto a1 = real_param("a1", "20", "epicycle: main amplitude (20 in eq. 55)");
-  auto a2 = real_param("a2", "1.2", "epicycle: second amplitude (1.2 in eq. 55)");
-  auto w1 = real_param("w1", "6/50", "epicycle: main rate (6/50 in eq. 55)", "rad/s");
-  auto w2 = real_param("w2", "30/50", "epicycle: second rate (30/50 in eq. 55)", "rad/s");
-  // A2 = 0 leaves the main circle alone: its rate w2 then acts on nothing.
-  f.parameters = {above(scale, 0.0), above(a1, 0.0), above(a2, 0.0, false), above(w1, 0.0),
-                  used_when(above(w2, 0.0, false), {{unless("a2", {"0"})}})};
-  f.create = [](const ParameterView& p) -> std::unique_ptr<Reference> {
-    return std::make_unique<EpicycleReference>(p.real("scale"), p.real("a1"), p.real("a2"), p.real("w1"),
-                                               p.real("w2"));
-  };
-  return f;
+  return reference_factory<EpicycleParameters>("epicycle", "the epicycle of eq. (55)",
+                                                [](const EpicycleParameters& p) -> std::unique_ptr<Reference> {
+                                                  return std::make_unique<EpicycleReference>(p);
+                                                });
 }
 
 ReferenceFactory circle_factory() {
-  ReferenceFactory f;
-  f.name = "circle";
-  f.summary = "a circle travelled at a constant angular rate";
-  auto radius = real_param("radius", "5", "circle: radius", "m");
-  f.parameters = {real_param("center_x", "0", "circle: centre x", "m"),
-                  real_param("center_y", "0", "circle: centre y", "m"),
-                  above(radius, 0.0),
-                  real_param("omega", "0.1", "circle: angular rate, sign = direction", "rad/s"),
-                  real_param("phase", "0", "circle: initial angle", "rad")};
-  f.create = [](const ParameterView& p) -> std::unique_ptr<Reference> {
-    return std::make_unique<CircleReference>(p.real("center_x"), p.real("center_y"), p.real("radius"),
-                                             p.real("omega"), p.real("phase"));
-  };
-  return f;
+  return reference_factory<CircleParameters>("circle", "a circle travelled at a constant angular rate",
+                                              [](const CircleParameters& p) -> std::unique_ptr<Reference> {
+                                                return std::make_unique<CircleReference>(p);
+                                              });
 }
 
 ReferenceFactory line_factory() {
-  ReferenceFactory f;
-  f.name = "line";
-  f.summary = "a straight line at a constant speed";
-  f.parameters = {real_param("x0", "0", "line: start x", "m"), real_param("y0", "0", "line: start y", "m"),
-                  real_param("heading", "0", "line: heading", "rad"),
-                  real_param("speed", "0.5", "line: speed", "m/s")};
-  f.create = [](const ParameterView& p) -> std::unique_ptr<Reference> {
-    return std::make_unique<StraightLineReference>(p.real("x0"), p.real("y0"), p.real("heading"), p.real("speed"));
-  };
-  return f;
+  return reference_factory<LineParameters>("line", "a straight line at a constant speed",
+                                            [](const LineParameters& p) -> std::unique_ptr<Reference> {
+                                              return std::make_unique<StraightLineReference>(p);
+                                            });
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 #pragma once
 // Reference trajectories with analytic derivatives and a continuous heading.
 #include "usvtrack/core/api.hpp"
+#include "usvtrack/core/parameter_struct.hpp"
 #include "usvtrack/core/reference.hpp"
 
 USVTRACK_API_BEGIN
@@ -12,10 +13,27 @@ namespace usv {
 // with the paper's s = 0.2, A1 = 20, A2 = 1.2, w1 = 6/50, w2 = 30/50. Its velocity is
 // s A1 w1 e^{i w1 t} (1 + q e^{-i (w1 + w2) t}) with q = A2 w2 / (A1 w1) < 1, so the heading
 // w1 t + atan2(-q sin(W t), 1 + q cos(W t)) is continuous in closed form (no unwrapping).
+// The keys of reference.type = epicycle, in [reference] beside those of the other types.
+struct EpicycleParameters {
+  double scale = 0.2, a1 = 20.0, a2 = 1.2, w1 = 6.0 / 50.0, w2 = 30.0 / 50.0;
+
+  template <class Archive>
+  void serialize(Archive& a) {
+    a.real("scale", scale, "0.2", "epicycle: overall scale (0.2 in eq. 55)", "m").above(0);
+    a.real("a1", a1, "20", "epicycle: main amplitude (20 in eq. 55)").above(0);
+    a.real("a2", a2, "1.2", "epicycle: second amplitude (1.2 in eq. 55)").at_least(0);
+    a.real("w1", w1, "6/50", "epicycle: main rate (6/50 in eq. 55)", "rad/s").above(0);
+    // A2 = 0 leaves the main circle alone: its rate w2 then acts on nothing.
+    a.real("w2", w2, "30/50", "epicycle: second rate (30/50 in eq. 55)", "rad/s")
+        .at_least(0)
+        .used_when({{unless("a2", {"0"})}});
+  }
+};
+
 class EpicycleReference final : public Reference {
  public:
-  EpicycleReference(double scale = 0.2, double a1 = 20.0, double a2 = 1.2, double w1 = 6.0 / 50.0,
-                    double w2 = 30.0 / 50.0);
+  // Throws std::invalid_argument unless scale, A1, w1 > 0, A2, w2 >= 0 and A2 w2 < A1 w1.
+  explicit EpicycleReference(const EpicycleParameters& p = {});
   ReferenceSample at(double t) const override;
 
  private:
@@ -23,9 +41,22 @@ class EpicycleReference final : public Reference {
 };
 
 // A circle of the given radius about a centre, travelled at angular rate omega (sign = direction).
+struct CircleParameters {
+  double center_x = 0.0, center_y = 0.0, radius = 5.0, omega = 0.1, phase = 0.0;
+
+  template <class Archive>
+  void serialize(Archive& a) {
+    a.real("center_x", center_x, "0", "circle: centre x", "m");
+    a.real("center_y", center_y, "0", "circle: centre y", "m");
+    a.real("radius", radius, "5", "circle: radius", "m").above(0);
+    a.real("omega", omega, "0.1", "circle: angular rate, sign = direction", "rad/s");
+    a.real("phase", phase, "0", "circle: initial angle", "rad");
+  }
+};
+
 class CircleReference final : public Reference {
  public:
-  CircleReference(double cx, double cy, double radius, double omega, double phase);
+  explicit CircleReference(const CircleParameters& p);  // throws std::invalid_argument for omega = 0
   ReferenceSample at(double t) const override;
 
  private:
@@ -33,9 +64,21 @@ class CircleReference final : public Reference {
 };
 
 // A straight line from a start point along a fixed heading at constant speed.
+struct LineParameters {
+  double x0 = 0.0, y0 = 0.0, heading = 0.0, speed = 0.5;
+
+  template <class Archive>
+  void serialize(Archive& a) {
+    a.real("x0", x0, "0", "line: start x", "m");
+    a.real("y0", y0, "0", "line: start y", "m");
+    a.real("heading", heading, "0", "line: heading", "rad");
+    a.real("speed", speed, "0.5", "line: speed", "m/s");
+  }
+};
+
 class StraightLineReference final : public Reference {
  public:
-  StraightLineReference(double x0, double y0, double heading, double speed);
+  explicit StraightLineReference(const LineParameters& p);
   ReferenceSample at(double t) const override;
 
  private:

@@ -7,26 +7,18 @@
 namespace usv {
 
 Vec3 SinusoidalDisturbance::force(double t, const Vec3&, const Vec3&) const {
-  return {amplitude_ * std::sin(frequency_ * t), amplitude_ * (1.0 - std::cos(frequency_ * t)),
-          yaw_rate_ * t};  // eq. (54)
+  return {p_.amplitude * std::sin(p_.frequency * t), p_.amplitude * (1.0 - std::cos(p_.frequency * t)),
+          p_.yaw_rate * t};  // eq. (54)
 }
 
 namespace {
 
 DisturbanceFactory sinusoid_factory() {
-  DisturbanceFactory f;
-  f.name = "sinusoid";
-  f.summary = "body-frame sinusoidal disturbance, eq. (54)";
-  auto amplitude = real_param("amplitude", "10", "A in eq. (54)", "N");
-  auto frequency = real_param("frequency", "0.04", "w in eq. (54)", "rad/s");
-  auto yaw_rate = real_param("yaw_rate", "0.04", "c in eq. (54): the yaw moment grows as c t", "N m/s");
-  // A = 0 leaves the yaw moment c t alone: the frequency then acts on nothing.
-  f.parameters = {above(amplitude, 0.0, false), used_when(above(frequency, 0.0, false), {{unless("amplitude", {"0"})}}),
-                  yaw_rate};
-  f.create = [](const ParameterView& p) -> std::unique_ptr<Disturbance> {
-    return std::make_unique<SinusoidalDisturbance>(p.real("amplitude"), p.real("frequency"), p.real("yaw_rate"));
-  };
-  return f;
+  return disturbance_factory<SinusoidParameters>(
+      "sinusoid", "body-frame sinusoidal disturbance, eq. (54)",
+      [](const SinusoidParameters& p) -> std::unique_ptr<Disturbance> {
+        return std::make_unique<SinusoidalDisturbance>(p);
+      });
 }
 
 DisturbanceFactory none_factory() {

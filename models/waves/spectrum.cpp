@@ -3,17 +3,9 @@
 #include <cmath>
 
 #include "usvtrack/core/errors.hpp"
-#include "usvtrack/core/text.hpp"
 #include "usvtrack/core/types.hpp"
 
 namespace usv::waves {
-
-SpectrumKind spectrum_kind_from_name(const std::string& name) {
-  if (name == "ittc") return SpectrumKind::ittc;
-  if (name == "jonswap") return SpectrumKind::jonswap;
-  if (name == "pierson-moskowitz") return SpectrumKind::pierson_moskowitz;
-  throw ConfigError("unknown wave spectrum '" + printable(name) + "'; allowed: ittc, jonswap, pierson-moskowitz");
-}
 
 std::string spectrum_kind_name(SpectrumKind kind) {
   switch (kind) {

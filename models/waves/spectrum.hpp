@@ -11,7 +11,6 @@ namespace usv::waves {
 
 enum class SpectrumKind { ittc, jonswap, pierson_moskowitz };
 
-SpectrumKind spectrum_kind_from_name(const std::string& name);  // "ittc", "jonswap", "pierson-moskowitz"
 std::string spectrum_kind_name(SpectrumKind kind);
 
 struct SpectrumSettings {

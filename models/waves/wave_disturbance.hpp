@@ -8,6 +8,7 @@
 #include "usvtrack/core/disturbance.hpp"
 #include "usvtrack/core/parameters.hpp"
 #include "usvtrack/models/waves/wave_kernel.hpp"
+#include "usvtrack/models/waves/wave_parameters.hpp"
 #include "usvtrack/models/waves/wave_realization.hpp"
 
 USVTRACK_API_BEGIN
@@ -23,9 +24,10 @@ struct WaveModelSettings {
   KernelPrecision precision = KernelPrecision::double_precision;
 };
 
-// The [waves] keys (relative names) and their reading; angles in the config are degrees.
-std::vector<ParameterSpec> wave_parameter_specs();
-WaveModelSettings wave_settings_from(const ParameterView& view);  // throws ConfigError
+// The model's settings of the [waves] keys (wave_parameters.hpp): the angles in radians.
+WaveModelSettings wave_settings(const WaveParameters& p);
+// Those of the [waves] keys of checked values (view: "waves.").
+WaveModelSettings wave_settings_from(const ParameterView& view);
 // Builds (or reads) the realization the settings describe.
 WaveRealization realization_for(const WaveModelSettings& settings);
 // A short text of the settings, for the comment lines of an exported file.

@@ -4,17 +4,9 @@
 #include <sstream>
 
 #include "usvtrack/core/errors.hpp"
-#include "usvtrack/core/text.hpp"
 #include "usvtrack/core/types.hpp"
 
 namespace usv::waves {
-
-BandSelection band_selection_from_name(const std::string& name) {
-  if (name == "random-in-band") return BandSelection::random_in_band;
-  if (name == "band-edge") return BandSelection::band_edge;
-  if (name == "band-centre") return BandSelection::band_centre;
-  throw ConfigError("unknown band selection '" + printable(name) + "'; allowed: random-in-band, band-edge, band-centre");
-}
 
 void WaveRealization::reserve(std::size_t n) {
   band.reserve(n);

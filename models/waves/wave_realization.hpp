@@ -16,7 +16,6 @@ namespace usv::waves {
 
 // How the representative value of each band is picked (Remark 1).
 enum class BandSelection { random_in_band, band_edge, band_centre };
-BandSelection band_selection_from_name(const std::string& name);  // "random-in-band", "band-edge", "band-centre"
 
 enum class CrestKind { short_crested, long_crested };
 

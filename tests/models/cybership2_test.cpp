@@ -3,6 +3,7 @@
 #include <Eigen/Eigenvalues>
 #include <cmath>
 
+#include "usvtrack/core/parameter_struct.hpp"
 #include "usvtrack/models/cybership2.hpp"
 
 using namespace usv;
@@ -53,4 +54,15 @@ TEST_CASE("the parameter variations of eq. (56) scale the listed entries by 1 + 
     CHECK(a.damping(2, 1) / n.damping(2, 1) == Approx(1.0 + 0.2 * std::sin(0.2 * t + pi / 6)));
     CHECK(a.damping(2, 2) == n.damping(2, 2));
   }
+}
+
+TEST_CASE("the [vessel] keys of cybership2 default to eq. (56) at 0.2, and none turns the variations off") {
+  const CybershipVesselParameters declared = default_parameters<CybershipVesselParameters>();
+  CHECK(parameter_texts(CybershipVesselParameters{}, "vessel.") == parameter_texts(declared, "vessel."));
+  CHECK(declared.variation().enabled);
+  CHECK(declared.variation().scale == 0.2);
+  CybershipVesselParameters off = declared;
+  off.uncertainty = Uncertainty::none;
+  CHECK_FALSE(off.variation().enabled);
+  CHECK(parameter_texts(off, "vessel.").at("vessel.uncertainty") == "none");
 }

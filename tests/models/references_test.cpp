@@ -3,6 +3,7 @@
 #include <cmath>
 #include <memory>
 
+#include "usvtrack/core/parameter_struct.hpp"
 #include "usvtrack/models/references.hpp"
 
 using namespace usv;
@@ -30,8 +31,8 @@ TEST_CASE("eq. (55) starts at (0, -3.76) heading along +x") {
 
 TEST_CASE("reference derivatives match finite differences of the reference itself") {
   const EpicycleReference epicycle;
-  const CircleReference circle(1.0, -2.0, 3.0, -0.2, 0.5);
-  const StraightLineReference line(1.0, 2.0, 0.3, 0.7);
+  const CircleReference circle(CircleParameters{1.0, -2.0, 3.0, -0.2, 0.5});
+  const StraightLineReference line(LineParameters{1.0, 2.0, 0.3, 0.7});
   for (double t : {0.0, 3.3, 26.2, 52.4, 100.0}) {
     check_derivatives(epicycle, t);
     check_derivatives(circle, t);
@@ -55,12 +56,21 @@ TEST_CASE("the heading of eq. (55) is continuous and points along the velocity")
 }
 
 TEST_CASE("a circle's heading is tangent to it and grows without wrapping") {
-  const CircleReference ref(0.0, 0.0, 2.0, 0.5, 0.0);
+  const CircleReference ref(CircleParameters{0.0, 0.0, 2.0, 0.5, 0.0});
   const auto s = ref.at(40.0);
   CHECK(s.position[2] == Approx(0.5 * 40.0 + pi / 2));
   CHECK(wrap(s.position[2] - std::atan2(s.velocity[1], s.velocity[0])) == Approx(0.0).margin(1e-12));
 }
 
 TEST_CASE("an epicycle whose speed could vanish is refused") {
-  CHECK_THROWS_AS(EpicycleReference(0.2, 1.0, 2.0, 1.0, 1.0), std::invalid_argument);
+  const EpicycleParameters q_above_1{0.2, 1.0, 2.0, 1.0, 1.0};  // A2 w2 = 2 > A1 w1 = 1
+  CHECK_THROWS_AS(EpicycleReference(q_above_1), std::invalid_argument);
+}
+
+TEST_CASE("each reference's struct has as its own defaults the ones it declares to the schema") {
+  CHECK(parameter_texts(EpicycleParameters{}, "") == parameter_texts(default_parameters<EpicycleParameters>(), ""));
+  CHECK(parameter_texts(CircleParameters{}, "") == parameter_texts(default_parameters<CircleParameters>(), ""));
+  CHECK(parameter_texts(LineParameters{}, "") == parameter_texts(default_parameters<LineParameters>(), ""));
+  // and a default epicycle is eq. (55) as the config's default writes it
+  CHECK(default_parameters<EpicycleParameters>().w1 == 6.0 / 50.0);
 }

@@ -44,7 +44,7 @@ double unit_noise(std::uint64_t x) {
 class FaultInjectionDisturbance final : public Disturbance {
  public:
   FaultInjectionDisturbance(FaultKind kind, double onset, double amplitude, double rate)
-      : kind_(kind), onset_(onset), amplitude_(amplitude), rate_(rate), nominal_(10.0, 0.04, 0.04) {}
+      : kind_(kind), onset_(onset), amplitude_(amplitude), rate_(rate), nominal_(SinusoidParameters{10.0, 0.04, 0.04}) {}
 
   Vec3 force(double t, const Vec3& eta, const Vec3& nu) const override {
     const Vec3 d = nominal_.force(t, eta, nu);
