@@ -16,6 +16,7 @@ add_library(usvtrack_core OBJECT
   notation.cpp
   parameters.cpp
   parameter_struct.cpp
+  scenario_values.cpp
   registry.cpp
   controller_registry.cpp
   disturbance_registry.cpp

@@ -1,5 +1,7 @@
 #include "usvtrack/integrators/solver_options.hpp"
 
+#include "usvtrack/core/errors.hpp"
+
 namespace usv {
 
 const char* method_name(IntegrationMethod m) {
@@ -41,10 +43,13 @@ std::vector<std::string> adaptive_method_names() {
   return names;
 }
 
-std::optional<IntegrationMethod> method_from_name(const std::string& name) {
-  for (IntegrationMethod m : every_method)
-    if (name == method_name(m)) return m;
-  return std::nullopt;
+const Choices<IntegrationMethod>& method_choices() {
+  static const Choices<IntegrationMethod> choices = [] {
+    Choices<IntegrationMethod> c;
+    for (IntegrationMethod m : every_method) c.emplace_back(method_name(m), m);
+    return c;
+  }();
+  return choices;
 }
 
 std::vector<std::string> explicit_pair_names() {
@@ -60,6 +65,23 @@ std::optional<ExplicitPair> explicit_pair_from_name(const std::string& name) {
   return std::nullopt;
 }
 
+const Choices<ExplicitPair>& explicit_pair_choices() {
+  static const Choices<ExplicitPair> choices = [] {
+    Choices<ExplicitPair> c;
+    for (ExplicitPair p : every_pair) c.emplace_back(explicit_pair_name(p), p);
+    return c;
+  }();
+  return choices;
+}
+
 const char* nonlinear_solver_name(NonlinearSolver s) { return s == NonlinearSolver::newton ? "newton" : "fixed_point"; }
+
+void SolverOptions::check(const std::string& prefix) const {
+  // CVODE allocates BDF for order 5 at most and Adams for 12: a larger maximum fails every run.
+  if (method == IntegrationMethod::bdf && max_order > 5)
+    throw ConfigError("key '" + prefix + "max_order' = " + std::to_string(max_order) +
+                      " is above the largest order of bdf, 5; allowed: 0 (the method's own) to 5 with " + prefix +
+                      "method = bdf, to 12 with adams");
+}
 
 }  // namespace usv

@@ -12,6 +12,7 @@ add_library(usvtrack_studies SHARED
   setup/plugin_loader.cpp
   setup/key_use.cpp
   setup/scenario.cpp
+  setup/scenario_settings.cpp
   storage/atomic_file.cpp
   storage/csv_text.cpp
   storage/data_files.cpp

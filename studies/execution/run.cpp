@@ -19,6 +19,7 @@
 #include "usvtrack/studies/storage/json_writer.hpp"
 #include "usvtrack/studies/execution/result_fields.hpp"
 #include "usvtrack/studies/setup/plugin_loader.hpp"
+#include "usvtrack/studies/setup/scenario_settings.hpp"
 #include "usvtrack/studies/execution/interrupt.hpp"
 #include "usvtrack/studies/execution/user_exit.hpp"
 #include "usvtrack/build_info.hpp"
@@ -43,7 +44,7 @@ class TimeSeriesWriter final : public SimulationObserver {
     if (errors_) {
       *errors_ << csv_line({"t", "e_x", "e_y", "e_psi"});
       const double interval = scenario.span().output_interval;
-      const double wanted = scenario.values().real("output.errors_interval");
+      const double wanted = scenario.settings().output.errors_interval;
       if (interval > 0.0) errors_stride_ = static_cast<std::size_t>(std::max<long>(1, std::lround(wanted / interval)));
     }
   }
@@ -242,14 +243,16 @@ OutputEstimate estimated_run_output(const ParameterValues& values) {
   constexpr double bytes_per_number = 20.0;  // a shortest-form double and its comma
   constexpr double series_columns = 48.0;    // the fixed columns and room for states and signals
   constexpr double error_columns = 4.0;      // t and the three errors
-  const double duration = values.real("simulation.duration");
-  const double interval = values.real("simulation.output_interval");
+  const auto simulation = read_parameters<SimulationSettings>(values, scenario_section::simulation);
+  const auto output = read_parameters<OutputSettings>(values, scenario_section::output);
+  const double duration = simulation.duration;
+  const double interval = simulation.output_interval;
   const double rows = interval > 0.0 ? std::floor(duration / interval) + 2.0 : 2.0;
   OutputEstimate e;
   e.summaries = 8e3;
-  if (values.boolean("output.timeseries")) e.timeseries = rows * series_columns * bytes_per_number;
-  if (values.boolean("output.errors")) {
-    const double stride = interval > 0.0 ? std::max(1.0, std::round(values.real("output.errors_interval") / interval)) : 1.0;
+  if (output.timeseries) e.timeseries = rows * series_columns * bytes_per_number;
+  if (output.errors) {
+    const double stride = interval > 0.0 ? std::max(1.0, std::round(output.errors_interval / interval)) : 1.0;
     e.errors = rows / stride * error_columns * bytes_per_number;
   }
   return e;
@@ -266,7 +269,9 @@ std::string gigabytes(double bytes) {
 }  // namespace
 
 void check_output_size(const ParameterValues& values, const OutputEstimate& e, const std::string& what) {
-  const double limit = values.real("output.max_bytes");
+  const auto simulation = read_parameters<SimulationSettings>(values, scenario_section::simulation);
+  const auto output = read_parameters<OutputSettings>(values, scenario_section::output);
+  const double limit = output.max_bytes;
   if (e.total() <= limit) return;
   std::string parts, allowed;
   const auto part = [&](double bytes, const std::string& name, const std::string& remedy) {
@@ -275,16 +280,16 @@ void check_output_size(const ParameterValues& values, const OutputEstimate& e, c
     if (!remedy.empty()) allowed += remedy + "; ";
   };
   part(e.timeseries, "timeseries.csv",
-       "output.timeseries = false or a longer simulation.output_interval (now " + values.text("simulation.output_interval") + " s)");
+       "output.timeseries = false or a longer simulation.output_interval (now " + format_real(simulation.output_interval) + " s)");
   part(e.errors, "errors.csv",
-       "output.errors = false or a longer output.errors_interval (now " + values.text("output.errors_interval") + " s)");
+       "output.errors = false or a longer output.errors_interval (now " + format_real(output.errors_interval) + " s)");
   part(e.summaries, "summary.json", "");
   part(e.tables, "the study's tables and journal", "");
   part(e.wave_file, "the wave file",
        "fewer waves.frequency_bands or waves.directions (now " + values.text("waves.frequency_bands") + " x " +
            values.text("waves.directions") + ")");
   if (e.timeseries + e.errors >= 0.01 * e.total())
-    allowed += "a shorter simulation.duration (now " + values.text("simulation.duration") + " s); ";
+    allowed += "a shorter simulation.duration (now " + format_real(simulation.duration) + " s); ";
   if (e.summaries + e.tables >= 0.01 * e.total() && what.rfind("the study", 0) == 0) allowed += "fewer runs; ";
   throw ConfigError(what + " would write about " + gigabytes(e.total()) + " (" + parts + "), more than output.max_bytes = " +
                     gigabytes(limit) + "; allowed: " + allowed + "or a larger output.max_bytes");
@@ -316,10 +321,11 @@ RunRecord execute_run(const Scenario& scenario, const std::string& out_dir, cons
   const SettlingOptions& settling = scenario.settling_options();
   SettlingTracker tracker({"converged.x", "converged.y", "converged.psi"}, initially_below, settling);
 
-  const bool want_csv = !out_dir.empty() && scenario.values().boolean("output.timeseries");
+  const OutputSettings& output = scenario.settings().output;
+  const bool want_csv = !out_dir.empty() && output.timeseries;
   std::optional<AtomicFile> csv, errors;  // an exception never leaves a temporary file behind
   if (want_csv) csv.emplace(out_dir + "/timeseries.csv");
-  if (!out_dir.empty() && scenario.values().boolean("output.errors")) errors.emplace(out_dir + "/errors.csv");
+  if (!out_dir.empty() && output.errors) errors.emplace(out_dir + "/errors.csv");
   TimeSeriesWriter writer(scenario, csv ? &csv->stream() : nullptr, errors ? &errors->stream() : nullptr, tracker,
                           run_options.stop_on_interrupt);
   // The run's own recording first, then the caller's observers, on the same samples and events.

@@ -20,6 +20,7 @@
 #include "usvtrack/integrators/simulator.hpp"
 #include "usvtrack/studies/setup/ini.hpp"
 #include "usvtrack/studies/setup/key_use.hpp"  // why_unused, OverrideUse: the keys that act on a run
+#include "usvtrack/studies/setup/scenario_settings.hpp"
 
 namespace usv {
 
@@ -68,6 +69,8 @@ class Scenario {
   explicit Scenario(const ParameterValues& values);  // throws ConfigError
 
   const ParameterValues& values() const { return values_; }
+  // The scenario's own sections, read once from the values (scenario_settings.hpp).
+  const ScenarioSettings& settings() const { return settings_; }
   const std::string& controller_name() const { return controller_name_; }
   const ClosedLoop& loop() const { return *loop_; }
   const Controller& controller() const { return *controller_; }
@@ -80,18 +83,17 @@ class Scenario {
   // The settling rule of simulation.* (core/settling.hpp): the hold time, the controller's
   // predefined time T (its time event "predefined_time", if any) and the after-T window.
   const SettlingOptions& settling_options() const { return settling_; }
-  const SolverOptions& solver_options() const { return solver_; }
-  const Vec3& eta0() const { return eta0_; }
-  const Vec3& nu0() const { return nu0_; }
-  std::vector<double> initial_state() const { return loop_->initial_state(span_.t0, eta0_, nu0_); }
+  const SolverOptions& solver_options() const { return settings_.solver; }
+  const Vec3& eta0() const { return settings_.initial.eta; }
+  const Vec3& nu0() const { return settings_.initial.nu; }
+  std::vector<double> initial_state() const { return loop_->initial_state(span_.t0, eta0(), nu0()); }
 
  private:
   ParameterValues values_;
+  ScenarioSettings settings_;
   std::string controller_name_;
-  Vec3 eta0_, nu0_;
   SimulationSpan span_;
   SettlingOptions settling_;
-  SolverOptions solver_;
   std::unique_ptr<VesselModel> plant_, nominal_;
   std::unique_ptr<Disturbance> disturbance_;
   std::unique_ptr<Reference> reference_;
