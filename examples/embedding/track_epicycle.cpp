@@ -1,51 +1,60 @@
 // Section 5.1 of the paper from the simulation library alone: Cybership II with the variations
 // of eq. (56), the epicycle of eq. (55), the sinusoidal disturbance of eq. (54), no saturation,
-// PT-NTSMC with T = 1 s, integrated for 50 s. Every part comes from its registry by name, with
-// the values configs/paper-5.1.ini gives; the program prints IAE and ITAE (Table 2's columns)
-// and the convergence events of the run.
+// PT-NTSMC with T = 1 s, integrated for 50 s. Each part's parameters are its struct, set as C++
+// values; ScenarioValues checks them against the keys the parts declare, as a config would be,
+// and every part comes from its registry by name. The program prints IAE and ITAE (Table 2's
+// columns) and the convergence events of the run.
 #include <cstdio>
-#include <map>
 #include <string>
-#include <vector>
 
 #include <usvtrack/core/actuator.hpp>
 #include <usvtrack/core/closed_loop.hpp>
 #include <usvtrack/core/controller_registry.hpp>
 #include <usvtrack/core/disturbance_registry.hpp>
 #include <usvtrack/core/errors.hpp>
-#include <usvtrack/core/parameters.hpp>
 #include <usvtrack/core/reference_registry.hpp>
+#include <usvtrack/core/scenario_values.hpp>
 #include <usvtrack/core/vessel_registry.hpp>
 #include <usvtrack/integrators/simulator.hpp>
+#include <usvtrack/models/cybership2.hpp>
+#include <usvtrack/models/references.hpp>
+#include <usvtrack/models/sinusoidal_disturbance.hpp>
 
 int main() {
   using namespace usv;
   const std::string controller = "pt-ntsmc", disturbance = "sinusoid", reference = "epicycle",
                     vessel = "cybership2";
-  // The keys each part declares, and the values of the paper (the rest take their defaults).
+  // The keys of the four parts, as each declares them.
   ParameterSchema schema;
   schema.add_all(ControllerRegistry::instance().parameter_specs(*ControllerRegistry::instance().find(controller)));
   schema.add_all(DisturbanceRegistry::instance().parameter_specs(*DisturbanceRegistry::instance().find(disturbance)));
   schema.add_all(ReferenceRegistry::instance().parameter_specs(*ReferenceRegistry::instance().find(reference)));
   schema.add_all(VesselRegistry::instance().parameter_specs(*VesselRegistry::instance().find(vessel)));
-  const std::map<std::string, std::string> paper{
-      {"pt-ntsmc.predefined_time", "1"}, {"pt-ntsmc.alpha", "27/19"},   {"pt-ntsmc.b", "0.005"},
-      {"pt-ntsmc.kappa", "0.008"},       {"pt-ntsmc.delta", "4.1"},     {"pt-ntsmc.disturbance_bound_l", "20"},
-      {"pt-ntsmc.rho", "0.01"},          {"pt-ntsmc.boundary_layer", "0.01"}, {"pt-ntsmc.switching", "sat"}};
+
+  // The paper's values: eq. (56) at 20 %, eq. (55), eq. (54) with A = 10 N, w = c = 0.04; the
+  // controller's keys not set take their defaults, which are section 5.1's.
+  CybershipVesselParameters hull;
+  hull.uncertainty = Uncertainty::eq56;
+  hull.uncertainty_scale = 0.2;
+  EpicycleParameters path_shape;  // scale 0.2, A1 = 20, A2 = 1.2, w1 = 6/50, w2 = 30/50
+  const SinusoidParameters load_shape{10.0, 0.04, 0.04};
+  const Vec3 eta0(-1.0, -2.0, -pi / 6.0), nu0 = Vec3::Zero();
+  SolverOptions solver;  // BDF, rtol 1e-7, atol 1e-9: the settings of configs/paper-5.1.ini
+  solver.method = IntegrationMethod::bdf;
   try {
-    const ParameterValues values = ParameterValues::resolve(schema, paper);
+    ScenarioValues scenario(schema);
+    scenario.set("vessel.", hull).set("reference.", path_shape).set("sinusoid.", load_shape);
+    const ParameterValues values = scenario.values();  // throws ConfigError for a value out of range
 
     const VesselModels vessels = make_vessel(vessel, values);  // plant with eq. (56), nominal model
     const auto path = make_reference(reference, values);
     const auto load = make_disturbance(disturbance, values);
     const IdealActuator actuator;
-    const Vec3 eta0(-1.0, -2.0, -pi / 6.0), nu0 = Vec3::Zero();
     const auto law = make_controller(controller, ControllerSetup{*vessels.nominal, *path, 0.0, eta0, nu0}, values);
 
     ClosedLoopOptions options;
     options.convergence_tolerance = Vec3::Constant(1e-3);
     const ClosedLoop loop(ClosedLoopParts{*vessels.plant, *load, *path, actuator, *law}, options);
-    SolverOptions solver;  // BDF, rtol 1e-7, atol 1e-9: the settings of configs/paper-5.1.ini
     const SimulationResult result =
         simulate(loop, loop.initial_state(0.0, eta0, nu0), SimulationSpan{0.0, 50.0, 0.01}, solver);
     if (!result.completed) {
