@@ -7,7 +7,7 @@
 
 #include "usvtrack/studies/storage/atomic_file.hpp"
 #include "usvtrack/studies/storage/json_writer.hpp"
-#include "usvtrack/studies/execution/study_runner.hpp"
+#include "usvtrack/studies/records/study_run.hpp"
 
 namespace usv {
 
@@ -30,9 +30,5 @@ class StudyManifestWriter {
   AtomicFile file_;
   JsonWriter json_;
 };
-
-// Display name of a controller in tables: "pt-ntsmc" -> "PT-NTSMC",
-// "adaptive-pt-ntsmc" -> "Adaptive PT-NTSMC".
-std::string display_name(const std::string& controller);
 
 }  // namespace usv
