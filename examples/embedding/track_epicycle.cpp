@@ -15,6 +15,7 @@
 #include <usvtrack/core/reference_registry.hpp>
 #include <usvtrack/core/scenario_values.hpp>
 #include <usvtrack/core/vessel_registry.hpp>
+#include <usvtrack/controllers/pt_ntsmc.hpp>
 #include <usvtrack/integrators/simulator.hpp>
 #include <usvtrack/models/cybership2.hpp>
 #include <usvtrack/models/references.hpp>
@@ -31,19 +32,29 @@ int main() {
   schema.add_all(ReferenceRegistry::instance().parameter_specs(*ReferenceRegistry::instance().find(reference)));
   schema.add_all(VesselRegistry::instance().parameter_specs(*VesselRegistry::instance().find(vessel)));
 
-  // The paper's values: eq. (56) at 20 %, eq. (55), eq. (54) with A = 10 N, w = c = 0.04; the
-  // controller's keys not set take their defaults, which are section 5.1's.
+  // The paper's values: eq. (56) at 20 %, eq. (55), eq. (54) with A = 10 N, w = c = 0.04, and
+  // PT-NTSMC with T = T_c = 1 s, alpha = 27/19, b = 0.005, kappa = 0.008, delta = 4.1, l = 20,
+  // rho = h = 0.01 and the sat switching of eq. (53).
   CybershipVesselParameters hull;
   hull.uncertainty = Uncertainty::eq56;
   hull.uncertainty_scale = 0.2;
   EpicycleParameters path_shape;  // scale 0.2, A1 = 20, A2 = 1.2, w1 = 6/50, w2 = 30/50
   const SinusoidParameters load_shape{10.0, 0.04, 0.04};
+  PtNtsmcParameters law_gains;
+  law_gains.manifold.predefined_time = 1.0;
+  law_gains.manifold.settling_time = 1.0;  // T_c = T, as in section 5
+  law_gains.manifold.alpha = 27.0 / 19.0;
+  law_gains.disturbance_bound_l = 20.0;
+  law_gains.switching.rho = 0.01;
+  law_gains.switching.boundary_layer = 0.01;
+  law_gains.switching.kind = Switching::sat;
   const Vec3 eta0(-1.0, -2.0, -pi / 6.0), nu0 = Vec3::Zero();
   SolverOptions solver;  // BDF, rtol 1e-7, atol 1e-9: the settings of configs/paper-5.1.ini
   solver.method = IntegrationMethod::bdf;
   try {
     ScenarioValues scenario(schema);
     scenario.set("vessel.", hull).set("reference.", path_shape).set("sinusoid.", load_shape);
+    scenario.set("pt-ntsmc.", law_gains);
     const ParameterValues values = scenario.values();  // throws ConfigError for a value out of range
 
     const VesselModels vessels = make_vessel(vessel, values);  // plant with eq. (56), nominal model

@@ -7,6 +7,7 @@
 
 #include "usvtrack/core/controller_registry.hpp"
 #include "usvtrack/core/errors.hpp"
+#include "usvtrack/controllers/pt_ntsmc.hpp"
 #include "usvtrack/core/scenario_values.hpp"
 #include "usvtrack/models/cybership2.hpp"
 #include "usvtrack/models/references.hpp"
@@ -32,7 +33,8 @@ void check_defaults_declared(const char* prefix) {
   CHECK(parameter_texts(P{}, prefix) == parameter_texts(default_parameters<P>(), prefix));
 }
 
-// The controllers' sections as the config writes them (their structs are the controllers' own).
+// The controllers' sections as the config writes them, for the keys of the controllers a test sets
+// no struct for.
 void set_controller_sections(ScenarioValues& v, const std::string& config) {
   const auto controllers = ControllerRegistry::instance().names();
   for (const auto& [key, text] : read_ini_file(config).values)
@@ -74,6 +76,7 @@ TEST_CASE("section 5.1 made from its structs is the scenario of configs/paper-5.
       .set("sinusoid.", SinusoidParameters{10.0, 0.04, 0.04})  // eq. (54)
       .set("controller.name", "pt-ntsmc");
   set_controller_sections(v, paper51);
+  v.set("pt-ntsmc.", PtNtsmcParameters{});  // its defaults are section 5.1's: T = 1 s, alpha = 27/19, ...
   const ParameterValues from_structs = v.values();
   const ParameterValues from_text = load_scenario_values(paper51, {"simulation.duration=1"});
   test::check_same_values(scenario_schema(), from_structs, from_text);
