@@ -33,6 +33,7 @@ add_library(usvtrack_studies_setup OBJECT
   setup/key_use.cpp
   setup/plugin_loader.cpp
   setup/scenario.cpp
+  setup/scenario_settings.cpp
   setup/scenario_source.cpp)
 usvtrack_layer(usvtrack_studies_setup studies/setup core models controllers integrators)
 add_library(usvtrack_studies_storage OBJECT
