@@ -67,6 +67,7 @@ add_library(usvtrack_studies_execution OBJECT
   execution/user_exit.cpp)
 usvtrack_layer(usvtrack_studies_execution studies/execution core models controllers integrators studies/records studies/setup studies/storage)
 add_library(usvtrack_studies_reports OBJECT
+  reports/bootstrap.cpp
   reports/error_envelope.cpp
   reports/figures.cpp
   reports/metrics_table.cpp
