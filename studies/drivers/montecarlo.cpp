@@ -46,7 +46,8 @@ MetricSamples::MetricSamples() {
       using T = std::decay_t<decltype(scalar)>;
       if constexpr (std::is_same_v<T, std::string>) return;
       else if (!is_settling_column(c.name()))
-        columns_.push_back({c.name(), std::is_same_v<T, bool> || std::is_same_v<T, std::optional<bool>>, {}});
+        columns_.push_back(
+            {c.name(), std::is_same_v<T, bool> || std::is_same_v<T, std::optional<bool>>, field.range, {}});
     });
   };
   visit_run_metrics(r.metrics, add_columns);
@@ -84,7 +85,8 @@ std::vector<MetricSamples::Row> MetricSamples::rows() const {
       if (t.observed) settled.push_back(t.time);
     r.defined = settled.size();
     r.fraction = wilson_interval(settled.size(), completed_);
-    r.values = describe(settled);
+    r.values = describe_within(settled, FieldRange::non_negative, derived_seed(default_bootstrap_seed, r.metric),
+                               default_bootstrap_resamples);
     r.survival = kaplan_meier(settling_[i]);
     out.push_back(r);
   }
@@ -103,7 +105,8 @@ std::vector<MetricSamples::Row> MetricSamples::rows() const {
       for (double v : c.values) yes += v != 0.0;
       r.fraction = wilson_interval(yes, c.values.size());
     } else {
-      r.values = describe(c.values);
+      r.values = describe_within(c.values, c.range, derived_seed(default_bootstrap_seed, c.name),
+                                 default_bootstrap_resamples);
     }
     out.push_back(r);
   }
@@ -121,7 +124,7 @@ std::vector<std::pair<std::string, double>> MetricSamples::constants() const {
 
 std::vector<std::string> statistics_columns() {
   return {"metric", "kind", "runs", "n", "fraction", "fraction_low", "fraction_high", "mean", "mean_low", "mean_high",
-          "std", "min", "q05", "q25", "median", "q75", "q95", "max", "km_median"};
+          "interval_method", "resamples", "std", "min", "q05", "q25", "median", "q75", "q95", "max", "km_median"};
 }
 
 std::vector<std::vector<std::string>> statistics_cells(const MetricSamples& samples) {
@@ -136,11 +139,14 @@ std::vector<std::vector<std::string>> statistics_cells(const MetricSamples& samp
     else row.insert(row.end(), {"", "", ""});
     const auto& v = r.values;
     if (r.kind != MetricSamples::Kind::flag && v.count > 0)
-      row.insert(row.end(), {format_real(v.mean), cell(v.mean_low), cell(v.mean_high), format_real(v.standard_deviation),
+      row.insert(row.end(), {format_real(v.mean), cell(v.mean_low), cell(v.mean_high), to_string(v.interval_method),
+                             v.resamples ? std::to_string(v.resamples) : "", format_real(v.standard_deviation),
                              format_real(v.min), format_real(v.q05), format_real(v.q25), format_real(v.median),
                              format_real(v.q75), format_real(v.q95), format_real(v.max)});
+    else if (r.kind == MetricSamples::Kind::flag)
+      row.insert(row.end(), {"", "", "", "wilson", "", "", "", "", "", "", "", "", ""});
     else
-      row.insert(row.end(), 11, "");
+      row.insert(row.end(), 13, "");
     row.push_back(r.survival ? cell(r.survival->median) : "");
     rows.push_back(std::move(row));
   }
@@ -160,15 +166,21 @@ std::string statistics_markdown(const MetricSamples& samples) {
         (failed ? "; the " + std::to_string(failed) + " failed runs are left out of every statistic below (runs.csv "
                   "says why they failed)"
                 : "") +
-        ". Intervals are 95%: Wilson score intervals for fractions, Student-t intervals for means.\n\n";
+        ". Intervals are 95%: Wilson score intervals for fractions; for a mean, one that stays inside the values the "
+        "metric can take: the BCa bootstrap (" + std::to_string(default_bootstrap_resamples) +
+        " resamples, seed " + std::to_string(default_bootstrap_seed) +
+        ", each metric resampled by a stream of its own) for a non-negative metric or a fraction, the percentile "
+        "bootstrap where BCa is undefined (all values equal), Student's t for a signed one; the column 'interval' "
+        "names each row's method.\n\n";
 
   std::vector<std::vector<std::string>> settling, flags, values;
   for (const auto& r : samples.rows()) {
     if (r.kind == MetricSamples::Kind::settling_time) {
       const auto& f = *r.fraction;
       const auto& v = r.values;
-      std::string among = "-", median = "-", q95 = "-", worst = "-";
+      std::string among = "-", median = "-", q95 = "-", worst = "-", method = "-";
       if (v.count > 0) {
+        if (v.interval_method != IntervalMethod::none) method = to_string(v.interval_method);
         among = fixed(v.mean) + (v.mean_low ? " [" + fixed(v.mean_low) + ", " + fixed(v.mean_high) + "]" : "");
         median = fixed(v.median);
         q95 = fixed(v.q95);
@@ -177,7 +189,7 @@ std::string statistics_markdown(const MetricSamples& samples) {
       settling.push_back({r.metric.substr(std::string("settling_time_").size()),
                           std::to_string(f.successes) + " of " + std::to_string(f.trials) + " (" + percent(f.fraction) +
                               ")",
-                          "[" + percent(f.low) + ", " + percent(f.high) + "]", among, median, q95, worst,
+                          "[" + percent(f.low) + ", " + percent(f.high) + "]", among, method, median, q95, worst,
                           r.survival->median ? fixed(r.survival->median) : "not reached (fewer than half settle)"});
     } else if (r.kind == MetricSamples::Kind::flag) {
       const auto& f = *r.fraction;
@@ -188,6 +200,7 @@ std::string statistics_markdown(const MetricSamples& samples) {
       const auto& v = r.values;
       values.push_back({r.metric, std::to_string(v.count), short_number(v.mean),
                         v.mean_low ? "[" + short_number(*v.mean_low) + ", " + short_number(*v.mean_high) + "]" : "-",
+                        v.interval_method == IntervalMethod::none ? "-" : to_string(v.interval_method),
                         short_number(v.standard_deviation), short_number(v.min), short_number(v.q05),
                         short_number(v.median), short_number(v.q95), short_number(v.max)});
     }
@@ -197,14 +210,14 @@ std::string statistics_markdown(const MetricSamples& samples) {
         "times are those of the settled runs only; the Kaplan-Meier median uses every run, a censored one counted "
         "as not settled by t_end - hold.\n\n";
   md += markdown_table({"DOF", "settled", "95% interval", "settling time of the settled runs: mean [95% interval] (s)",
-                        "median (s)", "95% (s)", "max (s)", "Kaplan-Meier median, all runs (s)"},
+                        "interval", "median (s)", "95% (s)", "max (s)", "Kaplan-Meier median, all runs (s)"},
                        settling) +
         "\n";
   if (!flags.empty())
     md += "## Flags\n\n" +
           markdown_table({"flag", "true in", "fraction", "95% interval", "note"}, flags) + "\n";
   md += "## Metrics over the completed runs\n\n" +
-        markdown_table({"metric", "n", "mean", "95% interval of the mean", "std", "min", "5%", "median", "95%", "max"},
+        markdown_table({"metric", "n", "mean", "95% interval of the mean", "interval", "std", "min", "5%", "median", "95%", "max"},
                        values);
   const auto constants = samples.constants();
   if (!constants.empty()) {

@@ -12,6 +12,7 @@
 #include <utility>
 #include <vector>
 
+#include "usvtrack/studies/reports/bootstrap.hpp"
 #include "usvtrack/studies/reports/statistics.hpp"
 #include "usvtrack/studies/drivers/sweep.hpp"
 
@@ -33,7 +34,8 @@ class MetricSamples {
     std::size_t runs = 0;                 // completed runs
     std::size_t defined = 0;              // runs where the value is defined (value, flag) or settled
     std::optional<Proportion> fraction;   // flag: true among defined; settling_time: settled among runs
-    SampleStatistics values;              // value; settling_time: of the settled runs only
+    SampleStatistics values;              // value; settling_time: of the settled runs only (describe_within
+                                          // by the field's range, each metric its own bootstrap stream)
     std::optional<KaplanMeier> survival;  // settling_time
   };
   // Settling rows first (x, y, psi, overall), then the other columns in field order; a column
@@ -48,6 +50,7 @@ class MetricSamples {
   struct Sample {
     std::string name;
     bool flag = false;
+    FieldRange range = FieldRange::real;  // chooses the interval of its mean
     std::vector<double> values;
   };
   std::vector<Sample> columns_;

@@ -28,6 +28,15 @@ std::string Column::unit() const {
   return all.substr(start, end == std::string::npos ? std::string::npos : end - start);
 }
 
+const char* to_string(FieldRange range) {
+  switch (range) {
+    case FieldRange::real: return "real";
+    case FieldRange::non_negative: return ">= 0";
+    case FieldRange::unit_interval: return "[0, 1]";
+  }
+  return "real";
+}
+
 std::string scalar_text(double v) { return format_real(v); }
 std::string scalar_text(const std::optional<double>& v) { return v ? format_real(*v) : std::string(); }
 std::string scalar_text(bool v) { return v ? "1" : "0"; }
@@ -123,7 +132,7 @@ std::string cell_text(std::string s) {
 }  // namespace
 
 std::string result_fields_markdown() {
-  std::string md = "| column in runs.csv, metrics.csv | unit | summary.json | meaning |\n|---|---|---|---|\n";
+  std::string md = "| column in runs.csv, metrics.csv | unit | range | summary.json | meaning |\n|---|---|---|---|---|\n";
   StudyRunResult r;
   auto row = [&](bool metric) {
     return [&md, metric](const FieldInfo& field, const auto& value) {
@@ -141,7 +150,10 @@ std::string result_fields_markdown() {
       if (!field.tabulated) columns = "(timings.csv: `" + std::string(field.name) + "`)";
       std::string where = "`" + summary_path(field.name, metric) + "`";
       if (field.axes != FieldAxes::none) where += " (3 values)";
-      md += "| " + columns + " | " + cell_text(units.empty() ? "-" : units) + " | " + where + " | " +
+      const bool numeric = !std::is_same_v<std::decay_t<decltype(value)>, std::string> &&
+                           !std::is_same_v<std::decay_t<decltype(value)>, RunStatus>;
+      md += "| " + columns + " | " + cell_text(units.empty() ? "-" : units) + " | " +
+            (numeric ? to_string(field.range) : "-") + " | " + where + " | " +
             cell_text(field.description) + " |\n";
     };
   };

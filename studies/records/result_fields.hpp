@@ -23,11 +23,18 @@ namespace usv {
 // X, Y, N (body frame).
 enum class FieldAxes { none, dof, body };
 
+// The values a field can take, which chooses the interval its statistics give (a mean's interval
+// must stay inside them: studies/reports/statistics.hpp): any real (Student's t), a non-negative
+// quantity or a fraction in [0, 1] (the bootstrap). A 1/0 flag is a proportion whatever its range.
+enum class FieldRange { real, non_negative, unit_interval };
+const char* to_string(FieldRange range);  // "real", ">= 0", "[0, 1]"
+
 struct FieldInfo {
   const char* name;         // summary.json key; the column is name or name_<component>
   FieldAxes axes = FieldAxes::none;
   const char* unit = "";    // one unit, or one per component separated by '|' ("m s|m s|rad s")
   const char* description = "";
+  FieldRange range = FieldRange::real;
   bool tabulated = true;    // in runs.csv, metrics.csv and the statistics (wall_s is not: timings.csv)
 };
 
@@ -60,59 +67,60 @@ void for_each_column(const FieldInfo& field, T& value, F&& f) {
 template <class Metrics, class Visit>
 void visit_run_metrics(Metrics& m, Visit&& visit) {
   using A = FieldAxes;
-  visit(FieldInfo{"duration", A::none, "s", "simulated time the integrals cover (t_end - t0)"}, m.duration);
-  visit(FieldInfo{"iae", A::dof, "m s|m s|rad s", "IAE, the integral of |eta_e,i| over the run (Table 2, 4)"}, m.iae);
-  visit(FieldInfo{"itae", A::dof, "m s^2|m s^2|rad s^2", "ITAE, the integral of t |eta_e,i| over the run (Table 3, 5)"},
+  using R = FieldRange;
+  visit(FieldInfo{"duration", A::none, "s", "simulated time the integrals cover (t_end - t0)", R::non_negative}, m.duration);
+  visit(FieldInfo{"iae", A::dof, "m s|m s|rad s", "IAE, the integral of |eta_e,i| over the run (Table 2, 4)", R::non_negative}, m.iae);
+  visit(FieldInfo{"itae", A::dof, "m s^2|m s^2|rad s^2", "ITAE, the integral of t |eta_e,i| over the run (Table 3, 5)", R::non_negative},
         m.itae);
-  visit(FieldInfo{"control_energy", A::body, "N^2 s|N^2 s|N^2 m^2 s", "the integral of tau_applied,i^2"},
+  visit(FieldInfo{"control_energy", A::body, "N^2 s|N^2 s|N^2 m^2 s", "the integral of tau_applied,i^2", R::non_negative},
         m.control_energy);
-  visit(FieldInfo{"convergence_tolerance", A::none, "m, m, rad", "the band: |eta_e,i| below it counts as converged"},
+  visit(FieldInfo{"convergence_tolerance", A::none, "m, m, rad", "the band: |eta_e,i| below it counts as converged", R::non_negative},
         m.tolerance);
-  visit(FieldInfo{"settling_hold", A::none, "s", "how long the run must go on after t_s for a DOF to count as settled"},
+  visit(FieldInfo{"settling_hold", A::none, "s", "how long the run must go on after t_s for a DOF to count as settled", R::non_negative},
         m.settling_hold);
   visit(FieldInfo{"convergence_time", A::dof, "s",
                   "t_s: the last entry into the band, when the error stays inside to the end and the run goes on for "
-                  "at least settling_hold after it; empty when censored"},
+                  "at least settling_hold after it; empty when censored", R::non_negative},
         m.convergence_time);
   visit(FieldInfo{"censored", A::dof, "",
                   "1 when the DOF did not settle by t_end (outside the band at the end, or inside for less than "
-                  "settling_hold), 0 when it settled"},
+                  "settling_hold), 0 when it settled", R::unit_interval},
         m.censored);
-  visit(FieldInfo{"first_entry_time", A::dof, "s", "the first time inside the band; empty if never"}, m.first_entry);
-  visit(FieldInfo{"tolerance_crossings", A::dof, "", "crossings of the band's edge, either way, located by rootfinding"},
+  visit(FieldInfo{"first_entry_time", A::dof, "s", "the first time inside the band; empty if never", R::non_negative}, m.first_entry);
+  visit(FieldInfo{"tolerance_crossings", A::dof, "", "crossings of the band's edge, either way, located by rootfinding", R::non_negative},
         m.tolerance_crossings);
-  visit(FieldInfo{"convergence_time_overall", A::none, "s", "the latest t_s of the three DOFs; empty unless all settled"},
+  visit(FieldInfo{"convergence_time_overall", A::none, "s", "the latest t_s of the three DOFs; empty unless all settled", R::non_negative},
         m.convergence_time_overall);
-  visit(FieldInfo{"converged", A::none, "", "1 when all three DOFs settled"}, m.converged);
+  visit(FieldInfo{"converged", A::none, "", "1 when all three DOFs settled", R::unit_interval}, m.converged);
   visit(FieldInfo{"converged_within_T", A::none, "",
                   "1 when all three settled by T, 0 when some DOF was outside its band after T, empty when the run "
-                  "cannot tell (no T, or inside from T on but for less than settling_hold)"},
+                  "cannot tell (no T, or inside from T on but for less than settling_hold)", R::unit_interval},
         m.converged_within_T);
-  visit(FieldInfo{"predefined_time", A::none, "s", "the controller's predefined time T; empty without one"},
+  visit(FieldInfo{"predefined_time", A::none, "s", "the controller's predefined time T; empty without one", R::non_negative},
         m.predefined_time);
   visit(FieldInfo{"steady_state_start", A::none, "s",
-                  "the start of the after-T window (simulation.steady_state_start, else T); empty without one"},
+                  "the start of the after-T window (simulation.steady_state_start, else T); empty without one", R::non_negative},
         m.steady_state_start);
   visit(FieldInfo{"fraction_in_band_after_T", A::dof, "",
-                  "the fraction of the after-T window spent inside the band (from the located crossings)"},
+                  "the fraction of the after-T window spent inside the band (from the located crossings)", R::unit_interval},
         m.fraction_in_band_after_T);
   visit(FieldInfo{"sup_abs_error_after_T", A::dof, "m|m|rad",
-                  "the largest |eta_e,i| over the output samples of the after-T window"},
+                  "the largest |eta_e,i| over the output samples of the after-T window", R::non_negative},
         m.sup_abs_error_after_T);
-  visit(FieldInfo{"peak_tau", A::body, "N|N|N m", "the largest |tau_applied,i| over the output samples"}, m.peak_tau);
-  visit(FieldInfo{"peak_tau_commanded", A::body, "N|N|N m", "the largest |tau_commanded,i| over the output samples"},
+  visit(FieldInfo{"peak_tau", A::body, "N|N|N m", "the largest |tau_applied,i| over the output samples", R::non_negative}, m.peak_tau);
+  visit(FieldInfo{"peak_tau_commanded", A::body, "N|N|N m", "the largest |tau_commanded,i| over the output samples", R::non_negative},
         m.peak_tau_commanded);
   visit(FieldInfo{"tau_total_variation", A::body, "N|N|N m",
-                  "the sum of |tau_applied,i(t_k+1) - tau_applied,i(t_k)| over the output samples"},
+                  "the sum of |tau_applied,i(t_k+1) - tau_applied,i(t_k)| over the output samples", R::non_negative},
         m.tau_total_variation);
-  visit(FieldInfo{"chattering_index", A::body, "N/s|N/s|N m/s", "tau_total_variation per second of simulated time"},
+  visit(FieldInfo{"chattering_index", A::body, "N/s|N/s|N m/s", "tau_total_variation per second of simulated time", R::non_negative},
         m.chattering_index);
   visit(FieldInfo{"saturated_fraction", A::body, "",
                   "the fraction of the output samples with |tau_commanded,i| above the actuator's limit; empty "
-                  "without a limit"},
+                  "without a limit", R::unit_interval},
         m.saturated_fraction);
   visit(FieldInfo{"input_statistics_samples", A::none, "", "the output samples the peak, variation and saturated "
-                                                           "fraction were taken from"},
+                                                           "fraction were taken from", R::non_negative},
         m.samples);
 }
 
@@ -132,10 +140,11 @@ void visit_run_identity(Result& r, Visit&& visit) {
 template <class Result, class Visit>
 void visit_run_cost(Result& r, Visit&& visit) {
   using A = FieldAxes;
-  visit(FieldInfo{"t_final", A::none, "s", "where the run ended (t_end, or where the solver stopped)"}, r.t_final);
-  visit(FieldInfo{"steps", A::none, "", "integrator steps"}, r.steps);
-  visit(FieldInfo{"rhs_evals", A::none, "", "right-hand side evaluations"}, r.rhs_evals);
-  visit(FieldInfo{"wall_s", A::none, "s", "wall-clock time of the run (timings.csv)", false}, r.wall_s);
+  using R = FieldRange;
+  visit(FieldInfo{"t_final", A::none, "s", "where the run ended (t_end, or where the solver stopped)", R::non_negative}, r.t_final);
+  visit(FieldInfo{"steps", A::none, "", "integrator steps", R::non_negative}, r.steps);
+  visit(FieldInfo{"rhs_evals", A::none, "", "right-hand side evaluations", R::non_negative}, r.rhs_evals);
+  visit(FieldInfo{"wall_s", A::none, "s", "wall-clock time of the run (timings.csv)", R::non_negative, false}, r.wall_s);
 }
 
 // Every field of a StudyRunResult: identity, metrics, cost.

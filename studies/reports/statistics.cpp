@@ -5,10 +5,23 @@
 
 #include <boost/math/distributions/students_t.hpp>
 
+#include "usvtrack/studies/reports/bootstrap.hpp"
+
 namespace usv {
 
 namespace {
 constexpr double z95 = 1.959963984540054;  // the 0.975 quantile of the standard normal
+}
+
+const char* to_string(IntervalMethod method) {
+  switch (method) {
+    case IntervalMethod::none: return "";
+    case IntervalMethod::student_t: return "student_t";
+    case IntervalMethod::bca: return "bca";
+    case IntervalMethod::percentile: return "percentile";
+    case IntervalMethod::wilson: return "wilson";
+  }
+  return "";
 }
 
 double quantile(const std::vector<double>& sorted, double p) {
@@ -40,6 +53,7 @@ SampleStatistics describe(std::vector<double> values) {
                         std::sqrt(static_cast<double>(s.count));
     s.mean_low = s.mean - half;
     s.mean_high = s.mean + half;
+    s.interval_method = IntervalMethod::student_t;
   }
   s.min = values.front();
   s.max = values.back();
@@ -48,6 +62,18 @@ SampleStatistics describe(std::vector<double> values) {
   s.median = quantile(values, 0.5);
   s.q75 = quantile(values, 0.75);
   s.q95 = quantile(values, 0.95);
+  return s;
+}
+
+SampleStatistics describe_within(std::vector<double> values, FieldRange range, std::uint64_t seed,
+                                 std::size_t resamples) {
+  if (range == FieldRange::real || values.size() < 2) return describe(std::move(values));
+  const BootstrapInterval interval = bootstrap_mean_interval(values, confidence_level, resamples, seed);
+  SampleStatistics s = describe(std::move(values));
+  s.mean_low = interval.low;
+  s.mean_high = interval.high;
+  s.interval_method = interval.method == BootstrapMethod::bca ? IntervalMethod::bca : IntervalMethod::percentile;
+  s.resamples = interval.resamples;
   return s;
 }
 

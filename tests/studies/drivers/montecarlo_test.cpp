@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <string>
 
+#include "usvtrack/studies/drivers/montecarlo.hpp"
 #include "usvtrack/studies/execution/progress.hpp"
 #include "tests/studies/cli_test_support.hpp"
 
@@ -38,7 +39,7 @@ TEST_CASE("montecarlo runs one realization per seed and summarizes every metric 
   CHECK_THAT(runs, Catch::StartsWith("index,waves.seed,controller,status,reason,"));
   CHECK_THAT(runs, Catch::Contains("\n0,11,") && Catch::Contains("\n3,14,"));
   const CsvTable stats = read_csv_table(out / "statistics.csv");
-  REQUIRE(stats.header.size() == 19);
+  REQUIRE(stats.header.size() == 21);
   CHECK(stats.header[0] == "metric");
   auto row_of = [&](const std::string& metric) {
     for (std::size_t i = 0; i < stats.rows.size(); ++i)
@@ -54,6 +55,11 @@ TEST_CASE("montecarlo runs one realization per seed and summarizes every metric 
   CHECK(stats.number(iae, "std") > 0.0);
   CHECK(stats.number(iae, "mean_low") < stats.number(iae, "mean"));
   CHECK(stats.number(iae, "mean") < stats.number(iae, "mean_high"));
+  // IAE is non-negative: its interval is the bootstrap's, inside the values' range.
+  CHECK_THAT(stats.cell(iae, "interval_method"), Catch::Matches("bca|percentile"));
+  CHECK(stats.number(iae, "resamples") == 2000);
+  CHECK(stats.number(iae, "mean_low") >= stats.number(iae, "min"));
+  CHECK(stats.number(iae, "mean_high") <= stats.number(iae, "max"));
   // 1 s is shorter than T = 3 s: no DOF settles, and the settled fraction says so with its interval.
   const std::size_t x = row_of("settling_time_x");
   CHECK(stats.cell(x, "kind") == "settling_time");
@@ -62,6 +68,7 @@ TEST_CASE("montecarlo runs one realization per seed and summarizes every metric 
   CHECK(stats.number(x, "fraction") == 0.0);
   CHECK(stats.number(x, "fraction_high") == Approx(3.8415 / (4 + 3.8415)).epsilon(1e-3));
   CHECK(stats.cell(x, "mean").empty());
+  CHECK(stats.cell(x, "interval_method").empty());  // no settled run: no mean, no interval
   // Columns that are the same in every run are listed in statistics.md, not as rows.
   for (const auto& row : stats.rows) CHECK(row[0] != "duration");
   CHECK_THAT(read_text(out / "statistics.md"), Catch::Contains("The same in every completed run: duration = 1"));
@@ -102,4 +109,47 @@ TEST_CASE("montecarlo writes the realizations' time series only when asked for t
   for (const char* run : {"0", "1"}) CHECK(fs::exists(with_series / "runs" / run / "timeseries.csv"));
   // Writing the series does not change a metric.
   CHECK(read_text(summaries_only / "runs.csv") == read_text(with_series / "runs.csv"));
+}
+
+TEST_CASE("each statistics row's interval stays inside its metric's range and names its method") {
+  // A saturated fraction above 0 in one run of 40: Student's t ran below 0 for it.
+  MetricSamples samples;
+  for (int i = 0; i < 40; ++i) {
+    StudyRunResult r;
+    r.status = RunStatus::completed;
+    r.t_final = 10.0;
+    r.metrics.saturated_fraction = {i == 7 ? 0.02 : 0.0, 0.0, i % 2 ? 0.5 : 0.25};
+    r.metrics.iae = Vec3(1.0 + i, 2.0, 3.0);
+    r.metrics.converged_within_T = i % 4 == 0;
+    r.metrics.convergence_time = {std::optional<double>(1.0 + 0.1 * i), std::nullopt, std::nullopt};
+    samples.add(r);
+  }
+  CsvTable stats;
+  auto records = csv_records(statistics_csv(samples));
+  stats.header = records.front();
+  stats.rows.assign(records.begin() + 1, records.end());
+  auto row_of = [&](const std::string& metric) {
+    for (std::size_t i = 0; i < stats.rows.size(); ++i)
+      if (stats.rows[i][0] == metric) return i;
+    FAIL("no row " << metric);
+    return std::size_t{0};
+  };
+  const std::size_t sat = row_of("saturated_fraction_X");
+  CHECK(stats.cell(sat, "interval_method") == "bca");
+  CHECK(stats.number(sat, "mean_low") >= 0.0);
+  CHECK(stats.number(sat, "mean_high") <= 0.02);
+  const std::size_t half = row_of("saturated_fraction_N");
+  CHECK(stats.number(half, "mean_low") >= 0.25);
+  CHECK(stats.number(half, "mean_high") <= 0.5);
+  CHECK(stats.cell(row_of("iae_x"), "interval_method") == "bca");
+  CHECK(stats.cell(row_of("converged_within_T"), "interval_method") == "wilson");
+  CHECK(stats.cell(row_of("converged_within_T"), "resamples").empty());
+  const std::size_t settle = row_of("settling_time_x");
+  CHECK(stats.cell(settle, "interval_method") == "bca");  // the settled runs' mean; the fraction is Wilson's
+  CHECK(stats.number(settle, "mean_low") >= 1.0);
+  // The same samples give the same table: each row's resamples are seeded.
+  CHECK(statistics_csv(samples) == statistics_csv(samples));
+  const std::string md = statistics_markdown(samples);
+  CHECK_THAT(md, Catch::Contains("BCa bootstrap (2000 resamples, seed 1"));
+  CHECK_THAT(md, Catch::Contains("| saturated_fraction_X | 40 |"));
 }
