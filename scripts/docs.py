@@ -344,7 +344,7 @@ def block_mc20(tool):
         r = stats[m]
         rows.append([m, "mean %s [%s, %s]" % (g4(number(r["mean"])), g4(number(r["mean_low"])), g4(number(r["mean_high"]))),
                      "median " + g4(number(r["median"])), "max " + g4(number(r["max"]))])
-    return table(["DOF or metric", "settled [95% Wilson] / mean [95% t]", "t_s mean of the settled runs (s)",
+    return table(["DOF or metric", "settled [95% Wilson] / mean [95% BCa bootstrap]", "t_s mean of the settled runs (s)",
                   "Kaplan-Meier median (s)"], rows)
 
 
