@@ -464,6 +464,12 @@ def documented_columns(outputs_md, tool, reproduce):
     for name in ("runs.csv", "statistics.csv", "comparison.csv", "claims.csv"):
         with open(os.path.join(ensemble, name)) as f:
             need("ensemble " + name if name != "runs.csv" else name, next(csv.reader(f)))
+    saltelli = tool.folder("outputs-saltelli")
+    tool("ensemble", "--config", os.path.join(CONFIGS, "paper-5.2.ini"), "--members", "2", "--design", "saltelli",
+         "--vary", "initial.eta.x ~ uniform(-3, 3)", "--set", "simulation.duration=0.2", "--no-figures", "--quiet",
+         "--out", saltelli)
+    with open(os.path.join(saltelli, "sensitivity.csv")) as f:
+        need("ensemble sensitivity.csv", next(csv.reader(f)))
     claims = tool.verify("outputs-claims", "paper-5.2.ini", "simulation.duration=1", controller="adaptive-pt-ntsmc")
     need("claims.json", [k for k in claims.keys() if not k.startswith("controller.")])
     need("claims.json claims", claims["claims"][0].keys())

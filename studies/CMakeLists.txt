@@ -71,6 +71,7 @@ add_library(usvtrack_studies_reports OBJECT
   reports/error_envelope.cpp
   reports/figures.cpp
   reports/metrics_table.cpp
+  reports/sobol_indices.cpp
   reports/statistics.cpp)
 usvtrack_layer(usvtrack_studies_reports studies/reports core models controllers integrators studies/records studies/setup studies/storage studies/execution)
 add_library(usvtrack_studies_claims OBJECT
@@ -87,6 +88,7 @@ add_library(usvtrack_studies_drivers OBJECT
   drivers/ensemble_design.cpp
   drivers/ensemble_draws.cpp
   drivers/ensemble_members.cpp
+  drivers/ensemble_sensitivity.cpp
   drivers/montecarlo.cpp
   drivers/paired_comparison.cpp
   drivers/reproduce.cpp

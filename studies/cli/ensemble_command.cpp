@@ -25,7 +25,8 @@ int command_ensemble(int argc, char** argv) {
       "vary", po::value<std::vector<std::string>>()->composing(),
       "a drawn key: --vary 'KEY ~ DISTRIBUTION' (repeatable; also the config's [ensemble] section)")(
       "design", po::value<std::string>()->default_value("random"),
-      "where the members' draws fall: random, lhs (Latin hypercube) or sobol")(
+      "where the members' draws fall: random, lhs (Latin hypercube), sobol or saltelli (Sobol indices: N base "
+      "points, N (k + 2) members for k drawn keys)")(
       "seed", po::value<long>()->default_value(1), "the study seed the design follows from (0 or more)")(
       "controllers", po::value<std::string>(),
       "a paired comparison: each controller (NAME or NAME[key=value,...]) on every member's same draws")(
@@ -43,7 +44,11 @@ int command_ensemble(int argc, char** argv) {
           "integer(FIRST, LAST), sequence(FIRST) (member i takes FIRST + i); a 3-vector key by component\n"
           "(initial.eta.x ~ uniform(-3, 3)). The draws are also read from the lines KEY ~ DISTRIBUTION of the\n"
           "config's [ensemble] section. --design: random (independent), lhs (a Latin hypercube) or sobol (Sobol's\n"
-          "sequence with a random digital shift), all following from --seed. A random sea differs between\n"
+          "sequence with a random digital shift), all following from --seed; saltelli: Saltelli's design for\n"
+          "global sensitivity, N base points of two quasi-random matrices A and B, each with its k mixes A_B^i\n"
+          "(N (k + 2) members for k drawn keys, no sequence draw), and DIR/sensitivity.csv and sensitivity.md\n"
+          "with the first-order and total Sobol indices of every metric for every drawn key (their 95% bootstrap\n"
+          "intervals): which key moves a metric most. A random sea differs between\n"
           "members only when its seed is drawn (waves.seed ~ integer(1, 1000000), or sequence(1)).\n"
           "With --controllers A,B,... every controller runs on each member's same draws and sea (common random\n"
           "numbers), and DIR/comparison.csv and comparison.md give, per metric and DOF, each controller against\n"

@@ -57,6 +57,11 @@ EnsembleTables::EnsembleTables(const StudyPlan& plan)
   runs_csv_.write(runs_header(layout_));
   timings_csv_.write(timings_header());
   if (!layout_.controllers.empty()) paired_.emplace(layout_.controllers);
+  if (layout_.base_points > 0)
+    sensitivity_.emplace(layout_.controllers.empty()
+                             ? std::vector<std::string>{plan.base_values().text("controller.name")}
+                             : layout_.controllers,
+                         layout_.drawn, layout_.base_points);
 }
 
 void EnsembleTables::add(std::size_t index, const StudyRunSpec& spec, const StudyRunResult& result) {
@@ -66,6 +71,7 @@ void EnsembleTables::add(std::size_t index, const StudyRunSpec& spec, const Stud
   const std::size_t controllers = layout_.controller_count();
   samples_[index % controllers].add(result);
   if (paired_) paired_->add(index / controllers, index % controllers, result);
+  if (sensitivity_) sensitivity_->add(index / controllers, index % controllers, result);
 }
 
 void EnsembleTables::finish() {
@@ -80,7 +86,9 @@ void EnsembleTables::finish() {
   std::string csv = csv_line(columns);
   std::string md = "# Ensemble\n\nScenario: `" + (plan_.config_path().empty() ? std::string("defaults") : plan_.config_path()) +
                    "`, " + std::to_string(layout_.members) + " members drawing " + drawn_list(layout_) + " by the " +
-                   layout_.design + " design from seed " + std::to_string(layout_.seed) + ", " +
+                   layout_.design + " design" +
+                   (layout_.base_points ? " (" + std::to_string(layout_.base_points) + " base points)" : "") +
+                   " from seed " + std::to_string(layout_.seed) + ", " +
                    (paired ? "each run for every controller on the same draws" : "one controller") + ".\n\n";
   for (std::size_t c = 0; c < samples_.size(); ++c) {
     const std::string label = paired ? layout_.controllers[c] : plan_.base_values().text("controller.name");
@@ -93,6 +101,11 @@ void EnsembleTables::finish() {
   }
   write_file_atomically(dir + "statistics.csv", csv);
   write_file_atomically(dir + "statistics.md", md);
+  if (sensitivity_) {
+    write_file_atomically(dir + "sensitivity.csv", sensitivity_csv(*sensitivity_));
+    write_file_atomically(dir + "sensitivity.md", "# Ensemble: global sensitivity\n\n" +
+                                                      sensitivity_markdown(*sensitivity_));
+  }
   if (!paired) return;
 
   for (const auto& text : layout_.claims)

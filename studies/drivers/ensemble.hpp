@@ -9,7 +9,10 @@
 //                   controller, and statistics.md;
 //   comparison.csv  paired: every metric of each controller against the first
 //                   (studies/drivers/paired_comparison.hpp); comparison.md; claims.csv with the
-//                   verdict of each --claim.
+//                   verdict of each --claim;
+//   sensitivity.csv a Saltelli design (--design saltelli): the first-order and total Sobol indices of
+//                   every metric for every drawn key, per controller (ensemble_sensitivity.hpp);
+//                   sensitivity.md.
 // A Monte Carlo study is the ensemble of one draw, `SEED_KEY ~ sequence(FIRST)`; the montecarlo
 // command stays as it is, with its envelope.
 #include <memory>
@@ -17,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "usvtrack/studies/drivers/ensemble_sensitivity.hpp"
 #include "usvtrack/studies/drivers/montecarlo.hpp"
 #include "usvtrack/studies/drivers/paired_comparison.hpp"
 #include "usvtrack/studies/drivers/study_tables.hpp"
@@ -44,6 +48,7 @@ class EnsembleTables : public StudyTables {
   StudyManifestWriter manifest_;
   std::vector<MetricSamples> samples_;  // per controller
   std::optional<PairedSamples> paired_;
+  std::optional<SensitivitySamples> sensitivity_;  // a Saltelli design
   std::vector<ClaimJudgement> judgements_;
 };
 

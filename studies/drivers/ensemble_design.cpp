@@ -30,9 +30,10 @@ EnsembleDesign parse_ensemble_design(const std::string& text, const std::string&
   if (word == "random") return EnsembleDesign::random;
   if (word == "lhs" || word == "latin-hypercube") return EnsembleDesign::latin_hypercube;
   if (word == "sobol") return EnsembleDesign::sobol;
+  if (word == "saltelli") return EnsembleDesign::saltelli;
   throw ConfigError(origin + " '" + printable(word) +
                     "': unknown design; allowed: random (independent draws), lhs (a Latin hypercube), sobol (Sobol's "
-                    "quasi-random sequence)");
+                    "quasi-random sequence), saltelli (Saltelli's design for Sobol indices)");
 }
 
 const char* design_name(EnsembleDesign design) {
@@ -40,14 +41,37 @@ const char* design_name(EnsembleDesign design) {
     case EnsembleDesign::random: return "random";
     case EnsembleDesign::latin_hypercube: return "lhs";
     case EnsembleDesign::sobol: return "sobol";
+    case EnsembleDesign::saltelli: return "saltelli";
   }
   return "random";
+}
+
+std::size_t saltelli_members(std::size_t base_points, std::size_t dimensions) {
+  return base_points * (dimensions + 2);
 }
 
 std::vector<double> design_points(EnsembleDesign design, std::size_t members, std::size_t dimensions,
                                   std::uint64_t seed) {
   std::vector<double> points(members * dimensions);
   if (points.empty()) return points;
+  if (design == EnsembleDesign::saltelli) {
+    const std::size_t d = dimensions, n = members / (d + 2);
+    constexpr std::size_t max_dimension = boost::random::detail::qrng_tables::sobol::max_dimension;
+    if (2 * d > max_dimension)
+      throw ConfigError("--design saltelli: " + std::to_string(d) + " drawn keys need " + std::to_string(2 * d) +
+                        " dimensions of the Sobol table, which has " + std::to_string(max_dimension) +
+                        "; allowed: at most " + std::to_string(max_dimension / 2) + " drawn keys");
+    const std::vector<double> ab = design_points(EnsembleDesign::sobol, n, 2 * d, seed);
+    for (std::size_t j = 0; j < n; ++j) {
+      const double* a = &ab[j * 2 * d];
+      const double* b = a + d;
+      for (std::size_t r = 0; r < d + 2; ++r) {
+        double* p = &points[(j * (d + 2) + r) * d];
+        for (std::size_t i = 0; i < d; ++i) p[i] = r == 1 || (r >= 2 && i == r - 2) ? b[i] : a[i];
+      }
+    }
+    return points;
+  }
   std::mt19937_64 engine(seed);
   switch (design) {
     case EnsembleDesign::random:
@@ -83,6 +107,7 @@ std::vector<double> design_points(EnsembleDesign design, std::size_t members, st
         }
       break;
     }
+    case EnsembleDesign::saltelli: break;  // made above from the Sobol design
   }
   return points;
 }

@@ -266,14 +266,21 @@ StudyPlan plan_ensemble(const EnsembleRequest& request, const PlanWords& words) 
       throw ConfigError(origin + ": '" + d.name + "': " + d.distribution.text + " over " +
                         std::to_string(request.members) + " members passes the largest integer; allowed: a first "
                         "value up to " + std::to_string(std::numeric_limits<long>::max() - (request.members - 1)));
+    if (design == EnsembleDesign::saltelli && !d.distribution.draws())
+      throw ConfigError(origin + ": '" + d.name + "' ~ " + d.distribution.text +
+                        " differs on every member, so a Saltelli design's mixes would differ by more than their one "
+                        "input; allowed with " + words.design + " saltelli: distributions that draw, integer(FIRST, "
+                        "LAST) for a seed");
     spec.drawn.push_back(std::move(d));
   }
+  if (design == EnsembleDesign::saltelli) spec.members = saltelli_members(spec.members, spec.drawn.size());
 
   EnsembleLayout layout;
   layout.members = spec.members;
   for (const auto& v : variants) layout.controllers.push_back(v.label);
   for (const auto& d : spec.drawn) layout.drawn.push_back(d.name);
   layout.design = design_name(design);
+  if (design == EnsembleDesign::saltelli) layout.base_points = static_cast<std::size_t>(request.members);
   layout.seed = spec.seed;
   for (std::size_t k = 0; k < request.claims.size(); ++k) {
     const std::string origin = words.claim;

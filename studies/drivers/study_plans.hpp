@@ -66,7 +66,7 @@ struct MonteCarloRequest : StudyRequest {
 struct EnsembleRequest : StudyRequest {
   std::vector<std::string> vary;         // "KEY ~ DISTRIBUTION" (studies/drivers/ensemble_draws.hpp)
   long members = 0;
-  std::string design = "random";         // random, lhs, sobol
+  std::string design = "random";         // random, lhs, sobol, saltelli (then members counts base points)
   long seed = 1;                         // the study seed
   std::vector<std::string> controllers;  // "name" or "name[key=value,...]"; empty: one controller
   std::vector<std::string> claims;       // "A reduces METRIC by at least P% against B"

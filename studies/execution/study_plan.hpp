@@ -48,7 +48,8 @@ struct EnsembleLayout {
   std::vector<std::string> controllers;  // the labels of a paired comparison, the first the reference; empty: one
   std::vector<std::string> drawn;        // the drawn names ("initial.eta.x"), runs.csv's columns
   std::vector<std::string> claims;       // "A reduces METRIC by at least P% against B", as given
-  std::string design;                    // "random", "lhs", "sobol"
+  std::string design;                    // "random", "lhs", "sobol", "saltelli"
+  std::size_t base_points = 0;           // saltelli: N, members = N (drawn + 2), member j (drawn + 2) + r; else 0
   unsigned long long seed = 0;           // the study seed the design follows from
   std::size_t controller_count() const { return controllers.empty() ? 1 : controllers.size(); }
 };

@@ -57,3 +57,19 @@ def test_a_bad_distribution_names_the_keyword_and_runs_nothing(tmp_path):
     with pytest.raises(usvtrack.ConfigError, match="members = 0"):
         usvtrack.ensemble(scenario, 0, VARY, out=tmp_path / "b")
     assert not (tmp_path / "a").exists() and not (tmp_path / "b").exists()
+
+
+def test_a_saltelli_ensemble_writes_the_cli_sensitivity_table_byte_for_byte(tmp_path):
+    vary = "initial.eta.x ~ uniform(-3, 3)"
+    done = cli("ensemble", "--config", config("paper-5.2.ini"), "--set", "simulation.duration=0.2", "--members", "2",
+               "--design", "saltelli", "--seed", "2", "--vary", vary, "--controller", "pt-ntsmc", "--no-figures",
+               "--out", str(tmp_path / "cli"))
+    assert done.returncode == 0, done.stderr
+    scenario = usvtrack.Scenario.from_config(config("paper-5.2.ini"), overrides={"simulation.duration": 0.2,
+                                                                                 "controller.name": "pt-ntsmc"})
+    study = usvtrack.ensemble(scenario, 2, vary, design="saltelli", seed=2, out=tmp_path / "py")
+    assert study.count == 6  # 2 base points x (1 key + 2)
+    assert (tmp_path / "py" / "sensitivity.csv").read_bytes() == (tmp_path / "cli" / "sensitivity.csv").read_bytes()
+    sensitivity = study.tables["sensitivity.csv"]
+    assert set(sensitivity["key"]) == {"initial.eta.x"}
+    assert "iae_x" in list(sensitivity["metric"])

@@ -159,12 +159,14 @@ def ensemble(scenario, members, vary, design="random", seed=1, controllers=None,
     """`usvtrack ensemble`: members members, each drawing the keys of vary ({key: "distribution"}, or
     "KEY ~ DISTRIBUTION" strings as --vary takes them: uniform(LOW, HIGH), normal(MEAN, SD[, LOW,
     HIGH]), lognormal(MU, SIGMA), choice(A, B, ...), integer(FIRST, LAST), sequence(FIRST); a
-    3-vector key by component, "initial.eta.x") by design ("random", "lhs", "sobol") from seed.
+    3-vector key by component, "initial.eta.x") by design ("random", "lhs", "sobol", "saltelli": then
+    members counts base points, members (k + 2) runs per controller for k drawn keys) from seed.
     controllers (names or "name[key=value,...]" variants): a paired comparison, every controller on
     each member's same draws and sea; claims ("A reduces iae_x by at least 10% against B") are
     judged. Its runs are those of runs.csv; tables["statistics.csv"] the statistics per controller,
     tables["comparison.csv"] the paired differences, ratios and win rates with their 95% intervals,
-    tables["claims.csv"] the verdicts. The other arguments are sweep()'s."""
+    tables["claims.csv"] the verdicts, tables["sensitivity.csv"] (design "saltelli") the first-order and
+    total Sobol indices of every metric for every drawn key. The other arguments are sweep()'s."""
     if isinstance(members, bool) or not isinstance(members, int):
         raise _core.ConfigError(f"members = {members!r}: allowed: a whole number of members, at least 1")
     if isinstance(seed, bool) or not isinstance(seed, int):
@@ -180,4 +182,4 @@ def ensemble(scenario, members, vary, design="random", seed=1, controllers=None,
     return _study(lambda folder, mode: _core.run_ensemble(scenario, members, items, str(design), seed, names,
                                                           claim_texts, folder, mode, jobs, quiet),
                   "runs.csv", out, force, resume, figures, "usvtrack-ensemble-",
-                  other_tables=("statistics.csv", "comparison.csv", "claims.csv"))
+                  other_tables=("statistics.csv", "comparison.csv", "claims.csv", "sensitivity.csv"))

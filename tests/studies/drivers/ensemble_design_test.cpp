@@ -49,3 +49,22 @@ TEST_CASE("a design is named by its word, and an unknown word lists the allowed 
                     Catch::Contains("--design 'halton'") && Catch::Contains("random") && Catch::Contains("lhs") &&
                         Catch::Contains("sobol"));
 }
+
+TEST_CASE("Saltelli's design puts A, B and A with each coordinate from B at every base point") {
+  const std::size_t d = 3, n = 8;
+  const auto p = design_points(EnsembleDesign::saltelli, saltelli_members(n, d), d, 4);
+  REQUIRE(p.size() == n * (d + 2) * d);
+  CHECK(saltelli_members(n, d) == 40);
+  // A and B are the two halves of the Sobol design of 2d dimensions from the same seed.
+  const auto ab = design_points(EnsembleDesign::sobol, n, 2 * d, 4);
+  for (std::size_t j = 0; j < n; ++j) {
+    const auto at = [&](std::size_t r, std::size_t i) { return p[(j * (d + 2) + r) * d + i]; };
+    for (std::size_t i = 0; i < d; ++i) {
+      CHECK(at(0, i) == ab[j * 2 * d + i]);
+      CHECK(at(1, i) == ab[j * 2 * d + d + i]);
+      for (std::size_t m = 0; m < d; ++m) CHECK(at(2 + m, i) == (i == m ? at(1, i) : at(0, i)));
+    }
+  }
+  CHECK(parse_ensemble_design("saltelli", "--design") == EnsembleDesign::saltelli);
+  CHECK(std::string(design_name(EnsembleDesign::saltelli)) == "saltelli");
+}
