@@ -602,6 +602,10 @@ TEST_CASE("conflicting, repeated, incomplete or stray command-line options are r
       "waves.seed ~ sequence(1)", "--out", "OUT"}, {"--members 0", "at least 1"});
   add("an ensemble of one controller to compare", {"ensemble", "--config", paper52, "--members", "2", "--vary",
       "waves.seed ~ sequence(1)", "--controllers", "ftsmc", "--out", "OUT"}, {"--controllers", "at least two"});
+  add("a Saltelli ensemble of a sequence draw", {"ensemble", "--config", paper52, "--members", "2", "--design",
+      "saltelli", "--vary", "waves.seed ~ sequence(1)", "--out", "OUT"}, {"'waves.seed'", "saltelli", "integer(FIRST, LAST)"});
+  add("an ensemble of an unknown design", {"ensemble", "--config", paper52, "--members", "2", "--design", "sobel",
+      "--vary", "waves.seed ~ sequence(1)", "--out", "OUT"}, {"--design 'sobel'", "saltelli"});
   add("verify --sweep with --config", {"verify", "--sweep", dir.string(), "--config", paper51, "--out", "OUT"},
       {"--sweep", "--config"});
   add("compare without --controllers", {"compare", "--config", paper51, "--out", "OUT"}, {"'--controllers'", "required"});
