@@ -344,7 +344,7 @@ def block_mc20(tool):
         r = stats[m]
         rows.append([m, "mean %s [%s, %s]" % (g4(number(r["mean"])), g4(number(r["mean_low"])), g4(number(r["mean_high"]))),
                      "median " + g4(number(r["median"])), "max " + g4(number(r["max"]))])
-    return table(["DOF or metric", "settled [95% Wilson] / mean [95% t]", "t_s mean of the settled runs (s)",
+    return table(["DOF or metric", "settled [95% Wilson] / mean [95% BCa bootstrap]", "t_s mean of the settled runs (s)",
                   "Kaplan-Meier median (s)"], rows)
 
 
@@ -464,6 +464,12 @@ def documented_columns(outputs_md, tool, reproduce):
     for name in ("runs.csv", "statistics.csv", "comparison.csv", "claims.csv"):
         with open(os.path.join(ensemble, name)) as f:
             need("ensemble " + name if name != "runs.csv" else name, next(csv.reader(f)))
+    saltelli = tool.folder("outputs-saltelli")
+    tool("ensemble", "--config", os.path.join(CONFIGS, "paper-5.2.ini"), "--members", "2", "--design", "saltelli",
+         "--vary", "initial.eta.x ~ uniform(-3, 3)", "--set", "simulation.duration=0.2", "--no-figures", "--quiet",
+         "--out", saltelli)
+    with open(os.path.join(saltelli, "sensitivity.csv")) as f:
+        need("ensemble sensitivity.csv", next(csv.reader(f)))
     claims = tool.verify("outputs-claims", "paper-5.2.ini", "simulation.duration=1", controller="adaptive-pt-ntsmc")
     need("claims.json", [k for k in claims.keys() if not k.startswith("controller.")])
     need("claims.json claims", claims["claims"][0].keys())
