@@ -73,6 +73,7 @@ add_library(usvtrack_studies_reports OBJECT
   reports/statistics.cpp)
 usvtrack_layer(usvtrack_studies_reports studies/reports core models controllers integrators studies/records studies/setup studies/storage studies/execution)
 add_library(usvtrack_studies_claims OBJECT
+  claims/claim_formula.cpp
   claims/claims.cpp
   claims/claims_report.cpp
   claims/comparative_claims.cpp
