@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "usvtrack/core/actuator.hpp"
@@ -68,6 +69,11 @@ class Controller {
   virtual std::vector<TimeEvent> time_events() const { return {}; }
   // Every resolved parameter, including those derived at construction.
   virtual ParameterReport parameters() const = 0;
+  // What the law claims of its runs, as {name, formula} in the claim language of `usvtrack verify`
+  // (docs/PLUGINS.md, "Claims"): formulas over the run's signals (timeseries.csv's columns, its own
+  // signals as ctrl_<name>) and parameters (T, t_end, its reported numbers), for example
+  // {"lyapunov_decreases", "always (ctrl_V_dot <= 0)"}. verify judges them on any run of the law.
+  virtual std::vector<std::pair<std::string, std::string>> claims() const { return {}; }
 };
 
 }  // namespace usv

@@ -42,9 +42,11 @@
 // ParameterValues holds each value parsed once, beside its text.
 // 6, the controllers' parameter groups are structs that declare their keys (serialize), and
 // AntiWindupParameters::integral_limit is optional (unset: no limit).
+// 7, Controller declares claims of its own (Controller::claims(): {name, formula} in verify's claim
+// language), a virtual function after parameters().
 #include <vector>
 
-#define USVTRACK_PLUGIN_ABI_VERSION 6
+#define USVTRACK_PLUGIN_ABI_VERSION 7
 
 namespace usv {
 

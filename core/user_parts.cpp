@@ -96,6 +96,12 @@ class UserController final : public Controller {
                          "it gave the time event '" + printable(e.name) + "' at t = " + format_real(e.time) +
                              "; allowed: a finite time");
     parameters_ = call_user_code(origin_, "parameters()", [&] { return law_ref.parameters(); });
+    claims_ = call_user_code(origin_, "claims()", [&] { return law_ref.claims(); });
+    for (const auto& [name, formula] : claims_)
+      if (!name_problem(name).empty())
+        throw_user_fault(origin_, "claims()", no_time,
+                         "it gave the claim name '" + printable(name) + "': " + name_problem(name) +
+                             "; allowed: " + name_rule());
   }
 
   ~UserController() override { destroy(origin_, law_); }
@@ -117,6 +123,7 @@ class UserController final : public Controller {
   std::vector<std::string> signal_names() const override { return signal_names_; }
   std::vector<TimeEvent> time_events() const override { return time_events_; }
   ParameterReport parameters() const override { return parameters_; }
+  std::vector<std::pair<std::string, std::string>> claims() const override { return claims_; }
 
   const Controller& law() const { return *law_; }
   const UserCodeOrigin& origin() const { return origin_; }
@@ -129,6 +136,7 @@ class UserController final : public Controller {
   std::vector<double> initial_;
   std::vector<TimeEvent> time_events_;
   ParameterReport parameters_;
+  std::vector<std::pair<std::string, std::string>> claims_;
 };
 
 class UserDisturbance final : public Disturbance {

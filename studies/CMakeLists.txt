@@ -60,6 +60,7 @@ add_library(usvtrack_studies_execution OBJECT
   execution/run.cpp
   execution/run_dispatch.cpp
   execution/run_list.cpp
+  execution/run_signals.cpp
   execution/study_fingerprint.cpp
   execution/study_plan.cpp
   execution/study_runner.cpp
@@ -76,6 +77,7 @@ add_library(usvtrack_studies_claims OBJECT
   claims/claim_formula.cpp
   claims/claims.cpp
   claims/claims_report.cpp
+  claims/formula_claims.cpp
   claims/comparative_claims.cpp
   claims/cross_run.cpp
   claims/lyapunov_trace.cpp

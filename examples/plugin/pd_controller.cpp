@@ -14,6 +14,7 @@
 // plugin ABI 2): the law asks for it and records it as the signals applied_X, applied_Y, applied_N.
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "usvtrack/controllers/anti_windup.hpp"
@@ -85,6 +86,14 @@ class PdController final : public usv::Controller {
 
   // Every resolved key of [pd] (summary.json's controller_parameters).
   usv::ParameterReport parameters() const override { return usv::parameter_report(p_); }
+
+  // What the law claims of its runs, in verify's claim language (plugin ABI 7): the applied force
+  // never exceeds what it commands (the actuators only withhold), and the error, once inside the
+  // convergence band, stays there. `usvtrack verify --plugin ... --controller pd` judges them.
+  std::vector<std::pair<std::string, std::string>> claims() const override {
+    return {{"pd_actuators_withhold", "always (abs(tau_X) <= abs(tau_cmd_X) + 1e-9 and abs(tau_Y) <= abs(tau_cmd_Y) + 1e-9)"},
+            {"pd_settles", "eventually always (abs(e_x) <= tol_x and abs(e_y) <= tol_y)"}};
+  }
 
  private:
   const usv::VesselModel& nominal_;

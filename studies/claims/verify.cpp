@@ -5,6 +5,8 @@
 #include <limits>
 #include <filesystem>
 #include <initializer_list>
+#include <map>
+#include <optional>
 #include <sstream>
 
 #include "usvtrack/controllers/manifold_provider.hpp"
@@ -21,6 +23,7 @@
 #include "usvtrack/studies/execution/run.hpp"
 #include "usvtrack/studies/setup/scenario.hpp"
 #include "usvtrack/studies/claims/claims_report.hpp"
+#include "usvtrack/studies/execution/run_signals.hpp"
 
 namespace usv {
 
@@ -52,10 +55,8 @@ std::optional<double> report_number(const ParameterReport& report, const std::st
   return r->numbers[0];
 }
 
-void put(std::ostringstream& o, double v) { o << ',' << format_real(v); }
-void put(std::ostringstream& o, const Vec3& v) {
-  for (int i = 0; i < 3; ++i) put(o, v[i]);
-}
+void put(std::vector<double>& row, double v) { row.push_back(v); }
+void put(std::vector<double>& row, const Vec3& v) { row.insert(row.end(), v.data(), v.data() + 3); }
 
 // The figures of scripts/plot_claims.py: "written (...)", "disabled (...)", or why they were not
 // drawn (failed set: they were asked for).
@@ -107,14 +108,44 @@ ClaimContext claim_context(const Scenario& scenario, const VerifyOptions& option
   return ctx;
 }
 
-std::string verify_timeseries_csv(const LyapunovTrace& trace, const ClaimContext& ctx) {
-  const bool adaptive = trace.adaptive();
-  std::optional<AdaptiveSeries> a;
-  if (adaptive) a = adaptive_series(trace, ctx, estimated_disturbance_bound(trace));
-  Lemma2Constants lemma[3];
-  for (int i = 0; i < 3; ++i) lemma[i] = lemma2_for_X(ctx.manifold, ctx.solution.a[i], ctx.solution.X0[i]);
-  const double layer = ctx.switching == Switching::sat ? ctx.boundary_layer : ctx.sign_s_tolerance;
+bool built_on_manifold(const Scenario& scenario) {
+  return dynamic_cast<const ManifoldProvider*>(&law_behind(scenario.controller())) != nullptr;
+}
 
+VerifyPlan plan_verify(const Scenario& scenario, const VerifyOptions& options) {
+  VerifyPlan plan;
+  plan.section4 = built_on_manifold(scenario);
+  std::vector<FormulaClaimSpec> specs = options.claims;
+  for (auto& c : controller_claims(scenario)) specs.push_back(std::move(c));
+  if (!plan.section4 && specs.empty())
+    throw ConfigError("controller '" + scenario.controller_name() +
+                      "' is not built on the predefined-time manifold of section 4.1, so the claims of Theorems 1-3 "
+                      "do not apply to it, and it declares no claim of its own; allowed: a controller implementing "
+                      "ManifoldProvider (pt-ntsmc, adaptive-pt-ntsmc), or claims to check: --claim NAME=FORMULA, "
+                      "--claims FILE, NAME = FORMULA lines in the config's [claims] section, claims={NAME: FORMULA} "
+                      "in Python, or the law's Controller::claims() (docs/OUTPUTS.md, \"Claims as formulas\")");
+  std::vector<std::string> signals;
+  for (const auto& c : timeseries_columns(scenario)) signals.push_back(c.name);
+  if (plan.section4) {
+    bool adaptive = false;
+    for (const auto& name : scenario.controller().state_names()) adaptive = adaptive || name == "l_hat";
+    for (auto& name : verify_columns(adaptive))
+      if (std::find(signals.begin(), signals.end(), name) == signals.end()) signals.push_back(std::move(name));
+  }
+  plan.formulas = check_formula_claims(specs, signals, claim_parameters(scenario));
+  std::size_t own = 0;
+  for (const auto& f : plan.formulas) own += f.spec.origin.rfind("controller '", 0) == 0;
+  const std::size_t users = plan.formulas.size() - own;
+  auto count = [](std::size_t n, const char* what) {
+    return std::to_string(n) + " " + what + (n == 1 ? "" : "s");
+  };
+  plan.applies = (plan.section4 ? std::string("the claims of section 4 (the law is built on the predefined-time manifold)")
+                                : "not the claims of section 4 (the law is not built on the predefined-time manifold)") +
+                 "; " + count(users, "claim") + " given by the user, " + count(own, "claim") + " the law declares";
+  return plan;
+}
+
+std::vector<std::string> verify_columns(bool adaptive) {
   std::vector<std::string> header{"t"};
   auto head = [&](const std::string& prefix, const char* const* names) {
     for (int i = 0; i < 3; ++i) header.push_back(prefix + names[i]);
@@ -138,12 +169,22 @@ std::string verify_timeseries_csv(const LyapunovTrace& trace, const ClaimContext
   head("dV2_dt_", dof);
   head("lemma2_rhs_", dof);
   if (adaptive) names({"l_hat", "l_hat_dot", "V3", "dV3_dt", "Upsilon", "minus_Upsilon_sqrt_V3"});
-  std::ostringstream o;
-  o << csv_line(header);
+  return header;
+}
 
+std::vector<std::vector<double>> verify_rows(const LyapunovTrace& trace, const ClaimContext& ctx) {
+  const bool adaptive = trace.adaptive();
+  std::optional<AdaptiveSeries> a;
+  if (adaptive) a = adaptive_series(trace, ctx, estimated_disturbance_bound(trace));
+  Lemma2Constants lemma[3];
+  for (int i = 0; i < 3; ++i) lemma[i] = lemma2_for_X(ctx.manifold, ctx.solution.a[i], ctx.solution.X0[i]);
+  const double layer = ctx.switching == Switching::sat ? ctx.boundary_layer : ctx.sign_s_tolerance;
+  std::vector<std::vector<double>> rows;
+  rows.reserve(trace.samples.size());
   for (std::size_t k = 0; k < trace.samples.size(); ++k) {
     const auto& s = trace.samples[k];
-    o << format_real(s.t);
+    std::vector<double> o;
+    put(o, s.t);
     put(o, s.loop.eta);
     put(o, s.loop.eta_d);
     put(o, s.eta_e);
@@ -177,6 +218,16 @@ std::string verify_timeseries_csv(const LyapunovTrace& trace, const ClaimContext
       put(o, a->Upsilon[k]);
       put(o, -a->Upsilon[k] * std::sqrt(a->V3[k]));
     }
+    rows.push_back(std::move(o));
+  }
+  return rows;
+}
+
+std::string verify_timeseries_csv(const LyapunovTrace& trace, const ClaimContext& ctx) {
+  std::ostringstream o;
+  o << csv_line(verify_columns(trace.adaptive()));
+  for (const auto& row : verify_rows(trace, ctx)) {
+    for (std::size_t c = 0; c < row.size(); ++c) o << (c ? "," : "") << format_real(row[c]);
     o << '\n';
   }
   return o.str();
@@ -184,21 +235,67 @@ std::string verify_timeseries_csv(const LyapunovTrace& trace, const ClaimContext
 
 namespace {
 
+// timeseries.csv of a law without the manifold: the run's own columns.
+std::string signals_csv(const std::vector<SignalColumn>& columns, const std::vector<std::vector<double>>& values) {
+  std::vector<std::string> header;
+  for (const auto& c : columns) header.push_back(c.name);
+  std::ostringstream o;
+  o << csv_line(header);
+  const std::size_t rows = values.empty() ? 0 : values.front().size();
+  for (std::size_t k = 0; k < rows; ++k) {
+    for (std::size_t c = 0; c < values.size(); ++c) o << (c ? "," : "") << format_real(values[c][k]);
+    o << '\n';
+  }
+  return o.str();
+}
+
 // The run and its claims, the part of verify that a confirmation repeats.
 VerifyRunResult evaluate_scenario(const Scenario& scenario, const VerifyOptions& options) {
   VerifyRunResult result;
-  result.context = claim_context(scenario, options);
-  LyapunovRecorder recorder(scenario, manifold_of(scenario));
+  result.plan = plan_verify(scenario, options);
+  SignalRecorder signals(scenario);
+  std::optional<LyapunovRecorder> lyapunov;
   RunOptions run_options;
-  run_options.observers = {&recorder};
+  run_options.observers = {&signals};
+  if (result.plan.section4) {
+    result.context = claim_context(scenario, options);
+    lyapunov.emplace(scenario, manifold_of(scenario));
+    run_options.observers.push_back(&*lyapunov);
+  }
   result.run = execute_run(scenario, "", run_options);
   const SimulationResult& simulation = result.run.simulation;
-  result.trace = recorder.take();
-  result.trace.eta_e_convergence = result.run.metrics.convergence_time;
-  result.trace.eta_e_convergence_overall = result.run.metrics.convergence_time_overall;
-  result.context.t_end = simulation.t_final;
-  result.context.completed = simulation.completed;
-  result.claims = evaluate_run_claims(result.trace, result.context);
+  result.columns = signals.columns();
+  result.values = signals.values();
+  if (lyapunov) {
+    result.trace = lyapunov->take();
+    result.trace.eta_e_convergence = result.run.metrics.convergence_time;
+    result.trace.eta_e_convergence_overall = result.run.metrics.convergence_time_overall;
+    result.context.t_end = simulation.t_final;
+    result.context.completed = simulation.completed;
+    result.claims = evaluate_run_claims(result.trace, result.context);
+  }
+  if (!result.plan.formulas.empty()) {
+    // Section 4's columns join the run's for a law on the manifold (the run's own first where both
+    // have a name: the same sample, the same value).
+    std::vector<SignalColumn> columns = result.columns;
+    std::vector<std::vector<double>> values = result.values;
+    if (lyapunov) {
+      const std::vector<std::string> names = verify_columns(result.trace.adaptive());
+      const std::vector<std::vector<double>> rows = verify_rows(result.trace, result.context);
+      for (std::size_t c = 0; c < names.size(); ++c) {
+        columns.push_back({names[c], ""});
+        std::vector<double> column;
+        column.reserve(rows.size());
+        for (const auto& row : rows) column.push_back(row[c]);
+        values.push_back(std::move(column));
+      }
+    }
+    std::map<std::string, double> parameters = claim_parameters(scenario);
+    parameters["t_end"] = simulation.t_final;
+    const ClaimSignals run_signals = claim_signals(columns, values, std::move(parameters));
+    for (const auto& claim : result.plan.formulas)
+      result.claims.push_back(judge_formula_claim(claim, run_signals, simulation.completed));
+  }
   return result;
 }
 
@@ -334,39 +431,58 @@ VerifyRunResult verify_run(const Scenario& scenario, const std::string& out_dir,
   const SimulationResult& simulation = result.run.simulation;
   if (out_dir.empty()) return result;
 
-  write_file_atomically(out_dir + "/timeseries.csv", verify_timeseries_csv(result.trace, result.context));
+  if (result.plan.section4) {
+    write_file_atomically(out_dir + "/timeseries.csv", verify_timeseries_csv(result.trace, result.context));
+  } else {
+    write_file_atomically(out_dir + "/timeseries.csv", signals_csv(result.columns, result.values));
+  }
   ClaimsHeader header;
   header.facts = {{"controller", scenario.controller_name()},
                   {"config", options.config_path.empty() ? "(defaults)" : options.config_path},
                   {"status", to_string(result.run.status)},
-                  {"switching", result.context.switching == Switching::sat ? "sat" : "sign"},
-                  {"saturation", scenario.values().text("saturation.enabled")},
-                  {"disturbance", scenario.values().text("disturbance.type")},
-                  {"initial.eta", scenario.values().text("initial.eta")}};
-  const double l_est = estimated_disturbance_bound(result.trace);
-  header.numbers = {{"t_end", simulation.t_final},
-                    {"predefined_time", result.context.manifold.predefined_time},
-                    {"settling_time", result.context.manifold.settling_time},
-                    {"boundary_layer_h", result.context.boundary_layer},
-                    {"l_estimated_from_run", l_est}};
+                  {"claims applied", result.plan.applies}};
+  if (result.plan.section4) header.facts.push_back({"switching", result.context.switching == Switching::sat ? "sat" : "sign"});
+  header.facts.insert(header.facts.end(), {{"saturation", scenario.values().text("saturation.enabled")},
+                                           {"disturbance", scenario.values().text("disturbance.type")},
+                                           {"initial.eta", scenario.values().text("initial.eta")}});
+  header.numbers = {{"t_end", simulation.t_final}};
+  if (result.plan.section4)
+    header.numbers.insert(header.numbers.end(), {{"predefined_time", result.context.manifold.predefined_time},
+                                                 {"settling_time", result.context.manifold.settling_time},
+                                                 {"boundary_layer_h", result.context.boundary_layer},
+                                                 {"l_estimated_from_run", estimated_disturbance_bound(result.trace)}});
   if (!result.run.failure_reason.empty()) header.facts.push_back({"failure", result.run.failure_reason});
   for (const auto& p : scenario.controller().parameters()) {
     std::string v = p.text;
     for (std::size_t i = 0; i < p.numbers.size(); ++i) v += (i ? ", " : "") + format_real(p.numbers[i]);
     header.facts.push_back({"controller." + p.name, v});
   }
-  result.figures_status = run_figures(out_dir, options, result.figures_failed);
+  if (result.plan.section4) {
+    result.figures_status = run_figures(out_dir, options, result.figures_failed);
+  } else {
+    result.figures_status = "none: the figures of scripts/plot_claims.py show section 4's functions, which a law "
+                            "without the predefined-time manifold has not";
+  }
   header.facts.push_back({"figures", result.figures_status});
-  header.notes = {
-      "l_estimated_from_run: l is not known in closed form; it is estimated as the largest ||dbar_l|| / H seen in this "
-      "run, dbar_l of eq. (7) computed from the plant and the nominal model (including what the actuator withholds)",
-      "dV1/dt = s^T s_dot with s_dot from eq. (29) (factor 1 - b gamma |X|^gamma, PAPER-NOTES note 1) at the plant's actual "
-      "acceleration, not by finite differences",
-      "times 'into band' are when |X_i| or |eta_e,i| enters the band " + format_real(result.context.convergence_tolerance) +
-          " for good; the predicted time into the band is T_0i minus the time eq. (37) needs from the band's edge to 0"};
+  if (result.plan.section4)
+    header.notes = {
+        "l_estimated_from_run: l is not known in closed form; it is estimated as the largest ||dbar_l|| / H seen in "
+        "this run, dbar_l of eq. (7) computed from the plant and the nominal model (including what the actuator "
+        "withholds)",
+        "dV1/dt = s^T s_dot with s_dot from eq. (29) (factor 1 - b gamma |X|^gamma, PAPER-NOTES note 1) at the plant's "
+        "actual acceleration, not by finite differences",
+        "times 'into band' are when |X_i| or |eta_e,i| enters the band " +
+            format_real(result.context.convergence_tolerance) +
+            " for good; the predicted time into the band is T_0i minus the time eq. (37) needs from the band's edge to 0"};
+  if (!result.plan.formulas.empty())
+    header.notes.push_back(
+        "a formula claim's margin is its robustness (signal temporal logic, sample-based: the output samples, "
+        "nothing interpolated between them): how far the run is from the other verdict, in the unit of its "
+        "predicates' signal when they share one");
   std::ostringstream json, md;
   write_claims_json(json, header, result.claims);
-  write_claims_markdown(md, "Claims of section 4: " + scenario.controller_name(), header, result.claims);
+  write_claims_markdown(md, (result.plan.section4 ? "Claims of section 4: " : "Claims: ") + scenario.controller_name(),
+                        header, result.claims);
   write_file_atomically(out_dir + "/claims.json", json.str());
   write_file_atomically(out_dir + "/claims.md", md.str());
   return result;

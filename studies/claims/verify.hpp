@@ -10,6 +10,7 @@
 
 #include "usvtrack/studies/execution/run.hpp"
 #include "usvtrack/studies/claims/claims.hpp"
+#include "usvtrack/studies/claims/formula_claims.hpp"
 #include "usvtrack/studies/claims/cross_run.hpp"
 #include "usvtrack/studies/claims/lyapunov_trace.hpp"
 #include "usvtrack/studies/storage/study_folder.hpp"
@@ -29,10 +30,28 @@ struct VerifyOptions {
   // confirmation_shrink or more: sqrt(10) per tenfold rtol, an error of order 1/2 in rtol at least.
   int confirmation_levels = 2;
   double confirmation_shrink = 3.1622776601683795;
+  // Claims in the claim language, judged on the run besides section 4's and the law's own
+  // (formula_claims.hpp): from --claim, --claims FILE, the config's [claims] section or Python.
+  std::vector<FormulaClaimSpec> claims;
 };
 
+// Which claims a verify checks on a law: section 4's when it is built on the predefined-time
+// manifold, and the formula claims (the user's, then the law's own), parsed and checked against the
+// run's signal and parameter names. Throws ConfigError for a bad claim, and for a law without the
+// manifold and without a claim, saying how to give one.
+struct VerifyPlan {
+  bool section4 = false;
+  std::vector<CheckedFormulaClaim> formulas;
+  std::string applies;  // in words, for claims.md and the console
+};
+VerifyPlan plan_verify(const Scenario& scenario, const VerifyOptions& options);
+bool built_on_manifold(const Scenario& scenario);
+
 struct VerifyRunResult {
+  VerifyPlan plan;
   RunRecord run;  // status, failure reason, the simulation and the metrics of the run checked
+  std::vector<SignalColumn> columns;         // the run's signals (timeseries.csv's columns)
+  std::vector<std::vector<double>> values;   // column-major, one value per output sample  // status, failure reason, the simulation and the metrics of the run checked
   LyapunovTrace trace;
   ClaimContext context;
   std::vector<ClaimResult> claims;
@@ -44,7 +63,7 @@ struct VerifyRunResult {
 // the controller is not built on the predefined-time manifold (controllers/manifold_provider.hpp).
 ClaimContext claim_context(const Scenario& scenario, const VerifyOptions& options);
 
-// Runs the scenario (execute_run, writing no run files), evaluates; with a non-empty out_dir
+// Runs the scenario (execute_run, writing no run files), evaluates the claims plan_verify gives; with a non-empty out_dir
 // (which must exist) writes the claim files there.
 VerifyRunResult verify_run(const Scenario& scenario, const std::string& out_dir, const VerifyOptions& options);
 
@@ -56,7 +75,10 @@ VerifyRunResult verify_run(const Scenario& scenario, const std::string& out_dir,
 ClaimResult verify_sweep(const std::string& sweep_dir, const std::string& out_dir,
                          const StudyFolderWords& words = {"--force", "--resume", "--sweep"});
 
-// The CSV text of a verified run (one row per output sample).
+// The CSV text of a verified run on the manifold (one row per output sample), its columns by name
+// and its rows.
 std::string verify_timeseries_csv(const LyapunovTrace& trace, const ClaimContext& ctx);
+std::vector<std::string> verify_columns(bool adaptive);
+std::vector<std::vector<double>> verify_rows(const LyapunovTrace& trace, const ClaimContext& ctx);
 
 }  // namespace usv

@@ -8,11 +8,13 @@
 #include <vector>
 
 #include "usvtrack/core/errors.hpp"
+#include "usvtrack/core/text.hpp"
 #include "usvtrack/studies/cli/command_registry.hpp"
 #include "usvtrack/studies/cli/options.hpp"
 #include "usvtrack/studies/storage/finished_folder.hpp"
 #include "usvtrack/studies/storage/output_dir.hpp"
 #include "usvtrack/studies/setup/scenario.hpp"
+#include "usvtrack/studies/setup/scenario_source.hpp"
 #include "usvtrack/studies/claims/claims_report.hpp"
 #include "usvtrack/studies/claims/verify.hpp"
 
@@ -57,6 +59,10 @@ int command_verify(int argc, char** argv) {
       "confirm", po::value<int>()->default_value(2),
       "repeat a run with a violated claim at this many levels of tighter solver settings (rtol, atol / 10, output "
       "interval / 2 each) to tell a numerical excess from a violation (0: report violations unconfirmed)")(
+      "claim", po::value<std::vector<std::string>>()->composing(),
+      "a claim to check on the run: --claim 'NAME=FORMULA' (docs/OUTPUTS.md, \"Claims as formulas\"), for example "
+      "--claim 'settled=always[T, t_end] abs(e_x) <= tol_x'; for any controller")(
+      "claims", po::value<std::string>(), "a file of claims, NAME = FORMULA lines (as the config's [claims] section)")(
       "s-tolerance", po::value<double>()->default_value(1e-6),
       "|s_i| that reads as 0 when the law switches with sign (sat uses its boundary layer h)")(
       "plot-script", po::value<std::string>(), "plotting script (default: scripts/plot_claims.py of the source tree)");
@@ -65,8 +71,10 @@ int command_verify(int argc, char** argv) {
   if (!parse_options(argc, argv, desc, vm,
                      "usage: usvtrack verify --config FILE [--controller NAME] [--set key=value ...] --out DIR\n"
                      "       usvtrack verify --sweep DIR [--out DIR]\n"
-                     "Checks the claims of section 4 on a run (or the predefined-time claim across the runs of a\n"
-                     "sweep) and writes DIR/claims.json and DIR/claims.md; each claim holds, holds within\n"
+                     "Checks the claims of section 4 on a run of a law on the predefined-time manifold, and the\n"
+                     "claims given as formulas (--claim, --claims, the config's [claims], the law's own) on a run of\n"
+                     "any law (or the predefined-time claim across the runs of a sweep) and writes DIR/claims.json\n"
+                     "and DIR/claims.md; each claim holds, holds within\n"
                      "tolerance, holds vacuously, is not exercised, violated, not reached or not applicable.\n"
                      "Exit status: 0 (also with violated claims, unless --strict), 1 when the run failed or its\n"
                      "figures could not be drawn, 2 on bad input (also a --sweep folder that is still being written\n"
@@ -75,8 +83,8 @@ int command_verify(int argc, char** argv) {
   load_plugin_options(vm);
 
   if (vm.count("sweep")) {
-    if (vm.count("config") || vm.count("controller") || vm.count("set"))
-      throw ConfigError("--sweep checks existing runs: it takes no --config, --controller or --set");
+    if (vm.count("config") || vm.count("controller") || vm.count("set") || vm.count("claim") || vm.count("claims"))
+      throw ConfigError("--sweep checks existing runs: it takes no --config, --controller, --set, --claim or --claims");
     const std::string sweep = vm["sweep"].as<std::string>();
     // A sweep still running, or stopped, is refused before --out is touched.
     open_finished_folder(sweep, {"--force", "--resume", "--sweep"}, false);
@@ -108,20 +116,37 @@ int command_verify(int argc, char** argv) {
   options.confirmation_levels = confirm;
   if (vm.count("plot-script")) options.plot_script = vm["plot-script"].as<std::string>();
 
-  // Everything is checked and built before the output directory is touched.
-  const ParameterValues values = command_line_values(options.config_path, overrides, controller);
-  if (!controller.empty()) overrides.push_back("controller.name=" + controller);
+  // Everything is checked and built before the output directory is touched. The claims: the
+  // config's [claims] section, then --claims FILE, then each --claim.
+  const ScenarioSource source(options.config_path);
+  OverrideOrigins origins;
+  if (!controller.empty()) {
+    overrides.push_back("controller.name=" + controller);
+    origins["controller.name"] = "--controller";
+  }
+  const ParameterValues values = source.resolve(overrides, origins);
+  for (const auto& c : source.claims()) options.claims.push_back({c.name, c.formula, c.origin});
+  if (vm.count("claims"))
+    for (auto& c : read_claims_file(vm["claims"].as<std::string>())) options.claims.push_back(std::move(c));
+  if (vm.count("claim"))
+    for (const auto& item : vm["claim"].as<std::vector<std::string>>()) {
+      const auto eq = item.find('=');
+      if (eq == std::string::npos || trim(item.substr(0, eq)).empty())
+        throw ConfigError("--claim '" + printable(item) + "': expected NAME=FORMULA, for example --claim "
+                          "'settled=always[T, t_end] abs(e_x) <= tol_x'");
+      options.claims.push_back({trim(item.substr(0, eq)), trim(item.substr(eq + 1)), "--claim"});
+    }
   refuse_unused_overrides(scenario_schema(), values, overrides, "--set");
   note_config_source(values, "verify");
   const Scenario scenario(values);
-  (void)claim_context(scenario, options);  // refuses a controller without the manifold
+  (void)plan_verify(scenario, options);  // refuses a bad claim, or a law with none to check
   const std::string out = vm["out"].as<std::string>();
   prepare_output_dir(out, vm.count("force") > 0);
 
   const VerifyRunResult result = verify_run(scenario, out, options);
   const SimulationResult& simulation = result.run.simulation;
   std::cout << scenario.controller_name() << ": " << to_string(result.run.status) << " at t = " << simulation.t_final
-            << " s; claims (" << out << "/claims.md):\n";
+            << " s; claims (" << out << "/claims.md): " << result.plan.applies << "\n";
   print_claims(result.claims);
   if (simulation.failure) {
     const auto& f = *simulation.failure;

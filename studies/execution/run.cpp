@@ -20,14 +20,13 @@
 #include "usvtrack/studies/records/result_fields.hpp"
 #include "usvtrack/studies/setup/plugin_loader.hpp"
 #include "usvtrack/studies/execution/interrupt.hpp"
+#include "usvtrack/studies/execution/run_signals.hpp"
 #include "usvtrack/studies/execution/user_exit.hpp"
 #include "usvtrack/build_info.hpp"
 
 namespace usv {
 
 namespace {
-
-const std::array<std::string, 3> dof_names{"x", "y", "psi"};
 
 // Streams one CSV row per output sample; the row is re-evaluated through the closed loop
 // so that every recorded quantity is exactly what the right-hand side saw.
@@ -66,24 +65,9 @@ class TimeSeriesWriter final : public SimulationObserver {
       return;
     }
     accumulate(s);
+    timeseries_row(s, controller_state_.in(y), controller_state_.size, controller_signals_, disturbance_signals_, row_);
     std::ostream& o = *csv_;
-    o << format_real(t);
-    auto put = [&](const Vec3& v) {
-      for (int i = 0; i < 3; ++i) o << ',' << format_real(v[i]);
-    };
-    put(s.eta);
-    put(s.eta_d);
-    put(s.eta_e);
-    put(s.nu);
-    put(s.eta_dot);
-    put(s.tau_commanded);
-    put(s.tau_applied);
-    put(s.disturbance);
-    put(s.sliding);
-    const double* state = controller_state_.in(y);
-    for (std::size_t i = 0; i < controller_state_.size; ++i) o << ',' << format_real(state[i]);
-    for (double v : controller_signals_) o << ',' << format_real(v);
-    for (double v : disturbance_signals_) o << ',' << format_real(v);
+    for (std::size_t c = 0; c < row_.size(); ++c) o << (c ? "," : "") << format_real(row_[c]);
     o << '\n';
   }
 
@@ -105,23 +89,8 @@ class TimeSeriesWriter final : public SimulationObserver {
   // The names of the states and signals are the controller's and the disturbance's (a plugin's
   // or a Python controller's too): csv_line quotes any that needs it.
   void write_header() {
-    std::vector<std::string> header{"t"};
-    auto put = [&](const std::string& prefix, const std::array<std::string, 3>& names) {
-      for (const auto& n : names) header.push_back(prefix + n);
-    };
-    const std::array<std::string, 3> body{"X", "Y", "N"};
-    put("", {"x", "y", "psi"});
-    put("", {"x_d", "y_d", "psi_d"});
-    put("e_", dof_names);
-    put("", {"u", "v", "r"});
-    put("", {"x_dot", "y_dot", "psi_dot"});
-    put("tau_cmd_", body);
-    put("tau_", body);
-    put("d_", body);
-    put("s_", dof_names);
-    for (const auto& n : scenario_.controller().state_names()) header.push_back("state_" + n);
-    for (const auto& n : scenario_.controller().signal_names()) header.push_back("ctrl_" + n);
-    for (const auto& n : scenario_.disturbance().signal_names()) header.push_back("dist_" + n);
+    std::vector<std::string> header;
+    for (const auto& c : timeseries_columns(scenario_)) header.push_back(c.name);
     *csv_ << csv_line(header);
   }
 
@@ -151,7 +120,7 @@ class TimeSeriesWriter final : public SimulationObserver {
   std::size_t samples_ = 0;
   SettlingTracker& tracker_;
   const StateBlock& controller_state_;
-  std::vector<double> ydot_, controller_signals_, disturbance_signals_;
+  std::vector<double> ydot_, controller_signals_, disturbance_signals_, row_;
   std::optional<std::string> user_fault_;
 };
 

@@ -1,5 +1,8 @@
 #include "usvtrack/studies/setup/scenario_source.hpp"
 
+#include <algorithm>
+#include <cstdlib>
+
 #include "usvtrack/core/errors.hpp"
 #include "usvtrack/core/input_file.hpp"
 #include "usvtrack/core/text.hpp"
@@ -7,12 +10,40 @@
 
 namespace usv {
 
+namespace {
+
+// The [claims] section is verify's (NAME = FORMULA lines), not the scenario's keys: taken out of the
+// keys, in the order of the file.
+std::vector<ConfigClaim> take_claims(IniContents& ini) {
+  const std::string prefix = std::string(claims_section) + ".";
+  std::vector<ConfigClaim> out;
+  for (auto it = ini.values.begin(); it != ini.values.end();) {
+    if (it->first.compare(0, prefix.size(), prefix) != 0) {
+      ++it;
+      continue;
+    }
+    out.push_back({it->first.substr(prefix.size()), it->second, ini.origins[it->first]});
+    ini.origins.erase(it->first);
+    it = ini.values.erase(it);
+  }
+  auto line_of = [](const std::string& origin) {
+    const auto colon = origin.rfind(':');
+    return colon == std::string::npos ? 0L : std::strtol(origin.c_str() + colon + 1, nullptr, 10);
+  };
+  std::stable_sort(out.begin(), out.end(),
+                   [&](const ConfigClaim& a, const ConfigClaim& b) { return line_of(a.origin) < line_of(b.origin); });
+  return out;
+}
+
+}  // namespace
+
 ScenarioSource::ScenarioSource() : schema_(scenario_schema()) {}
 
 ScenarioSource::ScenarioSource(const std::string& config_path) : config_path_(config_path), schema_(scenario_schema()) {
   if (config_path.empty()) return;
   text_ = read_input_file(config_path, {"config file", "an INI file", config_file_max_bytes, ""});
   ini_ = parse_ini(text_, config_path);
+  claims_ = take_claims(ini_);
 }
 
 ScenarioSource ScenarioSource::from_text(const std::string& config_path, std::string text) {
@@ -20,6 +51,7 @@ ScenarioSource ScenarioSource::from_text(const std::string& config_path, std::st
   source.config_path_ = config_path;
   source.text_ = std::move(text);
   if (!config_path.empty()) source.ini_ = parse_ini(source.text_, config_path);
+  source.claims_ = take_claims(source.ini_);
   return source;
 }
 

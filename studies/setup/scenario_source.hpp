@@ -26,6 +26,15 @@ struct IntegerSetting {
   std::string origin;  // names it in messages: "--seeds (the seed key)"
 };
 
+// A line NAME = FORMULA of the config's [claims] section: a claim that `usvtrack verify` checks on the
+// run (studies/claims/claim_formula.hpp). The section is no scenario key: every command reads the
+// config without it, and verify takes it from here.
+inline constexpr const char* claims_section = "claims";
+struct ConfigClaim {
+  std::string name, formula;
+  std::string origin;  // "file.ini:14"
+};
+
 class ScenarioSource {
  public:
   ScenarioSource();  // no config file: every key at its default
@@ -45,6 +54,8 @@ class ScenarioSource {
   const std::string& path() const { return config_path_; }  // empty: no config file
   const std::string& text() const { return text_; }         // the bytes read
   bool sets(const std::string& key) const { return ini_.values.count(key) > 0; }
+  // The [claims] section, in the order of the file.
+  const std::vector<ConfigClaim>& claims() const { return claims_; }
   // Where the values come from, for config_source_note: the file and how many keys it sets.
   ValuesProvenance provenance(std::size_t keys_from_command_line) const;
 
@@ -52,6 +63,7 @@ class ScenarioSource {
   std::string config_path_;
   std::string text_;
   IniContents ini_;
+  std::vector<ConfigClaim> claims_;
   ParameterSchema schema_;
 };
 

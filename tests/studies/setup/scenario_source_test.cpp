@@ -40,3 +40,18 @@ TEST_CASE("an integer setting enters the values as that integer, after the overr
   CHECK_THROWS_WITH(none.resolve({}, {}, {{"waves.seed", top + 1, "--seeds (the seed key)"}}),
                     Catch::Contains("--seeds (the seed key)") && Catch::Contains("9007199254740993"));
 }
+
+TEST_CASE("A config's [claims] section is verify's: its lines are kept in file order and are no scenario keys") {
+  const ScenarioSource source = ScenarioSource::from_text(
+      "c.ini", "[simulation]\nduration = 2\n[claims]\nsettled = always[T, t_end] abs(e_x) <= tol_x  # x settles\n"
+               "bounded = always abs(e_y) <= 5\n[solver]\nrtol = 1e-6\n");
+  REQUIRE(source.claims().size() == 2);
+  CHECK(source.claims()[0].name == "settled");
+  CHECK(source.claims()[0].formula == "always[T, t_end] abs(e_x) <= tol_x");
+  CHECK(source.claims()[0].origin == "c.ini:4");
+  CHECK(source.claims()[1].name == "bounded");
+  CHECK_FALSE(source.sets("claims.settled"));
+  const ParameterValues values = source.resolve({});  // no unknown key claims.settled
+  CHECK(values.real("simulation.duration") == 2.0);
+  CHECK(values.real("solver.rtol") == 1e-6);
+}
