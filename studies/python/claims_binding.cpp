@@ -1,6 +1,6 @@
 // The claim checks from Python: verify_run and verify_sweep, the code behind `usvtrack verify`,
-// with the same checks of the scenario (a controller without the predefined-time manifold is
-// refused), the same files (claims.json, claims.md, timeseries.csv with the Lyapunov signals) and
+// with the same checks of the scenario (a controller without the predefined-time manifold and
+// without formula claims is refused), the same files (claims.json, claims.md, timeseries.csv with the Lyapunov signals) and
 // the claims handed back as records. The GIL is released while the run is integrated and checked.
 #include "bindings.hpp"
 
@@ -76,8 +76,9 @@ py::dict claim_record(const ClaimResult& claim) {
 }
 
 // mode as run_scenario's (run_binding.cpp): owned, fresh or replace.
+// claims: {name: formula} of the call, judged after the config's [claims] section.
 py::dict verify(const ScenarioSpec& spec, const std::string& folder, const std::string& mode, bool figures,
-                double s_tolerance, int confirm) {
+                double s_tolerance, int confirm, const std::vector<std::pair<std::string, std::string>>& claims) {
   if (!(s_tolerance > 0.0))
     throw ConfigError("s_tolerance = " + format_real(s_tolerance) + "; allowed: a value > 0");
   if (confirm < 0 || confirm > 4)
@@ -88,26 +89,30 @@ py::dict verify(const ScenarioSpec& spec, const std::string& folder, const std::
   options.figures = figures;
   options.sign_s_tolerance = s_tolerance;
   options.confirmation_levels = confirm;
+  if (spec.source)
+    for (const auto& c : spec.source->claims()) options.claims.push_back({c.name, c.formula, c.origin});
+  for (const auto& [name, formula] : claims) options.claims.push_back({name, formula, "claims= of verify()"});
   VerifyRunResult result;
   std::string controller;
   {
     py::gil_scoped_release release;
     result = in_output_session([&] {
       const Scenario scenario(spec.values);
-      (void)claim_context(scenario, options);  // refuses a controller without the manifold, before any file
+      (void)plan_verify(scenario, options);  // refuses a bad claim, or a law with none to check, before any file
       controller = scenario.controller_name();
       prepare_call_folder(folder, folder_mode);
       return verify_run(scenario, folder, options);
     });
   }
-  py::list claims;
-  for (const auto& claim : result.claims) claims.append(claim_record(claim));
+  py::list records;
+  for (const auto& claim : result.claims) records.append(claim_record(claim));
   py::dict out;
   out["controller"] = controller;
   out["completed"] = result.run.simulation.completed;
   out["t_final"] = result.run.simulation.t_final;
   out["failure"] = failure_dict(result.run.simulation);
-  out["claims"] = claims;
+  out["claims"] = records;
+  out["claims_applied"] = result.plan.applies;
   out["figures"] = result.figures_status;
   return out;
 }
@@ -133,7 +138,9 @@ py::dict verify_runs(const std::string& sweep_folder, const std::string& out, co
 
 void bind_claims(py::module_& m) {
   m.def("verify_run", &verify, py::arg("scenario"), py::arg("folder"), py::arg("mode"), py::arg("figures") = false,
-        py::arg("s_tolerance") = 1e-6, py::arg("confirm") = 2, "Checks the claims of section 4 on a run as `usvtrack verify`; "
+        py::arg("s_tolerance") = 1e-6, py::arg("confirm") = 2,
+        py::arg("claims") = std::vector<std::pair<std::string, std::string>>{},
+        "Checks the claims of section 4 (a law on the manifold) and the formula claims on a run as `usvtrack verify`; "
         "usvtrack.verify() wraps it.");
   m.def("verify_sweep", &verify_runs, py::arg("folder"), py::arg("out"), py::arg("mode"),
         "The cross-run claims of the runs of a sweep folder, as `usvtrack verify --sweep`.");

@@ -44,6 +44,15 @@ class PythonController final : public Controller {
                                  std::to_string(state_names_.size()) + " states");
       initial_ = initial;
     }
+    // claims = {name: formula}: what the law claims of its runs, judged by verify (docs/PYTHON.md).
+    if (py::hasattr(instance_, "claims")) {
+      const py::object claims = instance_.attr("claims");
+      if (!py::isinstance<py::dict>(claims))
+        throw std::runtime_error("claims must be a dict {name: formula}, got " +
+                                 py::str(py::type::of(claims).attr("__name__")).cast<std::string>());
+      for (const auto& [name, formula] : claims.cast<py::dict>())
+        claims_.emplace_back(py::str(name).cast<std::string>(), py::str(formula).cast<std::string>());
+    }
   }
   ~PythonController() override {
     py::gil_scoped_acquire gil;
@@ -72,6 +81,7 @@ class PythonController final : public Controller {
   }
 
   ParameterReport parameters() const override { return report_; }
+  std::vector<std::pair<std::string, std::string>> claims() const override { return claims_; }
 
  private:
   // tau, or (tau, state_derivative) for a controller with states.
@@ -91,6 +101,7 @@ class PythonController final : public Controller {
   py::object instance_;
   const VesselModel& nominal_;
   std::vector<std::string> state_names_;
+  std::vector<std::pair<std::string, std::string>> claims_;
   std::vector<double> initial_;
   ParameterReport report_;  // its section's values, for summary.json's controller_parameters
 };

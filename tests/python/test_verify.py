@@ -1,6 +1,7 @@
 """usvtrack.verify is `usvtrack verify`: the same claims, verdicts and margins as claims.json, and
 the same refusals."""
 import json
+import math
 
 import numpy
 import pytest
@@ -126,3 +127,42 @@ def test_a_violated_claim_carries_its_confirmation_as_claims_json_does(tmp_path)
     assert all(c["verdict"] != "numerical" for c in held.claims)
     with pytest.raises(usvtrack.ConfigError, match="confirm = 7; allowed"):
         usvtrack.verify(usvtrack.Scenario.from_config(config("paper-5.1.ini"), overrides=BASE), confirm=7)
+
+
+class ClaimingPd(usvtrack.Controller):
+    """The PD law of examples/plugin/pd_controller.cpp (gains 25 and 10) that declares a claim of its own."""
+
+    name = "py-claiming-pd"
+    claims = {"py_bounded": "always abs(e_x) <= 50"}
+
+    def compute(self, input):
+        eta_e = input.eta - input.eta_d
+        omega_e = input.eta_dot - input.eta_d_dot
+        accel = input.eta_d_ddot - 25.0 * eta_e - 10.0 * omega_e
+        inertia, coriolis, damping = input.nominal()
+        c, s = math.cos(input.eta[2]), math.sin(input.eta[2])
+        rotation = numpy.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
+        u, v, r = input.nu
+        skew_nu = numpy.array([-r * v, r * u, 0.0])
+        return inertia @ (rotation.T @ accel - skew_nu) + coriolis @ input.nu + damping @ input.nu
+
+
+def test_a_law_without_the_manifold_is_verified_on_its_own_claims_and_those_of_the_call(tmp_path):
+    usvtrack.register_controller(ClaimingPd)
+    scenario = usvtrack.Scenario.from_config(config("paper-5.1.ini"),
+                                             overrides={"controller.name": "py-claiming-pd", "simulation.duration": 1})
+    v = usvtrack.verify(scenario, out=tmp_path / "v", confirm=0,
+                        claims={"yaw": "always abs(e_psi) <= 10", "never": "eventually abs(e_x) >= 1e6"})
+    assert [c["name"] for c in v.claims] == ["yaw", "never", "py_bounded"]
+    assert v["yaw"]["verdict"] == "holds"
+    assert v["yaw"]["margin"] == pytest.approx(10 - numpy.max(numpy.abs(v.trace["e_psi"])))
+    assert v["yaw"]["margin_unit"] == "rad"
+    assert v["never"]["verdict"] == "violated"
+    assert "controller 'py-claiming-pd'" in v["py_bounded"]["statement"]
+    assert "not the claims of section 4" in v.claims_applied
+    with open(tmp_path / "v" / "claims.json") as f:
+        assert [c["name"] for c in json.load(f)["claims"]] == ["yaw", "never", "py_bounded"]
+    with pytest.raises(usvtrack.ConfigError, match=r"claims= of verify\(\): claim 'bad'.*nearest: e_x, e_y"):
+        usvtrack.verify(scenario, claims={"bad": "always abs(e_z) <= 1"})
+    with pytest.raises(usvtrack.ConfigError, match="allowed: a dict"):
+        usvtrack.verify(scenario, claims=["always e_x <= 1"])

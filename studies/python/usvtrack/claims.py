@@ -8,7 +8,7 @@ from .result import read_timeseries
 
 
 class Verification:
-    """The claims of section 4 checked on one run.
+    """The claims checked on one run: section 4's (a law on the manifold) and the formula claims.
 
     claims: one record per claim, as claims.json holds them: name, statement, inequality,
         equations, verdict ("holds", "holds within tolerance", "holds vacuously", "not exercised",
@@ -18,7 +18,8 @@ class Verification:
         confirmation (None, or for a claim violated in the run: conclusion, summary, rule and runs,
         each with rtol, atol, step, output_interval, status, verdict and excess).
     trace: the run's timeseries.csv with the Lyapunov signals (V1, dV1/dt, V3, ||s||, H, ...), as
-        {column: numpy array}.
+        {column: numpy array}; for a law without the manifold, the run's own columns.
+    claims_applied: which claims apply to the law, in words.
     completed, t_final, failure: how the run ended (the claims cover it up to there).
     folder: where claims.json, claims.md and timeseries.csv are, or None (a temporary folder).
     """
@@ -30,6 +31,7 @@ class Verification:
         self.t_final = record["t_final"]
         self.failure = record["failure"]
         self.figures = record["figures"]
+        self.claims_applied = record["claims_applied"]
         self.trace = trace
         self.folder = folder
 
@@ -48,23 +50,29 @@ class Verification:
         return f"<usvtrack.Verification {self.controller}: {held} of {len(self.claims)} claims hold>"
 
 
-def verify(scenario, out=None, force=False, figures=False, s_tolerance=1e-6, confirm=2):
-    """Runs the scenario with the Lyapunov recorder and checks the claims of section 4 on it.
-
-    The scenario's controller must be built on the predefined-time manifold (PT-NTSMC, adaptive
-    PT-NTSMC); another raises ConfigError before anything is written. out, force: as run()'s.
+def verify(scenario, out=None, force=False, figures=False, s_tolerance=1e-6, confirm=2, claims=None):
+    """Runs the scenario and checks the claims of section 4 on it (a law on the predefined-time
+    manifold: PT-NTSMC, adaptive PT-NTSMC) and the formula claims: claims={name: formula} (the claim
+    language of docs/OUTPUTS.md, "Claims as formulas"), the config's [claims] section and the law's
+    own. A law without the manifold and without any claim raises ConfigError before anything is
+    written, as does a formula that does not parse or names an unknown signal. out, force: as run()'s.
     figures=True draws scripts/plot_claims.py's figures into out/figures/ (needs out). s_tolerance:
     the |s_i| that reads as 0 when the switching function is sign, as --s-tolerance. confirm: the
     levels of tighter settings a violated claim is repeated at, as --confirm (0: none).
     """
+    if claims is None:
+        claims = {}
+    if not isinstance(claims, dict):
+        raise _core.ConfigError("claims = %r; allowed: a dict {name: formula}" % (claims,))
+    pairs = [(str(name), str(formula)) for name, formula in claims.items()]
     if out is None:
         if figures:
             raise _core.ConfigError("figures=True: the figures are drawn into the run's folder; allowed: out=DIR")
         with tempfile.TemporaryDirectory(prefix="usvtrack-verify-") as folder:
-            record = _core.verify_run(scenario, folder, "owned", False, s_tolerance, confirm)
+            record = _core.verify_run(scenario, folder, "owned", False, s_tolerance, confirm, pairs)
             return Verification(record, read_timeseries(os.path.join(folder, "timeseries.csv")), None)
     folder = os.fspath(out)
-    record = _core.verify_run(scenario, folder, "replace" if force else "fresh", figures, s_tolerance, confirm)
+    record = _core.verify_run(scenario, folder, "replace" if force else "fresh", figures, s_tolerance, confirm, pairs)
     return Verification(record, read_timeseries(os.path.join(folder, "timeseries.csv")), folder)
 
 
