@@ -253,10 +253,11 @@ std::string signals_csv(const std::vector<SignalColumn>& columns, const std::vec
 VerifyRunResult evaluate_scenario(const Scenario& scenario, const VerifyOptions& options) {
   VerifyRunResult result;
   result.plan = plan_verify(scenario, options);
+  // The run's signals are kept only for formula claims to read (a law without the manifold has some).
   SignalRecorder signals(scenario);
   std::optional<LyapunovRecorder> lyapunov;
   RunOptions run_options;
-  run_options.observers = {&signals};
+  if (!result.plan.formulas.empty()) run_options.observers.push_back(&signals);
   if (result.plan.section4) {
     result.context = claim_context(scenario, options);
     lyapunov.emplace(scenario, manifold_of(scenario));
