@@ -1,6 +1,8 @@
 // usvtrack verify: the numerical check of the paper's stability claims (section 4).
 #include <boost/program_options.hpp>
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <iostream>
@@ -130,11 +132,17 @@ int command_verify(int argc, char** argv) {
     for (auto& c : read_claims_file(vm["claims"].as<std::string>())) options.claims.push_back(std::move(c));
   if (vm.count("claim"))
     for (const auto& item : vm["claim"].as<std::vector<std::string>>()) {
+      // NAME is what a config's key may be (letters, digits, '_', '-', '.'), so the '=' of a '<=' in a
+      // claim given without its name is not taken for the separator.
       const auto eq = item.find('=');
-      if (eq == std::string::npos || trim(item.substr(0, eq)).empty())
+      const std::string name = eq == std::string::npos ? std::string() : trim(item.substr(0, eq));
+      const bool named = !name.empty() && std::all_of(name.begin(), name.end(), [](char c) {
+        return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.';
+      });
+      if (!named)
         throw ConfigError("--claim '" + printable(item) + "': expected NAME=FORMULA, for example --claim "
                           "'settled=always[T, t_end] abs(e_x) <= tol_x'");
-      options.claims.push_back({trim(item.substr(0, eq)), trim(item.substr(eq + 1)), "--claim"});
+      options.claims.push_back({name, trim(item.substr(eq + 1)), "--claim"});
     }
   refuse_unused_overrides(scenario_schema(), values, overrides, "--set");
   note_config_source(values, "verify");

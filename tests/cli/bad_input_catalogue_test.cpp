@@ -604,6 +604,16 @@ TEST_CASE("conflicting, repeated, incomplete or stray command-line options are r
       "waves.seed ~ sequence(1)", "--controllers", "ftsmc", "--out", "OUT"}, {"--controllers", "at least two"});
   add("verify --sweep with --config", {"verify", "--sweep", dir.string(), "--config", paper51, "--out", "OUT"},
       {"--sweep", "--config"});
+  add("verify of a claim that does not parse", {"verify", "--config", paper51, "--claim", "c=abs(e_x) <=", "--out", "OUT"},
+      {"--claim", "claim 'c'", "at character 12", "expected a signal, a number or '('"});
+  add("verify of a claim naming an unknown signal", {"verify", "--config", paper51, "--claim",
+      "c=always abs(e_q) <= 1", "--out", "OUT"}, {"claim 'c'", "unknown signal 'e_q'", "nearest: e_x"});
+  add("verify of a claim without '='", {"verify", "--config", paper51, "--claim", "always e_x <= 1", "--out", "OUT"},
+      {"--claim 'always e_x <= 1'", "NAME=FORMULA"});
+  add("verify of a claim in a window of no parameter", {"verify", "--config", paper51, "--claim",
+      "c=always[0, e_x] e_y <= 1", "--out", "OUT"}, {"claim 'c'", "unknown parameter", "'e_x'"});
+  add("verify of a law without the manifold and without claims", {"verify", "--config", paper51, "--controller", "ftsmc",
+      "--out", "OUT"}, {"'ftsmc'", "manifold", "--claim NAME=FORMULA"});
   add("compare without --controllers", {"compare", "--config", paper51, "--out", "OUT"}, {"'--controllers'", "required"});
   add("compare with an unknown controller", {"compare", "--config", paper51, "--controllers", "pt-ntsmc,nope", "--out", "OUT"},
       {"'nope'", "pt-ntsmc"});
