@@ -428,7 +428,7 @@ class Evaluator {
     const double a = bound(n.from, 0.0), b = bound(n.to, infinity);
     if (std::isnan(a) || std::isnan(b) || a > b)
       throw ConfigError("claim '" + formula_.name() + "': the window [" + format_real(a) + ", " + format_real(b) +
-                        "] of '" + formula_.text() + "' is empty or not a number; allowed: [a, b] with a <= b");
+                        "] of '" + printable(formula_.text()) + "' is empty or not a number; allowed: [a, b] with a <= b");
     const bool lowest = n.kind == Kind::always;
     const std::size_t count = s_.t.size();
     Series out;
@@ -461,7 +461,7 @@ class Evaluator {
           if (auto it = s_.signals.find(n.name); it != s_.signals.end()) return it->second[k];
         if (auto it = s_.parameters.find(n.name); it != s_.parameters.end()) return it->second;
         throw ConfigError("claim '" + formula_.name() + "': unknown " + (k == no_sample ? "parameter" : "signal") +
-                          " '" + n.name + "'");
+                          " '" + printable(n.name) + "'");
       }
       case Kind::negate: return -number(*n.args[0], k);
       case Kind::add: return number(*n.args[0], k) + number(*n.args[1], k);
