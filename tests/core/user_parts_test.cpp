@@ -108,6 +108,9 @@ TEST_CASE("a throwing constructor, parameters() or a bad signal name fails the r
   const Refusal signals = building({"controller.name=fault-badly-named-signals"});
   CHECK(signals.user_fault);
   CHECK(contains(signals.message, "failed in signal_names(): it gave the name 'x,y', which is not allowed: it contains ','"));
+  const Refusal claims = building({"controller.name=fault-badly-named-claims"});
+  CHECK(claims.user_fault);
+  CHECK(contains(claims.message, "failed in claims(): it gave the claim name 'it settles/stays'"));
 }
 
 TEST_CASE("a user factory refusing values that do not go together is bad input naming the part and its plugin") {

@@ -9,6 +9,7 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "usvtrack/core/controller.hpp"
@@ -82,6 +83,13 @@ class BadlyNamedSignals final : public usv::Controller {
   usv::ParameterReport parameters() const override { return {}; }
 };
 
+class BadlyNamedClaims final : public usv::Controller {
+ public:
+  void compute(const usv::ControlInput&, usv::ControlOutput& out) const override { out.tau.setZero(); }
+  std::vector<std::pair<std::string, std::string>> claims() const override { return {{"it settles/stays", "e_x <= 1"}}; }
+  usv::ParameterReport parameters() const override { return {}; }
+};
+
 // A destructor is noexcept: one that throws ends in std::terminate (and abort). The throw is in a
 // function of its own, as a law's cleanup code would be.
 [[noreturn]] void fail_to_clean_up() { throw std::runtime_error("cannot let go"); }
@@ -149,6 +157,10 @@ usv::ControllerFactory exits_in_constructor() {
 usv::ControllerFactory refuses_values() {
   return law("fault-refuses-values", "its factory refuses values that do not go together",
              [](double) -> std::unique_ptr<usv::Controller> { throw std::invalid_argument("onset and gains do not go together"); });
+}
+usv::ControllerFactory badly_named_claims() {
+  return law("fault-badly-named-claims", "a claim name with a slash",
+             [](double) { return std::make_unique<BadlyNamedClaims>(); });
 }
 usv::ControllerFactory badly_named_signals() {
   return law("fault-badly-named-signals", "a signal name with a comma",
@@ -228,6 +240,7 @@ USVTRACK_REGISTER_CONTROLLER(throwing_destructor)
 USVTRACK_REGISTER_CONTROLLER(exits_in_constructor)
 USVTRACK_REGISTER_CONTROLLER(refuses_values)
 USVTRACK_REGISTER_CONTROLLER(badly_named_signals)
+USVTRACK_REGISTER_CONTROLLER(badly_named_claims)
 USVTRACK_REGISTER_DISTURBANCE(throwing_load)
 USVTRACK_REGISTER_REFERENCE(null_reference)
 USVTRACK_REGISTER_VESSEL(nan_vessel)
