@@ -38,8 +38,29 @@ WaveSpectrum::WaveSpectrum(const SpectrumSettings& settings) : settings_(setting
     const double gamma = settings.peak_enhancement;
     if (!(gamma >= 1.0) || !std::isfinite(gamma))
       throw ConfigError("JONSWAP spectrum: peak enhancement gamma must be >= 1, got " + std::to_string(gamma));
-    jonswap_norm_ = 1.0 - 0.287 * std::log(gamma);  // keeps m0 close to H_s^2 / 16
+    jonswap_norm_ = 1.0 / jonswap_enhancement_mean(gamma);  // m0 = H_s^2 / 16 exactly, for any gamma
   }
+}
+
+double jonswap_enhancement_mean(double gamma) {
+  // In x = omega / omega_p the Pierson-Moskowitz shape is p(x) = x^-5 exp(-5/4 x^-4), whose integral
+  // is 1/5 with the primitive exp(-5/4 x^-4) / 5. The peak factor gamma^r(x) - 1 vanishes (below
+  // 1e-300 of gamma - 1) outside [0.3, 2.5], where r = exp(-(x - 1)^2 / (2 sigma^2)), sigma <= 0.09:
+  // the mean is 1 + 5 int_0.3^2.5 p(x) (gamma^r(x) - 1) dx, by composite Simpson on a grid much
+  // finer than sigma. The 1 - 0.287 ln(gamma) of the literature drifts for large gamma.
+  if (gamma == 1.0) return 1.0;
+  const double lo = 0.3, hi = 2.5;
+  const int n = 8800;  // even; h = 2.5e-4, sigma / 280 on the narrow side
+  const double h = (hi - lo) / n;
+  auto f = [&](double x) {
+    const double sigma = x <= 1.0 ? 0.07 : 0.09;
+    const double d = (x - 1.0) / sigma;
+    const double x4 = x * x * x * x;
+    return std::exp(-1.25 / x4) / (x4 * x) * std::expm1(std::exp(-0.5 * d * d) * std::log(gamma));
+  };
+  double sum = f(lo) + f(hi);
+  for (int k = 1; k < n; ++k) sum += (k % 2 ? 4.0 : 2.0) * f(lo + k * h);
+  return 1.0 + 5.0 * sum * h / 3.0;
 }
 
 double WaveSpectrum::density(double omega) const {

@@ -16,9 +16,15 @@ std::string spectrum_kind_name(SpectrumKind kind);
 struct SpectrumSettings {
   SpectrumKind kind = SpectrumKind::ittc;
   double significant_height = 0.02;  // H-bar of eq. (13), m
-  double peak_period = 0.55;         // T_p of eq. (13), s
+  // T of eq. (13), s: for ittc the mean period T1 of its 173/691 coefficients (the spectral peak
+  // lies at 1.2958 T), for jonswap and pierson-moskowitz the peak period T_p.
+  double peak_period = 0.55;
   double peak_enhancement = 3.3;     // JONSWAP gamma (only for jonswap)
 };
+
+// The mean of JONSWAP's peak factor gamma^r over the Pierson-Moskowitz spectrum (the integral of
+// S_PM gamma^r over that of S_PM): dividing by it gives m0 = H_s^2 / 16 for every gamma >= 1.
+double jonswap_enhancement_mean(double gamma);
 
 class WaveSpectrum {
  public:

@@ -62,7 +62,13 @@ struct WaveParameters {
              "wave spectrum (eq. 13: ittc)")
         .used_when("file", generated);
     a.real("significant_height", significant_height, "0.02", "H-bar of eq. (13)", "m").above(0).used_when("file", generated);
-    a.real("peak_period", peak_period, "0.55", "T_p of eq. (13)", "s").above(0).used_when("file", generated);
+    a.real("peak_period", peak_period, "0.55",
+           "the spectrum's period: with ittc the T of eq. (13), whose 173/691 coefficients make it the mean period T1 "
+           "(the spectral peak lies at 1.2958 T: 0.713 s for 0.55 s); with jonswap and pierson-moskowitz the peak "
+           "period T_p (the peak at 2 pi / T_p)",
+           "s")
+        .above(0)
+        .used_when("file", generated);
     a.real("peak_enhancement", peak_enhancement, "3.3", "JONSWAP peak enhancement gamma (jonswap only)")
         .at_least(1)
         .used_when("spectrum", {"jonswap"});

@@ -63,7 +63,29 @@ TEST_CASE("the zeroth moments are 173 H^2 / (4 * 691) for ITTC and H_s^2 / 16 fo
   auto m0 = [](const WaveSpectrum& s) { return integrate([&](double w) { return s.density(w); }, 0.0, 400.0, 200000); };
   CHECK(m0(ittc) == Approx(173.0 * h * h / (4.0 * 691.0)).epsilon(1e-6));
   CHECK(m0(pm) == Approx(h * h / 16.0).epsilon(1e-6));
-  CHECK(m0(jonswap) == Approx(h * h / 16.0).epsilon(0.03));  // the 1 - 0.287 ln(gamma) factor is approximate
+  CHECK(m0(jonswap) == Approx(h * h / 16.0).epsilon(1e-6));
+}
+
+TEST_CASE("JONSWAP's zeroth moment is H_s^2 / 16 for any peak enhancement, where 1 - 0.287 ln(gamma) drifts", "[waves]") {
+  const double h = 0.03, tp = 0.7;
+  auto m0 = [](const WaveSpectrum& s) { return integrate([&](double w) { return s.density(w); }, 0.0, 400.0, 400000); };
+  for (double gamma : {1.0, 2.0, 3.3, 7.0, 10.0, 20.0}) {
+    INFO("gamma = " << gamma);
+    CHECK(m0(WaveSpectrum({SpectrumKind::jonswap, h, tp, gamma})) == Approx(h * h / 16.0).epsilon(1e-6));
+  }
+  // The approximate factor, against the exact mean of the peak factor: 7% off at gamma = 10.
+  CHECK(jonswap_enhancement_mean(1.0) == 1.0);
+  CHECK((1.0 - 0.287 * std::log(10.0)) * jonswap_enhancement_mean(10.0) == Approx(0.93).margin(0.01));
+  CHECK((1.0 - 0.287 * std::log(20.0)) * jonswap_enhancement_mean(20.0) == Approx(0.61).margin(0.02));
+}
+
+TEST_CASE("the ITTC spectrum's period is its mean period: the peak lies at 1.2958 T, and T1 = 2 pi m0 / m1 equals T", "[waves]") {
+  const double h = 0.02, t = 0.55;
+  const WaveSpectrum ittc({SpectrumKind::ittc, h, t, 3.3});
+  CHECK(2.0 * usv::pi / ittc.peak_frequency() == Approx(1.2958 * t).epsilon(1e-4));
+  const double m0 = integrate([&](double w) { return ittc.density(w); }, 0.0, 400.0, 400000);
+  const double m1 = integrate([&](double w) { return w * ittc.density(w); }, 0.0, 400.0, 400000);
+  CHECK(2.0 * usv::pi * m0 / m1 == Approx(t).epsilon(1e-3));
 }
 
 TEST_CASE("the spectrum is zero and finite at and below zero frequency", "[waves]") {

@@ -73,7 +73,7 @@ TEST_CASE("the interval of a non-negative sample stays non-negative where Studen
   CHECK(i.high >= t.mean);
 }
 
-TEST_CASE("the same values, seed and resamples give the same interval; another seed a close one") {
+TEST_CASE("the same values and seed and resamples give the same interval and another seed a close one") {
   std::mt19937_64 engine(3);
   const auto values = exponential(engine, 50);
   const BootstrapInterval a = bootstrap_mean_interval(values, 0.95, 1000, 11);
