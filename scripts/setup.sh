@@ -5,7 +5,8 @@ packages=(build-essential cmake git pkg-config libsundials-dev libeigen3-dev lib
           catch2 libbenchmark-dev libssl-dev nlohmann-json3-dev python3-matplotlib python3-numpy python3-pandas
           pybind11-dev python3-dev python3-pytest
           libopenmpi-dev openmpi-bin procps
-          clang-14 libclang-rt-14-dev)
+          clang-14 libclang-rt-14-dev
+          libnlopt-cxx-dev python3-numba python3-nbconvert python3-ipykernel)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
