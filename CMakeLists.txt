@@ -32,6 +32,7 @@ find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
 find_package(Threads REQUIRED)
 find_package(OpenSSL 3 REQUIRED COMPONENTS Crypto)  # SHA-256 of input files (EVP)
 find_package(nlohmann_json 3.10 REQUIRED)           # the strict JSON reader
+find_package(NLopt 2.7 REQUIRED)                    # the falsifier's optimisers (usvtrack falsify)
 # MPI (docs/SCALING.md): studies run across the processes of an MPI job. On when an MPI library
 # is found; off, the framework is the same without it. Only MPI's C API is used (from C++, so the
 # CXX component, with the deprecated C++ bindings kept out).

@@ -19,6 +19,8 @@ folders at once, in processes forked after the import.
   coloured by the first grid key (a colour bar) instead of a legend.
 - a sweep, from runs.csv: metrics_vs_KEY for each grid key: the settling times (censored runs
   marked as not settled) and the IAE against the key's values.
+- a falsify search (falsify.json): falsify_convergence (each run's robustness and the least so far
+  against the evaluations) and, with map.csv, falsify_map (robustness over two keys, the counterexample marked).
 - a Monte Carlo study, from runs.csv and envelope.csv: iae_histogram, settling_ecdf (the fraction
   of the runs settled by t, per DOF) and error_envelope (the mean, one standard deviation and the
   extremes of each error over the realizations).
@@ -110,6 +112,9 @@ def load_study(folder):
 
 def load_runs(folder):
     """The runs with a time series, and the kind of folder."""
+    if os.path.exists(os.path.join(folder, "falsify.json")):
+        with open(os.path.join(folder, "falsify.json")) as f:
+            return [], "falsify", json.load(f)
     manifest = os.path.join(folder, "study.json")
     if os.path.exists(manifest):
         study = load_study(folder)
@@ -451,11 +456,73 @@ def ensemble_figures(folder):
     return {"ensemble_iae": fig}
 
 
+def falsify_figures(folder, report):
+    """falsify_convergence: each run's robustness and the least so far against the evaluations, the phases
+    shaded; falsify_map (with map.csv): robustness over the two mapped keys, where the claim holds and fails,
+    and the counterexample marked."""
+    figures = {}
+    table = read_table(os.path.join(folder, "evaluations.csv"))
+    if table.get("evaluation"):
+        n = numbers(table["evaluation"])
+        rob = numbers(table["robustness"])
+        best = numbers(table["best_robustness"])
+        fig, ax = plt.subplots(figsize=(7.0, 4.0))
+        phases = table["phase"]
+        for name, colour in (("initial", "#dddddd"), ("global", "#e8f0ff"), ("local", "#e8ffe8")):
+            pick = [i for i, p in enumerate(phases) if p == name]
+            if pick:
+                ax.axvspan(n[pick[0]] - 0.5, n[pick[-1]] + 0.5, color=colour, zorder=0, label=name)
+        finite = np.isfinite(rob)
+        ax.plot(n[finite], rob[finite], ".", color="0.4", markersize=4, label="run")
+        ax.step(n, best, where="post", color="C0", label="least so far")
+        ax.axhline(0.0, color="C3", linewidth=0.8, label="violation below")
+        nz = np.abs(rob[finite])
+        nz = nz[nz > 0]
+        if len(nz) and nz.max() / nz.min() > 1e3:  # a wide range of robustness: symmetric log scale
+            ax.set_yscale("symlog", linthresh=float(nz.min()))
+        ax.set_xlabel("evaluation")
+        ax.set_ylabel("robustness of %s" % report["claim"]["name"])
+        ax.grid(True, alpha=0.3)
+        ax.legend(fontsize=7)
+        ax.set_title("%s: %s" % (report["claim"]["name"], "violated" if report.get("violated") else "no violation found"))
+        fig.tight_layout()
+        figures["falsify_convergence"] = fig
+    path = os.path.join(folder, "map.csv")
+    if os.path.exists(path):
+        m = read_table(path)
+        keys = list(m.keys())[:2]
+        xs, ys, r = numbers(m[keys[0]]), numbers(m[keys[1]]), numbers(m["robustness"])
+        ux, uy = np.unique(xs), np.unique(ys)
+        grid = np.full((len(uy), len(ux)), np.nan)
+        for x, y, v in zip(xs, ys, r):
+            grid[np.searchsorted(uy, y), np.searchsorted(ux, x)] = v if np.isfinite(v) else np.nan
+        fig, ax = plt.subplots(figsize=(6.0, 5.0))
+        lim = np.nanmax(np.abs(grid)) if np.any(np.isfinite(grid)) else 1.0
+        mesh = ax.pcolormesh(ux, uy, grid, shading="nearest", cmap="RdBu", vmin=-lim, vmax=lim)
+        fig.colorbar(mesh, ax=ax, label="robustness (below 0: the claim fails)")
+        if np.nanmin(grid) < 0 < np.nanmax(grid):
+            ax.contour(ux, uy, grid, levels=[0.0], colors="k", linewidths=1.0)
+        best = report.get("best") or {}
+        values = best.get("values", {})
+        if keys[0] in values and keys[1] in values:
+            ax.plot([float(values[keys[0]])], [float(values[keys[1]])], "*", color="gold", markersize=16,
+                    markeredgecolor="k", label="counterexample" if report.get("violated") else "least robustness")
+            ax.legend(fontsize=7)
+        ax.set_xlabel(keys[0])
+        ax.set_ylabel(keys[1])
+        ax.set_title("%s: holds (blue), fails (red)" % report["claim"]["name"])
+        fig.tight_layout()
+        figures["falsify_map"] = fig
+    return figures
+
+
 def draw_folder(folder, out, formats, zoom, log):
     """Writes the figures of one folder; prints each path to log."""
     runs, kind, study = load_runs(folder)
     figures = {}
-    if kind == "montecarlo":
+    if kind == "falsify":
+        figures.update(falsify_figures(folder, study))
+    elif kind == "montecarlo":
         figures.update(montecarlo_figures(folder))
     elif kind == "ensemble":
         figures.update(ensemble_figures(folder))

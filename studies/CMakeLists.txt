@@ -21,7 +21,7 @@
 #   cli        all of studies
 add_library(usvtrack_studies_dependencies INTERFACE)
 target_link_libraries(usvtrack_studies_dependencies INTERFACE usvtrack_warnings SUNDIALS::cvodes
-  Boost::program_options Threads::Threads OpenSSL::Crypto nlohmann_json::nlohmann_json)
+  Boost::program_options Threads::Threads OpenSSL::Crypto nlohmann_json::nlohmann_json NLopt::nlopt)
 set(USVTRACK_STUDIES_FOLDERS records setup storage execution reports claims drivers cli)
 add_library(usvtrack_studies_records OBJECT
   records/result_fields.cpp
@@ -78,6 +78,7 @@ add_library(usvtrack_studies_reports OBJECT
 usvtrack_layer(usvtrack_studies_reports studies/reports core models controllers integrators studies/records studies/setup studies/storage studies/execution)
 add_library(usvtrack_studies_claims OBJECT
   claims/claim_formula.cpp
+  claims/claim_run.cpp
   claims/claims.cpp
   claims/claims_report.cpp
   claims/formula_claims.cpp
@@ -93,6 +94,8 @@ add_library(usvtrack_studies_drivers OBJECT
   drivers/ensemble_draws.cpp
   drivers/ensemble_members.cpp
   drivers/ensemble_sensitivity.cpp
+  drivers/falsify.cpp
+  drivers/falsify_space.cpp
   drivers/montecarlo.cpp
   drivers/paired_comparison.cpp
   drivers/reproduce.cpp
@@ -103,11 +106,13 @@ add_library(usvtrack_studies_drivers OBJECT
   drivers/work_precision.cpp)
 usvtrack_layer(usvtrack_studies_drivers studies/drivers core models controllers integrators studies/records studies/setup studies/storage studies/execution studies/reports studies/claims)
 add_library(usvtrack_studies_cli OBJECT
+  cli/claim_option.cpp
   cli/command_registry.cpp
   cli/commands.cpp
   cli/compare_command.cpp
   cli/distributed_command.cpp
   cli/ensemble_command.cpp
+  cli/falsify_command.cpp
   cli/montecarlo_command.cpp
   cli/reproduce_command.cpp
   cli/study_command.cpp

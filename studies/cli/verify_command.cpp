@@ -11,6 +11,7 @@
 
 #include "usvtrack/core/errors.hpp"
 #include "usvtrack/core/text.hpp"
+#include "usvtrack/studies/cli/claim_option.hpp"
 #include "usvtrack/studies/cli/command_registry.hpp"
 #include "usvtrack/studies/cli/options.hpp"
 #include "usvtrack/studies/storage/finished_folder.hpp"
@@ -131,19 +132,7 @@ int command_verify(int argc, char** argv) {
   if (vm.count("claims"))
     for (auto& c : read_claims_file(vm["claims"].as<std::string>())) options.claims.push_back(std::move(c));
   if (vm.count("claim"))
-    for (const auto& item : vm["claim"].as<std::vector<std::string>>()) {
-      // NAME is what a config's key may be (letters, digits, '_', '-', '.'), so the '=' of a '<=' in a
-      // claim given without its name is not taken for the separator.
-      const auto eq = item.find('=');
-      const std::string name = eq == std::string::npos ? std::string() : trim(item.substr(0, eq));
-      const bool named = !name.empty() && std::all_of(name.begin(), name.end(), [](char c) {
-        return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.';
-      });
-      if (!named)
-        throw ConfigError("--claim '" + printable(item) + "': expected NAME=FORMULA, for example --claim "
-                          "'settled=always[T, t_end] abs(e_x) <= tol_x'");
-      options.claims.push_back({name, trim(item.substr(eq + 1)), "--claim"});
-    }
+    for (const auto& item : vm["claim"].as<std::vector<std::string>>()) options.claims.push_back(parse_claim_option(item));
   refuse_unused_overrides(scenario_schema(), values, overrides, "--set");
   note_config_source(values, "verify");
   const Scenario scenario(values);

@@ -38,3 +38,15 @@ def test_draw_figures_draws_a_finished_run_and_refuses_what_it_cannot(tmp_path):
     (tmp_path / "bad.py").write_text("import sys\nsys.exit(3)\n")
     with pytest.raises(usvtrack.IoError, match="figures of"):
         usvtrack.draw_figures(r.folder, script=tmp_path / "bad.py")
+
+
+def test_a_falsify_search_draws_its_convergence_and_its_map(tmp_path):
+    out = tmp_path / "falsify"
+    done = cli("falsify", "--config", config("paper-5.1.ini"), "--set", "simulation.duration=0.2",
+               "--claim", "start=always[0, 0] x <= 2", "--range", "initial.eta.x=-3,4",
+               "--range", "initial.eta.y=-3,1", "--budget-runs", "8", "--map", "initial.eta.x,initial.eta.y",
+               "--map-points", "3", "--out", str(out))
+    assert done.returncode == 0, done.stderr
+    names = figure_names(out)
+    assert names == ["falsify_convergence.png", "falsify_convergence.svg", "falsify_map.png", "falsify_map.svg"]
+    assert (out / "figures" / "falsify_map.png").read_bytes().startswith(b"\x89PNG")
