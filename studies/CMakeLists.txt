@@ -96,6 +96,7 @@ add_library(usvtrack_studies_drivers OBJECT
   drivers/ensemble_sensitivity.cpp
   drivers/falsify.cpp
   drivers/falsify_space.cpp
+  drivers/fit.cpp
   drivers/montecarlo.cpp
   drivers/paired_comparison.cpp
   drivers/reproduce.cpp
@@ -113,6 +114,7 @@ add_library(usvtrack_studies_cli OBJECT
   cli/distributed_command.cpp
   cli/ensemble_command.cpp
   cli/falsify_command.cpp
+  cli/fit_command.cpp
   cli/montecarlo_command.cpp
   cli/reproduce_command.cpp
   cli/study_command.cpp

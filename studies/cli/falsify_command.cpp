@@ -104,7 +104,7 @@ int command_falsify(int argc, char** argv) {
     const std::string m = vm["map"].as<std::string>();
     const auto comma = m.find(',');
     if (comma == std::string::npos)
-      throw ConfigError("--map '" + printable(m) + "': expected KEY1,KEY2, two of the searched keys");
+      throw ConfigError("--map '" + printable(m) + "': expected two keys; allowed: KEY1,KEY2, two of the --range keys");
     request.map_keys = {trim(m.substr(0, comma)), trim(m.substr(comma + 1))};
   }
   request.map_points = vm["map-points"].as<long>();

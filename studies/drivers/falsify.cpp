@@ -64,10 +64,10 @@ std::vector<std::string> split_csv(const std::string& line) {
   return out;
 }
 
-std::vector<std::string> journal_header(const SearchSpace& space) {
+std::vector<std::string> journal_header(const SearchSpace& space, const std::string& value) {
   std::vector<std::string> h{"evaluation", "phase"};
   for (const auto& k : space.keys()) h.push_back(k.drawn.name);
-  for (const char* c : {"status", "robustness", "best_robustness", "reason"}) h.push_back(c);
+  for (const std::string& c : {std::string("status"), value, "best_" + value, std::string("reason")}) h.push_back(c);
   return h;
 }
 
@@ -96,9 +96,10 @@ std::string search_text(const FalsifyPlan& plan) {
 
 class Search {
  public:
-  Search(const FalsifyPlan& plan, const std::string& out_dir) : plan_(plan), space_(*plan.space), dir_(out_dir + "/") {
+  Search(const FalsifyPlan& plan, const std::string& out_dir, const SearchObjective& objective, const std::string& value)
+      : plan_(plan), space_(*plan.space), dir_(out_dir + "/"), objective_(objective), value_(value) {
     const std::string journal = dir_ + "evaluations.csv";
-    const std::string header = csv_line(journal_header(space_));
+    const std::string header = csv_line(journal_header(space_, value_));
     std::vector<std::string> kept;
     if (plan.request.resume) {
       std::ifstream in(journal);
@@ -117,7 +118,7 @@ class Search {
       for (std::size_t nl; (nl = text.find('\n', at)) != std::string::npos; at = nl + 1) {
         const std::string row = text.substr(at, nl - at);
         const std::vector<std::string> f = split_csv(row);
-        if (f.size() != journal_header(space_).size()) break;
+        if (f.size() != journal_header(space_, value_).size()) break;
         FalsifyEvaluation e;
         e.phase = f[1];
         e.values.assign(f.begin() + 2, f.begin() + 2 + static_cast<long>(space_.dimensions()));
@@ -191,10 +192,10 @@ class Search {
     for (auto& o : space_.overrides(unit)) items.push_back(std::move(o));
     try {
       const Scenario scenario(plan_.source->resolve(items, plan_.request.origins));
-      const ClaimRun run = run_claim(scenario, check_run_claim(scenario, plan_.request.claim));
+      const SearchOutcome run = objective_(scenario);
       e.status = run.status;
       e.reason = run.reason;
-      e.robustness = run.robustness.value;
+      e.robustness = run.value;
     } catch (const ConfigError& err) {
       e.status = RunStatus::failed;
       e.reason = err.what();
@@ -350,6 +351,8 @@ class Search {
   std::ofstream journal_;
   FalsifyResult result_;
   std::vector<double> best_unit_;
+  const SearchObjective& objective_;
+  std::string value_;
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
 };
 
@@ -400,7 +403,30 @@ void write_map(const FalsifyPlan& plan, const std::vector<double>& at, const std
 
 }  // namespace
 
-FalsifyPlan plan_falsify(const FalsifyRequest& request) {
+SearchRun run_search(const FalsifyPlan& plan, const std::string& out_dir, const SearchObjective& objective,
+                     const std::string& value_name) {
+  const std::string search = search_text(plan);
+  const std::string dir = out_dir + "/";
+  if (plan.request.resume) {
+    std::ifstream in(dir + "search.json");
+    std::stringstream held;
+    held << in.rdbuf();
+    if (!in || held.str() != search)
+      throw ConfigError("--resume: '" + dir + "search.json' is not this search's (another config, range, budget or "
+                        "seed); allowed: the same command that started it, with --resume");
+  } else {
+    write_text(dir + "search.json", search);
+  }
+  Search s(plan, out_dir, objective, value_name);
+  SearchRun out;
+  out.result = s.run();
+  out.best_unit = s.best_unit();
+  return out;
+}
+
+FalsifyPlan plan_falsify(const FalsifyRequest& request) { return plan_search(request, true); }
+
+FalsifyPlan plan_search(const FalsifyRequest& request, bool with_claim) {
   FalsifyPlan plan;
   plan.request = request;
   FalsifyRequest& r = plan.request;
@@ -412,7 +438,7 @@ FalsifyPlan plan_falsify(const FalsifyRequest& request) {
     throw ConfigError("no budget; allowed: --budget-runs N (N >= 1), --budget-seconds S (S > 0), or both (the search "
                       "ends at the first reached)");
   if (r.seed < 0) throw ConfigError("--seed = " + std::to_string(r.seed) + "; allowed: 0 or more");
-  if (r.claim.formula.empty())
+  if (with_claim && r.claim.formula.empty())
     throw ConfigError("--claim: no claim to falsify; allowed: --claim 'NAME=FORMULA' (docs/OUTPUTS.md, \"Claims as "
                       "formulas\"), or one claim in the config's [claims] section");
   plan.design = parse_ensemble_design(r.design, "--design");
@@ -443,7 +469,7 @@ FalsifyPlan plan_falsify(const FalsifyRequest& request) {
         throw ConfigError(k.drawn.origin + ": '" + k.drawn.name + "' acts on no run: " + *why +
                           "; allowed: a key that acts (usvtrack keys says when each acts)");
   }
-  plan.claim = check_run_claim(Scenario(base), r.claim);
+  if (with_claim) plan.claim = check_run_claim(Scenario(base), r.claim);
 
   const long budget = r.budget_runs;
   if (r.initial < -1) throw ConfigError("--initial = " + std::to_string(r.initial) + "; allowed: 0 or more runs");
@@ -521,25 +547,19 @@ std::string falsify_config_text(const FalsifyPlan& plan, const std::vector<std::
     if (s != section) out << "\n[" << (section = s) << "]\n";
     out << key.substr(key.find('.') + 1) << " = " << value << "\n";
   }
-  out << "\n[" << claims_section << "]\n" << claim_line(plan) << "\n";
+  if (!plan.request.claim.formula.empty()) out << "\n[" << claims_section << "]\n" << claim_line(plan) << "\n";
   return out.str();
 }
 
 FalsifyResult run_falsify(const FalsifyPlan& plan, const std::string& out_dir) {
   const std::string dir = out_dir + "/";
-  const std::string search = search_text(plan);
-  if (plan.request.resume) {
-    std::ifstream in(dir + "search.json");
-    std::stringstream held;
-    held << in.rdbuf();
-    if (!in || held.str() != search)
-      throw ConfigError("--resume: '" + dir + "search.json' is not this search's (another claim, config, range, "
-                        "budget or seed); allowed: the same command that started it, with --resume");
-  } else {
-    write_text(dir + "search.json", search);
-  }
-  Search s(plan, out_dir);
-  FalsifyResult result = s.run();
+  const std::shared_ptr<const FormulaClaimSpec> claim = std::make_shared<const FormulaClaimSpec>(plan.request.claim);
+  const SearchObjective objective = [claim](const Scenario& scenario) {
+    const ClaimRun run = run_claim(scenario, check_run_claim(scenario, *claim));
+    return SearchOutcome{run.status, run.reason, run.robustness.value};
+  };
+  SearchRun searched = run_search(plan, out_dir, objective, "robustness");
+  FalsifyResult result = std::move(searched.result);
   const FalsifyRequest& r = plan.request;
   const SearchSpace& space = *plan.space;
   const std::size_t n = result.evaluations.size();
@@ -629,7 +649,7 @@ FalsifyResult run_falsify(const FalsifyPlan& plan, const std::string& out_dir) {
     write_text(dir + "counterexample.ini", falsify_config_text(plan, b.values, comment));
   }
   if (plan.map)
-    write_map(plan, s.best_unit().empty() ? std::vector<double>(space.dimensions(), 0.5) : s.best_unit(), dir);
+    write_map(plan, searched.best_unit.empty() ? std::vector<double>(space.dimensions(), 0.5) : searched.best_unit, dir);
   return result;
 }
 

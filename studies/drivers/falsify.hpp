@@ -17,6 +17,7 @@
 // as a config `usvtrack run --config` reproduces, with the claim in [claims]), falsify.json and
 // falsify.md (brief and full reports), map.csv (--map) and the figures (scripts/plot.py).
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -29,6 +30,8 @@
 #include "usvtrack/studies/setup/scenario_source.hpp"
 
 namespace usv {
+
+class Scenario;
 
 struct FalsifyRequest {
   std::string config;                 // a config path, or empty: every key at its default
@@ -56,12 +59,14 @@ struct FalsifyPlan {
   FalsifyRequest request;
   std::shared_ptr<const ScenarioSource> source;
   std::shared_ptr<const SearchSpace> space;
-  CheckedFormulaClaim claim;
+  std::optional<CheckedFormulaClaim> claim;  // falsify's
   EnsembleDesign design = EnsembleDesign::sobol;
   long initial = 0, global = 0, local = 0;  // the runs of each phase (0 global/local: by time)
   std::optional<std::pair<std::size_t, std::size_t>> map;  // the two keys' indices
 };
 FalsifyPlan plan_falsify(const FalsifyRequest& request);
+// The same checks for a search of another objective (fit): with_claim false takes no claim.
+FalsifyPlan plan_search(const FalsifyRequest& request, bool with_claim);
 
 // One evaluation of the search: the point, what its run gave.
 struct FalsifyEvaluation {
@@ -86,6 +91,22 @@ struct FalsifyResult {
 struct FalsifyInterrupted {
   int signal = 0;
 };
+
+// The search's machinery for another objective (fit): what one run gave, the value minimised.
+struct SearchOutcome {
+  RunStatus status = RunStatus::not_run;
+  std::string reason;
+  double value = 0.0;
+};
+// Called from several threads at once (the initial design): it must share nothing it writes.
+using SearchObjective = std::function<SearchOutcome(const Scenario&)>;
+struct SearchRun {
+  FalsifyResult result;            // its evaluations' `robustness` holds the objective's value
+  std::vector<double> best_unit;   // the best point in the unit box
+};
+// Writes search.json (or, resuming, checks it) and evaluations.csv, whose value column is value_name.
+SearchRun run_search(const FalsifyPlan& plan, const std::string& out_dir, const SearchObjective& objective,
+                     const std::string& value_name);
 
 // Runs the search into out_dir (prepared by the caller; with request.resume it holds the journal of
 // the same search, else ConfigError). Writes every file but the figures.

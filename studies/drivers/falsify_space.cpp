@@ -33,7 +33,15 @@ SearchKey parse_search_key(const std::string& text, const ParameterSchema& schem
     form = name + " ~ " + (integer ? "integer(" : "uniform(") + low + ", " + high + ")";
   }
   SearchKey key;
-  key.drawn = parse_drawn_key(form, schema, origin);
+  try {
+    key.drawn = parse_drawn_key(form, schema, origin);
+  } catch (const ConfigError& e) {
+    // The ensemble's message lists its distributions; a range takes the forms of a range.
+    std::string message = e.what();
+    const auto allowed = message.find("; allowed: uniform(LOW, HIGH), normal");
+    if (allowed != std::string::npos) message = message.substr(0, allowed) + "; allowed: " + search_range_forms();
+    throw ConfigError(message);
+  }
   const Distribution& d = key.drawn.distribution;
   if (d.kind == DistributionKind::uniform) {
     key.low = d.a;

@@ -177,3 +177,19 @@ TEST_CASE("a resumed search gives what an uninterrupted one gives, and --jobs do
   release_output_dirs();
   for (const auto& p : {whole, cut, two}) fs::remove_all(p);
 }
+
+TEST_CASE("usvtrack falsify and fit refuse bad input with exit status 2 and write nothing") {
+  const fs::path out = scratch_path("falsify-cli-bad");
+  const std::string base = "--config " + paper51 + " --set simulation.duration=0.2 --out " + out.string();
+  for (const std::string& args :
+       {"falsify " + base + " --claim 'c=always x <= 1' --range 'initial.eta.w=-1,1' --budget-runs 4",
+        "falsify " + base + " --claim 'c=always x <= 1' --range 'initial.eta.x=1,-1' --budget-runs 4",
+        "falsify " + base + " --claim 'c=always x <= 1' --range 'initial.eta.x=-1,1'",
+        "falsify " + base + " --claim 'c=always x <= 1' --range 'initial.eta.x=-1,1' --budget-runs 4 --map initial.eta.x",
+        "fit " + base + " --range 'initial.eta.x=-1,1' --budget-runs 4 --table /nonexistent.csv"}) {
+    const CliResult r = run_cli(args);
+    CHECK(r.status == 2);
+    CHECK(r.output.find("allowed") != std::string::npos);
+    CHECK_FALSE(fs::exists(out));
+  }
+}
