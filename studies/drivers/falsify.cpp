@@ -72,7 +72,7 @@ std::vector<std::string> journal_header(const SearchSpace& space, const std::str
 }
 
 // What the search is, as search.json records it: a journal continues only the same search.
-std::string search_text(const FalsifyPlan& plan) {
+std::string search_text(const FalsifyPlan& plan, const std::string& objective) {
   const FalsifyRequest& r = plan.request;
   nlohmann::ordered_json j;
   j["command"] = "falsify";
@@ -91,6 +91,7 @@ std::string search_text(const FalsifyPlan& plan) {
   j["local_method"] = "LN_NELDERMEAD";
   j["seed"] = r.seed;
   j["stop_at_violation"] = r.stop_at_violation;
+  if (!objective.empty()) j["objective"] = objective;
   return j.dump(2) + "\n";
 }
 
@@ -404,8 +405,8 @@ void write_map(const FalsifyPlan& plan, const std::vector<double>& at, const std
 }  // namespace
 
 SearchRun run_search(const FalsifyPlan& plan, const std::string& out_dir, const SearchObjective& objective,
-                     const std::string& value_name) {
-  const std::string search = search_text(plan);
+                     const std::string& value_name, const std::string& objective_text) {
+  const std::string search = search_text(plan, objective_text);
   const std::string dir = out_dir + "/";
   if (plan.request.resume) {
     std::ifstream in(dir + "search.json");

@@ -104,9 +104,10 @@ struct SearchRun {
   FalsifyResult result;            // its evaluations' `robustness` holds the objective's value
   std::vector<double> best_unit;   // the best point in the unit box
 };
-// Writes search.json (or, resuming, checks it) and evaluations.csv, whose value column is value_name.
+// Writes search.json (or, resuming, checks it) and evaluations.csv, whose value column is value_name;
+// objective_text (search.json's "objective", when not empty) says what else the objective depends on.
 SearchRun run_search(const FalsifyPlan& plan, const std::string& out_dir, const SearchObjective& objective,
-                     const std::string& value_name);
+                     const std::string& value_name, const std::string& objective_text = "");
 
 // Runs the search into out_dir (prepared by the caller; with request.resume it holds the journal of
 // the same search, else ConfigError). Writes every file but the figures.

@@ -128,7 +128,10 @@ FitReport run_fit(const FitRequest& request, const FalsifyPlan& plan, const std:
   const SearchObjective objective = [table](const Scenario& scenario) { return fit_outcome(scenario, *table); };
   FitReport report;
   report.cells = cells;
-  report.search = run_search(plan, out_dir, objective, "distance");
+  // The table's cells are what the distances depend on: a resumed fit must have the same.
+  std::string cells_text;
+  for (const auto& c : cells) cells_text += c.column + "=" + format_real(c.value) + ";";
+  report.search = run_search(plan, out_dir, objective, "distance", "distance to " + request.table + ": " + cells_text);
   const FalsifyResult& result = report.search.result;
   const SearchSpace& space = *plan.space;
   const FalsifyRequest& r = plan.request;
