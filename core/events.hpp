@@ -20,6 +20,15 @@ struct TimeEvent {
   double time = 0.0;
 };
 
+// A time event that recurs: at t0 + phase + k * period for k = 0, 1, ... (only those after t0 and
+// before the end of the span), for a sampled-data controller's samples. Unlike a TimeEvent its
+// occurrences are not listed among a run's events (there may be 10^5 of them); observers see each.
+struct PeriodicTimeEvent {
+  std::string name;
+  double phase = 0.0;
+  double period = 0.0;
+};
+
 struct EventRecord {
   std::string name;
   double time = 0.0;

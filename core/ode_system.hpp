@@ -32,6 +32,15 @@ class OdeSystem {
     std::copy(ydot.end() - static_cast<long>(quadrature_size()), ydot.end(), qdot);
     return flag;
   }
+  // The discrete_size() entries just before the integrals are held: no derivative of theirs is
+  // integrated (rhs() writes 0 for them), and only apply_event() changes them, at a time event. A
+  // sampled-data controller keeps what it holds between its samples there.
+  virtual std::size_t discrete_size() const { return 0; }
+  // Called at every time event and periodic event, with the whole state where the integrator
+  // stands; may change the discrete entries of y (only those), and returns true when it did, so
+  // that the integrator restarts from the changed state.
+  virtual bool apply_event(const EventRecord& /*event*/, double* /*y*/) const { return false; }
+  virtual std::vector<PeriodicTimeEvent> periodic_events() const { return {}; }
   virtual const std::vector<WitnessSpec>& witnesses() const {
     static const std::vector<WitnessSpec> none;
     return none;

@@ -312,6 +312,13 @@ void ArkodeErkSolver::reinit(double t) {
     check(ERKStepSetRootDirection(s.mem, s.root_directions.data()), "ERKStepSetRootDirection");
 }
 
+// The discrete entries ride in ARKODE's vector with a zero derivative, so every stage leaves them as
+// they are; a changed state is copied in whole.
+void ArkodeErkSolver::reinit(double t, const double* y) {
+  std::copy(y, y + impl_->n, N_VGetArrayPointer(impl_->y));
+  reinit(t);
+}
+
 std::vector<int> ArkodeErkSolver::root_info() const {
   std::vector<int> info(impl_->system->witnesses().size(), 0);
   if (!info.empty()) check(ERKStepGetRootInfo(impl_->mem, info.data()), "ERKStepGetRootInfo");

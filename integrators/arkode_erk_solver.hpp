@@ -50,6 +50,7 @@ class ArkodeErkSolver final : public Stepper {
   void interpolate(double t, double* out) const override;
   void set_stop_time(double t_stop) override;
   void reinit(double t) override;
+  void reinit(double t, const double* y) override;
   std::vector<int> root_info() const override;
 
   const double* y() const override;

@@ -26,10 +26,11 @@ struct CvodeSolver::Impl {
   SUNContext ctx = nullptr;
   std::size_t n_states = 0;       // differential states: CVODE's y
   std::size_t n_quadratures = 0;  // the system's integrals: CVODE's quadratures
+  std::size_t n_discrete = 0;     // held entries between the states and the integrals: not integrated
   N_Vector y = nullptr;
   N_Vector q = nullptr;
-  std::vector<double> full;            // [states, quadratures] where the solver stands
-  std::vector<double> scratch_y, scratch_ydot;  // the full vectors the system's rhs() sees
+  std::vector<double> full;            // [states, discrete, quadratures] where the solver stands
+  std::vector<double> scratch_y, scratch_ydot;  // the full vectors the system's rhs() sees (the discrete entries as held)
   SUNMatrix A = nullptr;
   SUNLinearSolver LS = nullptr;
   SUNNonlinearSolver NLS = nullptr;  // fixed_point only; Newton is CVODE's own default
@@ -81,7 +82,7 @@ int note_flag(CvodeSolver::Impl& impl, double t, int flag) {
 
 int rhs_callback(sunrealtype t, N_Vector y, N_Vector ydot, void* user_data) {
   auto* impl = static_cast<CvodeSolver::Impl*>(user_data);
-  if (impl->n_quadratures == 0) {
+  if (impl->n_quadratures == 0 && impl->n_discrete == 0) {
     try {
       return note_flag(*impl, t, impl->system->rhs(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot)));
     } catch (const std::exception& e) {
@@ -110,7 +111,12 @@ int quadrature_callback(sunrealtype t, N_Vector y, N_Vector qdot, void* user_dat
 int root_callback(sunrealtype t, N_Vector y, sunrealtype* g, void* user_data) {
   auto* impl = static_cast<CvodeSolver::Impl*>(user_data);
   try {
-    impl->system->witness_values(t, N_VGetArrayPointer(y), g);
+    const double* ys = N_VGetArrayPointer(y);
+    if (impl->n_discrete > 0) {  // the witnesses see the whole state, the held entries too
+      std::copy(ys, ys + impl->n_states, impl->scratch_y.begin());
+      ys = impl->scratch_y.data();
+    }
+    impl->system->witness_values(t, ys, g);
     return 0;
   } catch (const std::exception& e) {
     impl->message = std::string("exception in a witness function: ") + e.what();
@@ -141,10 +147,13 @@ CvodeSolver::CvodeSolver(const OdeSystem& system, double t0, const std::vector<d
   Impl& s = *impl_;
   s.system = &system;
   s.n_quadratures = std::min(system.quadrature_size(), n_);
-  s.n_states = n_ - s.n_quadratures;
+  s.n_discrete = std::min(system.discrete_size(), n_ - s.n_quadratures);
+  s.n_states = n_ - s.n_quadratures - s.n_discrete;
   if (s.n_states == 0) throw std::invalid_argument("a system of integrals only has nothing to integrate");
   s.full = y0;
   s.scratch_y.assign(n_, 0.0);
+  std::copy(y0.begin() + static_cast<long>(s.n_states), y0.begin() + static_cast<long>(s.n_states + s.n_discrete),
+            s.scratch_y.begin() + static_cast<long>(s.n_states));
   s.scratch_ydot.assign(n_, 0.0);
   check(SUNContext_Create(nullptr, &s.ctx), "SUNContext_Create");
   s.y = N_VNew_Serial(static_cast<sunindextype>(s.n_states), s.ctx);
@@ -162,7 +171,7 @@ CvodeSolver::CvodeSolver(const OdeSystem& system, double t0, const std::vector<d
     // Jacobian, which is what makes a step cost O(states^2) rather than O(size^2).
     s.q = N_VNew_Serial(static_cast<sunindextype>(s.n_quadratures), s.ctx);
     if (!s.q) throw SolverError("N_VNew_Serial failed");
-    std::copy(y0.begin() + static_cast<long>(s.n_states), y0.end(), N_VGetArrayPointer(s.q));
+    std::copy(y0.begin() + static_cast<long>(s.n_states + s.n_discrete), y0.end(), N_VGetArrayPointer(s.q));
     check(CVodeQuadInit(s.mem, quadrature_callback, s.q), "CVodeQuadInit");
     if (options.quadrature_error_control) {
       check(CVodeSetQuadErrCon(s.mem, SUNTRUE), "CVodeSetQuadErrCon");
@@ -234,7 +243,7 @@ void CvodeSolver::sync_full(double t, bool advanced) {
   if (CVodeGetQuad(s.mem, &tq, s.q) == CV_SUCCESS) {
     const double* qs = N_VGetArrayPointer(s.q);
     if (advanced || std::all_of(qs, qs + s.n_quadratures, [](double v) { return std::isfinite(v); }))
-      std::copy(qs, qs + s.n_quadratures, s.full.begin() + static_cast<long>(s.n_states));
+      std::copy(qs, qs + s.n_quadratures, s.full.begin() + static_cast<long>(s.n_states + s.n_discrete));
   }
 }
 
@@ -245,8 +254,11 @@ void CvodeSolver::interpolate(double t, double* out) const {
   const int flag = CVodeGetDky(s.mem, t, 0, v);
   N_VDestroy(v);
   check(flag, "CVodeGetDky");
+  // The held entries are constant within a step (they change only at events, where steps end).
+  std::copy(s.full.begin() + static_cast<long>(s.n_states), s.full.begin() + static_cast<long>(s.n_states + s.n_discrete),
+            out + s.n_states);
   if (s.n_quadratures == 0) return;
-  N_Vector w = N_VMake_Serial(static_cast<sunindextype>(s.n_quadratures), out + s.n_states, s.ctx);
+  N_Vector w = N_VMake_Serial(static_cast<sunindextype>(s.n_quadratures), out + s.n_states + s.n_discrete, s.ctx);
   if (!w) throw SolverError("N_VMake_Serial failed");
   const int qflag = CVodeGetQuadDky(s.mem, t, 0, w);
   N_VDestroy(w);
@@ -262,6 +274,15 @@ void CvodeSolver::reinit(double t) {
   if (impl_->q) check(CVodeQuadReInit(impl_->mem, impl_->q), "CVodeQuadReInit");
   if (!impl_->root_directions.empty())
     check(CVodeSetRootDirection(impl_->mem, impl_->root_directions.data()), "CVodeSetRootDirection");
+}
+
+void CvodeSolver::reinit(double t, const double* y) {
+  Impl& s = *impl_;
+  std::copy(y, y + n_, s.full.begin());
+  std::copy(y, y + s.n_states, N_VGetArrayPointer(s.y));
+  std::copy(y + s.n_states, y + s.n_states + s.n_discrete, s.scratch_y.begin() + static_cast<long>(s.n_states));
+  if (s.q) std::copy(y + s.n_states + s.n_discrete, y + n_, N_VGetArrayPointer(s.q));
+  reinit(t);
 }
 
 std::vector<int> CvodeSolver::root_info() const {

@@ -33,6 +33,7 @@ class CvodeSolver final : public Stepper {
   void set_stop_time(double t_stop) override;
   // Restart from (t, y()) as if from a new initial condition (after a switch in the RHS).
   void reinit(double t) override;
+  void reinit(double t, const double* y) override;
   // The root functions found at the last CV_ROOT_RETURN: +1 rising, -1 falling, 0 none.
   std::vector<int> root_info() const override;
 

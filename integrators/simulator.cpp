@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -36,6 +37,10 @@ double thread_cpu_seconds() {
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
   return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
 }
+
+// How close to t a time must be to be taken as t: CVODE and ARKODE refuse a tout or a stop time
+// that close (CV_TOO_CLOSE, ARK_TOO_CLOSE).
+double within_rounding(double t) { return 64.0 * std::numeric_limits<double>::epsilon() * std::max(1.0, std::abs(t)); }
 
 // Hands every sample and event to each observer in turn.
 class ObserverList {
@@ -74,11 +79,29 @@ SimulationResult simulate(const OdeSystem& system, const std::vector<double>& y0
   const std::unique_ptr<Stepper> stepper = make_stepper(system, y0, span, options);
   Stepper& solver = *stepper;
 
-  std::vector<TimeEvent> pending;
+  // The one-time events, then the occurrences of the periodic ones (a controller's samples): at
+  // equal times in that order, each periodic event's in its declared order (a stable sort).
+  struct Pending {
+    TimeEvent event;
+    bool periodic = false;
+  };
+  std::vector<Pending> pending;
   for (const auto& e : system.time_events())
-    if (e.time > span.t0 && e.time < span.t_final) pending.push_back(e);
-  std::sort(pending.begin(), pending.end(), [](const auto& a, const auto& b) { return a.time < b.time; });
+    if (e.time > span.t0 && e.time < span.t_final) pending.push_back({e, false});
+  for (const auto& p : system.periodic_events()) {
+    if (!(p.period > 0.0)) throw std::invalid_argument("periodic event '" + p.name + "' has no positive period");
+    for (long k = 0;; ++k) {
+      // Each occurrence from t0 by one product, so that the k-th falls at t0 + phase + k h to rounding,
+      // with no sum of rounding errors over the run.
+      const double time = span.t0 + p.phase + static_cast<double>(k) * p.period;
+      if (time >= span.t_final) break;
+      if (time > span.t0) pending.push_back({{p.name, time}, true});
+    }
+  }
+  std::stable_sort(pending.begin(), pending.end(),
+                   [](const auto& a, const auto& b) { return a.event.time < b.event.time; });
   std::size_t next_event = 0;
+  std::vector<double> changed_state(solver.size());
 
   const auto& witnesses = system.witnesses();
   double t = span.t0;
@@ -90,7 +113,7 @@ SimulationResult simulate(const OdeSystem& system, const std::vector<double>& y0
   observers.sample(t, solver.y());
   ++sample_index;
   double next_sample = sample_time(sample_index);
-  double stop = next_event < pending.size() ? pending[next_event].time : span.t_final;
+  double stop = next_event < pending.size() ? pending[next_event].event.time : span.t_final;
   solver.set_stop_time(stop);
 
   bool first_step = true;
@@ -104,7 +127,7 @@ SimulationResult simulate(const OdeSystem& system, const std::vector<double>& y0
     // A sample that falls within rounding of where the solver stands (a grid time next to an event
     // time, 1.4 against 140 * 0.01) is taken here: CVODE and ARKODE refuse a tout that close
     // (CV_TOO_CLOSE, ARK_TOO_CLOSE).
-    if (next_sample <= stop && next_sample - t <= 64.0 * std::numeric_limits<double>::epsilon() * std::max(1.0, std::abs(t))) {
+    if (next_sample <= stop && next_sample - t <= within_rounding(t)) {
       observers.sample(next_sample, solver.y());
       if (next_sample >= span.t_final) break;
       ++sample_index;
@@ -151,9 +174,12 @@ SimulationResult simulate(const OdeSystem& system, const std::vector<double>& y0
       result.failure = std::move(f);
       break;
     }
-    // step_success at tout, or step_stop_time at the stop time.
-    if (t >= next_sample) {
-      observers.sample(t, solver.y());
+    // step_success at tout, or step_stop_time at the stop time. An output sample within rounding after
+    // an event's time is taken here, before the event, as one at its time exactly is: a row at a sample
+    // of a sampled law shows the value held up to it, whatever the rounding of the two grids.
+    const bool at_event = t >= stop && next_sample > t && next_sample - t <= within_rounding(t);
+    if (t >= next_sample || at_event) {
+      observers.sample(at_event ? next_sample : t, solver.y());
       if (next_sample >= span.t_final) break;
       ++sample_index;
       next_sample = sample_time(sample_index);
@@ -162,14 +188,40 @@ SimulationResult simulate(const OdeSystem& system, const std::vector<double>& y0
       if (stop >= span.t_final) break;
       // Time events at one time are all taken here, with nothing integrated between them (a stop
       // time where the integrator stands is refused).
+      // The system may change its discrete entries at each (a sample of a sampled-data controller);
+      // the solver restarts from the state they leave.
+      bool changed = false;
+      std::copy(solver.y(), solver.y() + solver.size(), changed_state.begin());
+      std::optional<std::string> event_fault;
       do {
-        EventRecord ev{pending[next_event].name, t, 0};
-        result.events.push_back(ev);
-        observers.event(ev, solver.y());
+        EventRecord ev{pending[next_event].event.name, t, 0};
+        if (!pending[next_event].periodic) result.events.push_back(ev);
+        observers.event(ev, changed_state.data());
+        try {
+          changed = system.apply_event(ev, changed_state.data()) || changed;
+        } catch (const std::exception& e) {  // a law's fault at its sample fails the run as in the right-hand side
+          event_fault = "exception at the event " + ev.name + ": " + e.what();
+          break;
+        }
         ++next_event;
-        solver.reinit(t);  // the right-hand side switches here (Gamma of eq. 27 ends at T)
-      } while (next_event < pending.size() && pending[next_event].time <= t);
-      stop = next_event < pending.size() ? pending[next_event].time : span.t_final;
+        // An event within rounding of t (a sample at 100 * 0.01 beside T = 1) is taken here too: a
+        // stop time that close is refused by the integrators.
+      } while (next_event < pending.size() && pending[next_event].event.time <= t + within_rounding(t));
+      if (event_fault) {
+        SimulationFailure f;
+        f.integrator = runs_on_cvode(options.method) ? "CVODE" : "ARKODE";
+        f.code = rhs_unrecoverable;
+        f.flag_name = "EVENT_FAILURE";
+        f.message = *event_fault;
+        f.time = t;
+        f.state.assign(solver.y(), solver.y() + solver.size());
+        result.failure = std::move(f);
+        break;
+      }
+      // the right-hand side switches here (Gamma of eq. 27 ends at T; a new sample is held)
+      if (changed) solver.reinit(t, changed_state.data());
+      else solver.reinit(t);
+      stop = next_event < pending.size() ? pending[next_event].event.time : span.t_final;
       solver.set_stop_time(stop);
     }
   }

@@ -46,10 +46,13 @@ class Stepper {
   virtual void set_stop_time(double t_stop) = 0;
   // Restart from (t, y()) as if from a new initial condition (after a switch in the RHS).
   virtual void reinit(double t) = 0;
+  // The same from a changed state y (size() entries): after a time event that changed the
+  // system's discrete entries.
+  virtual void reinit(double t, const double* y) = 0;
   // The witnesses found at the last step_root: +1 rising, -1 falling, 0 none.
   virtual std::vector<int> root_info() const = 0;
 
-  // The full state [differential states, integrals] where the integrator stands.
+  // The full state [differential states, discrete entries, integrals] where the integrator stands.
   virtual const double* y() const = 0;
   virtual std::size_t size() const = 0;
   virtual SolverStats stats() const = 0;
