@@ -3,7 +3,8 @@ add_library(usvtrack_models OBJECT
   sinusoidal_disturbance.cpp
   input_saturation.cpp
   thruster_dynamics.cpp
-  references.cpp)
+  references.cpp
+  passive_observer.cpp)
 target_link_libraries(usvtrack_models PRIVATE usvtrack_warnings)
 usvtrack_layer(usvtrack_models models core)
 target_sources(usvtrack_models PRIVATE waves/spectrum.cpp waves/wave_realization.cpp waves/wave_file.cpp

@@ -25,6 +25,7 @@ target_link_libraries(usvtrack_studies_dependencies INTERFACE usvtrack_warnings 
 set(USVTRACK_STUDIES_FOLDERS records setup storage execution reports claims drivers cli)
 add_library(usvtrack_studies_records OBJECT
   records/result_fields.cpp
+  records/control_effort.cpp
   records/run_metrics.cpp)
 usvtrack_layer(usvtrack_studies_records studies/records core models controllers integrators)
 add_library(usvtrack_studies_setup OBJECT

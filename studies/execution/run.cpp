@@ -18,6 +18,7 @@
 #include "usvtrack/studies/storage/csv_text.hpp"
 #include "usvtrack/studies/storage/file_checksum.hpp"
 #include "usvtrack/studies/storage/json_writer.hpp"
+#include "usvtrack/studies/records/control_effort.hpp"
 #include "usvtrack/studies/records/result_fields.hpp"
 #include "usvtrack/studies/setup/plugin_loader.hpp"
 #include "usvtrack/studies/setup/scenario_settings.hpp"
@@ -39,7 +40,8 @@ class TimeSeriesWriter final : public SimulationObserver {
       : scenario_(scenario), csv_(csv), errors_(errors), stop_on_interrupt_(stop_on_interrupt), tracker_(tracker),
         controller_state_(scenario.loop().layout().block(loop_state::controller_state)), ydot_(scenario.loop().size()),
         controller_signals_(scenario.controller().signal_names().size()),
-        disturbance_signals_(scenario.disturbance().signal_names().size()) {
+        disturbance_signals_(scenario.disturbance().signal_names().size()),
+        effort_(scenario.span().output_interval, scenario.settings().simulation.chattering_cutoff) {
     const auto names = scenario.controller().signal_names();
     for (std::size_t k = 0; k < names.size(); ++k)
       for (int w = 0; w < 2; ++w)
@@ -73,6 +75,7 @@ class TimeSeriesWriter final : public SimulationObserver {
     }
     accumulate(s);
     timeseries_row(s, controller_state_.in(y), controller_state_.size, controller_signals_, disturbance_signals_, row_);
+    sensing_row(loop, s, y, row_);
     std::ostream& o = *csv_;
     for (std::size_t c = 0; c < row_.size(); ++c) o << (c ? "," : "") << format_real(row_[c]);
     o << '\n';
@@ -88,7 +91,8 @@ class TimeSeriesWriter final : public SimulationObserver {
   // how many samples had |tau_cmd,i| above the actuator's limit.
   const Vec3& peak_tau() const { return peak_tau_; }
   const Vec3& peak_tau_commanded() const { return peak_commanded_; }
-  const Vec3& tau_total_variation() const { return tau_variation_; }
+  const Vec3& tau_total_variation() const { return effort_.total_variation(); }
+  std::array<std::optional<double>, 3> tau_high_frequency_fraction() { return effort_.high_frequency_fraction(); }
   const std::array<std::size_t, 3>& saturated_samples() const { return saturated_; }
   std::size_t samples() const { return samples_; }
 
@@ -119,10 +123,9 @@ class TimeSeriesWriter final : public SimulationObserver {
     const Vec3& tau = s.tau_applied;
     peak_tau_ = peak_tau_.cwiseMax(tau.cwiseAbs());
     peak_commanded_ = peak_commanded_.cwiseMax(s.tau_commanded.cwiseAbs());
-    if (samples_ > 0) tau_variation_ += (tau - previous_tau_).cwiseAbs();
+    effort_.add(tau);
     const Vec3 limits = scenario_.loop().parts().actuator.limits();
     for (int i = 0; i < 3; ++i) saturated_[i] += std::abs(s.tau_commanded[i]) > limits[i];
-    previous_tau_ = tau;
     for (auto& w : windup_)
       if (w.index) {
         const double correction = controller_signals_[*w.index];
@@ -137,8 +140,7 @@ class TimeSeriesWriter final : public SimulationObserver {
   std::ostream* errors_;
   bool stop_on_interrupt_;
   std::size_t errors_stride_ = 1;
-  Vec3 peak_tau_ = Vec3::Zero(), peak_commanded_ = Vec3::Zero(), tau_variation_ = Vec3::Zero(),
-       previous_tau_ = Vec3::Zero();
+  Vec3 peak_tau_ = Vec3::Zero(), peak_commanded_ = Vec3::Zero();
   std::array<std::size_t, 3> saturated_{0, 0, 0};
   std::size_t samples_ = 0;
   SettlingTracker& tracker_;
@@ -146,6 +148,7 @@ class TimeSeriesWriter final : public SimulationObserver {
   std::vector<double> ydot_, controller_signals_, disturbance_signals_, row_;
   std::optional<std::string> user_fault_;
   std::array<WindupActivity, 2> windup_;
+  ControlEffortMeter effort_;  // the total variation and the spectrum of tau_applied
 };
 
 void write_vec(JsonWriter& j, const Vec3& v) { j.array({v[0], v[1], v[2]}); }
@@ -363,6 +366,9 @@ RunRecord execute_run(const Scenario& scenario, const std::string& out_dir, cons
   m.tau_total_variation = writer.tau_total_variation();
   m.samples = writer.samples();
   if (m.duration > 0.0) m.chattering_index = m.tau_total_variation / m.duration;
+  m.tau_high_frequency_fraction = writer.tau_high_frequency_fraction();
+  if (layout.has(loop_state::held_tau))
+    m.control_samples = static_cast<std::size_t>(layout.block(loop_state::sample_count).values(y)[0]);
   const Vec3 limits = loop.parts().actuator.limits();
   for (int i = 0; i < 3; ++i)
     if (std::isfinite(limits[i]) && m.samples > 0)

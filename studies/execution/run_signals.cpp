@@ -26,6 +26,15 @@ std::vector<SignalColumn> timeseries_columns(const Scenario& scenario) {
   for (const auto& n : scenario.controller().state_names()) out.push_back({"state_" + n, ""});
   for (const auto& n : scenario.controller().signal_names()) out.push_back({"ctrl_" + n, ""});
   for (const auto& n : scenario.disturbance().signal_names()) out.push_back({"dist_" + n, ""});
+  // What the law reads, when it is not the true state (noise or an estimator), and its error.
+  if (scenario.loop().senses()) {
+    three("sensed_", dof, position);
+    three("sensed_", {"u", "v", "r"}, speed);
+    three("sense_error_", dof, position);
+    three("sense_error_", {"u", "v", "r"}, speed);
+  }
+  if (const StateEstimator* e = scenario.estimator())
+    for (const auto& n : e->state_names()) out.push_back({"est_" + n, ""});
   return out;
 }
 
@@ -40,6 +49,17 @@ void timeseries_row(const LoopSample& s, const double* controller_state, std::si
   row.insert(row.end(), controller_state, controller_state + controller_states);
   row.insert(row.end(), controller_signals.begin(), controller_signals.end());
   row.insert(row.end(), disturbance_signals.begin(), disturbance_signals.end());
+}
+
+void sensing_row(const ClosedLoop& loop, const LoopSample& s, const double* y, std::vector<double>& row) {
+  if (loop.senses()) {
+    const Vec3 eta_error = s.eta_sensed - s.eta, nu_error = s.nu_sensed - s.nu;
+    for (const Vec3* v : {&s.eta_sensed, &s.nu_sensed, &eta_error, &nu_error}) row.insert(row.end(), v->data(), v->data() + 3);
+  }
+  if (loop.layout().has(loop_state::estimator_state)) {
+    const StateBlock& b = loop.layout().block(loop_state::estimator_state);
+    row.insert(row.end(), b.in(y), b.in(y) + b.size);
+  }
 }
 
 SignalRecorder::SignalRecorder(const Scenario& scenario)
@@ -59,6 +79,7 @@ void SignalRecorder::on_sample(double t, const double* y) {
   s.t = t;
   const StateBlock& block = scenario_.loop().layout().block(loop_state::controller_state);
   timeseries_row(s, block.in(y), block.size, controller_signals_, disturbance_signals_, row_);
+  sensing_row(scenario_.loop(), s, y, row_);
   for (std::size_t c = 0; c < values_.size(); ++c) values_[c].push_back(row_[c]);
 }
 

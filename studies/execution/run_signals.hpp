@@ -25,6 +25,9 @@ std::vector<SignalColumn> timeseries_columns(const Scenario& scenario);
 void timeseries_row(const LoopSample& s, const double* controller_state, std::size_t controller_states,
                     const std::vector<double>& controller_signals, const std::vector<double>& disturbance_signals,
                     std::vector<double>& row);
+// The columns after those, when the law reads something other than the true state: what it reads
+// (sensed_*), its error (sense_error_* = sensed - true) and the estimator's states (est_*); nothing otherwise.
+void sensing_row(const ClosedLoop& loop, const LoopSample& s, const double* y, std::vector<double>& row);
 
 // Keeps the row of every output sample, re-evaluated through the closed loop as timeseries.csv's are.
 // A user part that fails at a sample stops the run (the run's own writer reports why).

@@ -115,6 +115,15 @@ void visit_run_metrics(Metrics& m, Visit&& visit) {
         m.tau_total_variation);
   visit(FieldInfo{"chattering_index", A::body, "N/s|N/s|N m/s", "tau_total_variation per second of simulated time", R::non_negative},
         m.chattering_index);
+  visit(FieldInfo{"tau_high_frequency_fraction", A::body, "",
+                  "the fraction of tau_applied,i's power (about its mean) above simulation.chattering_cutoff, from the "
+                  "averaged periodogram of the output samples (segments of 4096); empty when tau_i does not vary or "
+                  "the cutoff is at or above the output grid's Nyquist frequency", R::unit_interval},
+        m.tau_high_frequency_fraction);
+  visit(FieldInfo{"control_samples", A::none, "",
+                  "the samples a sampled law took, at t0 + k controller.sample_period (0: a continuous law)",
+                  R::non_negative},
+        m.control_samples);
   visit(FieldInfo{"saturated_fraction", A::body, "",
                   "the fraction of the output samples with |tau_commanded,i| above the actuator's limit; empty "
                   "without a limit", R::unit_interval},
@@ -187,6 +196,8 @@ struct RunMetricsMirror {
   std::optional<double> predefined_time, steady_state_start;
   std::array<std::optional<double>, 3> fraction_in_band_after_T, sup_abs_error_after_T;
   Vec3 peak_tau, peak_tau_commanded, tau_total_variation, chattering_index;
+  std::array<std::optional<double>, 3> tau_high_frequency_fraction;
+  std::size_t control_samples;
   std::array<std::optional<double>, 3> saturated_fraction;
   std::optional<double> anti_windup_active_fraction, anti_windup_largest_correction;
   std::optional<double> estimate_freeze_active_fraction, estimate_freeze_largest_correction;

@@ -37,6 +37,9 @@ struct RunMetrics {
   Vec3 peak_tau_commanded = Vec3::Zero();   // max |tau_commanded,i| over the samples
   Vec3 tau_total_variation = Vec3::Zero();  // sum |tau_i(t_k+1) - tau_i(t_k)| over the samples
   Vec3 chattering_index = Vec3::Zero();     // total variation per second of simulated time
+  // The fraction of tau_applied,i's power above simulation.chattering_cutoff (studies/records/control_effort.hpp).
+  std::array<std::optional<double>, 3> tau_high_frequency_fraction;
+  std::size_t control_samples = 0;  // the samples a sampled law took (controller.sample_period; 0: continuous)
   std::array<std::optional<double>, 3> saturated_fraction;  // of the samples with |tau_cmd,i| > tau_lim,i
   // What the law's anti-windup did (core/windup_signals.hpp), when the law reports it: the fraction
   // of the samples at which the scheme changed a rate, and the largest change.

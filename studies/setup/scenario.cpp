@@ -38,6 +38,9 @@ std::vector<ParameterSpec> base_specs() {
   add(parameter_specs<SaturationSettings>(scenario_section::saturation));
   add(parameter_specs<ActuatorSettings>(scenario_section::actuator));
   specs.push_back(choice_param("controller.name", "pt-ntsmc", ControllerRegistry::instance().names(), "control law"));
+  add(parameter_specs<SampledControlSettings>(scenario_section::controller));
+  add(parameter_specs<SensorSettings>(scenario_section::sensor));
+  add(parameter_specs<EstimatorSettings>(scenario_section::estimator));
   add(parameter_specs<OutputSettings>(scenario_section::output));
   return specs;
 }
@@ -115,6 +118,11 @@ Scenario::Scenario(const ParameterValues& values) : values_(values), settings_(r
 
   ClosedLoopOptions options;
   options.convergence_tolerance = Vec3::Constant(settings_.simulation.convergence_tolerance);
+  options.sampling = settings_.control.loop_options();
+  options.noise = settings_.sensor.loop_options();
+  if (settings_.estimator.type == EstimatorType::passive)
+    estimator_ = std::make_unique<PassiveObserver>(*nominal_, settings_.estimator.passive);
+  options.estimator = estimator_.get();
   loop_ = std::make_unique<ClosedLoop>(
       ClosedLoopParts{*plant_, *disturbance_, *reference_, *actuator_, *controller_}, options);
 }

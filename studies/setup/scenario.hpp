@@ -63,6 +63,7 @@ class Scenario {
   const Reference& reference() const { return *reference_; }
   const SimulationSpan& span() const { return span_; }
   const Actuator& actuator() const { return *actuator_; }
+  const StateEstimator* estimator() const { return estimator_.get(); }  // null: the law reads the measurement
   // The settling rule of simulation.* (core/settling.hpp): the hold time, the controller's
   // predefined time T (its time event "predefined_time", if any) and the after-T window.
   const SettlingOptions& settling_options() const { return settling_; }
@@ -82,6 +83,7 @@ class Scenario {
   std::unique_ptr<Reference> reference_;
   std::unique_ptr<Actuator> actuator_;
   std::unique_ptr<Controller> controller_;
+  std::unique_ptr<StateEstimator> estimator_;  // none unless estimator.type names one
   std::unique_ptr<ClosedLoop> loop_;
 };
 

@@ -23,6 +23,16 @@ void ActuatorSettings::check(const std::string& prefix) const {
                       "time_constant = 0 turns off; allowed: " + prefix + "time_constant > 0 with it, or no rate limit");
 }
 
+void SampledControlSettings::check(const std::string& prefix) const {
+  if (sample_period == 0.0 && delay > 0.0)
+    throw ConfigError("key '" + prefix + "delay' = " + format_real(delay) + " delays the samples of a sampled law, but " +
+                      prefix + "sample_period = 0 makes the law continuous; allowed: " + prefix +
+                      "sample_period > 0 with it, or delay = 0");
+  if (delay > sample_period)
+    throw ConfigError("key '" + prefix + "delay' = " + format_real(delay) + " is longer than " + prefix +
+                      "sample_period = " + format_real(sample_period) + "; allowed: 0 <= delay <= sample_period");
+}
+
 ScenarioSettings read_scenario_settings(const ParameterValues& values) {
   ScenarioSettings s;
   s.simulation = read_parameters<SimulationSettings>(values, scenario_section::simulation);
@@ -31,6 +41,9 @@ ScenarioSettings read_scenario_settings(const ParameterValues& values) {
   s.saturation = read_parameters<SaturationSettings>(values, scenario_section::saturation);
   s.actuator = read_parameters<ActuatorSettings>(values, scenario_section::actuator);
   s.output = read_parameters<OutputSettings>(values, scenario_section::output);
+  s.control = read_parameters<SampledControlSettings>(values, scenario_section::controller);
+  s.sensor = read_parameters<SensorSettings>(values, scenario_section::sensor);
+  s.estimator = read_parameters<EstimatorSettings>(values, scenario_section::estimator);
   return s;
 }
 
@@ -40,7 +53,10 @@ ScenarioValues& set_scenario_settings(ScenarioValues& values, const ScenarioSett
       .set(scenario_section::initial, s.initial)
       .set(scenario_section::saturation, s.saturation)
       .set(scenario_section::actuator, s.actuator)
-      .set(scenario_section::output, s.output);
+      .set(scenario_section::output, s.output)
+      .set(scenario_section::controller, s.control)
+      .set(scenario_section::sensor, s.sensor)
+      .set(scenario_section::estimator, s.estimator);
 }
 
 std::unique_ptr<Actuator> make_actuator(const SaturationSettings& saturation, const ActuatorSettings& actuator) {

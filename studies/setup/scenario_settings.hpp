@@ -3,11 +3,13 @@
 // [output], and [solver] (SolverOptions, integrators/solver_options.hpp). Each declares its keys
 // once (core/parameter_struct.hpp): scenario_schema() takes its specs from them and a Scenario
 // reads them once, when it is built.
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
 
 #include "usvtrack/core/actuator.hpp"
+#include "usvtrack/core/closed_loop.hpp"
 #include "usvtrack/core/parameter_struct.hpp"
 #include "usvtrack/core/parameters.hpp"
 #include "usvtrack/core/scenario_values.hpp"
@@ -15,6 +17,7 @@
 #include "usvtrack/integrators/simulator.hpp"
 #include "usvtrack/integrators/solver_options.hpp"
 #include "usvtrack/models/input_saturation.hpp"
+#include "usvtrack/models/passive_observer.hpp"
 
 namespace usv {
 
@@ -26,6 +29,9 @@ inline constexpr const char* initial = "initial.";
 inline constexpr const char* saturation = "saturation.";
 inline constexpr const char* actuator = "actuator.";
 inline constexpr const char* output = "output.";
+inline constexpr const char* controller = "controller.";
+inline constexpr const char* sensor = "sensor.";
+inline constexpr const char* estimator = "estimator.";
 }  // namespace scenario_section
 
 // The most output samples of a run: at about 1 us a sample, 1e12 is days of sampling alone.
@@ -38,6 +44,7 @@ struct SimulationSettings {
   double convergence_tolerance = 1e-3;
   std::optional<double> settling_hold;       // empty: 5 s, or a fifth of the run when that is shorter
   std::optional<double> steady_state_start;  // empty: the controller's predefined time T
+  double chattering_cutoff = 2.0;
 
   template <class Archive>
   void serialize(Archive& a) {
@@ -63,6 +70,11 @@ struct SimulationSettings {
                     "predefined time T (none for a controller without T)",
                     "s")
         .at_least(0);
+    // Above the closed loop's own frequencies (the references' are below 0.1 Hz, a predefined-time
+    // transient of T = 1 s about 1 Hz): what is left is chattering or the hold's staircase.
+    a.real("chattering_cutoff", chattering_cutoff, "2",
+           "the frequency above which tau's power counts as chattering (the metric tau_high_frequency_fraction)", "Hz")
+        .above(0);
   }
   // Even without a time series every sample is evaluated (the peak and variation of tau): a grid
   // of more than max_output_intervals samples would run for ever, and is refused (ConfigError).
@@ -130,6 +142,73 @@ struct ActuatorSettings {
   void check(const std::string& prefix) const;
 };
 
+// [controller], besides its name: sampled-data control with a zero-order hold (core/closed_loop.hpp,
+// SampledControl).
+struct SampledControlSettings {
+  double sample_period = 0.0;
+  double delay = 0.0;
+
+  template <class Archive>
+  void serialize(Archive& a) {
+    a.real("sample_period", sample_period, "0",
+           "h_s: the law is evaluated at t0 + k h_s on what it measures and its tau held (zero-order hold) until the "
+           "next sample, its state rates too; 0: the law acts continuously",
+           "s")
+        .at_least(0);
+    a.real("delay", delay, "0",
+           "the tau computed at a sample is applied from the sample + delay (0 <= delay <= controller.sample_period; "
+           "0 for a continuous law); before t0 + delay tau is 0",
+           "s")
+        .at_least(0);
+  }
+  // A delay longer than a period, or with a continuous law: refused (ConfigError naming the keys).
+  void check(const std::string& prefix) const;
+  SampledControl loop_options() const { return {sample_period, delay}; }
+};
+
+// [sensor]: white Gaussian noise on what the law measures (core/closed_loop.hpp, MeasurementNoise).
+struct SensorSettings {
+  Vec3 eta_noise = Vec3::Zero();
+  Vec3 nu_noise = Vec3::Zero();
+  std::uint64_t seed = 1;
+  double noise_period = 0.01;
+
+  template <class Archive>
+  void serialize(Archive& a) {
+    a.vec3("eta_noise", eta_noise, "0,0,0", "standard deviation of the noise on the measured eta (0: exact)",
+           "m, m, rad")
+        .at_least(0);
+    a.vec3("nu_noise", nu_noise, "0,0,0", "standard deviation of the noise on the measured nu (0: exact)",
+           "m/s, m/s, rad/s")
+        .at_least(0)
+        .components({"u", "v", "r"});
+    a.integer("seed", seed, "1", "seed of the noise (a draw per sample from (seed, sample index))")
+        .at_least(0)
+        .at_most(9007199254740992.0);
+    a.real("noise_period", noise_period, "0.01",
+           "for a continuous law (controller.sample_period = 0): a new noise draw every noise_period, held in between "
+           "(white noise in an ODE is defined only so); a sampled law draws at its samples",
+           "s")
+        .above(0);
+  }
+  MeasurementNoise loop_options() const { return {eta_noise, nu_noise, seed, noise_period}; }
+};
+
+// [estimator]: what the law reads instead of the measurement (none: the measurement itself).
+enum class EstimatorType { none, passive };
+struct EstimatorSettings {
+  EstimatorType type = EstimatorType::none;
+  PassiveObserverParameters passive;
+
+  template <class Archive>
+  void serialize(Archive& a) {
+    a.choice("type", type, "none", {{"none", EstimatorType::none}, {"passive", EstimatorType::passive}},
+             "none: the law reads the measured eta and nu; passive: the nonlinear passive observer of Fossen and "
+             "Strand (1999) on the nominal model, from the measured eta alone (models/passive_observer.hpp)");
+    passive.serialize(a);
+  }
+};
+
 // [output]: which files a run writes, and how much a run or a study may write.
 struct OutputSettings {
   bool timeseries = true;
@@ -163,6 +242,9 @@ struct ScenarioSettings {
   SaturationSettings saturation;
   ActuatorSettings actuator;
   OutputSettings output;
+  SampledControlSettings control;
+  SensorSettings sensor;
+  EstimatorSettings estimator;
 };
 
 // Each struct read from checked values, under its section (scenario_section); throws ConfigError
