@@ -203,6 +203,10 @@ SimulationResult simulate(const OdeSystem& system, const std::vector<double>& y0
           event_fault = "exception at the event " + ev.name + ": " + e.what();
           break;
         }
+        // Each event restarts the solver (Gamma of eq. 27 ends at T; a new sample is held), from the
+        // state the events so far left.
+        if (changed) solver.reinit(t, changed_state.data());
+        else solver.reinit(t);
         ++next_event;
         // An event within rounding of t (a sample at 100 * 0.01 beside T = 1) is taken here too: a
         // stop time that close is refused by the integrators.
@@ -218,9 +222,6 @@ SimulationResult simulate(const OdeSystem& system, const std::vector<double>& y0
         result.failure = std::move(f);
         break;
       }
-      // the right-hand side switches here (Gamma of eq. 27 ends at T; a new sample is held)
-      if (changed) solver.reinit(t, changed_state.data());
-      else solver.reinit(t);
       stop = next_event < pending.size() ? pending[next_event].event.time : span.t_final;
       solver.set_stop_time(stop);
     }
