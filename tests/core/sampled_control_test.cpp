@@ -11,6 +11,7 @@
 #include "usvtrack/core/errors.hpp"
 #include "usvtrack/core/sensor_noise.hpp"
 #include "usvtrack/studies/execution/run.hpp"
+#include "usvtrack/studies/setup/plugin_loader.hpp"
 #include "usvtrack/studies/setup/scenario.hpp"
 
 using namespace usv;
@@ -232,4 +233,15 @@ TEST_CASE("the passive observer on the exact model without noise converges to th
   // Measured after 15 s: 2.6e-6 in eta and 1.4e-5 in nu, from 0.3 (a tenth about every 3.5 s).
   CHECK(late.eta < 1e-5);
   CHECK(late.nu < 5e-5);
+}
+
+TEST_CASE("a plugin's law is sampled by the loop as a built-in one is: every sample at k h, its tau held") {
+  load_plugins({USVTRACK_TEST_PD_PLUGIN});
+  const SampledRun r = run_sampled({"controller.name=pd", "simulation.duration=1", "controller.sample_period=0.02",
+                                    "simulation.output_interval=0.005"});
+  REQUIRE(r.record.status == RunStatus::completed);
+  check_samples_exact(r.samples, 0.02, 1.0);
+  for (std::size_t j = 1; j < r.times.size(); ++j)
+    if (std::lround(std::ceil(r.times[j] / 0.02 - 1e-9)) == std::lround(std::ceil(r.times[j - 1] / 0.02 - 1e-9)))
+      REQUIRE(same_bits(r.tau[j], r.tau[j - 1]));
 }
