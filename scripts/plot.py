@@ -329,7 +329,42 @@ def sweep_figures(folder, study):
                                    fontsize=7)
         fig.tight_layout()
         figures["metrics_vs_" + short_key(key)] = fig
+    figures.update(two_key_figures(table, study))
     return figures
+
+
+def two_key_figures(table, study):
+    """chattering_iae_vs_KEY1_by_KEY2: for a sweep of two numeric grid keys (the sample period against the
+    boundary layer h), the chattering index per axis and the IAE per DOF against the first key, a line for each
+    value of the second."""
+    keys = study.get("grid_keys", [])
+    if len(keys) != 2:
+        return {}
+    first, second = keys
+    x = numbers([r.get("parameters", {}).get(first, "") for r in study["runs"]])
+    group = numbers([r.get("parameters", {}).get(second, "") for r in study["runs"]])
+    if not (np.all(np.isfinite(x)) and np.all(np.isfinite(group))):
+        return {}
+    fig, axes = plt.subplots(2, 3, figsize=(11.5, 6.5), sharex=True)
+    for value in sorted(set(group)):
+        rows = np.where(group == value)[0]
+        rows = rows[np.argsort(x[rows])]
+        label = "%s = %g" % (short_key(second), value)
+        for i, (axis, unit) in enumerate(zip(["X", "Y", "N"], ["N/s", "N/s", "N m/s"])):
+            values = numbers(table.get("chattering_index_" + axis, []))
+            axes[0][i].plot(x[rows], values[rows], "o-", markersize=4, label=label)
+            axes[0][i].set_title("chattering index %s (%s)" % (axis, unit), fontsize=9)
+        for i, (dof, unit) in enumerate(zip(DOFS, ["m s", "m s", "rad s"])):
+            values = numbers(table.get("iae_" + dof, []))
+            axes[1][i].plot(x[rows], values[rows], "o-", markersize=4, label=label)
+            axes[1][i].set_title("IAE %s (%s)" % (dof, unit), fontsize=9)
+            axes[1][i].set_xlabel(first)
+    for ax in axes.flat:
+        ax.grid(True, alpha=0.3)
+    axes[0][0].legend(fontsize=7, loc="best")
+    fig.suptitle("Chattering and IAE against %s, by %s (%d runs)" % (first, second, len(x)))
+    fig.tight_layout()
+    return {"chattering_iae_vs_%s_by_%s" % (short_key(first), short_key(second)): fig}
 
 
 def montecarlo_figures(folder):
