@@ -18,6 +18,11 @@ class SampledIntegral(usvtrack.Controller):
         return -20.0 * eta_e, [eta_e[0]]
 
 
+@pytest.fixture(scope="module", autouse=True)
+def registered():
+    usvtrack.register_controller(SampledIntegral)
+
+
 def test_a_sampled_python_law_holds_its_state_rates_as_a_forward_euler_step():
     h = 0.01
     r = usvtrack.run(usvtrack.Scenario.from_config(config("paper-5.1.ini"), overrides={
