@@ -55,7 +55,7 @@ std::vector<std::string> AdaptivePtNtsmc::signal_names() const {
 }
 
 std::vector<TimeEvent> AdaptivePtNtsmc::time_events() const {
-  return {{"predefined_time", manifold_.parameters().predefined_time}};
+  return {{"predefined_time", manifold_.parameters().predefined_time, EventRole::settling_bound}};
 }
 
 ParameterReport AdaptivePtNtsmc::parameters() const {

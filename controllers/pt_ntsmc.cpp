@@ -68,7 +68,10 @@ void write_manifold_signals(const ManifoldSample& m, double switching_gain, doub
   signals[9] = switching_gain;
 }
 
-std::vector<TimeEvent> PtNtsmc::time_events() const { return {{"predefined_time", manifold_.parameters().predefined_time}}; }
+// T is the law's settling bound (Theorem 1): the after-T metrics and the claims' T take it.
+std::vector<TimeEvent> PtNtsmc::time_events() const {
+  return {{"predefined_time", manifold_.parameters().predefined_time, EventRole::settling_bound}};
+}
 
 ParameterReport manifold_derived_report(const PredefinedTimeManifold& manifold) {
   const auto& s = manifold.solution();

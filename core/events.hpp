@@ -15,10 +15,22 @@ struct WitnessSpec {
   Crossing direction = Crossing::either;
 };
 
+// What a time event means to the framework, whatever its name.
+//   none            a switching time of the law only: integrated to exactly, recorded as an event
+//   settling_bound  the time by which the law says its errors have settled (a predefined time T,
+//                   or a settling bound the law computes): the run's "settled within T" flag
+//                   (within_predefined_time), predefined_time, the after-T metrics and the claim
+//                   parameter T take it. A law declares at most one.
+enum class EventRole { none, settling_bound };
+
 struct TimeEvent {
   std::string name;
   double time = 0.0;
+  EventRole role = EventRole::none;
 };
+
+// The word of a role ("none", "settling_bound"), as docs and Python write it.
+inline const char* role_name(EventRole role) { return role == EventRole::settling_bound ? "settling_bound" : "none"; }
 
 struct EventRecord {
   std::string name;

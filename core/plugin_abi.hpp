@@ -44,9 +44,11 @@
 // AntiWindupParameters::integral_limit is optional (unset: no limit).
 // 7, Controller declares claims of its own (Controller::claims(): {name, formula} in verify's claim
 // language), a virtual function after parameters().
+// 8, TimeEvent carries its role (EventRole: none or settling_bound): the after-T metrics and the
+// claims' T take the event with the role settling_bound whatever its name.
 #include <vector>
 
-#define USVTRACK_PLUGIN_ABI_VERSION 7
+#define USVTRACK_PLUGIN_ABI_VERSION 8
 
 namespace usv {
 

@@ -1,5 +1,6 @@
 #include "usvtrack/core/user_parts.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <set>
@@ -95,6 +96,10 @@ class UserController final : public Controller {
         throw_user_fault(origin_, "time_events()", no_time,
                          "it gave the time event '" + printable(e.name) + "' at t = " + format_real(e.time) +
                              "; allowed: a finite time");
+    if (std::count_if(time_events_.begin(), time_events_.end(),
+                      [](const TimeEvent& e) { return e.role == EventRole::settling_bound; }) > 1)
+      throw_user_fault(origin_, "time_events()", no_time,
+                       "it gave more than one time event with the role settling_bound; allowed: at most one");
     parameters_ = call_user_code(origin_, "parameters()", [&] { return law_ref.parameters(); });
     claims_ = call_user_code(origin_, "claims()", [&] { return law_ref.claims(); });
     for (const auto& [name, formula] : claims_)

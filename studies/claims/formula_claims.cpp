@@ -50,7 +50,8 @@ std::map<std::string, double> claim_parameters(const Scenario& scenario) {
       for (int i = 0; i < 3; ++i) p[r.name + "_" + axes[i]] = r.numbers[i];
   }
   for (const auto& e : scenario.controller().time_events()) p[e.name] = e.time;
-  if (auto it = p.find("predefined_time"); it != p.end()) p["T"] = it->second;
+  if (const auto bound = scenario.settling_options().predefined_time) p["T"] = *bound;
+  else if (auto it = p.find("predefined_time"); it != p.end()) p["T"] = it->second;
   const Vec3 tol = scenario.loop().options().convergence_tolerance;
   for (int i = 0; i < 3; ++i) p[std::string("tol_") + axes[i]] = tol[i];
   p["t0"] = scenario.span().t0;

@@ -29,8 +29,8 @@ std::vector<FormulaClaimSpec> controller_claims(const Scenario& scenario);
 std::vector<FormulaClaimSpec> read_claims_file(const std::string& path);
 
 // The named numbers a formula may use: t0, t_end (the span's end, the run's end once it ran), each
-// time event of the law by name and T (the predefined time: the event "predefined_time", or the
-// report's number of that name), tol_x, tol_y, tol_psi (the convergence band), and each number the
+// time event of the law by name and T (the law's settling bound: its time event with the role
+// settling_bound whatever its name, else the report's number "predefined_time"), tol_x, tol_y, tol_psi (the convergence band), and each number the
 // controller reports (one number by its name, three as NAME_x, NAME_y, NAME_psi).
 std::map<std::string, double> claim_parameters(const Scenario& scenario);
 

@@ -55,6 +55,20 @@ const RunPropertyDefinitions& run_properties() {
 
 }  // namespace
 
+std::optional<double> settling_bound(const Controller& controller) {
+  std::optional<double> bound;
+  std::string first;
+  for (const auto& e : controller.time_events()) {
+    if (e.role != EventRole::settling_bound) continue;
+    if (bound)
+      throw std::runtime_error("time_events() declares two settling bounds ('" + printable(first) + "' and '" +
+                               printable(e.name) + "'); allowed: at most one event with the role settling_bound");
+    bound = e.time;
+    first = e.name;
+  }
+  return bound;
+}
+
 ParameterSchema scenario_schema() {
   std::vector<ParameterSpec> specs = base_specs();
   for (auto& spec : ControllerRegistry::instance().all_parameter_specs()) specs.push_back(std::move(spec));
@@ -109,8 +123,7 @@ Scenario::Scenario(const ParameterValues& values) : values_(values), settings_(r
 
   ControllerSetup setup{*nominal_, *reference_, span_.t0, eta0(), nu0()};
   controller_ = make_controller(controller_name_, setup, v);
-  for (const auto& e : controller_->time_events())
-    if (e.name == "predefined_time") settling_.predefined_time = e.time;
+  settling_.predefined_time = settling_bound(*controller_);
   if (!settling_.window_start) settling_.window_start = settling_.predefined_time;
 
   ClosedLoopOptions options;

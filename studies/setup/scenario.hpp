@@ -47,6 +47,10 @@ std::string override_key(const std::string& item);
 // The first item of overrides that sets key, or nullptr.
 const std::string* find_override(const std::vector<std::string>& overrides, const std::string& key);
 
+// The time of the controller's one time event with the role settling_bound (core/events.hpp), if
+// it declares one; std::runtime_error for a law that declares two (a fault of the law).
+std::optional<double> settling_bound(const Controller& controller);
+
 class Scenario {
  public:
   explicit Scenario(const ParameterValues& values);  // throws ConfigError
@@ -64,7 +68,8 @@ class Scenario {
   const SimulationSpan& span() const { return span_; }
   const Actuator& actuator() const { return *actuator_; }
   // The settling rule of simulation.* (core/settling.hpp): the hold time, the controller's
-  // predefined time T (its time event "predefined_time", if any) and the after-T window.
+  // settling bound T (its time event with the role settling_bound, whatever its name) and the
+  // after-T window.
   const SettlingOptions& settling_options() const { return settling_; }
   const SolverOptions& solver_options() const { return settings_.solver; }
   const Vec3& eta0() const { return settings_.initial.eta; }
