@@ -23,6 +23,24 @@
 // right-hand side discontinuous at |tau_cmd,i| = c tau_lim,i, where the loop can slide along the
 // switch and stall a variable-step solver.
 //
+// What the code computes, exactly (d = tau_applied - tau_cmd, the deficit, body frame; sigma_i the
+// depth below; o the componentwise product). The law supplies its map L from a deficit to the change
+// of its integral that removes it, linear in the deficit, and passes to integral_rate()
+//   correction           dx   = L d
+//   saturated_correction dx_s = L (sigma o d)
+//   depth                sigma_max = max_i sigma_i
+// and the schemes are
+//   conditional       kappa_j = |dx_s,j| / max_k |dx_s,k| (no change when dx_s = 0);
+//                     x_dot_j = (1 - sigma_max kappa_j) f_j   if f_j dx_s,j < 0,   else f_j
+//   back_calculation  x_dot = f + k_b dx                        (the whole deficit, unweighted)
+// For the baselines (FTSMC, AI-FTSMC, eqs. 57-59: s = omega_e + x, the bracket -K1 s - K2 sig(s)^mu
+// - (switching) entering tau = M_n R^T bracket) L inverts the term of the bracket linear in x, -K1 x:
+//   model form    L d = -K1^-1 R(psi) M_n^-1 d
+//   literal form  L d = -K1^-1 R(psi) d          (tau = R^T bracket, without M_n)
+// (controllers/ftsmc.cpp, baseline_integral_correction); the nonlinear terms of the bracket (K2 sig(s)^mu,
+// the switching) are left out, so dx is that linear term's change, not the exact one.
+// The PID of examples/plugin/pd_controller.cpp has tau = M_n R^T (... - Ki z): L d = -Ki^-1 R M_n^-1 d.
+//
 // Adaptive estimates: `continue` (as written) or `freeze`: the estimate does not grow while an axis
 // is saturated (a positive rate is scaled by 1 - sigma), since what the actuators withhold then
 // enters the lumped disturbance the estimate is driven by, and a larger estimate only commands more.

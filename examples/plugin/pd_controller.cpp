@@ -12,6 +12,8 @@
 // the framework's anti-windup schemes (controllers/anti_windup.hpp) keep it in check. They need
 // what the actuators deliver for the command, which every ControlInput carries (in.actuator,
 // plugin ABI 2): the law asks for it and records it as the signals applied_X, applied_Y, applied_N.
+// It declares its settling bound as a time event with that role (plugin ABI 8), so that the run's
+// "settled within T" flag and after-T metrics are measured against it.
 #include <memory>
 #include <string>
 #include <utility>
@@ -24,11 +26,16 @@
 
 namespace {
 
+// What the law compensates of the nominal model: all of it, or the inertia alone.
+enum class Feedforward { model, inertia };
+
 // The section [pd]: each field is declared once, in serialize, and its key, default, description,
 // unit and bounds (usvtrack keys), its reading, its report in summary.json and its typed value in
 // Python all come from that line.
 struct PdParameters {
   usv::Vec3 kp, kd, ki;
+  Feedforward feedforward = Feedforward::model;
+  double settling_bound = 3.0;
   usv::AntiWindupParameters anti_windup;  // the framework's keys for an integral state
 
   template <class Archive>
@@ -36,6 +43,12 @@ struct PdParameters {
     a.vec3("kp", kp, "25, 25, 25", "proportional gains Kp per axis x, y, psi", "1/s^2").above(0.0);
     a.vec3("kd", kd, "10, 10, 10", "derivative gains Kd per axis x, y, psi", "1/s").above(0.0);
     a.vec3("ki", ki, "0, 0, 0", "integral gains Ki per axis x, y, psi (0: a PD law)", "1/s^3").at_least(0.0);
+    a.choice("feedforward", feedforward, "model", {{"model", Feedforward::model}, {"inertia", Feedforward::inertia}},
+             "model: tau = M_n (R^T a - S(r) nu) + C_n nu + D_n nu; inertia: tau = M_n R^T a");
+    a.real("settling_bound", settling_bound, "3",
+           "T: the law's settling bound from t0, its time event of the role settling_bound (within-T, after-T metrics)",
+           "s")
+        .above(0.0);
     anti_windup.serialize(a, {.integral = true});
   }
   // Conditions between fields: anti_windup = clamp needs integral_limit.
@@ -44,7 +57,8 @@ struct PdParameters {
 
 class PdController final : public usv::Controller {
  public:
-  PdController(const usv::ControllerSetup& setup, const PdParameters& p) : nominal_(setup.nominal), p_(p) {}
+  PdController(const usv::ControllerSetup& setup, const PdParameters& p)
+      : nominal_(setup.nominal), t0_(setup.t0), p_(p) {}
 
   std::size_t state_size() const override { return 3; }
   std::vector<std::string> state_names() const override { return {"z_x", "z_y", "z_psi"}; }
@@ -67,8 +81,11 @@ class PdController final : public usv::Controller {
     usv::RigidBodyTerms n;
     nominal_.evaluate(in.t, in.nu, n);
     const usv::Mat3 rot = usv::rotation(in.eta[2]);
-    out.tau = n.inertia * (rot.transpose() * accel - usv::skew_yaw(in.nu[2]) * in.nu) + n.coriolis * in.nu +
-              n.damping * in.nu;
+    if (p_.feedforward == Feedforward::model)
+      out.tau = n.inertia * (rot.transpose() * accel - usv::skew_yaw(in.nu[2]) * in.nu) + n.coriolis * in.nu +
+                n.damping * in.nu;
+    else
+      out.tau = n.inertia * (rot.transpose() * accel);
     out.sliding.setZero();  // no sliding variable in a PD law
 
     // What the actuators deliver for this command (the command itself with ideal actuators).
@@ -92,6 +109,11 @@ class PdController final : public usv::Controller {
     }
   }
 
+  // The settling bound, by its role: the name is the law's own (plugin ABI 8).
+  std::vector<usv::TimeEvent> time_events() const override {
+    return {{"pd_settling_bound", t0_ + p_.settling_bound, usv::EventRole::settling_bound}};
+  }
+
   // Every resolved key of [pd] (summary.json's controller_parameters).
   usv::ParameterReport parameters() const override { return usv::parameter_report(p_); }
 
@@ -105,6 +127,7 @@ class PdController final : public usv::Controller {
 
  private:
   const usv::VesselModel& nominal_;
+  double t0_;
   PdParameters p_;
 };
 

@@ -16,6 +16,8 @@ pybind11_add_module(usvtrack_python_module
   metrics_conversion.cpp
   run_binding.cpp
   python_controller.cpp
+  python_windup.cpp
+  compiled_law.cpp
   controller_binding.cpp
   study_binding.cpp
   claims_binding.cpp)
@@ -28,7 +30,7 @@ set_target_properties(usvtrack_python_module PROPERTIES OUTPUT_NAME _core
   INSTALL_RPATH "$ORIGIN/${_python_to_lib}")
 
 # The Python part of the package, copied beside the compiled one (again whenever a file changes).
-set(USVTRACK_PYTHON_SOURCES __init__.py result.py runs.py controller.py studies.py claims.py)
+set(USVTRACK_PYTHON_SOURCES __init__.py result.py runs.py controller.py compiled.py studies.py claims.py)
 foreach(_file ${USVTRACK_PYTHON_SOURCES})
   configure_file(usvtrack/${_file} ${USVTRACK_PYTHON_PACKAGE_DIR}/${_file} COPYONLY)
 endforeach()

@@ -9,6 +9,7 @@
 #include <pybind11/stl.h>
 
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "interruption.hpp"
@@ -17,6 +18,7 @@
 #include "usvtrack/core/errors.hpp"
 #include "usvtrack/studies/drivers/study_plans.hpp"
 #include "usvtrack/studies/drivers/study_tables.hpp"
+#include "usvtrack/studies/records/result_fields.hpp"
 #include "usvtrack/studies/reports/figures.hpp"
 #include "usvtrack/studies/storage/data_files.hpp"
 #include "usvtrack/studies/storage/finished_folder.hpp"
@@ -168,9 +170,24 @@ py::dict open_folder(const std::string& folder) {
   return out;
 }
 
+// The columns of a study's tables that hold integers: the row numbers ("index", an ensemble's
+// "member") and each field of a run's result whose type is an integer (result_fields.hpp).
+std::vector<std::string> integer_columns() {
+  std::vector<std::string> names{"index", "member"};
+  StudyRunResult result;
+  visit_study_run_result(result, [&](const FieldInfo& field, auto& value) {
+    for_each_column(field, value, [&](const Column& column, auto& scalar) {
+      using T = std::remove_cv_t<std::remove_reference_t<decltype(scalar)>>;
+      if constexpr (std::is_integral_v<T> && !std::is_same_v<T, bool>) names.push_back(column.name());
+    });
+  });
+  return names;
+}
+
 }  // namespace
 
 void bind_studies(py::module_& m) {
+  m.def("_integer_columns", &integer_columns, "The columns of a study's tables that hold integers.");
   m.def("run_sweep", &sweep, py::arg("scenario"), py::arg("grids"), py::arg("folder"), py::arg("mode"),
         py::arg("jobs") = 0, py::arg("quiet") = true,
         "Runs a sweep as `usvtrack sweep` into folder; usvtrack.sweep() wraps it.");

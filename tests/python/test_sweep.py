@@ -38,6 +38,16 @@ def test_the_rows_are_the_numbers_of_runs_csv(cli_sweep):
     assert list(study.runs["status"]) == ["completed"] * 3
 
 
+def test_a_sweep_s_index_and_counts_are_integers(cli_sweep):
+    study = usvtrack.sweep(usvtrack.Scenario.from_config(config("paper-5.1.ini"), overrides=BASE), GRID)
+    assert study.runs["index"].dtype == numpy.int64
+    assert list(study.runs["index"]) == [0, 1, 2]
+    for column in ("steps", "rhs_evals", "tolerance_crossings_x"):
+        assert study.runs[column].dtype == numpy.int64, column
+    assert study.runs["pt-ntsmc.predefined_time"].dtype == numpy.float64  # a real key stays a real
+    assert study.runs["converged"].dtype == numpy.float64  # a 1/0 flag is a proportion
+
+
 def test_a_grid_key_also_overridden_is_refused_as_by_the_cli(tmp_path):
     scenario = usvtrack.Scenario.from_config(config("paper-5.1.ini"), overrides={"pt-ntsmc.predefined_time": 2})
     with pytest.raises(usvtrack.ConfigError) as caught:

@@ -7,12 +7,13 @@ from ._core import (ConfigError, ControlInput, Interrupted, IoError, Scenario, S
                     __version__, controllers, disturbances, git_revision, keys, load_plugins, loaded_plugins,
                     references, vessel_models)
 from .claims import Verification, verify, verify_sweep
-from .controller import Controller, Parameter, register_controller
+from . import compiled
+from .controller import Controller, Parameter, TimeEvent, register_controller
 from .result import Result
 from .runs import run
 from .studies import Study, compare, draw_figures, ensemble, montecarlo, sweep
 
-__all__ = ["ConfigError", "ControlInput", "Controller", "Interrupted", "IoError", "Parameter", "Result", "Scenario",
-           "SolverError", "Study", "UserCodeError", "Verification", "compare", "controllers", "disturbances", "draw_figures", "ensemble",
+__all__ = ["ConfigError", "ControlInput", "compiled", "Controller", "Interrupted", "IoError", "Parameter", "Result", "Scenario",
+           "SolverError", "Study", "TimeEvent", "UserCodeError", "Verification", "compare", "controllers", "disturbances", "draw_figures", "ensemble",
            "git_revision", "keys", "load_plugins", "loaded_plugins", "montecarlo", "references",
            "register_controller", "run", "sweep", "verify", "verify_sweep", "vessel_models"]

@@ -17,11 +17,27 @@ class Controller:
         (with bounds, a unit or choices), where the default's type gives the key's kind: float or
         int for a real, a list or tuple of three for a vector (x, y, psi), bool, or str for text;
     states: names of its own states (integrals, estimates), integrated with the plant;
+    signals: names of extra time-series signals (timeseries.csv's ctrl_<name>);
+    anti_windup: None, "integral", "estimate" or ("integral", "estimate"): the states the framework's
+        anti-windup keys are for (anti_windup, anti_windup_gain, integral_limit,
+        adaptation_when_saturated, saturation_threshold, saturation_band of the section, as a C++
+        law holding usv::AntiWindupParameters declares them);
+    claims: {name: formula} in verify's claim language;
+    compiled: None, or a numba cfunc of usvtrack.compiled.signature() that is the law's arithmetic,
+        called without the GIL in place of compute() (usvtrack.compiled, docs/PYTHON.md);
 
     and defines compute(input), which returns tau (3 numbers, body frame: X, Y, N), or, with states,
-    (tau, state_derivative). The input (usvtrack.ControlInput) holds t, eta, nu, eta_dot, eta_d,
-    eta_d_dot, eta_d_ddot and state as arrays, and during the call nominal() -> (M, C, D) of the
-    controller's model and applied(tau), what the actuators deliver.
+    (tau, state_derivative), or a dict {"tau": ..., "state_derivative": ..., "signals": {name: value}
+    or a sequence, "sliding": ...} (signals needs the dict). It may define time_events(), a list of
+    usvtrack.TimeEvent: times the integrator hits exactly, one of them with role "settling_bound"
+    (its T: the run's within-T flag and after-T metrics take it, whatever its name).
+
+    The input (usvtrack.ControlInput) holds t, eta, nu, eta_dot, eta_d, eta_d_dot, eta_d_ddot and
+    state as arrays, and during the call nominal() -> (M, C, D) of the controller's model,
+    applied(tau), what the actuators deliver, limits(), their tau_lim, and with anti_windup
+    saturation_depth(tau), effective_integral(state), integral_rate(tau, state, rate, correction)
+    and estimate_rate(rate, tau), the framework's schemes (controllers/anti_windup.hpp), which
+    also write the anti-windup signals the run's summary reports.
 
     One instance is made per run, as cls(setup, parameters): setup holds t0, eta0 and nu0, and
     parameters the checked values of the section, by name.
@@ -31,6 +47,9 @@ class Controller:
     summary = ""
     parameters = {}
     states = ()
+    signals = ()
+    anti_windup = None
+    compiled = None
 
     def __init__(self, setup, parameters):
         self.setup = setup
@@ -39,8 +58,28 @@ class Controller:
     def initial_state(self):
         return [0.0] * len(self.states)
 
+    def time_events(self):
+        return []
+
     def compute(self, input):
         raise NotImplementedError(f"{type(self).__name__}.compute(input) returns tau")
+
+
+class TimeEvent:
+    """A time the integrator hits exactly (the law switches there). role "settling_bound" marks the
+    law's settling bound T (at most one per law); "none", the default, is a switching time only."""
+
+    ROLES = ("none", "settling_bound")
+
+    def __init__(self, name, time, role="none"):
+        if role not in self.ROLES:
+            raise _config_error(f"time event '{name}': the role {role!r}; allowed: none, settling_bound")
+        self.name = str(name)
+        self.time = float(time)
+        self.role = role
+
+    def __repr__(self):
+        return f"TimeEvent({self.name!r}, {self.time!r}, role={self.role!r})"
 
 
 class Parameter:
@@ -115,5 +154,18 @@ def register_controller(cls):
         raise _config_error(f"{cls.__name__} has no name; allowed: a class attribute name = '...'")
     specs = [_parameter_of(key, value) for key, value in cls.parameters.items()]
     summary = cls.summary or ((cls.__doc__ or "").strip().splitlines() or [cls.name])[0]
-    _core._register_controller(cls.name, summary, specs, cls)
+    windup = _windup_states(cls)
+    _core._register_controller(cls.name, summary, specs, cls, integral_windup="integral" in windup,
+                               estimate_windup="estimate" in windup)
     return cls
+
+
+def _windup_states(cls):
+    """The states of cls.anti_windup: None, "integral", "estimate" or both in a tuple or list."""
+    value = cls.anti_windup
+    states = () if value is None else (value,) if isinstance(value, str) else tuple(value)
+    for state in states:
+        if state not in ("integral", "estimate"):
+            raise _config_error(f"{cls.__name__}.anti_windup names {state!r}; allowed: None, \"integral\", "
+                                "\"estimate\" or both")
+    return states

@@ -29,15 +29,29 @@ def _number_text(value):
     return repr(value) if isinstance(value, (int, float)) else str(value)
 
 
+_INTEGER_COLUMNS = None
+
+
+def _integer_columns():
+    global _INTEGER_COLUMNS
+    if _INTEGER_COLUMNS is None:
+        _INTEGER_COLUMNS = frozenset(_core._integer_columns())
+    return _INTEGER_COLUMNS
+
+
 def read_table(path):
-    """A CSV table of a study (runs.csv) as {column: numpy array}: float64 where every field of the
-    column is a number or empty (NaN), else text."""
+    """A CSV table of a study (runs.csv) as {column: numpy array}: int64 for the columns that hold
+    integers (index, member, steps, rhs_evals, tolerance_crossings_*: _core._integer_columns()) when
+    every field is one, float64 where every field is a number or empty (NaN), else text."""
     with open(path, newline="") as f:
         rows = list(csv.reader(f))
     header, body = rows[0], rows[1:]
     table = {}
     for i, name in enumerate(header):
         fields = [row[i] for row in body]
+        if name in _integer_columns() and all(v.lstrip("-").isdigit() for v in fields):
+            table[name] = numpy.array([int(v) for v in fields], dtype=numpy.int64)
+            continue
         try:
             table[name] = numpy.array([float(v) if v != "" else numpy.nan for v in fields], dtype=numpy.float64)
         except ValueError:
