@@ -40,6 +40,9 @@
 // (controllers/ftsmc.cpp, baseline_integral_correction); the nonlinear terms of the bracket (K2 sig(s)^mu,
 // the switching) are left out, so dx is that linear term's change, not the exact one.
 // The PID of examples/plugin/pd_controller.cpp has tau = M_n R^T (... - Ki z): L d = -Ki^-1 R M_n^-1 d.
+// Conditional integration moves the rate across the band within milliseconds: the adaptive methods
+// resolve it (paper-5.2, AI-FTSMC: IAE_x 1.88586 from Adams 1e-6 to BDF 1e-10), fixed-step RK4 needs a
+// step of 2.5e-4 s or less (2.5e-3 off at 1e-3 s; docs/REPRODUCTION.md).
 //
 // Adaptive estimates: `continue` (as written) or `freeze`: the estimate does not grow while an axis
 // is saturated (a positive rate is scaled by 1 - sigma), since what the actuators withhold then
