@@ -162,3 +162,42 @@ def test_a_compiled_law_with_anti_windup_or_a_bad_compiled_value_is_refused():
         anti_windup = "integral"
     with pytest.raises(usvtrack.ConfigError, match="compiled law cannot use the anti-windup"):
         usvtrack.register_controller(Both)
+
+
+@pytest.mark.skipif(numba_missing(), reason="numba is not installed")
+def test_a_compiled_law_runs_while_python_holds_the_gil(laws, tmp_path):
+    # The main thread keeps the GIL (a switch interval longer than the test) while a run goes on in
+    # another: a compiled law needs no GIL, so the run writes its summary.json meanwhile; an interpreted
+    # law would wait at its first call.
+    import sys
+    import threading
+    import time
+    scenario = usvtrack.Scenario.from_config(config("paper-5.1.ini"), overrides={
+        "controller.name": "pd-numba", "simulation.duration": 400,
+        "solver.rtol": 1e-12, "solver.atol": 1e-14, "output.timeseries": False})
+    import ctypes
+    libc = ctypes.PyDLL(None)  # a PyDLL call keeps the GIL (os.stat would give it up)
+    summary_path = os.fsencode(tmp_path / "run" / "summary.json")
+
+    def summary_written():
+        return libc.access(summary_path, 0) == 0
+
+    started, results = threading.Event(), []
+    worker = threading.Thread(target=lambda: (started.set(), results.append(usvtrack.run(scenario, out=tmp_path / "run"))))
+    interval = sys.getswitchinterval()
+    worker.start()
+    started.wait()
+    time.sleep(0.05)  # the worker builds the run (with the GIL) and starts integrating
+    sys.setswitchinterval(100.0)
+    try:
+        written_before = summary_written()
+        end = time.perf_counter() + 10.0
+        while time.perf_counter() < end and not summary_written():
+            pass  # the GIL is never given up
+        written = summary_written()
+    finally:
+        sys.setswitchinterval(interval)
+    worker.join()
+    assert results[0].status == "completed"
+    assert not written_before, "the run ended before the GIL was held: too short to tell"
+    assert written, "the run waited for the GIL"
