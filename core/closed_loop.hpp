@@ -100,7 +100,8 @@ struct LoopSample {
   Vec3 eta_d, eta_d_dot, eta_d_ddot;
   Vec3 eta_e, omega_e;  // eta - eta_d, eta_dot - eta_d_dot
   Vec3 tau_commanded, tau_applied, disturbance, sliding;
-  Vec3 eta_sensed, nu_sensed;  // what the law reads: the measurement, or the estimator's estimate
+  // What the law reads: the measurement, or the estimator's estimate (zero until a sample sets them).
+  Vec3 eta_sensed = Vec3::Zero(), nu_sensed = Vec3::Zero();
 };
 
 class ClosedLoop final : public OdeSystem {
