@@ -29,6 +29,10 @@ class Actuator {
   virtual Vec3 limits() const { return Vec3::Constant(std::numeric_limits<double>::infinity()); }
   // The model and its resolved values, for summary.json.
   virtual ParameterReport report() const = 0;
+  // Optional channels of the time series (each thruster's force and angle), evaluated only at output
+  // samples from the command and the states there.
+  virtual std::vector<std::string> signal_names() const { return {}; }
+  virtual void signals(const Vec3& /*tau_commanded*/, const double* /*state*/, double* /*out*/) const {}
 };
 
 class IdealActuator final : public Actuator {

@@ -44,9 +44,11 @@
 // AntiWindupParameters::integral_limit is optional (unset: no limit).
 // 7, Controller declares claims of its own (Controller::claims(): {name, formula} in verify's claim
 // language), a virtual function after parameters().
+// 8, Actuator reports signals of its own (Actuator::signal_names, Actuator::signals: each thruster's
+// force and angle), virtual functions after report().
 #include <vector>
 
-#define USVTRACK_PLUGIN_ABI_VERSION 7
+#define USVTRACK_PLUGIN_ABI_VERSION 8
 
 namespace usv {
 

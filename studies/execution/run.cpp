@@ -39,7 +39,8 @@ class TimeSeriesWriter final : public SimulationObserver {
       : scenario_(scenario), csv_(csv), errors_(errors), stop_on_interrupt_(stop_on_interrupt), tracker_(tracker),
         controller_state_(scenario.loop().layout().block(loop_state::controller_state)), ydot_(scenario.loop().size()),
         controller_signals_(scenario.controller().signal_names().size()),
-        disturbance_signals_(scenario.disturbance().signal_names().size()) {
+        disturbance_signals_(scenario.disturbance().signal_names().size()),
+        actuator_signals_(scenario.actuator().signal_names().size()) {
     const auto names = scenario.controller().signal_names();
     for (std::size_t k = 0; k < names.size(); ++k)
       for (int w = 0; w < 2; ++w)
@@ -73,6 +74,7 @@ class TimeSeriesWriter final : public SimulationObserver {
     }
     accumulate(s);
     timeseries_row(s, controller_state_.in(y), controller_state_.size, controller_signals_, disturbance_signals_, row_);
+    append_actuator_signals(scenario_, s, y, actuator_signals_, row_);
     std::ostream& o = *csv_;
     for (std::size_t c = 0; c < row_.size(); ++c) o << (c ? "," : "") << format_real(row_[c]);
     o << '\n';
@@ -143,7 +145,7 @@ class TimeSeriesWriter final : public SimulationObserver {
   std::size_t samples_ = 0;
   SettlingTracker& tracker_;
   const StateBlock& controller_state_;
-  std::vector<double> ydot_, controller_signals_, disturbance_signals_, row_;
+  std::vector<double> ydot_, controller_signals_, disturbance_signals_, actuator_signals_, row_;
   std::optional<std::string> user_fault_;
   std::array<WindupActivity, 2> windup_;
 };

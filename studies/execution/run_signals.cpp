@@ -26,6 +26,8 @@ std::vector<SignalColumn> timeseries_columns(const Scenario& scenario) {
   for (const auto& n : scenario.controller().state_names()) out.push_back({"state_" + n, ""});
   for (const auto& n : scenario.controller().signal_names()) out.push_back({"ctrl_" + n, ""});
   for (const auto& n : scenario.disturbance().signal_names()) out.push_back({"dist_" + n, ""});
+  for (const auto& n : scenario.actuator().signal_names())
+    out.push_back({"act_" + n, n.rfind("angle_", 0) == 0 ? "rad" : "N"});
   return out;
 }
 
@@ -42,10 +44,19 @@ void timeseries_row(const LoopSample& s, const double* controller_state, std::si
   row.insert(row.end(), disturbance_signals.begin(), disturbance_signals.end());
 }
 
+void append_actuator_signals(const Scenario& scenario, const LoopSample& s, const double* y,
+                             std::vector<double>& signals, std::vector<double>& row) {
+  if (signals.empty()) return;
+  const StateBlock& block = scenario.loop().layout().block(loop_state::actuator_state);
+  scenario.actuator().signals(s.tau_commanded, block.in(y), signals.data());
+  row.insert(row.end(), signals.begin(), signals.end());
+}
+
 SignalRecorder::SignalRecorder(const Scenario& scenario)
     : scenario_(scenario), columns_(timeseries_columns(scenario)), values_(columns_.size()),
       ydot_(scenario.loop().size()), controller_signals_(scenario.controller().signal_names().size()),
-      disturbance_signals_(scenario.disturbance().signal_names().size()) {}
+      disturbance_signals_(scenario.disturbance().signal_names().size()),
+      actuator_signals_(scenario.actuator().signal_names().size()) {}
 
 void SignalRecorder::on_sample(double t, const double* y) {
   if (failed_) return;
@@ -59,6 +70,7 @@ void SignalRecorder::on_sample(double t, const double* y) {
   s.t = t;
   const StateBlock& block = scenario_.loop().layout().block(loop_state::controller_state);
   timeseries_row(s, block.in(y), block.size, controller_signals_, disturbance_signals_, row_);
+  append_actuator_signals(scenario_, s, y, actuator_signals_, row_);
   for (std::size_t c = 0; c < values_.size(); ++c) values_[c].push_back(row_[c]);
 }
 

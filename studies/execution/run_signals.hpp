@@ -18,13 +18,18 @@ struct SignalColumn {
 };
 
 // t, x, y, psi, x_d, ..., e_x, ..., u, v, r, x_dot, ..., tau_cmd_X, ..., tau_X, ..., d_X, ..., s_x, ...,
-// state_<name> (the controller's states), ctrl_<name> (its signals), dist_<name> (the disturbance's).
+// state_<name> (the controller's states), ctrl_<name> (its signals), dist_<name> (the disturbance's),
+// act_<name> (the actuator's: each thruster's force and angle).
 std::vector<SignalColumn> timeseries_columns(const Scenario& scenario);
 
 // One row of those columns (t first).
 void timeseries_row(const LoopSample& s, const double* controller_state, std::size_t controller_states,
                     const std::vector<double>& controller_signals, const std::vector<double>& disturbance_signals,
                     std::vector<double>& row);
+// The actuator's signals at the sample (its act_ columns, last in the row) appended to row; signals is
+// scratch of their count.
+void append_actuator_signals(const Scenario& scenario, const LoopSample& s, const double* y,
+                             std::vector<double>& signals, std::vector<double>& row);
 
 // Keeps the row of every output sample, re-evaluated through the closed loop as timeseries.csv's are.
 // A user part that fails at a sample stops the run (the run's own writer reports why).
@@ -42,7 +47,7 @@ class SignalRecorder final : public SimulationObserver {
   const Scenario& scenario_;
   std::vector<SignalColumn> columns_;
   std::vector<std::vector<double>> values_;
-  std::vector<double> ydot_, controller_signals_, disturbance_signals_, row_;
+  std::vector<double> ydot_, controller_signals_, disturbance_signals_, actuator_signals_, row_;
   bool failed_ = false;
 };
 
