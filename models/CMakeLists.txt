@@ -3,6 +3,9 @@ add_library(usvtrack_models OBJECT
   sinusoidal_disturbance.cpp
   input_saturation.cpp
   thruster_dynamics.cpp
+  thruster_layout.cpp
+  thrust_allocation.cpp
+  thruster_actuator.cpp
   references.cpp)
 target_link_libraries(usvtrack_models PRIVATE usvtrack_warnings)
 usvtrack_layer(usvtrack_models models core)

@@ -47,7 +47,7 @@ std::vector<ParameterSpec> base_specs() {
 // them too), a lag with actuator.time_constant.
 const RunPropertyDefinitions& run_properties() {
   static const RunPropertyDefinitions properties{
-      {run_property::actuator_limits, {{when("saturation.enabled", {"true"})}}},
+      {run_property::actuator_limits, {{when("saturation.enabled", {"true"})}, {when("actuator.model", {"thrusters"})}}},
       {run_property::actuator_lag, {{unless("actuator.time_constant", {"0"})}}},
   };
   return properties;

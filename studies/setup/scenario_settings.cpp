@@ -1,9 +1,12 @@
 #include "usvtrack/studies/setup/scenario_settings.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "usvtrack/core/errors.hpp"
+#include "usvtrack/models/thruster_actuator.hpp"
 #include "usvtrack/models/thruster_dynamics.hpp"
+#include "usvtrack/models/thruster_layout.hpp"
 
 namespace usv {
 
@@ -18,7 +21,10 @@ void SimulationSettings::check(const std::string& prefix) const {
 double SimulationSettings::hold() const { return settling_hold.value_or(std::min(5.0, 0.2 * duration)); }
 
 void ActuatorSettings::check(const std::string& prefix) const {
-  if (time_constant == 0.0 && rate_limit)
+  if (model == ActuatorModel::thrusters && !thrusters)
+    throw ConfigError("key '" + prefix + "model' = thrusters needs the layout: set " + prefix +
+                      "thrusters to a thruster layout file (CSV, docs/THRUSTERS.md)");
+  if (model == ActuatorModel::axes && time_constant == 0.0 && rate_limit)
     throw ConfigError("key '" + prefix + "rate_limit' acts on the thruster lag, which " + prefix +
                       "time_constant = 0 turns off; allowed: " + prefix + "time_constant > 0 with it, or no rate limit");
 }
@@ -44,6 +50,21 @@ ScenarioValues& set_scenario_settings(ScenarioValues& values, const ScenarioSett
 }
 
 std::unique_ptr<Actuator> make_actuator(const SaturationSettings& saturation, const ActuatorSettings& actuator) {
+  if (actuator.model == ActuatorModel::thrusters) {
+    if (saturation.enabled)
+      throw ConfigError("key 'saturation.enabled' = true limits tau per axis, which actuator.model = thrusters "
+                        "replaces (each thruster has its limits in actuator.thrusters); allowed: saturation.enabled = "
+                        "false with thrusters, or actuator.model = axes");
+    ThrusterLayout layout = read_thruster_layout(*actuator.thrusters);
+    if (actuator.time_constant == 0.0)
+      for (const Thruster& th : layout)
+        if (std::isfinite(th.force_rate) || std::isfinite(th.angle_rate))
+          throw ConfigError("thruster layout '" + printable(*actuator.thrusters, 400) + "': thruster '" + th.name +
+                            "' has a rate limit, which acts on the thruster lag that actuator.time_constant = 0 turns "
+                            "off; allowed: actuator.time_constant > 0 with it, or empty force_rate and angle_rate");
+    return std::make_unique<ThrusterActuator>(ThrustAllocation(std::move(layout), actuator.axis_weights),
+                                              actuator.time_constant);
+  }
   if (actuator.time_constant == 0.0) {
     if (!saturation.enabled) return std::make_unique<IdealActuator>();
     return std::make_unique<InputSaturation>(saturation.model, saturation.limits);

@@ -103,13 +103,31 @@ struct SaturationSettings {
   }
 };
 
-// [actuator]: thrusters that deliver the (saturated) command through a lag, at a limited rate.
+// [actuator]: per axis, thrusters that deliver the (saturated) command through a lag, at a limited
+// rate; or a layout of thrusters (models/thruster_layout.hpp) that the command is allocated to.
+enum class ActuatorModel { axes, thrusters };
 struct ActuatorSettings {
+  ActuatorModel model = ActuatorModel::axes;
+  std::optional<std::string> thrusters;  // the layout file, with model = thrusters
+  Vec3 axis_weights{1.0, 1.0, 1.0};
   double time_constant = 0.0;       // 0: no lag
   std::optional<Vec3> rate_limit;   // empty: none
 
   template <class Archive>
   void serialize(Archive& a) {
+    a.choice("model", model, "axes", {{"axes", ActuatorModel::axes}, {"thrusters", ActuatorModel::thrusters}},
+             "axes: tau per axis, through [saturation] and the lag below; thrusters: tau allocated to the thrusters of "
+             "actuator.thrusters by weighted least squares within their limits, the vessel feeling B(alpha) f");
+    a.optional_text("thrusters", thrusters,
+                    "thruster layout file (CSV: name,type,x,y,angle,force_min,force_max,force_rate,angle_rate,weight; "
+                    "docs/THRUSTERS.md), read relative to the working folder")
+        .used_when("model", {"thrusters"});
+    a.vec3("axis_weights", axis_weights, "1,1,1",
+           "Q of the shortfall r' Q r, r = tau - B f, that the allocation minimises when the thrusters cannot give tau",
+           "1/N^2, 1/N^2, 1/(N m)^2")
+        .above(0)
+        .components({"X", "Y", "N"})
+        .used_when("model", {"thrusters"});
     // Below 1e-6 s a lag is no model of a thruster (the vessel's own time scales are above 0.1 s) and
     // more than the solver can resolve: with T_a = 1e-7 s CVODE failed its error test on section 5.1,
     // at 1e-300 its Jacobian; 1e-6 s took 1e6 steps for 5 s of it, 1e-4 s 12000.
@@ -124,9 +142,9 @@ struct ActuatorSettings {
                     "N/s, N/s, N m/s")
         .above(0)
         .components({"X", "Y", "N"})
-        .used_when({{unless("time_constant", {"0"})}});
+        .used_when({{unless("time_constant", {"0"}), when("model", {"axes"})}});
   }
-  // A rate limit without a lag acts on nothing: refused (ConfigError).
+  // A rate limit without a lag acts on nothing, and thrusters need their layout: refused (ConfigError).
   void check(const std::string& prefix) const;
 };
 
@@ -175,7 +193,9 @@ ScenarioSettings read_scenario_settings(const ParameterValues& values);
 ScenarioValues& set_scenario_settings(ScenarioValues& values, const ScenarioSettings& s);
 
 // The actuators of the saturation and actuator sections: none (ideal), a saturation, or thrusters
-// with a lag (and the saturation ahead of them).
+// with a lag (and the saturation ahead of them), per axis; or the allocation to a layout of
+// thrusters (actuator.model = thrusters, which takes no [saturation]: each thruster has its limits).
+// Throws ConfigError for a layout file that does not read or holds a rate limit without a lag.
 std::unique_ptr<Actuator> make_actuator(const SaturationSettings& saturation, const ActuatorSettings& actuator);
 
 }  // namespace usv
