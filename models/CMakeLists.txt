@@ -6,6 +6,7 @@ add_library(usvtrack_models OBJECT
   thruster_layout.cpp
   thrust_allocation.cpp
   thruster_actuator.cpp
+  supply_vessel.cpp
   references.cpp)
 target_link_libraries(usvtrack_models PRIVATE usvtrack_warnings)
 usvtrack_layer(usvtrack_models models core)
