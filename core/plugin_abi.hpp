@@ -45,7 +45,9 @@
 // 7, Controller declares claims of its own (Controller::claims(): {name, formula} in verify's claim
 // language), a virtual function after parameters().
 // 8, TimeEvent carries its role (EventRole: none or settling_bound): the after-T metrics and the
-// claims' T take the event with the role settling_bound whatever its name.
+// claims' T take the event with the role settling_bound whatever its name; Actuator reports signals
+// of its own (Actuator::signal_names, Actuator::signals: each thruster's force and angle), virtual
+// functions after report().
 #include <vector>
 
 #define USVTRACK_PLUGIN_ABI_VERSION 8

@@ -4,7 +4,11 @@ add_library(usvtrack_models OBJECT
   input_saturation.cpp
   thruster_dynamics.cpp
   references.cpp
-  passive_observer.cpp)
+  passive_observer.cpp
+  thruster_layout.cpp
+  thrust_allocation.cpp
+  thruster_actuator.cpp
+  supply_vessel.cpp)
 target_link_libraries(usvtrack_models PRIVATE usvtrack_warnings)
 usvtrack_layer(usvtrack_models models core)
 target_sources(usvtrack_models PRIVATE waves/spectrum.cpp waves/wave_realization.cpp waves/wave_file.cpp

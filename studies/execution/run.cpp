@@ -41,6 +41,7 @@ class TimeSeriesWriter final : public SimulationObserver {
         controller_state_(scenario.loop().layout().block(loop_state::controller_state)), ydot_(scenario.loop().size()),
         controller_signals_(scenario.controller().signal_names().size()),
         disturbance_signals_(scenario.disturbance().signal_names().size()),
+        actuator_signals_(scenario.actuator().signal_names().size()),
         effort_(scenario.span().output_interval, scenario.settings().simulation.chattering_cutoff) {
     const auto names = scenario.controller().signal_names();
     for (std::size_t k = 0; k < names.size(); ++k)
@@ -76,6 +77,7 @@ class TimeSeriesWriter final : public SimulationObserver {
     accumulate(s);
     timeseries_row(s, controller_state_.in(y), controller_state_.size, controller_signals_, disturbance_signals_, row_);
     sensing_row(loop, s, y, row_);
+    append_actuator_signals(scenario_, s, y, actuator_signals_, row_);
     std::ostream& o = *csv_;
     for (std::size_t c = 0; c < row_.size(); ++c) o << (c ? "," : "") << format_real(row_[c]);
     o << '\n';
@@ -145,7 +147,7 @@ class TimeSeriesWriter final : public SimulationObserver {
   std::size_t samples_ = 0;
   SettlingTracker& tracker_;
   const StateBlock& controller_state_;
-  std::vector<double> ydot_, controller_signals_, disturbance_signals_, row_;
+  std::vector<double> ydot_, controller_signals_, disturbance_signals_, actuator_signals_, row_;
   std::optional<std::string> user_fault_;
   std::array<WindupActivity, 2> windup_;
   ControlEffortMeter effort_;  // the total variation and the spectrum of tau_applied

@@ -35,6 +35,8 @@ std::vector<SignalColumn> timeseries_columns(const Scenario& scenario) {
   }
   if (const StateEstimator* e = scenario.estimator())
     for (const auto& n : e->state_names()) out.push_back({"est_" + n, ""});
+  for (const auto& n : scenario.actuator().signal_names())
+    out.push_back({"act_" + n, n.rfind("angle_", 0) == 0 ? "rad" : "N"});
   return out;
 }
 
@@ -62,10 +64,19 @@ void sensing_row(const ClosedLoop& loop, const LoopSample& s, const double* y, s
   }
 }
 
+void append_actuator_signals(const Scenario& scenario, const LoopSample& s, const double* y,
+                             std::vector<double>& signals, std::vector<double>& row) {
+  if (signals.empty()) return;
+  const StateBlock& block = scenario.loop().layout().block(loop_state::actuator_state);
+  scenario.actuator().signals(s.tau_commanded, block.in(y), signals.data());
+  row.insert(row.end(), signals.begin(), signals.end());
+}
+
 SignalRecorder::SignalRecorder(const Scenario& scenario)
     : scenario_(scenario), columns_(timeseries_columns(scenario)), values_(columns_.size()),
       ydot_(scenario.loop().size()), controller_signals_(scenario.controller().signal_names().size()),
-      disturbance_signals_(scenario.disturbance().signal_names().size()) {}
+      disturbance_signals_(scenario.disturbance().signal_names().size()),
+      actuator_signals_(scenario.actuator().signal_names().size()) {}
 
 void SignalRecorder::on_sample(double t, const double* y) {
   if (failed_) return;
@@ -80,6 +91,7 @@ void SignalRecorder::on_sample(double t, const double* y) {
   const StateBlock& block = scenario_.loop().layout().block(loop_state::controller_state);
   timeseries_row(s, block.in(y), block.size, controller_signals_, disturbance_signals_, row_);
   sensing_row(scenario_.loop(), s, y, row_);
+  append_actuator_signals(scenario_, s, y, actuator_signals_, row_);
   for (std::size_t c = 0; c < values_.size(); ++c) values_[c].push_back(row_[c]);
 }
 
