@@ -74,6 +74,13 @@ Field SchemaArchive::optional_vec3(const char* name, std::optional<Vec3>&, std::
   return add(std::move(spec));
 }
 
+Field SchemaArchive::vec3_or_one(const char* name, Vec3&, std::string default_text, std::string description,
+                                 std::string unit) {
+  ParameterSpec spec = vec3_param(prefix_ + name, std::move(default_text), std::move(description), std::move(unit));
+  spec.one_for_all = true;
+  return add(std::move(spec));
+}
+
 Field SchemaArchive::text(const char* name, std::string&, std::string default_text, std::string description) {
   return add(text_param(prefix_ + name, std::move(default_text), std::move(description)));
 }

@@ -77,6 +77,9 @@ class SchemaArchive {
   Field boolean(const char* name, bool&, std::string default_text, std::string description);
   Field vec3(const char* name, Vec3&, std::string default_text, std::string description, std::string unit = "");
   Field optional_vec3(const char* name, std::optional<Vec3>&, std::string description, std::string unit = "");
+  // Three values, or one written for all three (a key that was one number before it took one per
+  // component: convergence_tolerance = 1e-3 still means 1e-3 for x, y and psi).
+  Field vec3_or_one(const char* name, Vec3&, std::string default_text, std::string description, std::string unit = "");
   Field text(const char* name, std::string&, std::string default_text, std::string description);
   // A text that may be left empty (unset): a file to read instead of generating something.
   Field optional_text(const char* name, std::optional<std::string>&, std::string description);
@@ -128,6 +131,10 @@ class ReadArchive {
   }
   Field optional_vec3(const char* name, std::optional<Vec3>& field, const std::string&, const std::string& = "") {
     field = values_.is_set(prefix_ + name) ? std::optional<Vec3>(values_.vec3(prefix_ + name)) : std::nullopt;
+    return Field();
+  }
+  Field vec3_or_one(const char* name, Vec3& field, const std::string&, const std::string&, const std::string& = "") {
+    field = values_.vec3(prefix_ + name);  // one number was read as three equal ones
     return Field();
   }
   Field text(const char* name, std::string& field, const std::string&, const std::string&) {
@@ -192,6 +199,10 @@ class ReportArchive {
     if (field) report_.push_back({name, {(*field)[0], (*field)[1], (*field)[2]}, "", ""});
     return Field();
   }
+  Field vec3_or_one(const char* name, Vec3& field, const std::string&, const std::string&, const std::string& = "") {
+    report_.push_back({name, {field[0], field[1], field[2]}, "", ""});
+    return Field();
+  }
   Field text(const char* name, std::string& field, const std::string&, const std::string&) {
     report_.push_back({name, {}, field, ""});
     return Field();
@@ -244,6 +255,10 @@ class TextArchive {
   }
   Field optional_vec3(const char* name, std::optional<Vec3>& field, const std::string&, const std::string& = "") {
     return put(name, field ? vec3_text(*field) : std::string());
+  }
+  // Three equal values as the one number a config wrote before the key took three.
+  Field vec3_or_one(const char* name, Vec3& field, const std::string&, const std::string&, const std::string& = "") {
+    return put(name, field[0] == field[1] && field[1] == field[2] ? format_real(field[0]) : vec3_text(field));
   }
   Field text(const char* name, std::string& field, const std::string&, const std::string&) { return put(name, field); }
   Field optional_text(const char* name, std::optional<std::string>& field, const std::string&) {

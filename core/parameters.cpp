@@ -198,8 +198,11 @@ std::string check_value(const ParameterSpec& spec, const std::string& value) {
                  ? ""
                  : "is not a valid choice; allowed: " + allowed;
     case ValueKind::vec3: {
-      auto v = parse_vec3(value);
-      if (!v) return "is not three comma-separated finite real numbers; allowed: " + allowed;
+      auto v = parse_vec3_value(spec, value);
+      if (!v)
+        return std::string(spec.one_for_all ? "is neither one finite real number nor three comma-separated ones"
+                                            : "is not three comma-separated finite real numbers") +
+               "; allowed: " + allowed;
       for (int i = 0; i < 3; ++i)
         if (!in_range(spec, (*v)[i])) return "has an element out of range; allowed: " + allowed;
       return "";
@@ -241,6 +244,7 @@ std::string ParameterSpec::allowed() const {
   if (kind == ValueKind::boolean || kind == ValueKind::text) return kind_name(kind);
   for (const double also : also_allowed) out << format_real(also) << ", or ";
   out << kind_name(kind);
+  if (kind == ValueKind::vec3 && one_for_all) out << " (or one for all three)";
   const bool has_lower = std::isfinite(lower), has_upper = std::isfinite(upper);
   if (has_lower || has_upper) {
     out << (kind == ValueKind::vec3 ? ", each " : " ");
@@ -345,6 +349,15 @@ std::optional<Vec3> parse_vec3(const std::string& text) {
   return v;
 }
 
+std::optional<Vec3> parse_vec3_value(const ParameterSpec& spec, const std::string& text) {
+  if (spec.one_for_all && text.find(',') == std::string::npos) {
+    const auto x = parse_real(text);
+    if (!x) return std::nullopt;
+    return Vec3::Constant(*x);
+  }
+  return parse_vec3(text);
+}
+
 std::optional<long> parse_integer(const std::string& text) {
   if (!parse_integer_digits(text)) return std::nullopt;
   std::string t = trim(text);
@@ -437,7 +450,7 @@ ParameterValues ParameterValues::resolve(const ParameterSchema& schema, const st
       case ValueKind::real: parsed = parse_real(value).value(); break;
       case ValueKind::integer: parsed = parse_integer(value).value(); break;
       case ValueKind::boolean: parsed = parse_bool(value).value(); break;
-      case ValueKind::vec3: parsed = parse_vec3(value).value(); break;
+      case ValueKind::vec3: parsed = parse_vec3_value(spec, value).value(); break;
       case ValueKind::choice:
       case ValueKind::text: break;
     }

@@ -58,6 +58,9 @@ struct ParameterSpec {
   bool optional = false;
   // For ValueKind::vec3: what the components are, for table columns (initial.eta.x, ...).
   std::vector<std::string> components{"x", "y", "psi"};
+  // For ValueKind::vec3: one real number is taken for all three components ("1e-3" reads as
+  // 1e-3,1e-3,1e-3), for a key that was a scalar before it took one value per component.
+  bool one_for_all = false;
   // When the key has an effect: while one of these clauses holds (pt-ntsmc.boundary_layer only with
   // switching = sat; ftsmc.anti_windup = conditional only with @actuator_limits). Empty: always. A key
   // named in a term acts through the key it names: when that key has no effect, neither has this one.
@@ -99,6 +102,8 @@ ParameterSpec& also_allowing(ParameterSpec& spec, double value);
 // NaN and infinities are never accepted. Returns nullopt on any malformed text.
 std::optional<double> parse_real(const std::string& text);
 std::optional<Vec3> parse_vec3(const std::string& text);
+// A vec3 key's value: three numbers, or one for all three where the spec takes one (one_for_all).
+std::optional<Vec3> parse_vec3_value(const ParameterSpec& spec, const std::string& text);
 // An integer written as one: decimal digits with an optional sign, read exactly (not through a
 // double). Returns nullopt on anything else and on a number beyond a long.
 std::optional<long> parse_integer(const std::string& text);

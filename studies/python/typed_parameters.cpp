@@ -34,7 +34,10 @@ std::string python_types(const ParameterSpec& spec) {
     case ValueKind::real: types = "an int or a float"; break;
     case ValueKind::integer: types = "an int"; break;
     case ValueKind::boolean: types = "a bool"; break;
-    case ValueKind::vec3: types = "three ints or floats (a tuple, a list or an array)"; break;
+    case ValueKind::vec3:
+      types = spec.one_for_all ? "three ints or floats (a tuple, a list or an array), or one for all three"
+                               : "three ints or floats (a tuple, a list or an array)";
+      break;
     case ValueKind::choice:
     case ValueKind::text: types = "a str"; break;
   }
@@ -98,6 +101,7 @@ std::string typed_override_text(const ParameterSpec& spec, const py::handle& val
       if (!is_bool(value)) refuse(spec, value);
       return value.cast<bool>() ? "true" : "false";
     case ValueKind::vec3: {
+      if (spec.one_for_all && is_real(value)) return real_text(value);  // one number for all three
       if (py::isinstance<py::str>(value) || !py::hasattr(value, "__iter__")) refuse(spec, value);
       const py::list items = py::module_::import("builtins").attr("list")(value).cast<py::list>();
       if (items.size() != 3) refuse(spec, value);

@@ -83,7 +83,7 @@ std::vector<std::string> parameter_cells(const std::string& key, const std::stri
   if (!spec) return {value};
   switch (spec->kind) {
     case ValueKind::vec3: {
-      const auto v = parse_vec3(value);
+      const auto v = parse_vec3_value(*spec, value);
       if (!v) return {"", "", ""};
       return {format_real((*v)[0]), format_real((*v)[1]), format_real((*v)[2])};
     }

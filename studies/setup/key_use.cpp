@@ -34,7 +34,7 @@ bool same_value(const ParameterSpec& spec, const std::string& a, const std::stri
       return x && y && *x == *y;
     }
     case ValueKind::vec3: {
-      const auto x = parse_vec3(a), y = parse_vec3(b);
+      const auto x = parse_vec3_value(spec, a), y = parse_vec3_value(spec, b);
       return x && y && *x == *y;
     }
     case ValueKind::choice:
