@@ -384,10 +384,12 @@ def montecarlo_figures(folder):
         e = read_table(path)
         t = numbers(e["t"])
         runs = int(np.nanmax(numbers(e["runs"]))) if len(t) else 0
-        band, T = math.nan, math.nan
+        bands, T = {dof: math.nan for dof in DOFS}, math.nan
         if os.path.exists(os.path.join(folder, "runs.csv")):
             table = read_table(os.path.join(folder, "runs.csv"))
-            band = np.nanmax(numbers(table.get("convergence_tolerance", ["nan"])))
+            for dof in DOFS:  # the band of each DOF (the widest over the runs, when relative)
+                values = numbers(table.get("convergence_tolerance_%s" % dof, ["nan"]))
+                bands[dof] = np.nanmax(values) if np.isfinite(values).any() else math.nan
             T = np.nanmax(numbers(table.get("steady_state_start", ["nan"])))
         after = t >= (T if np.isfinite(T) else 0.0)
         fig, axes = plt.subplots(3, 2, figsize=(11.0, 7.0), sharex="col")
@@ -404,6 +406,7 @@ def montecarlo_figures(folder):
             worst = numbers(e["abs_e_%s_max" % dof])
             right.semilogy(t[after], np.maximum(worst[after], 1e-12), color="tab:red", linewidth=0.8,
                            label="largest |e_%s| over the runs" % dof)
+            band = bands[dof]
             if np.isfinite(band):
                 right.axhline(band, color="k", linestyle="--", linewidth=0.8, label="band %g" % band)
             right.set_ylabel("|e_%s| (%s)" % (dof, unit))

@@ -304,13 +304,14 @@ std::vector<ClaimResult> evaluate_disturbance_bound(const LyapunovTrace& trace, 
 std::vector<ClaimResult> evaluate_theorem2(const LyapunovTrace& trace, const ClaimContext& ctx) {
   std::vector<ClaimResult> out;
   const auto t = times(trace);
-  const double eps = ctx.convergence_tolerance, dt = resolution(t);
+  const double dt = resolution(t);
   const auto& p = ctx.manifold;
   double T0 = 0.0;
   for (int i = 0; i < 3; ++i) T0 = std::max(T0, ctx.solution.predicted_T0[i]);
   const double Tc = std::max(T0, p.predefined_time);  // Theorem 2
 
   for (int i = 0; i < 3; ++i) {
+    const double eps = ctx.convergence_tolerance[i];  // X_i is in the unit of DOF i's error
     std::vector<double> X;
     for (const auto& s : trace.samples) X.push_back(s.X[i]);
     const double T0i = ctx.solution.predicted_T0[i];
@@ -352,6 +353,7 @@ std::vector<ClaimResult> evaluate_theorem2(const LyapunovTrace& trace, const Cla
   }
 
   for (int i = 0; i < 3; ++i) {
+    const double eps = ctx.convergence_tolerance[i];
     ClaimResult c = claim(std::string("theorem2.eta_e_settling.") + dof_names[i],
                           std::string("eta_e,") + dof_names[i] + " reaches 0 by T_c = max(T_0, T) and stays there",
                           "(27), (37)-(40)");
@@ -395,8 +397,8 @@ std::vector<ClaimResult> evaluate_theorem2(const LyapunovTrace& trace, const Cla
 std::vector<ClaimResult> evaluate_lemma2(const LyapunovTrace& trace, const ClaimContext& ctx) {
   std::vector<ClaimResult> out;
   const auto t = times(trace);
-  const double eps_band = ctx.convergence_tolerance;
   for (int i = 0; i < 3; ++i) {
+    const double eps_band = ctx.convergence_tolerance[i];
     const Lemma2Constants k = lemma2_for_X(ctx.manifold, ctx.solution.a[i], ctx.solution.X0[i]);
     std::vector<double> X;
     for (const auto& s : trace.samples) X.push_back(s.X[i]);

@@ -92,7 +92,7 @@ struct ClaimContext {
   double L0 = 0.0;        // eq. (44)
   double t0 = 0.0, t_end = 0.0;
   bool completed = true;
-  double convergence_tolerance = 1e-3;  // |eta_e,i| (and |X_i|) below this reads as 0
+  Vec3 convergence_tolerance = Vec3::Constant(1e-3);  // per DOF: |eta_e,i| (and |X_i|) below it reads as 0
   double sign_s_tolerance = 1e-6;       // |s_i| below this reads as 0 when sw = sign
 };
 

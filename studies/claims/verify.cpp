@@ -103,7 +103,7 @@ ClaimContext claim_context(const Scenario& scenario, const VerifyOptions& option
   ctx.L0 = report_number(report, "L0").value_or(0.0);
   ctx.t0 = scenario.span().t0;
   ctx.t_end = scenario.span().t_final;
-  ctx.convergence_tolerance = scenario.loop().options().convergence_tolerance[0];
+  ctx.convergence_tolerance = scenario.loop().options().convergence_tolerance;
   ctx.sign_s_tolerance = options.sign_s_tolerance;
   return ctx;
 }
@@ -473,7 +473,7 @@ VerifyRunResult verify_run(const Scenario& scenario, const std::string& out_dir,
         "dV1/dt = s^T s_dot with s_dot from eq. (29) (factor 1 - b gamma |X|^gamma, PAPER-NOTES note 1) at the plant's "
         "actual acceleration, not by finite differences",
         "times 'into band' are when |X_i| or |eta_e,i| enters the band " +
-            format_real(result.context.convergence_tolerance) +
+            band_text(result.context.convergence_tolerance) +
             " for good; the predicted time into the band is T_0i minus the time eq. (37) needs from the band's edge to 0"};
   if (!result.plan.formulas.empty())
     header.notes.push_back(

@@ -55,7 +55,8 @@ std::string within_T_cell(const RunMetrics& m) {
 
 std::string compare_tables_markdown(const StudyOutcome& outcome) {
   std::vector<std::vector<std::string>> iae, itae, conv, after, effort;
-  double duration = 0.0, hold = 0.0, tolerance = 0.0;
+  double duration = 0.0, hold = 0.0;
+  Vec3 tolerance = Vec3::Zero();
   std::optional<double> window;
   for (std::size_t k = 0; k < outcome.results.size(); ++k) {
     const auto& r = outcome.results[k];
@@ -97,7 +98,7 @@ std::string compare_tables_markdown(const StudyOutcome& outcome) {
   md += markdown_table({"Controller", "IAE_x (m s)", "IAE_y (m s)", "IAE_psi (rad s)"}, iae) + "\n";
   md += "ITAE values of 3-DOF for each controller" + length + "\n\n";
   md += markdown_table({"Controller", "ITAE_x (m s^2)", "ITAE_y (m s^2)", "ITAE_psi (rad s^2)"}, itae) + "\n";
-  md += "Settling time t_s: the last entry of |eta_e,i| into the band " + format_real(tolerance) +
+  md += "Settling time t_s: the last entry of |eta_e,i| into the band " + band_text(tolerance) +
         " (m, m, rad), located by rootfinding, when the error stays inside to the end and the run goes on for at "
         "least " + format_real(hold) + " s after it; otherwise \"not settled\" (right-censored at t_end)\n\n";
   md += markdown_table({"Controller", "t_x (s)", "t_y (s)", "t_psi (s)", "overall (s)", "T (s)", "within T"}, conv) +

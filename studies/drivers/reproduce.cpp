@@ -290,13 +290,14 @@ std::string sweep_section(const StudyReport& s) {
   for (const auto& a : s.axes) header.push_back(a.key);
   header.insert(header.end(), {"T (s)", "t_x (s)", "t_y (s)", "t_psi (s)", "overall (s)", "ours within T",
                                "IAE x, y, psi (m s, m s, rad s)", "paper: within T"});
-  double tolerance = 0.0, hold = 0.0;
+  Vec3 tolerance = Vec3::Zero();
+  double hold = 0.0;
   for (const auto& r : s.outcome.results)
     if (r.status == RunStatus::completed) {
       tolerance = r.metrics.tolerance;
       hold = r.metrics.settling_hold;
     }
-  return "Settling time: the last entry of |eta_e,i| into the band " + format_real(tolerance) +
+  return "Settling time: the last entry of |eta_e,i| into the band " + band_text(tolerance) +
          " (m, m, rad), located by rootfinding on every crossing, when the error stays inside to the end and the run "
          "goes on for at least " + format_real(hold) +
          " s after it; the paper states that every case converges within its T.\n\n" +

@@ -341,7 +341,7 @@ RunRecord execute_run(const Scenario& scenario, const std::string& out_dir, cons
   m.itae = layout.block(loop_state::itae).vec3(y);
   m.control_energy = layout.block(loop_state::control_energy).vec3(y);
   m.duration = record.simulation.t_final - scenario.span().t0;
-  m.tolerance = tol[0];
+  m.tolerance = tol;
   m.settling_hold = settling.hold;
   const SettlingReport settled = tracker.finish(record.simulation.t_final);
   for (int i = 0; i < 3; ++i) {

@@ -74,7 +74,9 @@ void visit_run_metrics(Metrics& m, Visit&& visit) {
         m.itae);
   visit(FieldInfo{"control_energy", A::body, "N^2 s|N^2 s|N^2 m^2 s", "the integral of tau_applied,i^2", R::non_negative},
         m.control_energy);
-  visit(FieldInfo{"convergence_tolerance", A::none, "m, m, rad", "the band: |eta_e,i| below it counts as converged", R::non_negative},
+  visit(FieldInfo{"convergence_tolerance", A::dof, "m|m|rad",
+                  "the band of each DOF: |eta_e,i| below it counts as converged (simulation.convergence_tolerance, "
+                  "or the relative band where it is wider)", R::non_negative},
         m.tolerance);
   visit(FieldInfo{"settling_hold", A::none, "s", "how long the run must go on after t_s for a DOF to count as settled", R::non_negative},
         m.settling_hold);
@@ -176,7 +178,8 @@ namespace result_fields_detail {
 struct RunMetricsMirror {
   double duration;
   Vec3 iae, itae, control_energy;
-  double tolerance, settling_hold;
+  Vec3 tolerance;
+  double settling_hold;
   std::array<std::optional<double>, 3> convergence_time;
   std::array<bool, 3> censored;
   std::array<std::optional<double>, 3> first_entry;

@@ -4,6 +4,7 @@
 #include <optional>
 #include <type_traits>
 
+#include "usvtrack/core/parameters.hpp"
 #include "usvtrack/studies/records/result_fields.hpp"
 
 namespace usv {
@@ -38,6 +39,11 @@ std::string non_finite_metrics(const RunMetrics& metrics) {
     });
   });
   return names;
+}
+
+std::string band_text(const Vec3& band) {
+  if (band[0] == band[1] && band[1] == band[2]) return format_real(band[0]);
+  return format_real(band[0]) + ", " + format_real(band[1]) + ", " + format_real(band[2]);
 }
 
 }  // namespace usv

@@ -19,7 +19,7 @@ struct RunMetrics {
   Vec3 itae = Vec3::Zero();    // int_0^t_end t |eta_e| dt
   Vec3 control_energy = Vec3::Zero();  // int tau_applied,i^2 dt
   // Settling (core/settling.hpp): the band, the hold time and, per DOF, what the errors did.
-  double tolerance = 0.0;
+  Vec3 tolerance = Vec3::Zero();  // the band of each DOF (m, m, rad)
   double settling_hold = 0.0;
   std::array<std::optional<double>, 3> convergence_time;  // t_s per DOF; empty: censored
   std::array<bool, 3> censored{true, true, true};
@@ -48,6 +48,9 @@ struct RunMetrics {
 // The columns of the metrics that are not finite numbers ("iae_x, itae_x"); empty when all are.
 // A run with any is never reported completed.
 std::string non_finite_metrics(const RunMetrics& metrics);
+
+// The band as a text: one number when the three are equal ("0.001"), else the three ("0.001, 0.001, 0.005").
+std::string band_text(const Vec3& band);
 
 // How a run ended: completed (to t_end), failed (the solver, or an error where it started, stopped
 // it; the reason says why), interrupted (stopped by a signal: nothing written), not run (a

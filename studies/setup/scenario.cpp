@@ -114,7 +114,11 @@ Scenario::Scenario(const ParameterValues& values) : values_(values), settings_(r
   if (!settling_.window_start) settling_.window_start = settling_.predefined_time;
 
   ClosedLoopOptions options;
-  options.convergence_tolerance = Vec3::Constant(settings_.simulation.convergence_tolerance);
+  // The relative band needs the reference at t0, and is asked of it only when it is given.
+  options.convergence_tolerance =
+      settings_.simulation.convergence_relative
+          ? settings_.simulation.band(eta0() - reference_->at(span_.t0).position)
+          : settings_.simulation.convergence_tolerance;
   loop_ = std::make_unique<ClosedLoop>(
       ClosedLoopParts{*plant_, *disturbance_, *reference_, *actuator_, *controller_}, options);
 }

@@ -15,6 +15,11 @@ void SimulationSettings::check(const std::string& prefix) const {
                       " s; allowed: at most 1e12 (a longer interval, a shorter run, or 0 for the ends only)");
 }
 
+Vec3 SimulationSettings::band(const Vec3& e0) const {
+  if (!convergence_relative) return convergence_tolerance;
+  return convergence_tolerance.cwiseMax(*convergence_relative * e0.cwiseAbs());
+}
+
 double SimulationSettings::hold() const { return settling_hold.value_or(std::min(5.0, 0.2 * duration)); }
 
 void ActuatorSettings::check(const std::string& prefix) const {

@@ -35,7 +35,8 @@ inline constexpr double max_output_intervals = 1e12;
 struct SimulationSettings {
   double duration = 50.0;
   double output_interval = 0.01;
-  double convergence_tolerance = 1e-3;
+  Vec3 convergence_tolerance = Vec3::Constant(1e-3);  // per DOF: m, m, rad
+  std::optional<double> convergence_relative;         // empty: the absolute band alone
   std::optional<double> settling_hold;       // empty: 5 s, or a fifth of the run when that is shorter
   std::optional<double> steady_state_start;  // empty: the controller's predefined time T
 
@@ -51,8 +52,16 @@ struct SimulationSettings {
            "controller evaluation (1e-300 sampled for ever)",
            "s")
         .at_least(0);
-    a.real("convergence_tolerance", convergence_tolerance, "1e-3", "|eta_e,i| below this counts as converged (m, m, rad)")
+    a.vec3_or_one("convergence_tolerance", convergence_tolerance, "1e-3",
+                  "|eta_e,i| below this counts as converged; one value per DOF (x, y, psi), or one for all three",
+                  "m, m, rad")
         .above(0);
+    // Below 1: a band of |e_i(0)| or more holds the initial error itself, and the DOF settles at t0.
+    a.optional_real("convergence_relative", convergence_relative,
+                    "a band relative to the initial error: DOF i's band is the larger of convergence_tolerance_i and "
+                    "this fraction of |eta_e,i(t0)| (0.02: 2%); empty: convergence_tolerance alone")
+        .above(0)
+        .below(1);
     a.optional_real("settling_hold", settling_hold,
                     "a DOF has settled at t_s only if it stays in the band to the end and the run goes on for this long "
                     "after t_s; empty: 5 s, or a fifth of the run when that is shorter",
@@ -70,6 +79,10 @@ struct SimulationSettings {
 
   SimulationSpan span() const { return {0.0, duration, output_interval}; }
   double hold() const;  // settling_hold, or its default
+  // The band of each DOF for a run that starts with the tracking error e0 = eta(t0) - eta_d(t0):
+  // convergence_tolerance, or the relative band where it is wider (the absolute band is its floor,
+  // so a DOF that starts on its reference still has one).
+  Vec3 band(const Vec3& e0) const;
 };
 
 // [initial]: the state the vessel starts from.

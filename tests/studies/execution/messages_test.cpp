@@ -44,7 +44,7 @@ StudyRunResult unusual_result() {
   m.convergence_time_overall = std::nullopt;
   m.tolerance_crossings = {3, -1, 2147483647};
   m.duration = 100.0;
-  m.tolerance = 0.05;
+  m.tolerance = Vec3(0.05, 1.0 / 3.0, 5e-3);
   m.predefined_time = 7.0 / 9.0;
   m.peak_tau = Vec3(-std::numeric_limits<double>::infinity(), 2.0, 3.0);
   m.tau_total_variation = Vec3(4.0, 5.0, 6.0);
@@ -79,7 +79,7 @@ TEST_CASE("a run result crosses the message bit for bit, NaN payloads and negati
   require_same_bits(got.metrics.convergence_time_overall, sent.metrics.convergence_time_overall);
   CHECK(got.metrics.tolerance_crossings == sent.metrics.tolerance_crossings);
   CHECK(bits(got.metrics.duration) == bits(sent.metrics.duration));
-  CHECK(bits(got.metrics.tolerance) == bits(sent.metrics.tolerance));
+  require_same_bits(got.metrics.tolerance, sent.metrics.tolerance);
   require_same_bits(got.metrics.predefined_time, sent.metrics.predefined_time);
   require_same_bits(got.metrics.peak_tau, sent.metrics.peak_tau);
   require_same_bits(got.metrics.tau_total_variation, sent.metrics.tau_total_variation);

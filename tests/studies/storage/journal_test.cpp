@@ -59,7 +59,7 @@ StudyRunResult awkward_run() {
   m.convergence_time_overall = std::nullopt;
   m.tolerance_crossings = {3, 0, 11};
   m.duration = 2.0;
-  m.tolerance = 0.02;
+  m.tolerance = Vec3(0.02, 0.1 + 0.2, 5e-3);
   m.predefined_time = 1.1;
   m.peak_tau = Vec3(std::sqrt(2.0), -std::exp(1.0), 1e22);
   m.tau_total_variation = Vec3(0.7, 0.0, 5e-324);
