@@ -20,8 +20,14 @@ folders at once, in processes forked after the import.
 - a sweep, from runs.csv: metrics_vs_KEY for each grid key: the settling times (censored runs
   marked as not settled) and the IAE against the key's values.
 - a Monte Carlo study, from runs.csv and envelope.csv: iae_histogram, settling_ecdf (the fraction
-  of the runs settled by t, per DOF) and error_envelope (the mean, one standard deviation and the
-  extremes of each error over the realizations).
+  of the runs settled by t, per DOF, on the span of the settling times) and error_envelope (the mean,
+  one standard deviation and the extremes of each error over the realizations).
+- an ensemble, from runs.csv, comparison.csv and sensitivity.csv: ensemble_iae (histograms per
+  controller on the range of the values), ensemble_settling_ecdf (per DOF and controller, on the span
+  of the settling times), ensemble_iae_vs_draws (IAE against each drawn value, with binned medians),
+  paired_A_vs_B (a paired comparison: each member's reduction per metric, its box, the mean with its
+  interval and the win rate) and sensitivity (a Saltelli design: first-order and total Sobol indices
+  of IAE with their intervals). Points fade with their number, so 30 members and 1000 both read.
 
 Needs python3-matplotlib and python3-numpy (Debian packages).
 """
@@ -30,6 +36,7 @@ import csv
 import json
 import math
 import os
+import re
 import sys
 import traceback
 
@@ -356,6 +363,11 @@ def montecarlo_figures(folder):
 
         fig, ax = plt.subplots(figsize=(7.5, 4.2))
         t_end = np.nanmax(numbers(table.get("t_final", [])))
+        T = numbers(table.get("predefined_time", []))
+        T = np.nanmax(T) if np.any(np.isfinite(T)) else math.nan
+        # The axis spans the settling times (and T), not the whole run: they may all lie near 3 s of 50.
+        every = np.concatenate([numbers(table.get("convergence_time_" + d, []))[completed] for d in DOFS + ["overall"]])
+        shown, _ = shown_range(every, include=[T])
         for dof in DOFS + ["overall"]:
             column = "convergence_time_" + dof if dof != "overall" else "convergence_time_overall"
             t = numbers(table.get(column, []))[completed]
@@ -366,12 +378,11 @@ def montecarlo_figures(folder):
             ys = np.concatenate([[0.0, 0.0], np.repeat(np.arange(1, len(settled) + 1) / n, 2)])
             ax.plot(xs, ys, linewidth=1.4 if dof == "overall" else 1.0,
                     label="%s: %d of %d settled" % (dof, len(settled), n))
-        T = numbers(table.get("predefined_time", []))
-        if np.any(np.isfinite(T)):
-            ax.axvline(np.nanmax(T), color="0.4", linestyle=":", label="T")
+        if np.isfinite(T):
+            ax.axvline(T, color="0.4", linestyle=":", label="T")
         ax.set_ylim(-0.02, 1.02)
-        ax.set_xlim(0.0, t_end)
-        ax.set_xlabel("t (s)")
+        ax.set_xlim(shown if shown is not None else (0.0, t_end))
+        ax.set_xlabel("t (s); the runs end at %g s" % t_end)
         ax.set_ylabel("fraction of the runs settled by t")
         ax.set_title("Settling times over %d realizations (a censored run never counts as settled)" % n)
         ax.grid(True, alpha=0.3)
@@ -423,35 +434,283 @@ def montecarlo_figures(folder):
     return figures
 
 
-def ensemble_figures(folder):
-    """ensemble_iae: the IAE of each DOF over the members, one histogram per controller on shared axes."""
-    path = os.path.join(folder, "runs.csv")
-    if not os.path.exists(path):
-        return {}
-    table = read_table(path)
-    completed = np.array([s == "completed" for s in table.get("status", [])])
+def marker_alpha(n):
+    """Opacity of one point: 30 points each distinct, 1000 a density whose outliers still show."""
+    return float(min(0.85, max(0.08, 25.0 / max(n, 1))))
+
+
+def shown_range(values, include=()):
+    """(low, high) of the axis on which values lie, padded, and how many lie outside it: with at least 50
+    values, those far beyond the central 98% (more than half its width past it) are left off the axis, so
+    that a few of them do not squeeze the rest into a corner."""
+    v = values[np.isfinite(values)]
+    extra = [x for x in include if np.isfinite(x)]
+    if not len(v) and not extra:
+        return None, 0
+    lo, hi = (float(np.min(v)), float(np.max(v))) if len(v) else (min(extra), max(extra))
+    outside = 0
+    if len(v) >= 50:
+        q_lo, q_hi = np.percentile(v, [1.0, 99.0])
+        near = v[(v >= q_lo - 0.5 * (q_hi - q_lo)) & (v <= q_hi + 0.5 * (q_hi - q_lo))]
+        lo, hi = float(np.min(near)), float(np.max(near))
+        outside = len(v) - len(near)
+    lo, hi = min([lo] + extra), max([hi] + extra)
+    span = hi - lo if hi > lo else (abs(hi) * 0.1 if hi != 0 else 1.0)
+    return (lo - 0.05 * span, hi + 0.05 * span), outside
+
+
+def safe_name(text):
+    return re.sub(r"[^A-Za-z0-9]+", "_", text).strip("_") or "run"
+
+
+def ensemble_variants(table):
     variants = list(table["variant"]) if "variant" in table else list(table.get("controller", []))
-    labels = list(dict.fromkeys(variants))
-    members = len(set(table.get("member", [])))
-    fig, axes = plt.subplots(1, 3, figsize=(10.0, 3.6))
+    return variants, list(dict.fromkeys(variants))
+
+
+def ensemble_histograms(table, completed, variants, labels, members):
+    """ensemble_iae: the IAE of each DOF over the members, one histogram per controller on shared bins
+    over the range where the values lie."""
+    fig, axes = plt.subplots(1, 3, figsize=(10.5, 3.6))
     for ax, dof, unit in zip(axes, DOFS, ["m s", "m s", "rad s"]):
         values = numbers(table.get("iae_" + dof, []))
         finite = values[completed & np.isfinite(values)] if len(values) else values
-        bins = np.histogram_bin_edges(finite, bins=max(5, min(40, int(math.sqrt(max(1, members))) + 1))) \
-            if len(finite) else 10
-        for label in labels:
-            pick = np.array([v == label for v in variants]) & completed
-            v = values[pick]
-            v = v[np.isfinite(v)]
-            if len(v):
-                ax.hist(v, bins=bins, alpha=0.55, label="%s (mean %.4g)" % (display_name(label), np.mean(v)))
+        shown, outside = shown_range(finite)
+        if shown is not None:
+            bins = np.linspace(shown[0], shown[1], max(6, min(50, int(math.sqrt(max(1, members))) + 1)))
+            for label in labels:
+                pick = np.array([v == label for v in variants]) & completed
+                v = values[pick]
+                v = v[np.isfinite(v)]
+                if len(v):
+                    ax.hist(np.clip(v, shown[0], shown[1]), bins=bins, alpha=0.5, histtype="stepfilled",
+                            edgecolor="k", linewidth=0.4, label="%s (mean %.4g)" % (display_name(label), np.mean(v)))
+            ax.set_xlim(shown)
+            if outside:
+                ax.set_title("%d values beyond the axis, in its end bins" % outside, fontsize=7)
         ax.set_xlabel("IAE_%s (%s)" % (dof, unit))
         ax.grid(True, alpha=0.3)
         ax.legend(fontsize=7)
     axes[0].set_ylabel("members")
     fig.suptitle("IAE over %d members" % members)
     fig.tight_layout()
-    return {"ensemble_iae": fig}
+    return fig
+
+
+def ecdf_steps(settled, n, start):
+    xs = np.concatenate([[start], np.repeat(settled, 2)])
+    ys = np.concatenate([[0.0], [0.0], np.repeat(np.arange(1, len(settled) + 1) / n, 2)])[:len(xs)]
+    return xs, ys
+
+
+def ensemble_settling(table, completed, variants, labels):
+    """ensemble_settling_ecdf: per DOF, the fraction of each controller's members settled by t, on the
+    span where the settling times lie (a censored member never counts: the curve ends below 1)."""
+    fig, axes = plt.subplots(1, 4, figsize=(13.0, 3.6), sharey=True)
+    t_end = np.nanmax(numbers(table.get("t_final", ["nan"])))
+    for ax, dof in zip(axes, DOFS + ["overall"]):
+        column = "convergence_time_" + dof
+        times = numbers(table.get(column, []))
+        shown, _ = shown_range(times[completed] if len(times) else times)
+        for label in labels:
+            pick = np.array([v == label for v in variants]) & completed
+            n = int(np.sum(pick))
+            if n == 0:
+                continue
+            t = times[pick]
+            settled = np.sort(t[np.isfinite(t)])
+            lo = shown[0] if shown is not None else 0.0
+            xs, ys = ecdf_steps(settled, n, min(lo, settled[0]) if len(settled) else lo)
+            hi = shown[1] if shown is not None else t_end
+            xs, ys = np.append(xs, max(hi, xs[-1])), np.append(ys, ys[-1])
+            ax.plot(xs, ys, linewidth=1.2, label="%s: %d of %d" % (display_name(label), len(settled), n))
+        ax.set_xlim(shown if shown is not None else (0.0, t_end if np.isfinite(t_end) else 1.0))
+        ax.set_ylim(-0.02, 1.02)
+        ax.set_xlabel("t_s,%s (s)" % dof if dof != "overall" else "t_s, all three (s)")
+        ax.grid(True, alpha=0.3)
+        ax.legend(fontsize=7, loc="best", title="settled", title_fontsize=7)
+    axes[0].set_ylabel("fraction of the members settled by t")
+    fig.suptitle("Settling times (the runs end at %g s; a member not settled by then never counts)" % t_end)
+    fig.tight_layout()
+    return fig
+
+
+PAIRED_METRICS = ["iae_x", "iae_y", "iae_psi", "itae_x", "itae_y", "itae_psi", "control_energy_X",
+                  "control_energy_Y", "control_energy_N", "convergence_time_x", "convergence_time_y",
+                  "convergence_time_psi"]
+
+
+def paired_figures(folder, table, completed, variants, labels):
+    """paired_A_vs_B for each controller B after the first (A): per metric the members' reductions
+    100 (1 - A / B), their box (5% to 95%), the mean with its 95% interval and the win rate of
+    comparison.csv."""
+    path = os.path.join(folder, "comparison.csv")
+    if len(labels) < 2 or not os.path.exists(path):
+        return {}
+    comparison = read_table(path)
+    rows = list(zip(comparison.get("a", []), comparison.get("b", []), comparison.get("metric", [])))
+    members = numbers(table.get("member", []))
+    figures = {}
+    a = labels[0]
+    for b in labels[1:]:
+        metrics = [m for m in PAIRED_METRICS if (a, b, m) in rows]
+        if not metrics:
+            continue
+        pick_a = np.array([v == a for v in variants]) & completed
+        pick_b = np.array([v == b for v in variants]) & completed
+        data, summaries = [], []
+        for metric in metrics:
+            values = numbers(table[metric])
+            of_a = dict(zip(members[pick_a], values[pick_a]))
+            of_b = dict(zip(members[pick_b], values[pick_b]))
+            r = np.array([100.0 * (1.0 - of_a[m] / of_b[m]) for m in of_a
+                          if m in of_b and np.isfinite(of_a[m]) and np.isfinite(of_b[m]) and of_b[m] > 0])
+            data.append(r)
+            k = rows.index((a, b, metric))
+            cell = lambda name: numbers([comparison.get(name, [""] * len(rows))[k]])[0]  # noqa: E731
+            summaries.append((cell("reduction_mean"), cell("reduction_low"), cell("reduction_high"),
+                              cell("win_rate"), cell("win_low"), cell("win_high"), cell("pairs")))
+        every = np.concatenate([d for d in data if len(d)] or [np.array([0.0])])
+        intervals = [x for s in summaries for x in s[:3]]
+        shown, outside = shown_range(every, include=[0.0] + intervals)
+        fig, ax = plt.subplots(figsize=(9.5, 0.55 * len(metrics) + 1.7))
+        rng = np.random.default_rng(1)  # the jitter only, so the figure is the same at every drawing
+        for row, (r, s) in enumerate(zip(data, summaries)):
+            y = len(metrics) - 1 - row
+            if len(r):
+                ax.scatter(np.clip(r, *shown), y + rng.uniform(-0.28, 0.28, len(r)), s=6, color="tab:blue",
+                           alpha=marker_alpha(len(r)), linewidths=0)
+                ax.boxplot([r], positions=[y], vert=False, widths=0.6, whis=(5, 95), showfliers=False,
+                           manage_ticks=False, medianprops={"color": "tab:orange"})
+            mean, low, high = s[0], s[1], s[2]
+            if np.isfinite(mean):
+                ax.errorbar([mean], [y], xerr=[[max(0.0, mean - low) if np.isfinite(low) else 0.0],
+                                               [max(0.0, high - mean) if np.isfinite(high) else 0.0]],
+                            fmt="D", color="k", markersize=4, capsize=3, linewidth=1.2)
+            if np.isfinite(s[3]):
+                ax.annotate("wins %.0f%% [%.0f, %.0f]" % (100 * s[3], 100 * s[4], 100 * s[5]), (1.01, y),
+                            xycoords=("axes fraction", "data"), va="center", fontsize=7)
+        ax.axvline(0.0, color="0.3", linewidth=0.8)
+        ax.set_xlim(shown)
+        ax.set_yticks(range(len(metrics)))
+        ax.set_yticklabels(list(reversed(metrics)), fontsize=8)
+        ax.set_xlabel("reduction 100 (1 - A / B) per member (%%); right of 0: A is lower\nA = %s, B = %s"
+                      % (display_name(a), display_name(b)), fontsize=8)
+        ax.grid(True, axis="x", alpha=0.3)
+        title = "A against B, %d paired members: points and box (5-95%%) per member; black: the mean, " \
+                "95%% interval" % int(np.nanmax([s[6] for s in summaries]))
+        if outside:
+            title += " (%d beyond the axis, at its ends)" % outside
+        ax.set_title(title, fontsize=8)
+        fig.tight_layout()
+        fig.subplots_adjust(right=0.84)  # room for the win rates
+        figures["paired_%s_vs_%s" % (safe_name(a), safe_name(b))] = fig
+    return figures
+
+
+def sensitivity_figure(folder):
+    """sensitivity: the first-order and total Sobol indices of IAE per DOF for each drawn key, with their
+    95% intervals, one row of panels per controller."""
+    path = os.path.join(folder, "sensitivity.csv")
+    if not os.path.exists(path):
+        return {}
+    s = read_table(path)
+    if not s.get("metric"):
+        return {}
+    variants = list(dict.fromkeys(s.get("variant", [""])))
+    keys = list(dict.fromkeys(s["key"]))
+    metrics = [m for m in ["iae_x", "iae_y", "iae_psi"] if m in s["metric"]]
+    if not metrics:
+        return {}
+    fig, axes = plt.subplots(len(variants), len(metrics), figsize=(4.0 * len(metrics) + 0.5, 3.2 * len(variants) + 0.6),
+                             squeeze=False, sharey=True)
+    index = {(v, m, k): i for i, (v, m, k) in enumerate(zip(s.get("variant", [""] * len(s["key"])), s["metric"], s["key"]))}
+    x = np.arange(len(keys))
+    for r, variant in enumerate(variants):
+        for c, metric in enumerate(metrics):
+            ax = axes[r][c]
+            for offset, name, colour in [(-0.18, "first", "tab:blue"), (0.18, "total", "tab:red")]:
+                mean, low, high = [], [], []
+                for key in keys:
+                    i = index.get((variant, metric, key))
+                    get = lambda col: numbers([s[col][i]])[0] if i is not None else math.nan  # noqa: E731
+                    mean.append(get(name))
+                    low.append(get(name + "_low"))
+                    high.append(get(name + "_high"))
+                mean, low, high = np.array(mean), np.array(low), np.array(high)
+                err = np.vstack([np.nan_to_num(np.maximum(mean - low, 0.0)), np.nan_to_num(np.maximum(high - mean, 0.0))])
+                ax.bar(x + offset, np.nan_to_num(mean), width=0.36, color=colour, alpha=0.8,
+                       label="first-order S_i" if name == "first" else "total ST_i")
+                ax.errorbar(x + offset, np.nan_to_num(mean), yerr=err, fmt="none", ecolor="k", capsize=2, linewidth=0.8)
+            ax.axhline(0.0, color="0.3", linewidth=0.6)
+            ax.set_xticks(x)
+            ax.set_xticklabels([short_key(k) if len(k) > 18 else k for k in keys], rotation=30, ha="right", fontsize=7)
+            ax.set_title("%s: %s" % (display_name(variant), metric) if variant else metric, fontsize=9)
+            ax.grid(True, axis="y", alpha=0.3)
+        axes[r][0].set_ylabel("Sobol index")
+    axes[0][0].legend(fontsize=7, loc="best")
+    base = numbers(s.get("base_points", ["nan"]))
+    fig.suptitle("Sensitivity of IAE to the drawn keys (%d base points; bars: 95%% bootstrap intervals)"
+                 % (int(np.nanmax(base)) if len(base) and np.isfinite(base).any() else 0))
+    fig.tight_layout()
+    return {"sensitivity": fig}
+
+
+def drawn_value_figure(table, completed, variants, labels, keys):
+    """ensemble_iae_vs_draws: each DOF's IAE against each drawn key's value, a point per run and a
+    line through the medians of ten equal-count bins of the key (the trend at 1000 members)."""
+    columns = []
+    for key in keys:
+        values = numbers(table.get(key, []))
+        if len(values) and np.isfinite(values).all() and len(np.unique(values)) > 1:
+            columns.append((key, values))
+    if not columns:
+        return {}
+    fig, axes = plt.subplots(len(columns), 3, figsize=(11.0, 2.5 * len(columns) + 0.8), squeeze=False)
+    for r, (key, drawn) in enumerate(columns):
+        for c, (dof, unit) in enumerate(zip(DOFS, ["m s", "m s", "rad s"])):
+            ax = axes[r][c]
+            metric = numbers(table.get("iae_" + dof, []))
+            for k, label in enumerate(labels):
+                pick = np.array([v == label for v in variants]) & completed & np.isfinite(metric)
+                xs, ys = drawn[pick], metric[pick]
+                colour = "C%d" % k
+                ax.scatter(xs, ys, s=7, color=colour, alpha=marker_alpha(len(xs)), linewidths=0,
+                           label=display_name(label) if r == 0 and c == 0 else None)
+                if len(xs) >= 20:
+                    edges = np.unique(np.percentile(xs, np.linspace(0, 100, 11)))
+                    which = np.clip(np.searchsorted(edges, xs, side="right") - 1, 0, len(edges) - 2)
+                    centres = [np.median(xs[which == b]) for b in range(len(edges) - 1) if np.any(which == b)]
+                    medians = [np.median(ys[which == b]) for b in range(len(edges) - 1) if np.any(which == b)]
+                    ax.plot(centres, medians, color=colour, linewidth=1.4)
+            positive = metric[completed & np.isfinite(metric)]
+            if len(positive) and np.min(positive) > 0 and np.max(positive) > 30 * np.min(positive):
+                ax.set_yscale("log")
+            ax.grid(True, alpha=0.3)
+            ax.set_ylabel("IAE_%s (%s)" % (dof, unit))
+            ax.set_xlabel(key, fontsize=8)
+    axes[0][0].legend(fontsize=7, loc="best", markerscale=2)
+    fig.suptitle("IAE against each drawn value (lines: medians over ten equal-count bins of the value)")
+    fig.tight_layout()
+    return {"ensemble_iae_vs_draws": fig}
+
+
+def ensemble_figures(folder, study):
+    """An ensemble's figures: ensemble_iae, ensemble_settling_ecdf, ensemble_iae_vs_draws, and
+    paired_A_vs_B for a paired comparison, sensitivity for a Saltelli design."""
+    path = os.path.join(folder, "runs.csv")
+    if not os.path.exists(path):
+        return {}
+    table = read_table(path)
+    completed = np.array([s == "completed" for s in table.get("status", [])])
+    variants, labels = ensemble_variants(table)
+    members = len(set(table.get("member", [])))
+    figures = {"ensemble_iae": ensemble_histograms(table, completed, variants, labels, members),
+               "ensemble_settling_ecdf": ensemble_settling(table, completed, variants, labels)}
+    figures.update(drawn_value_figure(table, completed, variants, labels, (study or {}).get("grid_keys", [])))
+    figures.update(paired_figures(folder, table, completed, variants, labels))
+    figures.update(sensitivity_figure(folder))
+    return figures
 
 
 def draw_folder(folder, out, formats, zoom, log):
@@ -461,7 +720,7 @@ def draw_folder(folder, out, formats, zoom, log):
     if kind == "montecarlo":
         figures.update(montecarlo_figures(folder))
     elif kind == "ensemble":
-        figures.update(ensemble_figures(folder))
+        figures.update(ensemble_figures(folder, study))
     elif runs:
         figures.update(time_series_figures(runs, study, zoom))
     if kind == "sweep":

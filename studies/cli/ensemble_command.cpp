@@ -62,7 +62,10 @@ int command_ensemble(int argc, char** argv) {
           "DIR/statistics.csv and statistics.md (the statistics of montecarlo, per controller). The runs write no\n"
           "timeseries.csv unless the config or --set output.timeseries=true asks for it. An interrupted study\n"
           "(SIGINT/SIGTERM: exit status 130/143, or a kill) goes on with the same command and --resume.\n"
-          "Figures (DIR/figures/, unless --no-figures): ensemble_iae, the IAE of each DOF over the members."))
+          "Figures (DIR/figures/, unless --no-figures), each on the range of its data: ensemble_iae (the IAE of\n"
+          "each DOF per controller), ensemble_settling_ecdf (the members settled by t), ensemble_iae_vs_draws\n"
+          "(IAE against each drawn value), paired_A_vs_B (each member's reduction per metric, the mean's interval\n"
+          "and the win rate) with --controllers, sensitivity (the Sobol indices) with --design saltelli."))
     return exit_ok;
   EnsembleRequest request;
   read_study_request(vm, "ensemble", request);

@@ -90,6 +90,21 @@ TEST_CASE("montecarlo draws the histograms of IAE, the settling ECDF and the err
   CHECK_THAT(run_cli("compare --help").output, Catch::Contains("wave_loads under waves"));
 }
 
+TEST_CASE("a paired Saltelli ensemble draws its histograms, settling ECDFs, drawn-value scatter, paired reductions and Sobol bars") {
+  const auto out = scratch_path("plot-ensemble");
+  const auto r = run_cli("ensemble --config " + std::string(USVTRACK_SOURCE_DIR) +
+                         "/configs/paper-5.2.ini --members 3 --design saltelli --vary 'initial.eta.x ~ uniform(-2, 0)'"
+                         " --controllers 'pt-ntsmc,ftsmc[anti_windup=conditional]' --set simulation.duration=1"
+                         " --set output.timeseries=false --quiet --out " + out.string());
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  require_figures(out, {"ensemble_iae", "ensemble_settling_ecdf", "ensemble_iae_vs_draws",
+                        "paired_pt_ntsmc_vs_ftsmc_anti_windup_conditional", "sensitivity"});
+  CHECK_THAT(read_text(out / "figures" / "paired_pt_ntsmc_vs_ftsmc_anti_windup_conditional.svg"),
+             Catch::Contains("9 paired members"));
+  CHECK_THAT(run_cli("ensemble --help").output, Catch::Contains("ensemble_settling_ecdf") && Catch::Contains("sensitivity"));
+}
+
 TEST_CASE("reproduce draws the figures its plan names and links them from REPORT.md") {
   const auto work = scratch_path("plot-reproduce");
   fs::create_directories(work);
