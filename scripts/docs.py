@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""The numbers of docs/REPRODUCTION.md and the field table of docs/OUTPUTS.md, from the tool.
+"""The numbers of docs/REPRODUCTION.md and docs/ROBUSTNESS.md and the field table of docs/OUTPUTS.md, from the tool.
 
 usage: scripts/docs.py [--build DIR] [--check] [--keep DIR]
 
@@ -9,7 +9,8 @@ rewrites every block between a line '<!-- generated: NAME -->' and the next line
 the script exits with status 1 and names each block that differs from the committed page, and
 each output column the tool writes that docs/OUTPUTS.md does not name. A test runs it with
 --check, so a page that quotes numbers the tool no longer gives fails the suite.
---keep DIR keeps the runs it made (otherwise a temporary folder is removed).
+--keep DIR keeps the runs it made (otherwise a temporary folder is removed). Without --check it also
+draws the robustness study's figures into docs/figures/robustness/ (the check compares its tables only).
 """
 import argparse
 import csv
@@ -394,6 +395,115 @@ def block_claims_52(tool):
     return ("l estimated from the run: %s.\n\n" % g4(claims["l_estimated_from_run"]) + claims_table(claims, names))
 
 
+# --- the robustness study (docs/ROBUSTNESS.md) ---------------------------------------------------
+
+# The study of docs/ROBUSTNESS.md, scaled to run in seconds: a Saltelli design of ROBUSTNESS_BASE_POINTS
+# base points over the six drawn keys (N (k + 2) members), both controllers on every member, a short span.
+ROBUSTNESS_BASE_POINTS = 4
+ROBUSTNESS_DURATION = 10
+ROBUSTNESS_VARY = ["initial.eta.x ~ uniform(-3, 1)", "initial.eta.psi ~ uniform(-1, 0.5)",
+                   "waves.significant_height ~ uniform(0.01, 0.04)", "waves.main_direction ~ uniform(0, 360)",
+                   "waves.seed ~ integer(1, 1000000)", "vessel.uncertainty_scale ~ uniform(0, 0.3)"]
+ROBUSTNESS_CONTROLLERS = "adaptive-pt-ntsmc,ai-ftsmc[anti_windup=conditional]"
+ROBUSTNESS_CLAIM = "adaptive-pt-ntsmc reduces iae_x by at least 10% against ai-ftsmc[anti_windup=conditional]"
+ROBUSTNESS_FIGURES = ["ensemble_iae", "ensemble_settling_ecdf", "ensemble_iae_vs_draws",
+                      "paired_adaptive_pt_ntsmc_vs_ai_ftsmc_anti_windup_conditional", "sensitivity"]
+
+
+def robustness_arguments():
+    args = ["ensemble", "--config", "configs/paper-5.2.ini", "--members", str(ROBUSTNESS_BASE_POINTS), "--design",
+            "saltelli", "--seed", "1", "--set", "simulation.duration=%d" % ROBUSTNESS_DURATION, "--set",
+            "output.timeseries=false"]
+    for v in ROBUSTNESS_VARY:
+        args += ["--vary", v]
+    return args + ["--controllers", ROBUSTNESS_CONTROLLERS, "--claim", ROBUSTNESS_CLAIM]
+
+
+class Robustness:
+    """The study, run once for all the page's blocks; with figures (docs.py without --check) its figures
+    are copied to docs/figures/robustness/ (the check compares the tables, not the pictures)."""
+
+    def __init__(self, tool, figures):
+        self.tool, self.figures, self.folder = tool, figures, None
+
+    def __call__(self):
+        if self.folder is None:
+            self.folder = self.tool.folder("robustness")
+            self.tool(*robustness_arguments(), *([] if self.figures else ["--no-figures"]), "--quiet", "--out",
+                      self.folder)
+            if self.figures:
+                target = os.path.join(ROOT, "docs", "figures", "robustness")
+                os.makedirs(target, exist_ok=True)
+                for name in ROBUSTNESS_FIGURES:
+                    shutil.copyfile(os.path.join(self.folder, "figures", name + ".png"),
+                                    os.path.join(target, name + ".png"))
+        return self.folder
+
+
+def block_robustness_command(study):
+    quoted = []
+    for a in robustness_arguments():
+        quoted.append("'%s'" % a if re.search(r"[\s\[\]~()%,]", a) else a)
+    lines, line = [], "build/usvtrack"
+    for a in quoted + ["--out", "results/robustness"]:
+        if len(line) + len(a) + 1 > 110 or a.startswith("--") and len(line) > 60:
+            lines.append(line + " \\")
+            line = "    " + a
+        else:
+            line += " " + a
+    lines.append(line)
+    folder = study()
+    with open(os.path.join(folder, "study.json")) as f:
+        runs = len(json.load(f)["runs"])
+    members = ROBUSTNESS_BASE_POINTS * (len(ROBUSTNESS_VARY) + 2)
+    return ("```sh\n" + "\n".join(lines) + "\n```\n\n%d base points of %d drawn keys: %d members, %d runs of %d s "
+            "simulated each (both controllers on every member).\n" % (ROBUSTNESS_BASE_POINTS, len(ROBUSTNESS_VARY),
+                                                                      members, runs, ROBUSTNESS_DURATION))
+
+
+def block_robustness_comparison(study):
+    rows = []
+    for r in read_csv(os.path.join(study(), "comparison.csv")):
+        if r["metric"] not in ("iae_x", "iae_y", "iae_psi", "itae_x", "itae_y", "itae_psi", "control_energy_X",
+                               "control_energy_Y", "control_energy_N", "convergence_time_x", "convergence_time_y"):
+            continue
+        rows.append([r["metric"], r["pairs"], g4(number(r["mean_a"])), g4(number(r["mean_b"])),
+                     "%s [%s, %s]" % (g4(number(r["reduction_mean"])), g4(number(r["reduction_low"])),
+                                      g4(number(r["reduction_high"]))),
+                     "%s of %s: %.0f%% [%.0f%%, %.0f%%]" % (r["wins"], r["pairs"], 100 * number(r["win_rate"]),
+                                                           100 * number(r["win_low"]), 100 * number(r["win_high"]))])
+    return table(["metric", "pairs", "mean, adaptive PT-NTSMC", "mean, AI-FTSMC (conditional)",
+                  "reduction 100 (1 - A/B), % [95%]", "A lower [95% Wilson]"], rows)
+
+
+def block_robustness_claims(study):
+    rows = [[r["claim"], r["pairs"], "%s [%s, %s]" % (g4(number(r["reduction_mean"])), g4(number(r["reduction_low"])),
+                                                        g4(number(r["reduction_high"]))), r["verdict"]]
+            for r in read_csv(os.path.join(study(), "claims.csv"))]
+    return table(["claim", "pairs", "mean reduction, % [95%]", "verdict"], rows)
+
+
+def block_robustness_sensitivity(study):
+    rows = []
+    for r in read_csv(os.path.join(study(), "sensitivity.csv")):
+        if r["metric"] not in ("iae_x", "iae_y", "iae_psi"):
+            continue
+        rows.append([r["variant"], r["metric"], r["key"],
+                     "%s [%s, %s]" % (f2(r["first"]), f2(r["first_low"]), f2(r["first_high"])),
+                     "%s [%s, %s]" % (f2(r["total"]), f2(r["total_low"]), f2(r["total_high"]))])
+    return table(["controller", "metric", "drawn key", "first-order S_i [95%]", "total ST_i [95%]"], rows)
+
+
+def f2(text):
+    v = number(text)
+    return "-" if v is None else "%.2f" % v
+
+
+def block_robustness_figures(study):
+    study()
+    return "".join("![%s](figures/robustness/%s.png)\n\n" % (name, name) for name in ROBUSTNESS_FIGURES)
+
+
 def block_result_fields(tool):
     return tool("fields")
 
@@ -488,6 +598,7 @@ def main(argv):
     try:
         tool = Tool(os.path.abspath(args.build), work)
         plan = read_plan()
+        robustness = Robustness(tool, figures=not args.check)
         reproduce = os.path.join(work, "reproduce")
         tool("reproduce", "--no-figures", "--quiet", "--force", "--out", reproduce)
         pages = {
@@ -514,6 +625,13 @@ def main(argv):
             },
             os.path.join(ROOT, "docs", "OUTPUTS.md"): {
                 "result-fields": lambda: block_result_fields(tool),
+            },
+            os.path.join(ROOT, "docs", "ROBUSTNESS.md"): {
+                "robustness-command": lambda: block_robustness_command(robustness),
+                "robustness-comparison": lambda: block_robustness_comparison(robustness),
+                "robustness-claims": lambda: block_robustness_claims(robustness),
+                "robustness-sensitivity": lambda: block_robustness_sensitivity(robustness),
+                "robustness-figures": lambda: block_robustness_figures(robustness),
             },
         }
         differ = []
