@@ -233,11 +233,18 @@ std::vector<BadValue> bad_values(const ParameterSpec& s) {
     case ValueKind::vec3: {
       // One bad element among valid ones (the default's).
       // An optional vector (empty by default) takes its bad element among ones.
+      // A vector that takes one number for all three has its default as one: its element thrice.
       auto parts = s.default_value.empty() ? std::vector<std::string>{"1", "1", "1"} : split_commas(s.default_value);
+      if (s.one_for_all && parts.size() == 1) parts = {parts[0], parts[0], parts[0]};
       REQUIRE(parts.size() == 3);
       auto with_last = [&](const std::string& x) { return parts[0] + "," + parts[1] + "," + x; };
       for (const auto& x : out_of_range(s)) v.push_back({"out of range", with_last(x)});
-      v.push_back({"wrong type: a scalar for a vector", "1"});
+      if (s.one_for_all) {
+        for (const auto& x : out_of_range(s)) v.push_back({"out of range: the one number for all three", x});
+        v.push_back({"wrong type: text for the one number", "abc"});
+      } else {
+        v.push_back({"wrong type: a scalar for a vector", "1"});
+      }
       v.push_back({"wrong type: two elements for three", "1,2"});
       v.push_back({"wrong type: four elements for three", "1,2,3,4"});
       v.push_back({"wrong type: text for a number", with_last("abc")});
