@@ -528,7 +528,7 @@ def ensemble_settling(table, completed, variants, labels):
         ax.set_ylim(-0.02, 1.02)
         ax.set_xlabel("t_s,%s (s)" % dof if dof != "overall" else "t_s, all three (s)")
         ax.grid(True, alpha=0.3)
-        ax.legend(fontsize=7, loc="best", title="settled", title_fontsize=7)
+        ax.legend(fontsize=7, loc="lower right", title="settled", title_fontsize=7)
     axes[0].set_ylabel("fraction of the members settled by t")
     fig.suptitle("Settling times (the runs end at %g s; a member not settled by then never counts)" % t_end)
     fig.tight_layout()
