@@ -23,6 +23,8 @@ add_library(usvtrack_core OBJECT
   reference_registry.cpp
   vessel_registry.cpp
   closed_loop.cpp
+  relative_velocity.cpp
+  disturbance_sum.cpp
   state_layout.cpp
   settling.cpp
   text.cpp

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "usvtrack/core/notation.hpp"
+#include "usvtrack/core/relative_velocity.hpp"
 
 namespace usv {
 
@@ -86,11 +87,16 @@ int ClosedLoop::evaluate(double t, const double* y, double* ydot, LoopSample& s,
   s.disturbance = parts_.disturbance.force(t, s.eta, s.nu);
   if (disturbance_signals) parts_.disturbance.signals(t, s.eta, s.nu, disturbance_signals);
 
-  RigidBodyTerms plant;
-  parts_.plant.evaluate(t, s.nu, plant);
-  // eq. (1), kinetics: M nu_dot = tau + d - C(nu) nu - D(nu) nu
-  const Vec3 rhs_force = s.tau_applied + s.disturbance - plant.coriolis * s.nu - plant.damping * s.nu;
-  s.nu_dot = plant.inertia.partialPivLu().solve(rhs_force);
+  if (parts_.current) {
+    s.nu_dot = kinetics_in_current(parts_.plant, t, s.eta, s.nu, s.tau_applied + s.disturbance,
+                                   parts_.current->at(t));
+  } else {
+    RigidBodyTerms plant;
+    parts_.plant.evaluate(t, s.nu, plant);
+    // eq. (1), kinetics: M nu_dot = tau + d - C(nu) nu - D(nu) nu
+    const Vec3 rhs_force = s.tau_applied + s.disturbance - plant.coriolis * s.nu - plant.damping * s.nu;
+    s.nu_dot = plant.inertia.partialPivLu().solve(rhs_force);
+  }
 
   for (int i = 0; i < 3; ++i) {
     ydot[eta_offset + i] = s.eta_dot[i];

@@ -15,6 +15,7 @@
 #include "usvtrack/core/api.hpp"
 #include "usvtrack/core/controller.hpp"
 #include "usvtrack/core/disturbance.hpp"
+#include "usvtrack/core/ocean_current.hpp"
 #include "usvtrack/core/ode_system.hpp"
 #include "usvtrack/core/reference.hpp"
 #include "usvtrack/core/state_layout.hpp"
@@ -41,6 +42,9 @@ struct ClosedLoopParts {
   const Reference& reference;
   const Actuator& actuator;
   const Controller& controller;
+  // A current the vessel moves in (the kinetics then take the relative velocity,
+  // core/relative_velocity.hpp); none: still water, eq. (1) as it stands.
+  const OceanCurrent* current = nullptr;
 };
 
 struct ClosedLoopOptions {

@@ -48,6 +48,9 @@ class CybershipII final : public VesselModel {
   explicit CybershipII(CybershipParameters p = {}, ParameterVariation variation = {});
 
   void evaluate(double t, const Vec3& nu, RigidBodyTerms& out) const override;
+  // M_RB, M_A, C_RB(nu) nu and C_A(nu_r) nu_r + D(nu_r) nu_r (core/vessel.hpp), from the same
+  // parameters: the rigid body of m, x_g and I_z, the water's of the hydrodynamic derivatives.
+  bool relative_velocity_terms(double t, const Vec3& nu, const Vec3& nu_r, RelativeVelocityTerms& out) const override;
 
   const CybershipParameters& parameters() const { return p_; }
   const ParameterVariation& variation() const { return variation_; }
@@ -55,6 +58,12 @@ class CybershipII final : public VesselModel {
   Mat3 nominal_inertia() const;
 
  private:
+  struct Variation {  // the factors 1 + Delta/p' of eq. (56) at one t
+    double m11 = 1.0, m22 = 1.0, m23 = 1.0, m33 = 1.0, d11 = 1.0, d22 = 1.0, d23 = 1.0, d32 = 1.0;
+  };
+  Variation variation_at(double t) const;
+  Mat3 damping(const Variation& f, const Vec3& nu) const;  // eq. (5), varied
+
   CybershipParameters p_;
   ParameterVariation variation_;
   double m11_, m22_, m23_, m32_, m33_;

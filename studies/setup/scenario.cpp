@@ -4,6 +4,8 @@
 
 #include "usvtrack/core/controller_registry.hpp"
 #include "usvtrack/core/disturbance_registry.hpp"
+#include "usvtrack/core/disturbance_sum.hpp"
+#include "usvtrack/core/relative_velocity.hpp"
 #include "usvtrack/core/errors.hpp"
 #include "usvtrack/core/reference_registry.hpp"
 #include "usvtrack/core/text.hpp"
@@ -35,6 +37,8 @@ std::vector<ParameterSpec> base_specs() {
   add(references.all_parameter_specs());
   specs.push_back(
       choice_param("disturbance.type", "sinusoid", DisturbanceRegistry::instance().names(), "external load model"));
+  add(parameter_specs<CurrentParameters>(scenario_section::current));
+  add(parameter_specs<WindParameters>(scenario_section::wind));
   add(parameter_specs<SaturationSettings>(scenario_section::saturation));
   add(parameter_specs<ActuatorSettings>(scenario_section::actuator));
   specs.push_back(choice_param("controller.name", "pt-ntsmc", ControllerRegistry::instance().names(), "control law"));
@@ -101,6 +105,7 @@ Scenario::Scenario(const ParameterValues& values) : values_(values), settings_(r
   nominal_ = std::move(vessel.nominal);
   reference_ = make_reference(v.text("reference.type"), v);
   disturbance_ = make_disturbance(v.text("disturbance.type"), v);
+  add_environment();
 
   actuator_ = make_actuator(settings_.saturation, settings_.actuator);
   settling_.t0 = span_.t0;
@@ -116,7 +121,28 @@ Scenario::Scenario(const ParameterValues& values) : values_(values), settings_(r
   ClosedLoopOptions options;
   options.convergence_tolerance = Vec3::Constant(settings_.simulation.convergence_tolerance);
   loop_ = std::make_unique<ClosedLoop>(
-      ClosedLoopParts{*plant_, *disturbance_, *reference_, *actuator_, *controller_}, options);
+      ClosedLoopParts{*plant_, *disturbance_, *reference_, *actuator_, *controller_, current_.get()}, options);
+}
+
+// The current and the wind, when the config asks for them; without either the disturbance and the
+// kinetics are disturbance.type's and eq. (1)'s as they stand (the same run to the bit).
+void Scenario::add_environment() {
+  current_ = make_current(settings_.current);
+  const bool wind = settings_.wind.speed != 0.0;
+  if (!current_ && !wind) return;
+  if (current_) {
+    RelativeVelocityTerms probe;
+    if (!plant_->relative_velocity_terms(0.0, Vec3::Zero(), Vec3::Zero(), probe))
+      throw ConfigError("key 'current.model' = " + values_.text("current.model") + ": the vessel model '" +
+                        values_.text("vessel.model") +
+                        "' does not give its kinetics in the relative velocity (VesselModel::relative_velocity_terms); "
+                        "allowed: current.model = none for it, or a vessel model that does (cybership2)");
+  }
+  std::vector<std::unique_ptr<Disturbance>> parts;
+  parts.push_back(std::move(disturbance_));
+  if (wind) parts.push_back(std::make_unique<WindDisturbance>(settings_.wind));
+  if (current_) parts.push_back(std::make_unique<CurrentSignals>(*plant_, *current_));
+  disturbance_ = std::make_unique<DisturbanceSum>(std::move(parts));
 }
 
 }  // namespace usv

@@ -60,6 +60,7 @@ class Scenario {
   const VesselModel& plant() const { return *plant_; }      // vessel.model with its variations
   const VesselModel& nominal() const { return *nominal_; }  // what the controller knows of it
   const Disturbance& disturbance() const { return *disturbance_; }
+  const OceanCurrent* current() const { return current_.get(); }  // null: still water
   const Reference& reference() const { return *reference_; }
   const SimulationSpan& span() const { return span_; }
   const Actuator& actuator() const { return *actuator_; }
@@ -72,13 +73,16 @@ class Scenario {
   std::vector<double> initial_state() const { return loop_->initial_state(span_.t0, eta0(), nu0()); }
 
  private:
+  void add_environment();  // the current and the wind of settings_, around disturbance_
+
   ParameterValues values_;
   ScenarioSettings settings_;
   std::string controller_name_;
   SimulationSpan span_;
   SettlingOptions settling_;
   std::unique_ptr<VesselModel> plant_, nominal_;
-  std::unique_ptr<Disturbance> disturbance_;
+  std::unique_ptr<OceanCurrent> current_;      // null: still water
+  std::unique_ptr<Disturbance> disturbance_;  // disturbance.type's, with the wind and the current's signals if any
   std::unique_ptr<Reference> reference_;
   std::unique_ptr<Actuator> actuator_;
   std::unique_ptr<Controller> controller_;

@@ -31,6 +31,8 @@ ScenarioSettings read_scenario_settings(const ParameterValues& values) {
   s.saturation = read_parameters<SaturationSettings>(values, scenario_section::saturation);
   s.actuator = read_parameters<ActuatorSettings>(values, scenario_section::actuator);
   s.output = read_parameters<OutputSettings>(values, scenario_section::output);
+  s.current = read_parameters<CurrentParameters>(values, scenario_section::current);
+  s.wind = read_parameters<WindParameters>(values, scenario_section::wind);
   return s;
 }
 
@@ -40,7 +42,9 @@ ScenarioValues& set_scenario_settings(ScenarioValues& values, const ScenarioSett
       .set(scenario_section::initial, s.initial)
       .set(scenario_section::saturation, s.saturation)
       .set(scenario_section::actuator, s.actuator)
-      .set(scenario_section::output, s.output);
+      .set(scenario_section::output, s.output)
+      .set(scenario_section::current, s.current)
+      .set(scenario_section::wind, s.wind);
 }
 
 std::unique_ptr<Actuator> make_actuator(const SaturationSettings& saturation, const ActuatorSettings& actuator) {

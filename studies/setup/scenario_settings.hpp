@@ -1,6 +1,6 @@
 #pragma once
 // The scenario's own sections, one struct each: [simulation], [initial], [saturation], [actuator],
-// [output], and [solver] (SolverOptions, integrators/solver_options.hpp). Each declares its keys
+// [output], the environment's [current] and [wind] (models/environment/), and [solver] (SolverOptions, integrators/solver_options.hpp). Each declares its keys
 // once (core/parameter_struct.hpp): scenario_schema() takes its specs from them and a Scenario
 // reads them once, when it is built.
 #include <memory>
@@ -14,6 +14,8 @@
 #include "usvtrack/core/types.hpp"
 #include "usvtrack/integrators/simulator.hpp"
 #include "usvtrack/integrators/solver_options.hpp"
+#include "usvtrack/models/environment/ocean_current.hpp"
+#include "usvtrack/models/environment/wind.hpp"
 #include "usvtrack/models/input_saturation.hpp"
 
 namespace usv {
@@ -26,6 +28,8 @@ inline constexpr const char* initial = "initial.";
 inline constexpr const char* saturation = "saturation.";
 inline constexpr const char* actuator = "actuator.";
 inline constexpr const char* output = "output.";
+inline constexpr const char* current = "current.";
+inline constexpr const char* wind = "wind.";
 }  // namespace scenario_section
 
 // The most output samples of a run: at about 1 us a sample, 1e12 is days of sampling alone.
@@ -163,6 +167,8 @@ struct ScenarioSettings {
   SaturationSettings saturation;
   ActuatorSettings actuator;
   OutputSettings output;
+  CurrentParameters current;  // the water the vessel moves in (none: still water)
+  WindParameters wind;        // loads added to the disturbance's (speed 0: none)
 };
 
 // Each struct read from checked values, under its section (scenario_section); throws ConfigError
