@@ -15,7 +15,8 @@ DisturbanceSum::DisturbanceSum(std::vector<std::unique_ptr<Disturbance>> parts) 
     const auto part_names = part->signal_names();
     for (const auto& name : part_names)
       if (!names.insert(name).second)
-        throw std::invalid_argument("DisturbanceSum: two parts name the channel '" + name + "'");
+        throw ConfigError("two parts of the run's disturbance (disturbance.type and the wind or the current) name the "
+                          "time-series channel '" + name + "'; allowed: parts whose channels differ");
     signal_counts_.push_back(part_names.size());
   }
 }

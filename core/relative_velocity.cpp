@@ -37,7 +37,7 @@ Vec3 current_load(const VesselModel& plant, double t, const Vec3& eta, const Vec
 }
 
 std::vector<std::string> CurrentSignals::signal_names() const {
-  return {"current_u", "current_v", "current_x", "current_y", "current_n"};
+  return {"ocean_current_u", "ocean_current_v", "ocean_current_x", "ocean_current_y", "ocean_current_n"};
 }
 
 void CurrentSignals::signals(double t, const Vec3& eta, const Vec3& nu, double* out) const {

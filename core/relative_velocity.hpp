@@ -34,7 +34,7 @@ Vec3 kinetics_in_current(const VesselModel& plant, double t, const Vec3& eta, co
 //   C(nu) nu + D(nu) nu - C_RB(nu) nu - C_A(nu_r) nu_r - D(nu_r) nu_r + M_A nu_c_dot.
 Vec3 current_load(const VesselModel& plant, double t, const Vec3& eta, const Vec3& nu, const CurrentSample& current);
 
-// The current in the time series, as the columns of a disturbance (dist_current_u, _v: nu_c; dist_current_x,
+// The current in the time series, as the columns of a disturbance (dist_ocean_current_u, _v: nu_c; dist_ocean_current_x,
 // _y, _n: current_load). Its force is zero: the current acts through the relative velocity of the
 // kinetics (ClosedLoopParts::current), not as a load added to d.
 class CurrentSignals final : public Disturbance {

@@ -1,13 +1,13 @@
 #pragma once
-// The [current] section: a current that is constant, or varies slowly as a first-order
+// The [ocean_current] section: a current that is constant, or varies slowly as a first-order
 // Gauss-Markov process in speed and in direction (Fossen 2021, section 10.3):
 //   x_dot = -x / T + w,  w white with intensity q  (stationary variance q T / 2),
-// for the deviation of the speed from current.speed and of the direction from current.direction.
+// for the deviation of the speed from ocean_current.speed and of the direction from ocean_current.direction.
 //
 // How it is integrated, so that a run is reproducible and the right-hand side a smooth function of
-// time for CVODE: the process is drawn at knots t_k = k current.interval by its exact discretisation
+// time for CVODE: the process is drawn at knots t_k = k ocean_current.interval by its exact discretisation
 //   x_{k+1} = e^{-h/T} x_k + sqrt(q T / 2 (1 - e^{-2h/T})) n_k,  n_k ~ N(0, 1)
-// (std::mt19937_64 seeded with current.seed, uniform = (x >> 11) 2^-53, Box-Muller; speed and
+// (std::mt19937_64 seeded with ocean_current.seed, uniform = (x >> 11) 2^-53, Box-Muller; speed and
 // direction drawn in turn), a knot that would leave the bounds held at the bound (Fossen's
 // saturating integrator), and between knots a monotone cubic Hermite interpolant (Fritsch-Butland
 // slopes) gives x(t) and x_dot(t): continuous with its derivative, inside the bounds, the knots'
@@ -78,7 +78,7 @@ struct CurrentParameters {
            "intensity q of the white noise driving the direction, in DEGREES^2/s", "deg^2/s")
         .at_least(0)
         .used_when("model", varying);
-    a.real("direction_range", direction_range, "30", "largest |beta_c - current.direction| of the varying current",
+    a.real("direction_range", direction_range, "30", "largest |beta_c - ocean_current.direction| of the varying current",
            "deg")
         .at_least(0)
         .at_most(180)

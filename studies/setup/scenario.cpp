@@ -133,10 +133,10 @@ void Scenario::add_environment() {
   if (current_) {
     RelativeVelocityTerms probe;
     if (!plant_->relative_velocity_terms(0.0, Vec3::Zero(), Vec3::Zero(), probe))
-      throw ConfigError("key 'current.model' = " + values_.text("current.model") + ": the vessel model '" +
+      throw ConfigError("key 'ocean_current.model' = " + values_.text("ocean_current.model") + ": the vessel model '" +
                         values_.text("vessel.model") +
                         "' does not give its kinetics in the relative velocity (VesselModel::relative_velocity_terms); "
-                        "allowed: current.model = none for it, or a vessel model that does (cybership2)");
+                        "allowed: ocean_current.model = none for it, or a vessel model that does (cybership2)");
   }
   std::vector<std::unique_ptr<Disturbance>> parts;
   parts.push_back(std::move(disturbance_));

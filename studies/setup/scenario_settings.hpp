@@ -1,6 +1,6 @@
 #pragma once
 // The scenario's own sections, one struct each: [simulation], [initial], [saturation], [actuator],
-// [output], the environment's [current] and [wind] (models/environment/), and [solver] (SolverOptions, integrators/solver_options.hpp). Each declares its keys
+// [output], the environment's [ocean_current] and [wind] (models/environment/), and [solver] (SolverOptions, integrators/solver_options.hpp). Each declares its keys
 // once (core/parameter_struct.hpp): scenario_schema() takes its specs from them and a Scenario
 // reads them once, when it is built.
 #include <memory>
@@ -28,7 +28,7 @@ inline constexpr const char* initial = "initial.";
 inline constexpr const char* saturation = "saturation.";
 inline constexpr const char* actuator = "actuator.";
 inline constexpr const char* output = "output.";
-inline constexpr const char* current = "current.";
+inline constexpr const char* current = "ocean_current.";
 inline constexpr const char* wind = "wind.";
 }  // namespace scenario_section
 

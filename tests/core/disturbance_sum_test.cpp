@@ -45,6 +45,6 @@ TEST_CASE("a sum of disturbances refuses two parts that name the same channel") 
   std::vector<std::unique_ptr<Disturbance>> parts;
   parts.push_back(std::make_unique<Constant>(Vec3{1, 2, 3}, std::vector<std::string>{"a"}));
   parts.push_back(std::make_unique<Constant>(Vec3{1, 2, 3}, std::vector<std::string>{"a"}));
-  CHECK_THROWS_AS(DisturbanceSum(std::move(parts)), std::invalid_argument);
+  CHECK_THROWS_WITH(DisturbanceSum(std::move(parts)), Catch::Contains("'a'"));
   CHECK_THROWS_AS(DisturbanceSum({}), std::invalid_argument);
 }

@@ -96,10 +96,10 @@ TEST_CASE("the Gauss-Markov knots have the process's stationary variance and cor
 TEST_CASE("a Gauss-Markov current whose speed lies outside its bounds or whose knots are too sparse is refused") {
   auto p = varying();
   p.speed = 0.2;  // above speed_max 0.15
-  CHECK_THROWS_WITH(p.check("current."), Catch::Contains("current.speed") && Catch::Contains("speed_max"));
+  CHECK_THROWS_WITH(p.check("ocean_current."), Catch::Contains("ocean_current.speed") && Catch::Contains("speed_max"));
   p = varying();
   p.interval = 30.0;  // above the time constants of 20 s
-  CHECK_THROWS_WITH(p.check("current."), Catch::Contains("current.interval") && Catch::Contains("20"));
+  CHECK_THROWS_WITH(p.check("ocean_current."), Catch::Contains("ocean_current.interval") && Catch::Contains("20"));
   p.model = CurrentModel::constant;  // the knots act only on a varying current
-  CHECK_NOTHROW(p.check("current."));
+  CHECK_NOTHROW(p.check("ocean_current."));
 }

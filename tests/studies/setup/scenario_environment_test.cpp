@@ -47,8 +47,8 @@ TEST_CASE("with a current and wind the loop takes the relative velocity and adds
   const Scenario s(load_scenario_values(current_wind, {"simulation.duration=1"}));
   REQUIRE(s.current() != nullptr);
   const auto names = s.disturbance().signal_names();
-  for (const char* name : {"wind_x", "wind_y", "wind_n", "wind_speed", "wind_angle", "current_u", "current_v",
-                           "current_x", "current_y", "current_n"})
+  for (const char* name : {"wind_x", "wind_y", "wind_n", "wind_speed", "wind_angle", "ocean_current_u", "ocean_current_v",
+                           "ocean_current_x", "ocean_current_y", "ocean_current_n"})
     CHECK(std::find(names.begin(), names.end(), name) != names.end());
   std::vector<double> y = s.initial_state(), ydot(y.size());
   y[5] = 0.1;
@@ -71,9 +71,9 @@ TEST_CASE("bad environment keys are refused naming the key, and keys that would 
   const auto refused = [](std::vector<std::string> overrides, const std::string& key) {
     CHECK_THROWS_WITH(Scenario(load_scenario_values(paper51, overrides)), Catch::Contains(key));
   };
-  refused({"current.model=constant", "current.speed=-0.1"}, "current.speed");
-  refused({"current.model=eddy"}, "current.model");
-  refused({"current.model=gauss-markov", "current.speed=0.5"}, "current.speed");
+  refused({"ocean_current.model=constant", "ocean_current.speed=-0.1"}, "ocean_current.speed");
+  refused({"ocean_current.model=eddy"}, "ocean_current.model");
+  refused({"ocean_current.model=gauss-markov", "ocean_current.speed=0.5"}, "ocean_current.speed");
   refused({"wind.speed=1", "wind.direction=360"}, "wind.direction");
   refused({"wind.speed=1", "wind.gust_frequency_min=5"}, "wind.gust_frequency_min");
   const auto unused = [](std::vector<std::string> overrides, const std::string& key) {
@@ -82,7 +82,7 @@ TEST_CASE("bad environment keys are refused naming the key, and keys that would 
   CHECK(unused({}, "wind.direction"));                                 // no wind
   CHECK_FALSE(unused({"wind.speed=1"}, "wind.direction"));
   CHECK(unused({"wind.speed=1", "wind.gust=none"}, "wind.gust_seed"));
-  CHECK(unused({}, "current.speed"));                                  // no current
-  CHECK(unused({"current.model=constant"}, "current.seed"));           // a constant current draws nothing
-  CHECK_FALSE(unused({"current.model=gauss-markov"}, "current.seed"));
+  CHECK(unused({}, "ocean_current.speed"));                                  // no current
+  CHECK(unused({"ocean_current.model=constant"}, "ocean_current.seed"));           // a constant current draws nothing
+  CHECK_FALSE(unused({"ocean_current.model=gauss-markov"}, "ocean_current.seed"));
 }
