@@ -7,7 +7,7 @@
 // How it is integrated, so that a run is reproducible and the right-hand side a smooth function of
 // time for CVODE: the process is drawn at knots t_k = k ocean_current.interval by its exact discretisation
 //   x_{k+1} = e^{-h/T} x_k + sqrt(q T / 2 (1 - e^{-2h/T})) n_k,  n_k ~ N(0, 1)
-// (std::mt19937_64 seeded with ocean_current.seed, uniform = (x >> 11) 2^-53, Box-Muller; speed and
+// (std::mt19937_64 seeded with ocean_current.noise_seed, uniform = (x >> 11) 2^-53, Box-Muller; speed and
 // direction drawn in turn), a knot that would leave the bounds held at the bound (Fossen's
 // saturating integrator), and between knots a monotone cubic Hermite interpolant (Fritsch-Butland
 // slopes) gives x(t) and x_dot(t): continuous with its derivative, inside the bounds, the knots'
@@ -87,7 +87,7 @@ struct CurrentParameters {
            "spacing of the process's knots (drawn exactly there, a smooth monotone interpolant between)", "s")
         .above(0)
         .used_when("model", varying);
-    a.integer("seed", seed, "1", "seed of the varying current's noise (std::mt19937_64)")
+    a.integer("noise_seed", seed, "1", "seed of the varying current's noise (std::mt19937_64)")
         .at_least(0)
         .at_most(9007199254740992.0)
         .used_when("model", varying);

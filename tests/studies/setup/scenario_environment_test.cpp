@@ -83,6 +83,6 @@ TEST_CASE("bad environment keys are refused naming the key, and keys that would 
   CHECK_FALSE(unused({"wind.speed=1"}, "wind.direction"));
   CHECK(unused({"wind.speed=1", "wind.gust=none"}, "wind.gust_seed"));
   CHECK(unused({}, "ocean_current.speed"));                                  // no current
-  CHECK(unused({"ocean_current.model=constant"}, "ocean_current.seed"));           // a constant current draws nothing
-  CHECK_FALSE(unused({"ocean_current.model=gauss-markov"}, "ocean_current.seed"));
+  CHECK(unused({"ocean_current.model=constant"}, "ocean_current.noise_seed"));           // a constant current draws nothing
+  CHECK_FALSE(unused({"ocean_current.model=gauss-markov"}, "ocean_current.noise_seed"));
 }
