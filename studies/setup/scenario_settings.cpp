@@ -55,6 +55,8 @@ ScenarioSettings read_scenario_settings(const ParameterValues& values) {
   s.control = read_parameters<SampledControlSettings>(values, scenario_section::controller);
   s.sensor = read_parameters<SensorSettings>(values, scenario_section::sensor);
   s.estimator = read_parameters<EstimatorSettings>(values, scenario_section::estimator);
+  s.current = read_parameters<CurrentParameters>(values, scenario_section::current);
+  s.wind = read_parameters<WindParameters>(values, scenario_section::wind);
   return s;
 }
 
@@ -67,7 +69,9 @@ ScenarioValues& set_scenario_settings(ScenarioValues& values, const ScenarioSett
       .set(scenario_section::output, s.output)
       .set(scenario_section::controller, s.control)
       .set(scenario_section::sensor, s.sensor)
-      .set(scenario_section::estimator, s.estimator);
+      .set(scenario_section::estimator, s.estimator)
+      .set(scenario_section::current, s.current)
+      .set(scenario_section::wind, s.wind);
 }
 
 std::unique_ptr<Actuator> make_actuator(const SaturationSettings& saturation, const ActuatorSettings& actuator) {

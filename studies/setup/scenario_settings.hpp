@@ -1,6 +1,7 @@
 #pragma once
 // The scenario's own sections, one struct each: [simulation], [initial], [saturation], [actuator],
-// [output], and [solver] (SolverOptions, integrators/solver_options.hpp). Each declares its keys
+// [output], the environment's [ocean_current] and [wind] (models/environment/), and [solver]
+// (SolverOptions, integrators/solver_options.hpp). Each declares its keys
 // once (core/parameter_struct.hpp): scenario_schema() takes its specs from them and a Scenario
 // reads them once, when it is built.
 #include <cstdint>
@@ -16,6 +17,8 @@
 #include "usvtrack/core/types.hpp"
 #include "usvtrack/integrators/simulator.hpp"
 #include "usvtrack/integrators/solver_options.hpp"
+#include "usvtrack/models/environment/ocean_current.hpp"
+#include "usvtrack/models/environment/wind.hpp"
 #include "usvtrack/models/input_saturation.hpp"
 #include "usvtrack/models/passive_observer.hpp"
 
@@ -32,6 +35,8 @@ inline constexpr const char* output = "output.";
 inline constexpr const char* controller = "controller.";
 inline constexpr const char* sensor = "sensor.";
 inline constexpr const char* estimator = "estimator.";
+inline constexpr const char* current = "ocean_current.";
+inline constexpr const char* wind = "wind.";
 }  // namespace scenario_section
 
 // The most output samples of a run: at about 1 us a sample, 1e12 is days of sampling alone.
@@ -276,6 +281,8 @@ struct ScenarioSettings {
   SampledControlSettings control;
   SensorSettings sensor;
   EstimatorSettings estimator;
+  CurrentParameters current;  // the water the vessel moves in (none: still water)
+  WindParameters wind;        // loads added to the disturbance's (speed 0: none)
 };
 
 // Each struct read from checked values, under its section (scenario_section); throws ConfigError
