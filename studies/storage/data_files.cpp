@@ -72,15 +72,18 @@ std::vector<std::string> bundled_config_names() {
 
 namespace {
 
-// "the bundled configs are in DIR: paper-5.1, paper-5.2 (--config paper-5.1)"
-std::string bundled_configs_text() {
+// "the bundled configs are in DIR: paper-5.1, paper-5.2 (give one by name: --config paper-5.1)"; the
+// example is the bundled config of the given path's name (configs/paper-5.1.ini), if there is one.
+std::string bundled_configs_text(const std::string& given) {
   const std::vector<std::string> names = bundled_config_names();
   if (names.empty())
     return "no bundled configs were found (looked in " + data_directories().front() + "/configs)";
   std::string list;
   for (const auto& name : names) list += (list.empty() ? "" : ", ") + name;
+  const std::string stem = fs::path(given).stem().string();
+  const bool same_name = std::find(names.begin(), names.end(), stem) != names.end();
   return "the bundled configs are in " + printable(data_directory() + "/configs", 400) + ": " + list +
-         " (give one by name: --config " + names.front() + ")";
+         " (give one by name: --config " + (same_name ? stem : names.front()) + ")";
 }
 
 }  // namespace
@@ -98,12 +101,12 @@ std::string config_path_argument(const std::string& given) {
     const fs::path file = fs::path(data) / "configs" / (given + ".ini");
     if (!data.empty() && given != "reproduce" && fs::is_regular_file(file, ec)) return file.string();
     throw ConfigError("config '" + printable(given) + "' is not the name of a bundled config (a name without '/' and "
-                      "'.ini' names one); " + bundled_configs_text() + "; a file of that name is given as ./" +
+                      "'.ini' names one); " + bundled_configs_text(given) + "; a file of that name is given as ./" +
                       printable(given));
   }
   if (fs::status(given, ec).type() == fs::file_type::not_found)  // other problems: the reader says which
     throw ConfigError("config file '" + printable(given, 400) + "' cannot be opened: it is missing; " +
-                      bundled_configs_text());
+                      bundled_configs_text(given));
   return given;
 }
 
