@@ -370,7 +370,8 @@ std::string budget_text(const FalsifyRequest& r) {
 
 // The map: robustness on a grid over two keys, the others at the best point.
 void write_map(const FalsifyPlan& plan, const std::vector<double>& at, const std::string& dir) {
-  const auto [a, b] = *plan.map;
+  // Plain names, not a structured binding: Clang 14 does not let the lambda below capture one.
+  const std::size_t a = plan.map->first, b = plan.map->second;
   const SearchSpace& space = *plan.space;
   const std::size_t n = static_cast<std::size_t>(plan.request.map_points);
   std::vector<FalsifyEvaluation> cells(n * n);
