@@ -9,6 +9,7 @@
 #include "usvtrack/core/errors.hpp"
 #include "usvtrack/studies/execution/run_signals.hpp"
 #include "usvtrack/studies/setup/scenario.hpp"
+#include "usvtrack/studies/storage/csv_text.hpp"
 
 namespace usv {
 
@@ -18,27 +19,6 @@ std::vector<std::string> signal_names(const Scenario& scenario) {
   std::vector<std::string> names;
   for (const auto& c : timeseries_columns(scenario)) names.push_back(c.name);
   return names;
-}
-
-// The fields of one CSV line (RFC 4180: a field in double quotes may hold commas and "" quotes).
-std::vector<std::string> csv_fields(const std::string& line) {
-  std::vector<std::string> out(1);
-  bool quoted = false;
-  for (std::size_t i = 0; i < line.size(); ++i) {
-    const char c = line[i];
-    if (quoted) {
-      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') out.back() += '"', ++i;
-      else if (c == '"') quoted = false;
-      else out.back() += c;
-    } else if (c == '"') {
-      quoted = true;
-    } else if (c == ',') {
-      out.emplace_back();
-    } else if (c != '\r') {
-      out.back() += c;
-    }
-  }
-  return out;
 }
 
 }  // namespace
@@ -70,11 +50,11 @@ Robustness timeseries_claim_robustness(const std::string& timeseries_csv, const 
   std::string line;
   if (!std::getline(in, line)) throw ConfigError("'" + timeseries_csv + "' is empty; expected timeseries.csv");
   std::vector<SignalColumn> columns;
-  for (auto& name : csv_fields(line)) columns.push_back({name, ""});
+  for (auto& name : csv_cells(line)) columns.push_back({name, ""});
   std::vector<std::vector<double>> values(columns.size());
   while (std::getline(in, line)) {
     if (line.empty()) continue;
-    const std::vector<std::string> fields = csv_fields(line);
+    const std::vector<std::string> fields = csv_cells(line);
     if (fields.size() != columns.size())
       throw ConfigError("'" + timeseries_csv + "': a row of " + std::to_string(fields.size()) + " fields under " +
                         std::to_string(columns.size()) + " columns");

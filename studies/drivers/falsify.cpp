@@ -47,23 +47,6 @@ double number_of(const std::string& text) {
   return std::strtod(text.c_str(), nullptr);
 }
 
-// The fields of one CSV line written by csv_line.
-std::vector<std::string> split_csv(const std::string& line) {
-  std::vector<std::string> out(1);
-  bool quoted = false;
-  for (std::size_t i = 0; i < line.size(); ++i) {
-    const char c = line[i];
-    if (quoted) {
-      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') out.back() += '"', ++i;
-      else if (c == '"') quoted = false;
-      else out.back() += c;
-    } else if (c == '"') quoted = true;
-    else if (c == ',') out.emplace_back();
-    else out.back() += c;
-  }
-  return out;
-}
-
 std::vector<std::string> journal_header(const SearchSpace& space, const std::string& value) {
   std::vector<std::string> h{"evaluation", "phase"};
   for (const auto& k : space.keys()) h.push_back(k.drawn.name);
@@ -118,7 +101,7 @@ class Search {
       std::size_t at = 0;
       for (std::size_t nl; (nl = text.find('\n', at)) != std::string::npos; at = nl + 1) {
         const std::string row = text.substr(at, nl - at);
-        const std::vector<std::string> f = split_csv(row);
+        const std::vector<std::string> f = csv_cells(row);
         if (f.size() != journal_header(space_, value_).size()) break;
         FalsifyEvaluation e;
         e.phase = f[1];
@@ -529,7 +512,7 @@ std::string falsify_config_text(const FalsifyPlan& plan, const std::vector<std::
         if (d.component < 0) {
           o = d.key + "=" + values[k];
         } else {
-          std::vector<std::string> c = split_csv(o.substr(o.find('=') + 1));
+          std::vector<std::string> c = csv_cells(o.substr(o.find('=') + 1));
           c[d.component] = values[k];
           o = d.key + "=" + c[0] + "," + c[1] + "," + c[2];
         }

@@ -11,5 +11,7 @@ namespace usv {
 
 std::string csv_text(const std::string& text);                // one cell, quoted when it must be
 std::string csv_line(const std::vector<std::string>& cells);  // csv_text of each cell, joined, with '\n'
+// The cells of one line as csv_line writes it (without its '\n'): quotes undone, a '\r' outside quotes dropped.
+std::vector<std::string> csv_cells(const std::string& line);
 
 }  // namespace usv

@@ -93,3 +93,12 @@ TEST_CASE("labels with commas and quotes read back as written with Python's csv 
   }
   std::filesystem::remove_all(dir);
 }
+
+TEST_CASE("csv_cells reads back every cell csv_line wrote", "[csv]") {
+  const std::vector<std::string> cells{"plain", "a, b", "say \"hi\"", "", "\"", "x,\"y\",z", "1e-3"};
+  std::string line = usv::csv_line(cells);
+  line.pop_back();  // the '\n'
+  CHECK(usv::csv_cells(line) == cells);
+  CHECK(usv::csv_cells("a,b\r") == std::vector<std::string>{"a", "b"});  // a line a Windows editor ended
+  CHECK(usv::csv_cells("") == std::vector<std::string>{""});
+}
